@@ -1,0 +1,1 @@
+# Wire format (issue 2): to be filled.
