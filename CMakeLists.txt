@@ -24,4 +24,7 @@ enable_testing()
 # walk/ (and its NAO model in walk/nao/) needs Eigen only.
 add_subdirectory(parser)
 add_subdirectory(walk)
+add_subdirectory(simserver-lite)
+add_subdirectory(agent)
+add_subdirectory(scenarios)
 add_subdirectory(tests)

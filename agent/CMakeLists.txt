@@ -1,0 +1,1 @@
+# agent: targets are added by its issue.

@@ -1,0 +1,1 @@
+# scenarios: targets are added by its issue.

@@ -1,0 +1,1 @@
+# simserver-lite: targets are added by its issue.

@@ -1,0 +1,1 @@
+# Tests of agent are added by its issue.

@@ -1,0 +1,1 @@
+# Tests of walk are added by its issue.
