@@ -1,1 +1,2 @@
 # simserver-lite: targets are added by its issue.
+add_subdirectory(world)

@@ -1,1 +1,2 @@
 # Tests of server are added by its issue.
+add_subdirectory(world)

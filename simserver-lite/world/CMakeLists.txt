@@ -1,0 +1,10 @@
+# rc3d_sim_world: the ODE physics world of simserver-lite and the perceptor
+# values it produces (nao-model.md §2-§8, protocol.md §5).
+add_library(rc3d_sim_world src/world.cpp)
+target_include_directories(rc3d_sim_world PUBLIC include)
+target_link_libraries(rc3d_sim_world
+  PUBLIC rc3d_nao Eigen3::Eigen
+  PRIVATE PkgConfig::ODE rc3d_flags)
+if(TARGET rc3d_parser)
+  target_link_libraries(rc3d_sim_world PUBLIC rc3d_parser)
+endif()

@@ -1,0 +1,241 @@
+#pragma once
+// The physics world of simserver-lite: the ODE simulation of the NAOs, the field,
+// the goals and the ball of rcssserver3d 0.7.3, and the perceptor values it
+// produces (GYR, ACC, HJ, FRP, See). Specs: shared/docs/nao-model.md §2-§8 and
+// protocol.md §2 (cycle order), §5 (perceptors), §6.1 (hinge effector), §6.2
+// (beam placement). Every number of the robot comes from rc3d/nao/model.hpp,
+// every number of the world from rc3d/nao/world.hpp.
+//
+// Frames used in this header:
+//   world  - the field frame (nao-model.md §1.2): origin at the centre spot on
+//            the ground, x towards the right goal (+15), y towards F1L, z up.
+//   torso/body - a NAO body frame (§1.1): x = robot's right, y = forward, z = up.
+//   head   - the camera frame = head body frame (same axes).
+//   foot   - the foot (toe) body frame, origin at the box centre.
+//
+// Heading ("yaw") convention of this API, used everywhere in it:
+//   yaw_rad = the angle, counter-clockwise about world +z, from world +x to the
+//   robot's forward axis (torso +y). yaw 0 = facing world +x (towards the right
+//   goal), pi/2 = facing world +y. The torso rotation is R_world_torso =
+//   Rz(yaw_rad - pi/2) (at yaw = pi/2 the torso frame is parallel to the world
+//   frame, which is the model file's orientation). The wire conventions differ:
+//   use world_yaw_from_beam() and world_yaw_from_trainer_move() to convert.
+//
+// Cycle (protocol.md §2.2), as the networking layer drives it every 20 ms:
+//   1. StartCycle: set_joint_velocity() for every hinge command read this cycle
+//      (immediate, last wins); place_robot()/translate_robot()/place_ball() for
+//      init, beam and trainer commands (the real server applies init/beam in the
+//      pre-physics update of the same cycle, i.e. before the next step() — so
+//      calling them any time before step() is equivalent).
+//   2. send the percepts made at the end of the previous cycle.
+//   3. step(): drag, accelerometer sample, collision, one dWorldStep(0.02).
+//   4. perceive() for every robot -> the percepts to send next cycle.
+//
+// Deterministic: the same calls with the same WorldParams::seed give bit-identical
+// results (one ODE world per World, no global random state is used).
+
+#include "rc3d/nao/joints.hpp"
+#include "rc3d/nao/model.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rc3d::parser {
+struct Perception;
+}  // namespace rc3d::parser
+
+namespace rc3d::sim {
+
+/// Physics cycle (protocol.md §2.1): one dWorldStep of this size per step().
+inline constexpr double kStep_s = 0.02;
+
+/// Handle of a robot in a World. Never reused within one World.
+struct RobotId {
+  std::uint32_t value = 0;
+  friend bool operator==(RobotId, RobotId) = default;
+  friend auto operator<=>(RobotId, RobotId) = default;
+};
+
+/// Team of a robot as the game layer assigned it at init.
+enum class TeamSide : std::uint8_t { kNone, kLeft, kRight };
+
+/// Construction-time settings of the world.
+struct WorldParams {
+  /// Vision noise of protocol.md §5.8.5 (calibration offset per robot, gaussian
+  /// distance/angle noise per vision cycle). The real server has it on.
+  bool vision_noise = true;
+  /// Seed of every random draw of the world (calibration offsets, vision noise).
+  std::uint64_t seed = 1;
+  /// Add the real server's optional ground truth to See: mypos, myorien, ballpos
+  /// (protocol.md §5.8, "Optional ground truth"), in the robot's team frame.
+  bool ground_truth_in_see = false;
+};
+
+/// A rigid pose in the world frame.
+struct Pose {
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  ///< body centre, world frame, m
+  Eigen::Matrix3d R_world_body = Eigen::Matrix3d::Identity();  ///< body axes in world frame
+};
+
+/// Ground truth of one foot (or toe) body.
+struct FootTruth {
+  Pose pose;                ///< foot (toe) body centre and axes
+  bool in_contact = false;  ///< had at least one contact joint in the last step
+  /// Sum of the contact forces acting on the foot in the last step, world frame, N
+  /// (zero when not in contact).
+  Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();
+};
+
+/// Ground truth of one robot, after the last step() (for the scenario runner,
+/// the referee and the --log file; never sent to agents).
+struct GroundTruth {
+  double time_s = 0;  ///< simulated time of the world (step count · 0.02), s
+  Pose torso;         ///< torso centre and axes
+  Eigen::Vector3d v_torso_world_mps = Eigen::Vector3d::Zero();  ///< torso linear velocity
+  Eigen::Vector3d com_world_m = Eigen::Vector3d::Zero();        ///< whole-body centre of mass
+  /// Heading of the torso forward axis (torso +y) projected on the ground, in the
+  /// yaw convention of this header (0 = world +x, CCW positive), rad.
+  double yaw_rad = 0;
+  FootTruth left_foot;
+  FootTruth right_foot;
+  std::optional<FootTruth> left_toe;   ///< type 4 only
+  std::optional<FootTruth> right_toe;  ///< type 4 only
+  Eigen::Vector3d ball_world_m = Eigen::Vector3d::Zero();  ///< ball centre
+};
+
+/// State of the ball after the last step().
+struct BallTruth {
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_world_mps = Eigen::Vector3d::Zero();
+};
+
+/// What set_joint_velocity() did with a command.
+enum class JointCommandResult : std::uint8_t {
+  kApplied,         ///< written to the motor as given
+  kClamped,         ///< written, clamped to the joint's max speed
+  kIgnoredAtLimit,  ///< current angle at/over a limit: ignored (0.7.3 rule), old velocity stays
+  kNoSuchJoint,     ///< the robot type has no such joint (toes on types 0-3) or no robot
+};
+
+/// Heading in this header's convention from a beam `rot` (degrees, 0 = facing the
+/// opponent goal, CCW, protocol.md §6.2) of a robot of `side` (the right team's
+/// frame is rotated by 180°). Beam x/y of the right team must be negated by the
+/// caller as well.
+double world_yaw_from_beam(double rot_deg, TeamSide side);
+/// Heading in this header's convention from the trainer command
+/// `(agent ... (move x y z rot))` (degrees, absolute, 0 = facing world +y,
+/// protocol.md §10.4): yaw = rot + 90°.
+double world_yaw_from_trainer_move(double rot_deg);
+
+/// Heading of the default init place: left team faces +x (0), right team −x (pi).
+double world_yaw_for_side(TeamSide side);
+
+class World {
+ public:
+  explicit World(WorldParams params = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  const WorldParams& params() const;
+
+  // ---- robots -----------------------------------------------------------------
+
+  /// Build a NAO of `type` at the model file's position (torso centre at world
+  /// (0, −1, 1.5), torso frame parallel to the world frame, i.e. facing +y), zero
+  /// joint pose, zero velocities, all motors at 0 rad/s (nao-model.md §5.3).
+  RobotId add_robot(nao::RobotType type);
+  /// Destroy the robot's bodies, joints and geoms. False if it does not exist.
+  bool remove_robot(RobotId id);
+  bool has_robot(RobotId id) const;
+  /// Every existing robot, in creation order.
+  std::vector<RobotId> robots() const;
+  /// Type of an existing robot (precondition: has_robot(id)).
+  nao::RobotType robot_type(RobotId id) const;
+  /// The resolved model of an existing robot (precondition: has_robot(id)).
+  const nao::RobotModel& robot_model(RobotId id) const;
+
+  /// Team name, uniform number and side after a successful init. Only robots
+  /// with an identity are seen by others (and themselves) in See (protocol §5.8);
+  /// the side selects the team frame of mypos/myorien/ballpos. False if no robot.
+  bool set_robot_identity(RobotId id, std::string team, int unum, TeamSide side);
+
+  /// init / beam / trainer move (nao-model.md §5.3, protocol §6.2): put the torso
+  /// centre at world (x, y, z) m, upright, heading `yaw_rad` (convention above);
+  /// every other body keeps its pose relative to the torso (joint angles kept);
+  /// every velocity (linear and angular, every body) set to zero; bodies woken.
+  /// The accelerometer is not reset, so the next ACC shows the teleport spike as
+  /// in the real server. False if no robot.
+  bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad);
+  /// Trainer `(agent ... (pos x y z))`: translate the whole robot so the torso
+  /// centre is at world (x, y, z); orientation and joint pose kept, velocities
+  /// zeroed. False if no robot.
+  bool translate_robot(RobotId id, double x_m, double y_m, double z_m);
+
+  /// Hinge effector (protocol §6.1): clamp abs(v) to the joint's max speed; write
+  /// it to the motor (dParamVel) only if the current angle is strictly inside
+  /// (min, max) of the joint; otherwise keep the previous velocity. A non-zero
+  /// written value wakes the joint's child body. The value persists until the
+  /// next successful call.
+  JointCommandResult set_joint_velocity(RobotId id, nao::JointId joint, double v_radps);
+  /// Current angle of a joint (ODE hinge angle), rad. 0 for a joint the type lacks.
+  double joint_angle(RobotId id, nao::JointId joint) const;
+  /// Target velocity currently held by a joint motor, rad/s.
+  double joint_target_velocity(RobotId id, nao::JointId joint) const;
+
+  /// Pose of one body of a robot (for the monitor's scene graph). Precondition:
+  /// has_robot(id) and the robot type has that body.
+  Pose body_pose(RobotId id, nao::BodyId body) const;
+
+  // ---- ball -------------------------------------------------------------------
+
+  /// Teleport the ball: centre at `p_world_m`, linear velocity `v_world_mps`,
+  /// angular velocity zero, woken (trainer `(ball (pos ..) (vel ..))`).
+  void place_ball(const Eigen::Vector3d& p_world_m,
+                  const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero());
+  BallTruth ball() const;
+
+  // ---- simulation -------------------------------------------------------------
+
+  /// One physics cycle: pre-physics (drag forces of nao-model.md §5.5 on every
+  /// body and the ball; accelerometer sample of every robot, protocol §5.5),
+  /// collision detection (§6), exactly one dWorldStep(world, 0.02), then the
+  /// contact joints are read (FRP) and emptied.
+  void step();
+  /// Simulated time: number of step() calls · 0.02 s.
+  double time_s() const;
+  /// Number of step() calls so far.
+  std::uint64_t step_count() const;
+
+  /// The perceptor values of one robot after the last step(), as the real
+  /// server would write them at EndCycle: gyro (torso, rad/s, torso frame),
+  /// accelerometer (torso, m/s², torso frame, sampled before the last step),
+  /// every joint of the type (rad), FRP of the feet/toes that had contacts in the
+  /// last step (point and force in the foot frame; absent otherwise), and — if
+  /// `vision_cycle` — See: flags, goal posts, ball, the visible parts of every
+  /// robot with an identity (the observer's own parts too), the 21 field lines
+  /// clipped to the 120°×120° view, objects closer than 0.1 m dropped, noise if
+  /// WorldParams::vision_noise, optional mypos/myorien/ballpos. Fields of `out`
+  /// that this world does not produce (time, game state, hear) are left as they
+  /// are, so the game layer fills them before or after. Non-const: vision noise
+  /// draws from the world's random generator. Precondition: has_robot(id).
+  void perceive(RobotId id, bool vision_cycle, parser::Perception& out);
+
+  /// Ground truth of one robot (precondition: has_robot(id)).
+  GroundTruth ground_truth(RobotId id) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rc3d::sim

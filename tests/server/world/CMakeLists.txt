@@ -1,0 +1,1 @@
+# Tests of rc3d_sim_world: added below.
