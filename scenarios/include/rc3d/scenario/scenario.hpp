@@ -1,0 +1,102 @@
+#pragma once
+// Scenario files: a scripted timeline of walk commands, a start pose and what
+// to measure. The file format is YAML (scenarios/README.md); this library
+// validates it and hands out SI values. Angles in the file are degrees
+// (`*_deg`, `*_dps`), inside they are radians.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "rc3d/nao/joints.hpp"
+
+namespace rc3d::scenario {
+
+/// A walk request in the robot's own frame: x forward, y to the robot's
+/// left, yaw counter-clockwise (the paper's (vx, vy, ω)).
+struct WalkCommand {
+  double vx_mps = 0.0;     ///< forward speed, m/s
+  double vy_mps = 0.0;     ///< leftward speed, m/s
+  double omega_rps = 0.0;  ///< yaw rate, rad/s, counter-clockwise
+  bool operator==(const WalkCommand&) const = default;
+};
+
+/// What the behaviour does from `t_s` on.
+enum class Action {
+  kWalk,       ///< walk with `command` (all zero = stand in double support)
+  kGoToStart,  ///< walk back to the start pose with the own position estimate, then stop
+};
+
+/// One timeline entry; it holds until the next entry's time.
+struct TimelineEntry {
+  double t_s = 0.0;  ///< time since PlayOn, s
+  Action action = Action::kWalk;
+  WalkCommand command;
+  int line = 0;  ///< 1-based line in the file (for messages)
+};
+
+/// Beam pose in the own team frame (protocol.md §6.2).
+struct StartPose {
+  double x_m = -10.0;
+  double y_m = 0.0;
+  double rot_rad = 0.0;  ///< heading, 0 = facing the opponent goal, CCW positive
+};
+
+/// What the runner measures from ground truth (all optional).
+struct Measure {
+  /// Mean speed over [from, to] s after PlayOn (the paper's 20 s walks).
+  std::optional<std::pair<double, double>> speed_window_s;
+  /// Full turns in place whose time is taken (Table 2's 10 turns), counted from turn_from_s.
+  std::optional<int> turns;
+  double turn_from_s = 0.0;
+  /// Final distance to the start point must stay below this (scenario 1), m.
+  std::optional<double> return_to_start_max_error_m;
+  /// Minimum ground-truth distance covered, m (tests).
+  std::optional<double> min_distance_m;
+  /// Final state must be a stable stand (no fall, torso upright, slow).
+  bool stand_at_end = false;
+};
+
+struct Scenario {
+  std::string name;         ///< file stem unless `name:` given
+  std::string description;  ///< free text
+  std::string source_path;  ///< file it came from
+  nao::RobotType robot_type = nao::RobotType::kType0;
+  StartPose start;
+  double duration_s = 0.0;  ///< run time after PlayOn, s
+  std::vector<TimelineEntry> timeline;
+  Measure measure;
+};
+
+/// A validation error: `file:line: reason`.
+struct ScenarioError {
+  std::string file;
+  int line = 0;  ///< 1-based; 0 when the file could not be read at all
+  std::string reason;
+  std::string message() const;
+};
+
+using LoadResult = std::variant<Scenario, ScenarioError>;
+
+/// Parse scenario text. `file` is only used in messages and as the default name.
+LoadResult parse_scenario(std::string_view text, const std::string& file);
+/// Read and parse one file.
+LoadResult load_scenario_file(const std::string& path);
+
+/// Folder of the bundled scenario files (scenarios/files in the source tree,
+/// overridable with the RC3D_SCENARIO_DIR environment variable).
+std::string bundled_scenario_dir();
+/// NAME (bundled file NAME.yaml) or a path to a file -> the path to load.
+std::string resolve_scenario_path(const std::string& name_or_path);
+/// resolve_scenario_path + load_scenario_file.
+LoadResult load_scenario(const std::string& name_or_path);
+
+/// The timeline entry active at time t_s after PlayOn; nullptr before the first one.
+const TimelineEntry* entry_at(const Scenario& scenario, double t_s);
+
+/// The scenario as JSON (SI units plus the file's degree values), for the runner.
+std::string to_json(const Scenario& scenario);
+
+}  // namespace rc3d::scenario

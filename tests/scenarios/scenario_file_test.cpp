@@ -1,0 +1,173 @@
+// The scenario file format: every bundled file validates, and bad files give
+// file:line: reason with the line of the offending key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <variant>
+
+#include "rc3d/scenario/scenario.hpp"
+
+namespace rc3d::scenario {
+namespace {
+
+const Scenario& ok(const LoadResult& r) {
+  if (const auto* e = std::get_if<ScenarioError>(&r)) ADD_FAILURE() << e->message();
+  static const Scenario empty;
+  return std::holds_alternative<Scenario>(r) ? std::get<Scenario>(r) : empty;
+}
+
+ScenarioError bad(const std::string& text) {
+  const LoadResult r = parse_scenario(text, "bad.yaml");
+  EXPECT_TRUE(std::holds_alternative<ScenarioError>(r)) << "accepted:\n" << text;
+  return std::holds_alternative<ScenarioError>(r) ? std::get<ScenarioError>(r) : ScenarioError{};
+}
+
+constexpr const char* kGood = R"(description: test
+robot_type: 2
+start: {x_m: -3.5, y_m: 1.5, rot_deg: 90}
+duration_s: 12
+timeline:
+  - {t_s: 0, action: stop}
+  - {t_s: 1, vx_mps: 0.4, vy_mps: -0.1, omega_dps: 45}
+  - {t_s: 8, action: go_to_start}
+measure:
+  speed: {from_s: 2, to_s: 8}
+  turn: {turns: 3, from_s: 1.5}
+  return_to_start: {max_error_m: 0.3}
+  min_distance_m: 1
+  stand_at_end: true
+)";
+
+TEST(ScenarioFile, GoodFileGivesSiValues) {
+  const LoadResult r = parse_scenario(kGood, "dir/good.yaml");
+  const Scenario& s = ok(r);
+  EXPECT_EQ(s.name, "good");
+  EXPECT_EQ(s.robot_type, nao::RobotType::kType2);
+  EXPECT_DOUBLE_EQ(s.start.x_m, -3.5);
+  EXPECT_DOUBLE_EQ(s.start.y_m, 1.5);
+  EXPECT_NEAR(s.start.rot_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.duration_s, 12);
+  ASSERT_EQ(s.timeline.size(), 3u);
+  EXPECT_EQ(s.timeline[0].command, WalkCommand{});
+  EXPECT_DOUBLE_EQ(s.timeline[1].command.vx_mps, 0.4);
+  EXPECT_DOUBLE_EQ(s.timeline[1].command.vy_mps, -0.1);
+  EXPECT_NEAR(s.timeline[1].command.omega_rps, 45 * std::numbers::pi / 180, 1e-12);
+  EXPECT_EQ(s.timeline[1].line, 7);
+  EXPECT_EQ(s.timeline[2].action, Action::kGoToStart);
+  ASSERT_TRUE(s.measure.speed_window_s);
+  EXPECT_DOUBLE_EQ(s.measure.speed_window_s->first, 2);
+  EXPECT_DOUBLE_EQ(s.measure.speed_window_s->second, 8);
+  EXPECT_EQ(s.measure.turns, 3);
+  EXPECT_DOUBLE_EQ(s.measure.turn_from_s, 1.5);
+  EXPECT_EQ(s.measure.return_to_start_max_error_m, 0.3);
+  EXPECT_EQ(s.measure.min_distance_m, 1.0);
+  EXPECT_TRUE(s.measure.stand_at_end);
+}
+
+TEST(ScenarioFile, EntryAtFollowsTheTimeline) {
+  const LoadResult r = parse_scenario(kGood, "good.yaml");
+  const Scenario& s = ok(r);
+  ASSERT_EQ(s.timeline.size(), 3u);
+  EXPECT_EQ(entry_at(s, 0.5), &s.timeline[0]);
+  EXPECT_EQ(entry_at(s, 1.0), &s.timeline[1]);
+  EXPECT_EQ(entry_at(s, 7.99), &s.timeline[1]);
+  EXPECT_EQ(entry_at(s, 100), &s.timeline[2]);
+  Scenario late = s;
+  late.timeline.erase(late.timeline.begin());
+  EXPECT_EQ(entry_at(late, 0.5), nullptr);
+}
+
+TEST(ScenarioFile, JsonCarriesTheCommands) {
+  const LoadResult r = parse_scenario(kGood, "good.yaml");
+  const std::string json = to_json(ok(r));
+  EXPECT_NE(json.find("\"vx_mps\": 0.4"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"omega_dps\": 45"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"go_to_start\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"turns\": 3"), std::string::npos) << json;
+}
+
+struct BadCase {
+  const char* text;
+  int line;
+  const char* reason_part;
+};
+
+TEST(ScenarioFile, BadFilesGiveLineAndReason) {
+  const BadCase cases[] = {
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0, vx_mps: 0.5}\n  - {t_s: 1, vx_mps: 5}\n", 4,
+       "'vx_mps' = 5 is outside"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0, speed: 0.5}\n", 3, "unknown key 'speed'"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 2}\n  - {t_s: 1}\n", 4, "must increase"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 11}\n", 3, "'t_s' = 11 is outside"},
+      {"duration_s: 10\ntimeline:\n  - {vx_mps: 0.1}\n", 3, "missing 't_s'"},
+      {"duration_s: ten\ntimeline:\n  - {t_s: 0}\n", 1, "must be a number"},
+      {"timeline:\n  - {t_s: 0}\n", 1, "missing 'duration_s'"},
+      {"duration_s: 10\n", 1, "missing 'timeline'"},
+      {"duration_s: 10\ntimeline: []\n", 2, "non-empty list"},
+      {"duration_s: 10\nrobot_type: 5\ntimeline:\n  - {t_s: 0}\n", 2, "'robot_type' = 5"},
+      {"duration_s: 10\nstart: {x_m: 3}\ntimeline:\n  - {t_s: 0}\n", 2, "'x_m' = 3 is outside"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0, action: dance}\n", 3, "unknown action 'dance'"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0, action: stop, vx_mps: 1}\n", 3, "takes no"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0}\nmeasure:\n  speed: {from_s: 5, to_s: 2}\n", 5,
+       "to_s must be after"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0}\nmeasure:\n  turn: {turns: 2.5}\n", 5,
+       "must be whole"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0, vx_mps: .nan}\n", 3, "finite"},
+      {"duration_s: 10\ntimeline:\n  - {t_s: 0\n", 4, "YAML syntax"},
+      {"", 1, "empty"},
+      {"- 1\n- 2\n", 1, "must be a mapping"},
+  };
+  for (const auto& c : cases) {
+    const ScenarioError e = bad(c.text);
+    EXPECT_EQ(e.line, c.line) << e.message() << "\nfor:\n" << c.text;
+    EXPECT_NE(e.reason.find(c.reason_part), std::string::npos) << e.message();
+    EXPECT_EQ(e.message().rfind("bad.yaml:" + std::to_string(e.line) + ": ", 0), 0u) << e.message();
+  }
+}
+
+TEST(ScenarioFile, MissingFileIsAnError) {
+  const LoadResult r = load_scenario("/nonexistent/x.yaml");
+  ASSERT_TRUE(std::holds_alternative<ScenarioError>(r));
+  EXPECT_NE(std::get<ScenarioError>(r).message().find("/nonexistent/x.yaml"), std::string::npos);
+  const LoadResult n = load_scenario("no-such-scenario-name");
+  ASSERT_TRUE(std::holds_alternative<ScenarioError>(n));
+  EXPECT_NE(std::get<ScenarioError>(n).reason.find("no such scenario"), std::string::npos);
+}
+
+TEST(ScenarioFile, EveryBundledFileValidates) {
+  const std::filesystem::path dir = std::string(RC3D_SOURCE_DIR) + "/scenarios/files";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+  for (const char* name : {"forward", "backward", "side-left", "side-right", "diagonal-45",
+                           "turn-in-place", "paper-scenario-1", "curved", "table2-forward",
+                           "table2-backward", "table2-side", "table2-diagonal", "table2-turn"}) {
+    const std::filesystem::path path = dir / (std::string(name) + ".yaml");
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    const LoadResult r = load_scenario_file(path.string());
+    const Scenario& s = ok(r);
+    EXPECT_EQ(s.name, name);
+    EXPECT_FALSE(s.timeline.empty()) << name;
+  }
+}
+
+TEST(ScenarioFile, PaperScenarioOneIsThePapers) {
+  const LoadResult r =
+      load_scenario_file(std::string(RC3D_SOURCE_DIR) + "/scenarios/files/paper-scenario-1.yaml");
+  const Scenario& s = ok(r);
+  ASSERT_GE(s.timeline.size(), 5u);
+  // forward 0.5 m/s 10 s, side 0.3 m/s 10 s, diagonal back (-0.5, -0.3) 10 s, back to start.
+  EXPECT_DOUBLE_EQ(s.timeline[1].command.vx_mps, 0.5);
+  EXPECT_DOUBLE_EQ(s.timeline[2].t_s - s.timeline[1].t_s, 10);
+  EXPECT_DOUBLE_EQ(s.timeline[2].command.vy_mps, 0.3);
+  EXPECT_DOUBLE_EQ(s.timeline[3].t_s - s.timeline[2].t_s, 10);
+  EXPECT_DOUBLE_EQ(s.timeline[3].command.vx_mps, -0.5);
+  EXPECT_DOUBLE_EQ(s.timeline[3].command.vy_mps, -0.3);
+  EXPECT_DOUBLE_EQ(s.timeline[4].t_s - s.timeline[3].t_s, 10);
+  EXPECT_EQ(s.timeline[4].action, Action::kGoToStart);
+  EXPECT_EQ(s.measure.return_to_start_max_error_m, 0.3);
+}
+
+}  // namespace
+}  // namespace rc3d::scenario
