@@ -1,0 +1,632 @@
+// parse_perception: one percept message into a typed Perception (protocol.md §4, §5).
+
+#include "rc3d/parser/perception.hpp"
+
+#include <numbers>
+
+#include "rc3d/parser/sexp.hpp"
+
+namespace rc3d::parser {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> lookup(const std::array<std::string_view, N>& names, std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (names[i] == name) return static_cast<Enum>(i);
+  return std::nullopt;
+}
+
+/// Recursive-descent reader over the tokenizer with a fixed grammar depth (no
+/// recursion on input). The first error wins; its reason is a static string.
+class Reader {
+ public:
+  explicit Reader(std::string_view msg) : tokens_(msg, kDefaultMaxDepth) {}
+
+  bool failed() const { return reason_ != nullptr; }
+  ParseError error() const { return ParseError{offset_, reason_}; }
+
+  bool fail(std::size_t offset, const char* reason) {
+    if (reason_ == nullptr) {
+      reason_ = reason;
+      offset_ = offset;
+    }
+    return false;
+  }
+  bool fail_token(const Token& token, const char* reason) {
+    if (token.kind == TokenKind::kError)
+      return fail(tokens_.error_offset(), tokens_.error_reason());
+    return fail(token.offset, reason);
+  }
+
+  Token next() { return tokens_.next(); }
+
+  bool open(const char* reason = "expected '('") {
+    const Token t = tokens_.next();
+    return t.kind == TokenKind::kOpen || fail_token(t, reason);
+  }
+  bool close(const char* reason = "expected ')'") {
+    const Token t = tokens_.next();
+    return t.kind == TokenKind::kClose || fail_token(t, reason);
+  }
+  bool atom(std::string_view& text, std::size_t& offset, const char* reason = "expected a name") {
+    const Token t = tokens_.next();
+    if (t.kind != TokenKind::kAtom) return fail_token(t, reason);
+    text = t.text;
+    offset = t.offset;
+    return true;
+  }
+  bool atom(std::string_view& text, const char* reason = "expected a name") {
+    std::size_t offset = 0;
+    return atom(text, offset, reason);
+  }
+
+  /// A finite number. With `nonfinite` given, nan/inf are accepted and flagged.
+  bool number(double& value, bool* nonfinite = nullptr) {
+    const Token t = tokens_.next();
+    if (t.kind != TokenKind::kAtom) return fail_token(t, "expected a number");
+    if (const auto v = parse_finite_number(t.text)) {
+      value = *v;
+      return true;
+    }
+    if (is_non_finite_literal(t.text)) {
+      if (nonfinite != nullptr) {
+        *nonfinite = true;
+        value = 0.0;
+        return true;
+      }
+      return fail(t.offset, "nan or inf where a finite number is required");
+    }
+    return fail(t.offset, "malformed or out-of-range number");
+  }
+  bool integer(int& value) {
+    const Token t = tokens_.next();
+    if (t.kind != TokenKind::kAtom) return fail_token(t, "expected an integer");
+    const auto v = parse_integer(t.text);
+    if (!v || *v < -2147483647 || *v > 2147483647)
+      return fail(t.offset, "malformed or out-of-range integer");
+    value = static_cast<int>(*v);
+    return true;
+  }
+  bool vec3(Vec3& v) { return number(v.x) && number(v.y) && number(v.z); }
+
+  enum class Item : std::uint8_t { kList, kEnd, kError };
+  /// Inside a list: the next sub-list's head atom (kList; `offset` = its '('),
+  /// or the list's ')' (kEnd).
+  Item item(std::string_view& name, std::size_t& offset) {
+    const Token t = tokens_.next();
+    if (t.kind == TokenKind::kClose) return Item::kEnd;
+    if (t.kind != TokenKind::kOpen) {
+      fail_token(t, "expected '(' or ')'");
+      return Item::kError;
+    }
+    offset = t.offset;
+    return atom(name) ? Item::kList : Item::kError;
+  }
+  /// Skips the rest of the list whose head was just read.
+  bool skip_rest() {
+    if (tokens_.skip_to_depth(tokens_.depth() - 1)) return true;
+    return fail(tokens_.error_offset(), tokens_.error_reason());
+  }
+  std::size_t depth() const { return tokens_.depth(); }
+
+ private:
+  Tokenizer tokens_;
+  const char* reason_ = nullptr;
+  std::size_t offset_ = 0;
+};
+
+/// Reads a whole `(pol d theta phi)` list (degrees on the wire).
+bool read_polar(Reader& r, Polar& polar, bool* nonfinite = nullptr) {
+  std::string_view head;
+  std::size_t offset = 0;
+  if (!r.open("expected '(pol'") || !r.atom(head, offset, "expected 'pol'")) return false;
+  if (head != "pol") return r.fail(offset, "expected 'pol'");
+  double theta_deg = 0.0;
+  double phi_deg = 0.0;
+  if (!r.number(polar.distance_m, nonfinite) || !r.number(theta_deg, nonfinite) ||
+      !r.number(phi_deg, nonfinite) || !r.close())
+    return false;
+  polar.theta_rad = theta_deg * kDegToRad;
+  polar.phi_rad = phi_deg * kDegToRad;
+  return true;
+}
+
+/// `(time (now t))`
+bool read_time(Reader& r, std::size_t start, Perception& out) {
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        return out.time_s.has_value() || r.fail(start, "time without 'now'");
+      case Reader::Item::kList:
+        if (field == "now") {
+          double t = 0.0;
+          if (!r.number(t) || !r.close()) return false;
+          out.time_s = t;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(GS [(unum n) (team left|right)] (sl a) (sr b) (t s) (pm mode) ...)`
+bool read_game_state(Reader& r, std::size_t start, Perception& out) {
+  GameState& gs = out.game_state.emplace();
+  bool have_t = false;
+  bool have_pm = false;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        if (!have_t) return r.fail(start, "GS without 't'");
+        if (!have_pm) return r.fail(start, "GS without 'pm'");
+        return true;
+      case Reader::Item::kList:
+        if (field == "unum") {
+          int unum = 0;
+          if (!r.integer(unum) || !r.close()) return false;
+          gs.unum = unum;
+        } else if (field == "team") {
+          std::string_view side;
+          std::size_t side_offset = 0;
+          if (!r.atom(side, side_offset, "expected left or right")) return false;
+          if (side == "left") {
+            gs.team = TeamSide::kLeft;
+          } else if (side == "right") {
+            gs.team = TeamSide::kRight;
+          } else {
+            return r.fail(side_offset, "team must be 'left' or 'right'");
+          }
+          if (!r.close()) return false;
+        } else if (field == "sl") {
+          if (!r.integer(gs.score_left) || !r.close()) return false;
+        } else if (field == "sr") {
+          if (!r.integer(gs.score_right) || !r.close()) return false;
+        } else if (field == "t") {
+          if (!r.number(gs.game_time_s) || !r.close()) return false;
+          have_t = true;
+        } else if (field == "pm") {
+          std::string_view mode;
+          if (!r.atom(mode, "expected a play mode") || !r.close()) return false;
+          gs.play_mode = play_mode_from_string(mode);
+          if (gs.play_mode == PlayMode::kUnknown) gs.unknown_play_mode.assign(mode);
+          have_pm = true;
+        } else if (!r.skip_rest()) {  // e.g. the SPL fork's (k ...) and (ti ...)
+          return false;
+        }
+    }
+  }
+}
+
+/// `(hear [team] time self|direction message)`; the team is absent before 2014.
+bool read_hear(Reader& r, std::size_t start, Perception& out) {
+  std::array<Token, 4> atoms;
+  std::size_t count = 0;
+  for (;;) {
+    const Token t = r.next();
+    if (t.kind == TokenKind::kClose) break;
+    if (t.kind != TokenKind::kAtom) return r.fail_token(t, "hear takes atoms only");
+    if (count == atoms.size()) return r.fail(t.offset, "too many fields in hear");
+    atoms[count++] = t;
+  }
+  if (count < 3) return r.fail(start, "too few fields in hear");
+  Hear& hear = out.hear.emplace_back();
+  std::size_t i = 0;
+  if (count == 4) hear.team.assign(atoms[i++].text);
+  const auto time = parse_finite_number(atoms[i].text);
+  if (!time) return r.fail(atoms[i].offset, "hear time is not a finite number");
+  hear.game_time_s = *time;
+  ++i;
+  if (atoms[i].text == "self") {
+    hear.self = true;
+  } else {
+    const auto direction = parse_finite_number(atoms[i].text);
+    if (!direction)
+      return r.fail(atoms[i].offset, "hear direction is not 'self' or a finite number");
+    hear.direction_rad = *direction * kDegToRad;
+  }
+  ++i;
+  hear.message.assign(atoms[i].text);
+  return true;
+}
+
+/// `(GYR (n torso) (rt x y z))` and `(ACC (n torso) (a x y z))`: the vector field.
+bool read_vector_sensor(Reader& r, std::size_t start, std::string_view vector_field,
+                        std::optional<Vec3>& out, bool to_radians) {
+  Vec3 v;
+  bool have = false;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        if (!have) return r.fail(start, "sensor without its vector");
+        if (to_radians) v = Vec3{v.x * kDegToRad, v.y * kDegToRad, v.z * kDegToRad};
+        out = v;
+        return true;
+      case Reader::Item::kList:
+        if (field == vector_field) {
+          if (!r.vec3(v) || !r.close()) return false;
+          have = true;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(n name)` value, shared by HJ, FRP and TCH.
+bool read_name(Reader& r, std::string_view& name, std::size_t& offset) {
+  return r.atom(name, offset) && r.close();
+}
+
+/// `(HJ (n name) (ax deg))`
+bool read_hinge(Reader& r, std::size_t start, Perception& out) {
+  std::string_view name;
+  std::size_t name_offset = 0;
+  double angle_deg = 0.0;
+  bool have_name = false;
+  bool have_angle = false;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd: {
+        if (!have_name) return r.fail(start, "HJ without 'n'");
+        if (!have_angle) return r.fail(start, "HJ without 'ax'");
+        const auto joint = nao::joint_from_perceptor(name);
+        if (!joint) {
+          ++out.unknown_perceptors;
+        } else {
+          out.joint_angle_rad[static_cast<std::size_t>(nao::index(*joint))] = angle_deg * kDegToRad;
+        }
+        return true;
+      }
+      case Reader::Item::kList:
+        if (field == "n") {
+          if (!read_name(r, name, name_offset)) return false;
+          have_name = true;
+        } else if (field == "ax") {
+          if (!r.number(angle_deg) || !r.close()) return false;
+          have_angle = true;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(FRP (n name) (c x y z) (f x y z))`
+bool read_frp(Reader& r, std::size_t start, Perception& out) {
+  std::string_view name;
+  std::size_t name_offset = 0;
+  ForceResistance frp;
+  unsigned have = 0;  // bits: 1 name, 2 c, 4 f
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd: {
+        if (have != 7u) return r.fail(start, "FRP needs 'n', 'c' and 'f'");
+        const auto sensor = foot_sensor_from_string(name);
+        if (!sensor) {
+          ++out.unknown_perceptors;
+        } else {
+          out.foot_pressure[static_cast<std::size_t>(*sensor)] = frp;
+        }
+        return true;
+      }
+      case Reader::Item::kList:
+        if (field == "n") {
+          if (!read_name(r, name, name_offset)) return false;
+          have |= 1u;
+        } else if (field == "c") {
+          if (!r.vec3(frp.point_m) || !r.close()) return false;
+          have |= 2u;
+        } else if (field == "f") {
+          if (!r.vec3(frp.force_n) || !r.close()) return false;
+          have |= 4u;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(TCH (n name) (val 0|1))`
+bool read_touch(Reader& r, std::size_t start, Perception& out) {
+  std::string_view name;
+  std::size_t name_offset = 0;
+  int value = 0;
+  unsigned have = 0;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd: {
+        if (have != 3u) return r.fail(start, "TCH needs 'n' and 'val'");
+        Touch& touch = out.touch.emplace_back();
+        touch.name.assign(name);
+        touch.value = value;
+        return true;
+      }
+      case Reader::Item::kList:
+        if (field == "n") {
+          if (!read_name(r, name, name_offset)) return false;
+          have |= 1u;
+        } else if (field == "val") {
+          if (!r.integer(value) || !r.close()) return false;
+          have |= 2u;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(AgentState [(pan_tilt p t)] (battery b) (temp c))`
+bool read_agent_state(Reader& r, Perception& out) {
+  AgentState& state = out.agent_state.emplace();
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        return true;
+      case Reader::Item::kList:
+        if (field == "pan_tilt") {
+          int pan = 0;
+          int tilt = 0;
+          if (!r.integer(pan) || !r.integer(tilt) || !r.close()) return false;
+          state.pan_rad = pan * kDegToRad;
+          state.tilt_rad = tilt * kDegToRad;
+        } else if (field == "battery") {
+          double battery = 0.0;
+          if (!r.number(battery) || !r.close()) return false;
+          state.battery = battery;
+        } else if (field == "temp") {
+          double temp = 0.0;
+          if (!r.number(temp) || !r.close()) return false;
+          state.temperature_degc = temp;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(P (team T) (id N) (<part> (pol ...))+)`
+bool read_player(Reader& r, std::size_t start, Perception& out) {
+  SeenPlayer& player = out.vision.players.emplace_back();
+  bool have_id = false;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        return have_id || r.fail(start, "player without 'id'");
+      case Reader::Item::kList:
+        if (field == "team") {
+          std::string_view team;
+          if (!r.atom(team, "expected a team name") || !r.close()) return false;
+          player.team.assign(team);
+        } else if (field == "id") {
+          if (!r.integer(player.id) || !r.close()) return false;
+          have_id = true;
+        } else if (const auto part = body_part_from_string(field)) {
+          Polar polar;
+          if (!read_polar(r, polar) || !r.close()) return false;
+          player.parts[static_cast<std::size_t>(*part)] = polar;
+        } else if (!r.skip_rest()) {
+          return false;
+        }
+    }
+  }
+}
+
+/// `(L (pol ...) (pol ...) [(n name)])`; a line with nan/inf is dropped and counted.
+bool read_line(Reader& r, std::size_t start, Perception& out) {
+  SeenLine line;
+  bool nonfinite = false;
+  int polars = 0;
+  for (;;) {
+    const Token t = r.next();
+    if (t.kind == TokenKind::kClose) break;
+    if (t.kind != TokenKind::kOpen) return r.fail_token(t, "expected '(' or ')'");
+    std::string_view head;
+    std::size_t offset = 0;
+    if (!r.atom(head, offset)) return false;
+    if (head == "pol") {
+      if (polars == 2) return r.fail(offset, "line with more than two end points");
+      Polar& polar = polars == 0 ? line.begin : line.end;
+      double theta_deg = 0.0;
+      double phi_deg = 0.0;
+      if (!r.number(polar.distance_m, &nonfinite) || !r.number(theta_deg, &nonfinite) ||
+          !r.number(phi_deg, &nonfinite) || !r.close())
+        return false;
+      polar.theta_rad = theta_deg * kDegToRad;
+      polar.phi_rad = phi_deg * kDegToRad;
+      ++polars;
+    } else if (!r.skip_rest()) {  // e.g. the SPL fork's (n name)
+      return false;
+    }
+  }
+  if (polars != 2) return r.fail(start, "line needs two end points");
+  if (nonfinite) {
+    ++out.vision.dropped_lines;
+  } else {
+    out.vision.lines.push_back(line);
+  }
+  return true;
+}
+
+/// `(See <object>* <player>* <line>* [(mypos ..)] [(myorien ..)] [(ballpos ..)])`
+bool read_see(Reader& r, Perception& out) {
+  out.has_vision = true;
+  Vision& vision = out.vision;
+  bool landmark_seen = false;
+  std::string_view field;
+  std::size_t offset = 0;
+  for (;;) {
+    switch (r.item(field, offset)) {
+      case Reader::Item::kError:
+        return false;
+      case Reader::Item::kEnd:
+        return true;
+      case Reader::Item::kList: {
+        const std::size_t start = offset;
+        if (field == "L") {
+          if (!read_line(r, start, out)) return false;
+        } else if (field == "P") {
+          if (!read_player(r, start, out)) return false;
+        } else if (const auto landmark = landmark_from_string(field)) {
+          if (!landmark_seen) {
+            vision.players_before_landmarks = vision.players.size();
+            landmark_seen = true;
+          }
+          Polar polar;
+          if (!read_polar(r, polar) || !r.close()) return false;
+          vision.landmarks[static_cast<std::size_t>(*landmark)] = polar;
+        } else if (field == "mypos") {
+          Vec3 p;
+          if (!r.vec3(p) || !r.close()) return false;
+          vision.my_pos_m = p;
+        } else if (field == "myorien") {
+          double a = 0.0;
+          if (!r.number(a) || !r.close()) return false;
+          vision.my_orien_rad = a * kDegToRad;
+        } else if (field == "ballpos") {
+          Vec3 p;
+          if (!r.vec3(p) || !r.close()) return false;
+          vision.ball_pos_m = p;
+        } else {
+          ++out.unknown_perceptors;
+          if (!r.skip_rest()) return false;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PlayMode play_mode_from_string(std::string_view name) noexcept {
+  return lookup<PlayMode>(kPlayModeNames, name).value_or(PlayMode::kUnknown);
+}
+
+std::string_view to_string(PlayMode mode) noexcept {
+  const auto i = static_cast<std::size_t>(mode);
+  return i < kPlayModeNames.size() ? kPlayModeNames[i] : std::string_view{};
+}
+
+std::optional<FootSensor> foot_sensor_from_string(std::string_view name) noexcept {
+  return lookup<FootSensor>(kFootSensorNames, name);
+}
+
+std::optional<Landmark> landmark_from_string(std::string_view name) noexcept {
+  return lookup<Landmark>(kLandmarkNames, name);
+}
+
+std::optional<BodyPart> body_part_from_string(std::string_view name) noexcept {
+  return lookup<BodyPart>(kBodyPartNames, name);
+}
+
+void Vision::clear() noexcept {
+  landmarks.fill(std::nullopt);
+  players.clear();
+  lines.clear();
+  dropped_lines = 0;
+  players_before_landmarks = 0;
+  my_pos_m.reset();
+  my_orien_rad.reset();
+  ball_pos_m.reset();
+}
+
+int Perception::joint_count() const noexcept {
+  int count = 0;
+  for (const auto& angle : joint_angle_rad) count += angle.has_value() ? 1 : 0;
+  return count;
+}
+
+void Perception::clear() noexcept {
+  time_s.reset();
+  game_state.reset();
+  hear.clear();
+  gyro_radps.reset();
+  acc_mps2.reset();
+  joint_angle_rad.fill(std::nullopt);
+  foot_pressure.fill(std::nullopt);
+  touch.clear();
+  has_vision = false;
+  vision.clear();
+  agent_state.reset();
+  unknown_perceptors = 0;
+}
+
+Status parse_perception(std::string_view msg, Perception& out) {
+  out.clear();
+  Reader r(msg);
+  for (std::size_t predicates = 0;; ++predicates) {
+    const Token t = r.next();
+    if (t.kind == TokenKind::kEnd) {
+      if (predicates == 0) return ParseError{t.offset, "message without predicates"};
+      return {};
+    }
+    if (t.kind != TokenKind::kOpen) {
+      r.fail_token(t, "expected '(' to start a predicate");
+      return r.error();
+    }
+    const std::size_t start = t.offset;
+    std::string_view name;
+    if (!r.atom(name, "expected a predicate name")) return r.error();
+    bool ok = true;
+    if (name == "HJ") {
+      ok = read_hinge(r, start, out);
+    } else if (name == "FRP") {
+      ok = read_frp(r, start, out);
+    } else if (name == "time") {
+      ok = read_time(r, start, out);
+    } else if (name == "GS") {
+      ok = read_game_state(r, start, out);
+    } else if (name == "GYR") {
+      ok = read_vector_sensor(r, start, "rt", out.gyro_radps, true);
+    } else if (name == "ACC") {
+      ok = read_vector_sensor(r, start, "a", out.acc_mps2, false);
+    } else if (name == "See") {
+      ok = read_see(r, out);
+    } else if (name == "hear") {
+      ok = read_hear(r, start, out);
+    } else if (name == "TCH") {
+      ok = read_touch(r, start, out);
+    } else if (name == "AgentState") {
+      ok = read_agent_state(r, out);
+    } else {
+      ++out.unknown_perceptors;
+      ok = r.skip_rest();
+    }
+    if (!ok) return r.error();
+  }
+}
+
+}  // namespace rc3d::parser
