@@ -7,4 +7,9 @@ target_link_libraries(rc3d_sim_world
   PRIVATE PkgConfig::ODE rc3d_flags)
 if(TARGET rc3d_parser)
   target_link_libraries(rc3d_sim_world PUBLIC rc3d_parser)
+else()
+  # The parser library is being written: until its target exists, use its
+  # header-only types (Perception) directly.
+  target_include_directories(rc3d_sim_world PUBLIC ${PROJECT_SOURCE_DIR}/parser/include)
+  target_link_libraries(rc3d_sim_world PUBLIC rc3d_nao_joints)
 endif()

@@ -1,24 +1,876 @@
 #include "rc3d/sim/world.hpp"
 
+#include "rc3d/nao/world.hpp"
+#include "rc3d/parser/perception.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <deque>
 #include <numbers>
+#include <random>
+#include <utility>
 
 namespace rc3d::sim {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using nao::BodyId;
+using nao::JointId;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadToDeg = 180.0 / kPi;
+constexpr double kDegToRad = kPi / 180.0;
+
+Vector3d to_eigen(const dReal* v) {
+  return {v[0], v[1], v[2]};
+}
+Vector3d to_eigen(const nao::Vec3& v) {
+  return {v.x, v.y, v.z};
+}
+parser::Vec3 to_parser(const Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+/// ODE rotation (3x4, row-major) to Eigen.
+Matrix3d rotation_of(dBodyID body) {
+  const dReal* r = dBodyGetRotation(body);
+  Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i * 4 + j];
+  return m;
+}
+
+void set_rotation(dBodyID body, const Matrix3d& m) {
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0;
+  }
+  dBodySetRotation(body, r);
+}
+
+Matrix3d rot_z(double angle_rad) {
+  return Eigen::AngleAxisd(angle_rad, Vector3d::UnitZ()).toRotationMatrix();
+}
+
+/// Pair parameters from two surfaces, nao-model.md §6.3: mean if both enable a
+/// parameter, the one value if one does, off otherwise; mu = mu1/2 + mu2/2.
+dSurfaceParameters mix_surfaces(const nao::SurfaceSpec& a, const nao::SurfaceSpec& b) {
+  dSurfaceParameters s{};
+  s.mode = 0;
+  s.mu = std::isinf(a.mu) || std::isinf(b.mu) ? dInfinity : a.mu * 0.5 + b.mu * 0.5;
+  auto mix = [](bool on_a, double va, bool on_b, double vb, bool& on) {
+    on = on_a || on_b;
+    if (on_a && on_b) return (va + vb) / 2;
+    return on_a ? va : vb;
+  };
+  bool on = false;
+  double v = mix(a.bounce, a.bounce_value, b.bounce, b.bounce_value, on);
+  if (on) {
+    s.mode |= dContactBounce;
+    s.bounce = v;
+    s.bounce_vel = mix(a.bounce, a.bounce_min_vel_mps, b.bounce, b.bounce_min_vel_mps, on);
+  }
+  v = mix(a.soft_erp, a.soft_erp_value, b.soft_erp, b.soft_erp_value, on);
+  if (on) {
+    s.mode |= dContactSoftERP;
+    s.soft_erp = v;
+  }
+  v = mix(a.soft_cfm, a.soft_cfm_value, b.soft_cfm, b.soft_cfm_value, on);
+  if (on) {
+    s.mode |= dContactSoftCFM;
+    s.soft_cfm = v;
+  }
+  v = mix(a.slip, a.slip_value, b.slip, b.slip_value, on);
+  if (on) {
+    s.mode |= dContactSlip1 | dContactSlip2;
+    s.slip1 = v;
+    s.slip2 = v;
+  }
+  return s;
+}
+
+/// The real server's body creation order (depth-first over nao.rsg): head, right
+/// arm, left arm, right leg, left leg, toes after their foot.
+constexpr std::array<BodyId, nao::kBodyCount> kCreationOrder{
+    BodyId::kTorso,     BodyId::kNeck,   BodyId::kHead,      BodyId::kRShoulder,
+    BodyId::kRUpperArm, BodyId::kRElbow, BodyId::kRLowerArm, BodyId::kLShoulder,
+    BodyId::kLUpperArm, BodyId::kLElbow, BodyId::kLLowerArm, BodyId::kRHip1,
+    BodyId::kRHip2,     BodyId::kRThigh, BodyId::kRShank,    BodyId::kRAnkle,
+    BodyId::kRFoot,     BodyId::kRToe,   BodyId::kLHip1,     BodyId::kLHip2,
+    BodyId::kLThigh,    BodyId::kLShank, BodyId::kLAnkle,    BodyId::kLFoot,
+    BodyId::kLToe};
+constexpr std::array<JointId, nao::kJointCount> kJointCreationOrder{
+    JointId::kHeadYaw,    JointId::kHeadPitch,    JointId::kRShoulderPitch, JointId::kRShoulderRoll,
+    JointId::kRElbowYaw,  JointId::kRElbowRoll,   JointId::kLShoulderPitch, JointId::kLShoulderRoll,
+    JointId::kLElbowYaw,  JointId::kLElbowRoll,   JointId::kRHipYawPitch,   JointId::kRHipRoll,
+    JointId::kRHipPitch,  JointId::kRKneePitch,   JointId::kRAnklePitch,    JointId::kRAnkleRoll,
+    JointId::kRToePitch,  JointId::kLHipYawPitch, JointId::kLHipRoll,       JointId::kLHipPitch,
+    JointId::kLKneePitch, JointId::kLAnklePitch,  JointId::kLAnkleRoll,     JointId::kLToePitch};
+
+/// FootSensor index of a body, or -1.
+int sensor_of(BodyId body) {
+  switch (body) {
+    case BodyId::kLFoot:
+      return static_cast<int>(parser::FootSensor::kLeftFoot);
+    case BodyId::kRFoot:
+      return static_cast<int>(parser::FootSensor::kRightFoot);
+    case BodyId::kLToe:
+      return static_cast<int>(parser::FootSensor::kLeftToe);
+    case BodyId::kRToe:
+      return static_cast<int>(parser::FootSensor::kRightToe);
+    default:
+      return -1;
+  }
+}
+constexpr std::array<BodyId, parser::kFootSensorCount> kSensorBody{BodyId::kLFoot, BodyId::kRFoot,
+                                                                   BodyId::kLToe, BodyId::kRToe};
+
+/// Vision-visible parts in the order the server lists them (parser::BodyPart order).
+constexpr std::array<BodyId, parser::kBodyPartCount> kVisibleParts{
+    BodyId::kHead, BodyId::kRLowerArm, BodyId::kLLowerArm, BodyId::kRFoot, BodyId::kLFoot};
+
+/// The 21 field lines (protocol.md §5.8), world frame, z = 0, in the order the
+/// captures show them: centre line, goal lines, side lines, penalty areas, circle.
+struct Segment {
+  Vector3d a, b;
+};
+std::vector<Segment> make_field_lines() {
+  using F = nao::Field;
+  const double L = F::kHalfLength_m;
+  const double W = F::kHalfWidth_m;
+  const double px = L - F::kPenaltyDepth_m;
+  const double py = F::kPenaltyHalfWidth_m;
+  std::vector<Segment> lines;
+  auto add = [&lines](double x1, double y1, double x2, double y2) {
+    lines.push_back({{x1, y1, 0}, {x2, y2, 0}});
+  };
+  add(0, -W, 0, W);
+  add(L, -W, L, W);
+  add(-L, -W, -L, W);
+  add(L, W, -L, W);
+  add(L, -W, -L, -W);
+  for (double s : {1.0, -1.0}) {  // right then left penalty area
+    add(s * px, -py, s * px, py);
+    add(s * px, py, s * L, py);
+    add(s * px, -py, s * L, -py);
+  }
+  const double r = F::kCentreCircleRadius_m;
+  const int n = F::kCentreCircleChords;
+  for (int i = 0; i < n; ++i) {
+    const double a1 = 2 * kPi * i / n;
+    const double a2 = 2 * kPi * (i + 1) / n;
+    add(r * std::cos(a1), r * std::sin(a1), r * std::cos(a2), r * std::sin(a2));
+  }
+  return lines;
+}
+
+/// Clips segment [a, b] to the half-space n·p >= 0. False if nothing is left.
+bool clip_half_space(const Vector3d& n, Vector3d& a, Vector3d& b) {
+  const double da = n.dot(a);
+  const double db = n.dot(b);
+  if (da < 0 && db < 0) return false;
+  if (da >= 0 && db >= 0) return true;
+  const Vector3d p = a + (b - a) * (da / (da - db));
+  if (da < 0)
+    a = p;
+  else
+    b = p;
+  return true;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------
+
+double world_yaw_from_beam(double rot_deg, TeamSide side) {
+  const double yaw = rot_deg * kDegToRad;
+  return side == TeamSide::kRight ? yaw + kPi : yaw;
+}
+double world_yaw_from_trainer_move(double rot_deg) {
+  return (rot_deg + 90.0) * kDegToRad;
+}
+double world_yaw_for_side(TeamSide side) {
+  return side == TeamSide::kRight ? kPi : 0.0;
+}
+
+// ---------------------------------------------------------------------------------
+
+namespace {
+
+enum class GeomKind : std::uint8_t { kStatic, kBall, kRobot };
+
+/// Stored as the ODE geom's user data.
+struct GeomTag {
+  GeomKind kind = GeomKind::kStatic;
+  const nao::SurfaceSpec* surface = &nao::kDefaultSurface;
+  struct Robot* robot = nullptr;
+  int sensor = -1;  ///< FootSensor index for feet/toes
+};
+
+struct FrpState {
+  bool contact = false;    ///< contacts in the last step
+  bool has_value = false;  ///< a non-zero total force was ever measured
+  Vector3d point_foot = Vector3d::Zero();
+  Vector3d force_foot = Vector3d::Zero();
+  Vector3d force_world = Vector3d::Zero();
+  // accumulators of the current step
+  Vector3d sum_force_world = Vector3d::Zero();
+  Vector3d sum_weighted_point_world = Vector3d::Zero();
+  double sum_force_norm = 0;
+};
+
+struct Robot {
+  RobotId id;
+  nao::RobotModel model;
+  dSpaceID space = nullptr;
+  std::array<dBodyID, nao::kBodyCount> bodies{};
+  std::array<dGeomID, nao::kBodyCount> geoms{};
+  std::array<GeomTag, nao::kBodyCount> tags{};
+  std::array<dJointID, nao::kJointCount> joints{};
+
+  bool has_identity = false;
+  std::string team;
+  int unum = 0;
+  TeamSide side = TeamSide::kNone;
+
+  Vector3d v_prev_torso = Vector3d::Zero();
+  Vector3d acc_torso = Vector3d::Zero();
+  std::array<FrpState, parser::kFootSensorCount> frp{};
+
+  Vector3d calibration_m = Vector3d::Zero();
+  std::mt19937_64 rng;
+
+  dBodyID body(BodyId b) const { return bodies[static_cast<std::size_t>(nao::index(b))]; }
+  dJointID joint(JointId j) const { return joints[static_cast<std::size_t>(nao::index(j))]; }
+};
+
+/// A contact of a foot/toe: its joint's feedback (valid after dWorldStep).
+struct SensorContact {
+  const dJointFeedback* feedback = nullptr;
+  Robot* robot = nullptr;
+  int sensor = -1;
+  bool sensor_is_body1 = true;  ///< the foot is body1 of the contact joint
+  Vector3d p_world = Vector3d::Zero();
+};
+
+/// Index into parser::kLandmarkNames of a landmark name.
+std::size_t landmark_index(std::string_view name) {
+  for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
+    if (parser::kLandmarkNames[i] == name) return i;
+  assert(false && "landmark name not in parser::kLandmarkNames");
+  return 0;
+}
+
+}  // namespace
 
 struct World::Impl {
   WorldParams params;
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  std::vector<dGeomID> static_geoms;
+  GeomTag ground_tag{GeomKind::kStatic, &nao::kGroundSurface, nullptr, -1};
+  GeomTag static_tag{GeomKind::kStatic, &nao::kDefaultSurface, nullptr, -1};
+  GeomTag ball_tag{GeomKind::kBall, &nao::kBallSurface, nullptr, -1};
+  dBodyID ball_body = nullptr;
+  dGeomID ball_geom = nullptr;
+  std::vector<std::unique_ptr<Robot>> robots;
+  std::uint32_t next_id = 1;
+  std::uint64_t steps = 0;
+  std::deque<dJointFeedback> feedback;  // deque: addresses stay valid while growing
+  std::vector<SensorContact> sensor_contacts;
+  std::vector<Segment> lines = make_field_lines();
+
+  explicit Impl(WorldParams p);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  Robot* find(RobotId id) const {
+    for (const auto& r : robots)
+      if (r->id == id) return r.get();
+    return nullptr;
+  }
+  Robot& get(RobotId id) const {
+    Robot* r = find(id);
+    assert(r != nullptr);
+    return *r;
+  }
+
+  void build_robot(Robot& r);
+  void destroy_robot(Robot& r);
+  void collide_pair(dGeomID g1, dGeomID g2);
+  static void near_callback(void* data, dGeomID g1, dGeomID g2);
+  void pre_physics();
+  void post_physics();
+  void see(Robot& r, parser::Vision& out);
 };
 
-double world_yaw_from_beam(double rot_deg, TeamSide side) {
-  const double yaw = rot_deg * std::numbers::pi / 180.0;
-  return side == TeamSide::kRight ? yaw + std::numbers::pi : yaw;
-}
-double world_yaw_from_trainer_move(double rot_deg) { return (rot_deg + 90.0) * std::numbers::pi / 180.0; }
-double world_yaw_for_side(TeamSide side) { return side == TeamSide::kRight ? std::numbers::pi : 0.0; }
+World::Impl::Impl(WorldParams p) : params(p) {
+  dInitODE2(0);
+  dAllocateODEDataForThread(dAllocateMaskAll);
+  world = dWorldCreate();
+  dWorldSetGravity(world, 0, 0, nao::WorldSettings::kGravityZ_mps2);
+  dWorldSetCFM(world, nao::WorldSettings::kCfm);
+  dWorldSetContactSurfaceLayer(world, nao::WorldSettings::kContactSurfaceLayer_m);
+  dWorldSetAutoDisableFlag(world, nao::WorldSettings::kAutoDisable ? 1 : 0);
+  space = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(space, 0);
+  contacts = dJointGroupCreate(0);
 
-World::World(WorldParams params) : impl_(std::make_unique<Impl>()) { impl_->params = params; }
+  dGeomID ground = dCreatePlane(space, 0, 0, 1, 0);
+  dGeomSetData(ground, &ground_tag);
+  static_geoms.push_back(ground);
+  auto add_box = [this](const nao::StaticBox& b, double mirror_x) {
+    dGeomID g = dCreateBox(space, b.size_m.x, b.size_m.y, b.size_m.z);
+    dGeomSetPosition(g, mirror_x * b.centre_m.x, b.centre_m.y, b.centre_m.z);
+    dGeomSetData(g, &static_tag);
+    static_geoms.push_back(g);
+  };
+  for (double mirror : {1.0, -1.0})
+    for (const auto& b : nao::kLeftGoalBoxes) add_box(b, mirror);
+  for (const auto& b : nao::kWalls) add_box(b, 1.0);
+
+  ball_body = dBodyCreate(world);
+  dMass m;
+  dMassSetSphereTotal(&m, nao::Ball::kMass_kg, nao::Ball::kRadius_m);
+  dBodySetMass(ball_body, &m);
+  dBodySetPosition(ball_body, nao::Ball::kStart_m.x, nao::Ball::kStart_m.y, nao::Ball::kStart_m.z);
+  ball_geom = dCreateSphere(space, nao::Ball::kRadius_m);
+  dGeomSetBody(ball_geom, ball_body);
+  dGeomSetData(ball_geom, &ball_tag);
+}
+
+World::Impl::~Impl() {
+  for (auto& r : robots) destroy_robot(*r);
+  robots.clear();
+  dJointGroupDestroy(contacts);
+  for (dGeomID g : static_geoms) dGeomDestroy(g);
+  dGeomDestroy(ball_geom);
+  dSpaceDestroy(space);
+  dWorldDestroy(world);
+  dCloseODE();
+}
+
+void World::Impl::build_robot(Robot& r) {
+  const nao::RobotModel& m = r.model;
+  const Vector3d origin = to_eigen(nao::Placement::kFileTorso_m);
+  r.space = dHashSpaceCreate(space);
+  dSpaceSetCleanup(r.space, 0);
+
+  for (BodyId id : kCreationOrder) {
+    if (!m.has(id)) continue;
+    const nao::BodySpec& spec = m.body(id);
+    dBodyID b = dBodyCreate(world);
+    dMass mass;
+    dGeomID g = nullptr;
+    switch (spec.shape) {
+      case nao::Shape::kBox:
+        dMassSetBoxTotal(&mass, spec.mass_kg, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+        if (spec.has_collider)
+          g = dCreateBox(r.space, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+        break;
+      case nao::Shape::kSphere:
+        dMassSetSphereTotal(&mass, spec.mass_kg, spec.size_m.x());
+        if (spec.has_collider) g = dCreateSphere(r.space, spec.size_m.x());
+        break;
+      case nao::Shape::kCapsule:
+        dMassSetCapsuleTotal(&mass, spec.mass_kg, 3, spec.size_m.x(), spec.size_m.y());
+        if (spec.has_collider) g = dCreateCapsule(r.space, spec.size_m.x(), spec.size_m.y());
+        break;
+    }
+    dBodySetMass(b, &mass);
+    const Vector3d p = origin + spec.p_torso_m;
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    const auto i = static_cast<std::size_t>(nao::index(id));
+    r.bodies[i] = b;
+    if (g != nullptr) {
+      dGeomSetBody(g, b);
+      r.tags[i] = GeomTag{GeomKind::kRobot, &nao::kNaoSurface, &r, sensor_of(id)};
+      dGeomSetData(g, &r.tags[i]);
+      r.geoms[i] = g;
+    }
+  }
+
+  for (JointId id : kJointCreationOrder) {
+    if (!m.has(id)) continue;
+    const nao::JointSpec& spec = m.joint(id);
+    dJointID j = dJointCreateHinge(world, nullptr);
+    dJointAttach(j, r.body(spec.child), r.body(spec.parent));
+    const Vector3d a = origin + spec.anchor_torso_m;
+    dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
+    dJointSetHingeAxis(j, spec.axis_torso.x(), spec.axis_torso.y(), spec.axis_torso.z());
+    dJointSetHingeParam(j, dParamLoStop, spec.min_rad);
+    dJointSetHingeParam(j, dParamHiStop, spec.max_rad);
+    using H = nao::HingeMotor;
+    dJointSetHingeParam(j, dParamFMax, H::kMaxTorque_Nm);
+    dJointSetHingeParam(j, dParamCFM, H::kCfm);
+    dJointSetHingeParam(j, dParamStopCFM, H::kStopCfm);
+    dJointSetHingeParam(j, dParamStopERP, H::kStopErp);
+    dJointSetHingeParam(j, dParamFudgeFactor, H::kFudgeFactor);
+    dJointSetHingeParam(j, dParamBounce, H::kBounce);
+    dJointSetHingeParam(j, dParamVel, 0.0);
+    r.joints[static_cast<std::size_t>(nao::index(id))] = j;
+  }
+}
+
+void World::Impl::destroy_robot(Robot& r) {
+  // Contact joints of the last step may reference the bodies: empty them first.
+  dJointGroupEmpty(contacts);
+  feedback.clear();
+  sensor_contacts.clear();
+  for (dJointID& j : r.joints)
+    if (j != nullptr) {
+      dJointDestroy(j);
+      j = nullptr;
+    }
+  for (dGeomID& g : r.geoms)
+    if (g != nullptr) {
+      dGeomDestroy(g);
+      g = nullptr;
+    }
+  for (dBodyID& b : r.bodies)
+    if (b != nullptr) {
+      dBodyDestroy(b);
+      b = nullptr;
+    }
+  if (r.space != nullptr) dSpaceDestroy(r.space);
+  r.space = nullptr;
+}
+
+void World::Impl::near_callback(void* data, dGeomID g1, dGeomID g2) {
+  auto* self = static_cast<Impl*>(data);
+  if (dGeomIsSpace(g1) || dGeomIsSpace(g2)) {
+    // Robot space against anything: every geom of it against the other side,
+    // never within the space (no self-collision, nao-model.md §6.1).
+    dSpaceCollide2(g1, g2, data, &near_callback);
+    return;
+  }
+  self->collide_pair(g1, g2);
+}
+
+void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
+  dBodyID b1 = dGeomGetBody(g1);
+  dBodyID b2 = dGeomGetBody(g2);
+  if (b1 == nullptr && b2 == nullptr) return;
+  if (b1 != nullptr && b2 != nullptr && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+  const auto* t1 = static_cast<const GeomTag*>(dGeomGetData(g1));
+  const auto* t2 = static_cast<const GeomTag*>(dGeomGetData(g2));
+  std::array<dContactGeom, nao::WorldSettings::kMaxContactsPerPair> cg{};
+  const int n = dCollide(g1, g2, static_cast<int>(cg.size()), cg.data(), sizeof(dContactGeom));
+  if (n <= 0) return;
+  const dSurfaceParameters surface = mix_surfaces(*t1->surface, *t2->surface);
+  for (int i = 0; i < n; ++i) {
+    dContact c{};
+    c.surface = surface;
+    c.geom = cg[static_cast<std::size_t>(i)];
+    dJointID j = dJointCreateContact(world, contacts, &c);
+    dJointAttach(j, b1, b2);
+    // Joint feedback on foot/toe contacts only (nao-model.md §7). A foot against
+    // a foot of another robot is a sensor contact for both.
+    if (t1->sensor < 0 && t2->sensor < 0) continue;
+    dJointFeedback& fb = feedback.emplace_back();
+    dJointSetFeedback(j, &fb);
+    const Vector3d p = to_eigen(c.geom.pos);
+    if (t1->sensor >= 0) sensor_contacts.push_back({&fb, t1->robot, t1->sensor, true, p});
+    if (t2->sensor >= 0) sensor_contacts.push_back({&fb, t2->robot, t2->sensor, false, p});
+  }
+}
+
+void World::Impl::pre_physics() {
+  // Drag (nao-model.md §5.5) on every awake body.
+  auto drag = [](dBodyID b, double k_lin, double k_ang) {
+    if (!dBodyIsEnabled(b)) return;
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
+    dBodyAddTorque(b, -k_ang * w[0], -k_ang * w[1], -k_ang * w[2]);
+  };
+  for (auto& r : robots)
+    for (dBodyID b : r->bodies)
+      if (b != nullptr) drag(b, nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
+  drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
+
+  // Accelerometer (protocol.md §5.5): a = R⁻¹((v_now − v_prev)/dt − g), sampled now.
+  const Vector3d g(0, 0, nao::WorldSettings::kGravityZ_mps2);
+  for (auto& r : robots) {
+    dBodyID torso = r->body(BodyId::kTorso);
+    const Vector3d v = to_eigen(dBodyGetLinearVel(torso));
+    const Vector3d a_world = (v - r->v_prev_torso) / kStep_s - g;
+    r->acc_torso = rotation_of(torso).transpose() * a_world;
+    r->v_prev_torso = v;
+  }
+}
+
+void World::Impl::post_physics() {
+  for (auto& r : robots)
+    for (FrpState& f : r->frp) {
+      f.contact = false;
+      f.sum_force_world.setZero();
+      f.sum_weighted_point_world.setZero();
+      f.sum_force_norm = 0;
+    }
+  for (const SensorContact& c : sensor_contacts) {
+    const Vector3d force = to_eigen(c.sensor_is_body1 ? c.feedback->f1 : c.feedback->f2);
+    FrpState& s = c.robot->frp[static_cast<std::size_t>(c.sensor)];
+    s.contact = true;
+    s.sum_force_world += force;
+    s.sum_weighted_point_world += c.p_world * force.norm();
+    s.sum_force_norm += force.norm();
+  }
+  for (auto& r : robots)
+    for (std::size_t i = 0; i < r->frp.size(); ++i) {
+      FrpState& s = r->frp[i];
+      if (!s.contact || s.sum_force_norm <= 0) continue;  // zero force: keep last (§5.7)
+      dBodyID foot = r->body(kSensorBody[i]);
+      const Vector3d p_world = s.sum_weighted_point_world / s.sum_force_norm;
+      dVector3 p_local;
+      dBodyGetPosRelPoint(foot, p_world.x(), p_world.y(), p_world.z(), p_local);
+      s.point_foot = to_eigen(p_local);
+      s.force_foot = rotation_of(foot).transpose() * s.sum_force_world;
+      s.force_world = s.sum_force_world;
+      s.has_value = true;
+    }
+  dJointGroupEmpty(contacts);
+  feedback.clear();
+  sensor_contacts.clear();
+}
+
+void World::Impl::see(Robot& r, parser::Vision& out) {
+  using V = nao::VisionSpec;
+  dBodyID head = r.body(BodyId::kHead);
+  const Vector3d cam = to_eigen(dBodyGetPosition(head));
+  const Matrix3d R_world_head = rotation_of(head);
+  const Matrix3d R_head_world = R_world_head.transpose();
+  const bool noise = params.vision_noise;
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double half_h = V::kHorizontalViewCone_deg / 2;
+  const double half_v = V::kVerticalViewCone_deg / 2;
+
+  auto rel = [&](const Vector3d& p_world) -> Vector3d {
+    Vector3d p = R_head_world * (p_world - cam);
+    if (noise) p += r.calibration_m;
+    return p;
+  };
+  auto polar_of = [](const Vector3d& p) {
+    parser::Polar pol;
+    pol.distance_m = p.norm();
+    pol.theta_rad = std::atan2(-p.x(), p.y());
+    pol.phi_rad = std::atan2(p.z(), std::hypot(p.x(), p.y()));
+    return pol;
+  };
+  auto add_noise = [&](parser::Polar& pol) {
+    if (!noise) return;
+    pol.distance_m += gauss(r.rng) * V::kDistanceSigma * pol.distance_m / 100.0;
+    pol.theta_rad += gauss(r.rng) * V::kThetaSigma_deg * kDegToRad;
+    pol.phi_rad += gauss(r.rng) * V::kPhiSigma_deg * kDegToRad;
+  };
+  // Objects: visible iff at least 0.1 m away and inside the 120°×120° view
+  // (tested before the gaussian noise, protocol.md §5.8, §5.8.5).
+  auto object = [&](const Vector3d& p_world) -> std::optional<parser::Polar> {
+    const Vector3d p = rel(p_world);
+    parser::Polar pol = polar_of(p);
+    if (pol.distance_m < V::kMinDistance_m) return std::nullopt;
+    if (std::abs(pol.theta_rad * kRadToDeg) > half_h || std::abs(pol.phi_rad * kRadToDeg) > half_v)
+      return std::nullopt;
+    add_noise(pol);
+    return pol;
+  };
+
+  for (const nao::Landmark& lm : nao::kLandmarks) {
+    out.landmarks[landmark_index(lm.name)] = object(to_eigen(lm.p_world_m));
+  }
+  out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] =
+      object(to_eigen(dBodyGetPosition(ball_body)));
+
+  for (const auto& other : robots) {
+    if (!other->has_identity) continue;
+    parser::SeenPlayer player;
+    bool any = false;
+    for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
+      player.parts[k] = object(to_eigen(dBodyGetPosition(other->body(kVisibleParts[k]))));
+      any = any || player.parts[k].has_value();
+    }
+    if (!any) continue;
+    player.team = other->team;
+    player.id = other->unum;
+    out.players.push_back(std::move(player));
+  }
+  out.players_before_landmarks = 0;
+
+  // Lines: clip to the view pyramid (four planes through the camera), then noise.
+  const double ch = std::cos(half_h * kDegToRad), sh = std::sin(half_h * kDegToRad);
+  const double cv = std::cos(half_v * kDegToRad), sv = std::sin(half_v * kDegToRad);
+  const std::array<Vector3d, 4> planes{Vector3d(ch, sh, 0), Vector3d(-ch, sh, 0),
+                                       Vector3d(0, sv, -cv), Vector3d(0, sv, cv)};
+  for (const Segment& seg : lines) {
+    Vector3d a = rel(seg.a);
+    Vector3d b = rel(seg.b);
+    bool visible = true;
+    for (const Vector3d& n : planes)
+      if (!clip_half_space(n, a, b)) {
+        visible = false;
+        break;
+      }
+    if (!visible) continue;
+    parser::SeenLine line{polar_of(a), polar_of(b)};
+    add_noise(line.begin);
+    add_noise(line.end);
+    out.lines.push_back(line);
+  }
+
+  if (params.ground_truth_in_see) {
+    const double s = r.side == TeamSide::kRight ? -1.0 : 1.0;
+    out.my_pos_m = parser::Vec3{s * cam.x(), s * cam.y(), cam.z()};
+    const Vector3d fwd = R_world_head.col(1);
+    double heading = std::atan2(s * fwd.y(), s * fwd.x());
+    out.my_orien_rad = heading;
+    const Vector3d ball = to_eigen(dBodyGetPosition(ball_body));
+    out.ball_pos_m = parser::Vec3{s * ball.x(), s * ball.y(), ball.z()};
+  }
+}
+
+// ---------------------------------------------------------------------------------
+
+World::World(WorldParams params) : impl_(std::make_unique<Impl>(params)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
-const WorldParams& World::params() const { return impl_->params; }
+const WorldParams& World::params() const {
+  return impl_->params;
+}
+
+RobotId World::add_robot(nao::RobotType type) {
+  auto r = std::make_unique<Robot>();
+  r->id = RobotId{impl_->next_id++};
+  r->model = nao::make_robot_model(type);
+  // Per-robot generator: the draws of one robot do not depend on the others.
+  std::seed_seq seq{static_cast<std::uint32_t>(impl_->params.seed),
+                    static_cast<std::uint32_t>(impl_->params.seed >> 32), r->id.value};
+  r->rng.seed(seq);
+  if (impl_->params.vision_noise) {
+    const double c = nao::VisionSpec::kCalibrationError_m;
+    std::uniform_real_distribution<double> u(-c, c);
+    const double cx = u(r->rng), cy = u(r->rng), cz = u(r->rng);
+    r->calibration_m = Vector3d(cx, cy, cz);
+  }
+  impl_->build_robot(*r);
+  const RobotId id = r->id;
+  impl_->robots.push_back(std::move(r));
+  return id;
+}
+
+bool World::remove_robot(RobotId id) {
+  auto& v = impl_->robots;
+  auto it = std::find_if(v.begin(), v.end(), [id](const auto& r) { return r->id == id; });
+  if (it == v.end()) return false;
+  impl_->destroy_robot(**it);
+  v.erase(it);
+  return true;
+}
+
+bool World::has_robot(RobotId id) const {
+  return impl_->find(id) != nullptr;
+}
+
+std::vector<RobotId> World::robots() const {
+  std::vector<RobotId> ids;
+  for (const auto& r : impl_->robots) ids.push_back(r->id);
+  return ids;
+}
+
+nao::RobotType World::robot_type(RobotId id) const {
+  return impl_->get(id).model.type;
+}
+const nao::RobotModel& World::robot_model(RobotId id) const {
+  return impl_->get(id).model;
+}
+
+bool World::set_robot_identity(RobotId id, std::string team, int unum, TeamSide side) {
+  Robot* r = impl_->find(id);
+  if (r == nullptr) return false;
+  r->has_identity = true;
+  r->team = std::move(team);
+  r->unum = unum;
+  r->side = side;
+  return true;
+}
+
+bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad) {
+  Robot* r = impl_->find(id);
+  if (r == nullptr) return false;
+  dBodyID torso = r->body(BodyId::kTorso);
+  const Vector3d p_old = to_eigen(dBodyGetPosition(torso));
+  const Matrix3d R_old = rotation_of(torso);
+  const Vector3d p_new(x_m, y_m, z_m);
+  // Torso forward (+y) along the heading: R_world_torso = Rz(yaw − π/2).
+  const Matrix3d R_new = rot_z(yaw_rad - kPi / 2);
+  const Matrix3d R_delta = R_new * R_old.transpose();
+  for (dBodyID b : r->bodies) {
+    if (b == nullptr) continue;
+    const Vector3d p = p_new + R_delta * (to_eigen(dBodyGetPosition(b)) - p_old);
+    const Matrix3d R = R_delta * rotation_of(b);
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    set_rotation(b, R);
+    dBodySetLinearVel(b, 0, 0, 0);
+    dBodySetAngularVel(b, 0, 0, 0);
+    dBodyEnable(b);
+  }
+  return true;
+}
+
+bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m) {
+  Robot* r = impl_->find(id);
+  if (r == nullptr) return false;
+  const Vector3d delta =
+      Vector3d(x_m, y_m, z_m) - to_eigen(dBodyGetPosition(r->body(BodyId::kTorso)));
+  for (dBodyID b : r->bodies) {
+    if (b == nullptr) continue;
+    const Vector3d p = to_eigen(dBodyGetPosition(b)) + delta;
+    dBodySetPosition(b, p.x(), p.y(), p.z());
+    dBodySetLinearVel(b, 0, 0, 0);
+    dBodySetAngularVel(b, 0, 0, 0);
+    dBodyEnable(b);
+  }
+  return true;
+}
+
+JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v_radps) {
+  Robot* r = impl_->find(id);
+  if (r == nullptr || !r->model.has(joint)) return JointCommandResult::kNoSuchJoint;
+  const nao::JointSpec& spec = r->model.joint(joint);
+  dJointID j = r->joint(joint);
+  // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees.
+  const double angle_deg = dJointGetHingeAngle(j) * kRadToDeg;
+  if (!(angle_deg > spec.names.min_deg && angle_deg < spec.names.max_deg))
+    return JointCommandResult::kIgnoredAtLimit;
+  const double v = std::clamp(v_radps, -spec.max_speed_radps, spec.max_speed_radps);
+  dJointSetHingeParam(j, dParamVel, v);
+  if (v != 0.0) dBodyEnable(r->body(spec.child));
+  return v == v_radps ? JointCommandResult::kApplied : JointCommandResult::kClamped;
+}
+
+double World::joint_angle(RobotId id, JointId joint) const {
+  const Robot& r = impl_->get(id);
+  if (!r.model.has(joint)) return 0.0;
+  return dJointGetHingeAngle(r.joint(joint));
+}
+
+double World::joint_target_velocity(RobotId id, JointId joint) const {
+  const Robot& r = impl_->get(id);
+  if (!r.model.has(joint)) return 0.0;
+  return dJointGetHingeParam(r.joint(joint), dParamVel);
+}
+
+Pose World::body_pose(RobotId id, BodyId body) const {
+  const Robot& r = impl_->get(id);
+  dBodyID b = r.body(body);
+  assert(b != nullptr);
+  return Pose{to_eigen(dBodyGetPosition(b)), rotation_of(b)};
+}
+
+void World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
+  dBodyID b = impl_->ball_body;
+  dBodySetPosition(b, p_world_m.x(), p_world_m.y(), p_world_m.z());
+  dBodySetLinearVel(b, v_world_mps.x(), v_world_mps.y(), v_world_mps.z());
+  dBodySetAngularVel(b, 0, 0, 0);
+  dBodyEnable(b);
+}
+
+BallTruth World::ball() const {
+  return BallTruth{to_eigen(dBodyGetPosition(impl_->ball_body)),
+                   to_eigen(dBodyGetLinearVel(impl_->ball_body))};
+}
+
+void World::step() {
+  Impl& w = *impl_;
+  w.pre_physics();
+  dSpaceCollide(w.space, &w, &Impl::near_callback);
+  dWorldStep(w.world, kStep_s);
+  w.post_physics();
+  ++w.steps;
+}
+
+double World::time_s() const {
+  return static_cast<double>(impl_->steps) * kStep_s;
+}
+std::uint64_t World::step_count() const {
+  return impl_->steps;
+}
+
+void World::perceive(RobotId id, bool vision_cycle, parser::Perception& out) {
+  Robot& r = impl_->get(id);
+  dBodyID torso = r.body(BodyId::kTorso);
+  const Matrix3d R_torso_world = rotation_of(torso).transpose();
+  out.gyro_radps = to_parser(R_torso_world * to_eigen(dBodyGetAngularVel(torso)));
+  out.acc_mps2 = to_parser(r.acc_torso);
+  for (int i = 0; i < nao::kJointCount; ++i) {
+    const JointId j = nao::joint_at(i);
+    out.joint_angle_rad[static_cast<std::size_t>(i)] =
+        r.model.has(j) ? std::optional<double>(dJointGetHingeAngle(r.joint(j))) : std::nullopt;
+  }
+  for (std::size_t i = 0; i < r.frp.size(); ++i) {
+    const FrpState& s = r.frp[i];
+    if (s.contact && r.model.has(kSensorBody[i]))
+      out.foot_pressure[i] =
+          parser::ForceResistance{to_parser(s.point_foot), to_parser(s.force_foot)};
+    else
+      out.foot_pressure[i].reset();
+  }
+  out.has_vision = vision_cycle;
+  parser::Vision& v = out.vision;
+  for (auto& lm : v.landmarks) lm.reset();
+  v.players.clear();
+  v.lines.clear();
+  v.dropped_lines = 0;
+  v.players_before_landmarks = 0;
+  v.my_pos_m.reset();
+  v.my_orien_rad.reset();
+  v.ball_pos_m.reset();
+  if (vision_cycle) impl_->see(r, v);
+}
+
+GroundTruth World::ground_truth(RobotId id) const {
+  const Robot& r = impl_->get(id);
+  GroundTruth gt;
+  gt.time_s = time_s();
+  dBodyID torso = r.body(BodyId::kTorso);
+  gt.torso = Pose{to_eigen(dBodyGetPosition(torso)), rotation_of(torso)};
+  gt.v_torso_world_mps = to_eigen(dBodyGetLinearVel(torso));
+  Vector3d com = Vector3d::Zero();
+  double mass = 0;
+  for (int i = 0; i < r.model.body_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    dBodyID b = r.bodies[k];
+    if (b == nullptr) continue;
+    com += r.model.bodies[k].mass_kg * to_eigen(dBodyGetPosition(b));
+    mass += r.model.bodies[k].mass_kg;
+  }
+  gt.com_world_m = com / mass;
+  const Vector3d fwd = gt.torso.R_world_body.col(1);
+  gt.yaw_rad = std::atan2(fwd.y(), fwd.x());
+  auto foot = [&r](BodyId body, std::size_t sensor) {
+    FootTruth f;
+    dBodyID b = r.body(body);
+    f.pose = Pose{to_eigen(dBodyGetPosition(b)), rotation_of(b)};
+    f.in_contact = r.frp[sensor].contact;
+    f.force_world_N = f.in_contact ? r.frp[sensor].force_world : Vector3d::Zero();
+    return f;
+  };
+  using S = parser::FootSensor;
+  gt.left_foot = foot(BodyId::kLFoot, static_cast<std::size_t>(S::kLeftFoot));
+  gt.right_foot = foot(BodyId::kRFoot, static_cast<std::size_t>(S::kRightFoot));
+  if (r.model.has(BodyId::kLToe)) {
+    gt.left_toe = foot(BodyId::kLToe, static_cast<std::size_t>(S::kLeftToe));
+    gt.right_toe = foot(BodyId::kRToe, static_cast<std::size_t>(S::kRightToe));
+  }
+  gt.ball_world_m = to_eigen(dBodyGetPosition(impl_->ball_body));
+  return gt;
+}
 
 }  // namespace rc3d::sim

@@ -80,7 +80,7 @@ struct WorldParams {
 
 /// A rigid pose in the world frame.
 struct Pose {
-  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  ///< body centre, world frame, m
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();         ///< body centre, world frame, m
   Eigen::Matrix3d R_world_body = Eigen::Matrix3d::Identity();  ///< body axes in world frame
 };
 
@@ -105,8 +105,8 @@ struct GroundTruth {
   double yaw_rad = 0;
   FootTruth left_foot;
   FootTruth right_foot;
-  std::optional<FootTruth> left_toe;   ///< type 4 only
-  std::optional<FootTruth> right_toe;  ///< type 4 only
+  std::optional<FootTruth> left_toe;                       ///< type 4 only
+  std::optional<FootTruth> right_toe;                      ///< type 4 only
   Eigen::Vector3d ball_world_m = Eigen::Vector3d::Zero();  ///< ball centre
 };
 
