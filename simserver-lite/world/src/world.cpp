@@ -155,7 +155,7 @@ std::vector<Segment> make_field_lines() {
   add(L, W, -L, W);
   add(L, -W, -L, -W);
   for (double s : {1.0, -1.0}) {  // right then left penalty area
-    add(s * px, -py, s * px, py);
+    add(s * px, py, s * px, -py);
     add(s * px, py, s * L, py);
     add(s * px, -py, s * L, -py);
   }
@@ -240,6 +240,7 @@ struct Robot {
 
   Vector3d v_prev_torso = Vector3d::Zero();
   Vector3d acc_torso = Vector3d::Zero();
+  bool acc_sampled_early = false;  ///< a beam already took this cycle's sample
   std::array<FrpState, parser::kFootSensorCount> frp{};
 
   Vector3d calibration_m = Vector3d::Zero();
@@ -307,6 +308,7 @@ struct World::Impl {
   void collide_pair(dGeomID g1, dGeomID g2);
   static void near_callback(void* data, dGeomID g1, dGeomID g2);
   void pre_physics();
+  void sample_accelerometer(Robot& r);
   void post_physics();
   void see(Robot& r, parser::Vision& out);
 };
@@ -497,14 +499,22 @@ void World::Impl::pre_physics() {
   drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
 
   // Accelerometer (protocol.md §5.5): a = R⁻¹((v_now − v_prev)/dt − g), sampled now.
-  const Vector3d g(0, 0, nao::WorldSettings::kGravityZ_mps2);
   for (auto& r : robots) {
-    dBodyID torso = r->body(BodyId::kTorso);
-    const Vector3d v = to_eigen(dBodyGetLinearVel(torso));
-    const Vector3d a_world = (v - r->v_prev_torso) / kStep_s - g;
-    r->acc_torso = rotation_of(torso).transpose() * a_world;
-    r->v_prev_torso = v;
+    if (r->acc_sampled_early) {
+      r->acc_sampled_early = false;
+      continue;
+    }
+    sample_accelerometer(*r);
   }
+}
+
+void World::Impl::sample_accelerometer(Robot& r) {
+  const Vector3d g(0, 0, nao::WorldSettings::kGravityZ_mps2);
+  dBodyID torso = r.body(BodyId::kTorso);
+  const Vector3d v = to_eigen(dBodyGetLinearVel(torso));
+  const Vector3d a_world = (v - r.v_prev_torso) / kStep_s - g;
+  r.acc_torso = rotation_of(torso).transpose() * a_world;
+  r.v_prev_torso = v;
 }
 
 void World::Impl::post_physics() {
@@ -701,9 +711,14 @@ bool World::set_robot_identity(RobotId id, std::string team, int unum, TeamSide 
   return true;
 }
 
-bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad) {
+bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
+                        PlacementTiming timing) {
   Robot* r = impl_->find(id);
   if (r == nullptr) return false;
+  if (timing == PlacementTiming::kAfterAccelerometerSample && !r->acc_sampled_early) {
+    impl_->sample_accelerometer(*r);  // the sample of the next step(), taken before the beam
+    r->acc_sampled_early = true;
+  }
   dBodyID torso = r->body(BodyId::kTorso);
   const Vector3d p_old = to_eigen(dBodyGetPosition(torso));
   const Matrix3d R_old = rotation_of(torso);

@@ -1,1 +1,5 @@
-# Tests of rc3d_sim_world: added below.
+# Tests of rc3d_sim_world (simserver-lite's physics world), label sim.
+rc3d_add_gtest(sim_world_fidelity_test
+  SOURCES fidelity_test.cpp replay.cpp
+  LIBS rc3d_sim_world rc3d_parser
+  LABELS sim)

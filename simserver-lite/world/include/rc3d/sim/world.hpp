@@ -124,6 +124,20 @@ enum class JointCommandResult : std::uint8_t {
   kNoSuchJoint,     ///< the robot type has no such joint (toes on types 0-3) or no robot
 };
 
+/// When a teleport happens relative to the accelerometer sample of the next
+/// step() (protocol.md §5.5: ACC is sampled in the pre-physics update). The
+/// captures show both orders (see simserver-lite/FIDELITY.md, "Timing"):
+enum class PlacementTiming : std::uint8_t {
+  /// init and trainer commands: the teleport precedes the sample, so the next ACC
+  /// shows the spike (v_after_teleport − v_before)/0.02 − g (real: 29.42 m/s² on z
+  /// after init from free fall).
+  kBeforeAccelerometerSample,
+  /// beam: the real server samples ACC first and beams after it in the same
+  /// pre-physics update, so the next ACC is the last pre-beam step's and the one
+  /// after it is (v_after_first_step_from_rest − v_before_beam)/0.02 − g.
+  kAfterAccelerometerSample,
+};
+
 /// Heading in this header's convention from a beam `rot` (degrees, 0 = facing the
 /// opponent goal, CCW, protocol.md §6.2) of a robot of `side` (the right team's
 /// frame is rotated by 180°). Beam x/y of the right team must be negated by the
@@ -173,12 +187,15 @@ class World {
   /// centre at world (x, y, z) m, upright, heading `yaw_rad` (convention above);
   /// every other body keeps its pose relative to the torso (joint angles kept);
   /// every velocity (linear and angular, every body) set to zero; bodies woken.
-  /// The accelerometer is not reset, so the next ACC shows the teleport spike as
-  /// in the real server. False if no robot.
-  bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad);
+  /// The accelerometer is not reset; `timing` selects how the teleport shows in
+  /// ACC as in the real server: kBeforeAccelerometerSample for init and the
+  /// trainer's move, kAfterAccelerometerSample for beam. False if no robot.
+  bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
+                   PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample);
   /// Trainer `(agent ... (pos x y z))`: translate the whole robot so the torso
   /// centre is at world (x, y, z); orientation and joint pose kept, velocities
-  /// zeroed. False if no robot.
+  /// zeroed (the next ACC shows the spike, as kBeforeAccelerometerSample). False
+  /// if no robot.
   bool translate_robot(RobotId id, double x_m, double y_m, double z_m);
 
   /// Hinge effector (protocol §6.1): clamp abs(v) to the joint's max speed; write

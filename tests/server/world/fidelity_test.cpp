@@ -1,0 +1,347 @@
+// Fidelity of rc3d::sim::World against the real rcssserver3d: the captures in
+// shared/data/rcssserver3d/ are replayed with the same commands and timing and the
+// percepts are compared message by message (issue 4, "Fidelity"). The measured
+// differences are printed; FIDELITY.md tables them.
+
+#include "replay.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace rc3d::sim::test {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+using parser::FootSensor;
+
+std::vector<parser::Perception> real_stream(const Replay& r) {
+  std::vector<parser::Perception> s;
+  for (const auto& c : r.cycles) s.push_back(c.real);
+  return s;
+}
+std::vector<parser::Perception> sim_stream(const Replay& r) {
+  std::vector<parser::Perception> s;
+  for (const auto& c : r.cycles) s.push_back(c.sim);
+  return s;
+}
+
+/// First message index (0-based) with an FRP of `sensor`.
+std::optional<std::size_t> first_contact(const std::vector<parser::Perception>& s,
+                                         FootSensor sensor) {
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s[i].frp(sensor)) return i;
+  return std::nullopt;
+}
+
+TEST(Fidelity, UnitvelHe1HeadYawTracksCaptureEveryCycle) {
+  const Replay r = run_replay("unitvel_he1", nao::RobotType::kType0, 3);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.cycles.size(), 220u);
+  double max_diff_deg = 0, max_real_deg = 0;
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < r.cycles.size(); ++i) {
+    const auto real = r.cycles[i].real.joint(nao::JointId::kHeadYaw);
+    const auto sim = r.cycles[i].sim.joint(nao::JointId::kHeadYaw);
+    ASSERT_TRUE(real && sim) << "message " << i + 1;
+    const double d = std::abs(*real - *sim) * kRadToDeg;
+    if (d > max_diff_deg) {
+      max_diff_deg = d;
+      worst = i + 1;
+    }
+    max_real_deg = std::max(max_real_deg, std::abs(*real) * kRadToDeg);
+  }
+  std::printf(
+      "[fidelity] unitvel_he1: max |dhj1| = %.4f deg (message %zu), capture peak %.2f deg\n",
+      max_diff_deg, worst, max_real_deg);
+  RecordProperty("max_abs_dhj1_deg", std::to_string(max_diff_deg));
+  EXPECT_GT(max_real_deg, 50.0) << "the capture's head never moved: wrong file?";
+  EXPECT_LT(max_diff_deg, 0.2);
+}
+
+TEST(Fidelity, StandingFootForcesAndAccelerometerMatchCapture) {
+  const Replay r = run_replay("standing", nao::RobotType::kType0, 0);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ASSERT_GE(r.cycles.size(), 300u);
+  const auto real = real_stream(r);
+  const auto sim = sim_stream(r);
+
+  // Timing: the init teleport spike (message 3) and the first touch-down agree.
+  ASSERT_TRUE(real[2].acc_mps2 && sim[2].acc_mps2);
+  std::printf("[fidelity] standing: init spike ACC z real %.3f sim %.3f\n", real[2].acc_mps2->z,
+              sim[2].acc_mps2->z);
+  EXPECT_NEAR(sim[2].acc_mps2->z, real[2].acc_mps2->z, 0.05);
+  const auto real_touch = first_contact(real, FootSensor::kLeftFoot);
+  const auto sim_touch = first_contact(sim, FootSensor::kLeftFoot);
+  ASSERT_TRUE(real_touch && sim_touch);
+  std::printf("[fidelity] standing: first FRP lf in message real %zu sim %zu\n", *real_touch + 1,
+              *sim_touch + 1);
+  EXPECT_EQ(*real_touch, *sim_touch);
+
+  // After the drop (from message 50 on) the robot stands: compare every message.
+  double max_force_rel[2] = {0, 0}, max_acc_z = 0;
+  double sum_real_force[2] = {0, 0}, sum_sim_force[2] = {0, 0};
+  int n = 0;
+  for (std::size_t i = 49; i < r.cycles.size(); ++i, ++n) {
+    ASSERT_TRUE(real[i].acc_mps2 && sim[i].acc_mps2);
+    max_acc_z = std::max(max_acc_z, std::abs(real[i].acc_mps2->z - sim[i].acc_mps2->z));
+    int f = 0;
+    for (FootSensor s : {FootSensor::kLeftFoot, FootSensor::kRightFoot}) {
+      ASSERT_TRUE(real[i].frp(s)) << "capture lost contact at message " << i + 1;
+      ASSERT_TRUE(sim[i].frp(s)) << "sim lost contact at message " << i + 1;
+      const double fr = real[i].frp(s)->force_n.z;
+      const double fs = sim[i].frp(s)->force_n.z;
+      max_force_rel[f] = std::max(max_force_rel[f], std::abs(fs - fr) / std::abs(fr));
+      sum_real_force[f] += fr;
+      sum_sim_force[f] += fs;
+      ++f;
+    }
+  }
+  std::printf(
+      "[fidelity] standing (messages 50-%zu): lf z real %.3f sim %.3f N (max rel diff %.4f %%), "
+      "rf z real %.3f sim %.3f N (max rel diff %.4f %%), max |dACC z| %.4f m/s^2\n",
+      r.cycles.size(), sum_real_force[0] / n, sum_sim_force[0] / n, 100 * max_force_rel[0],
+      sum_real_force[1] / n, sum_sim_force[1] / n, 100 * max_force_rel[1], max_acc_z);
+  EXPECT_LT(max_force_rel[0], 0.03);
+  EXPECT_LT(max_force_rel[1], 0.03);
+  EXPECT_LT(max_acc_z, 0.05);
+  EXPECT_NEAR(sum_real_force[0] / n, 22.6, 0.5) << "capture is not the standing one";
+  EXPECT_GT(r.cycles.back().truth.torso.p_world_m.z(), 0.35) << "sim robot does not stand";
+}
+
+TEST(Fidelity, MovingFallsOnTheSameSideAtTheSameTime) {
+  const Replay r = run_replay("moving", nao::RobotType::kType0, 1);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto real = real_stream(r);
+  const auto sim = sim_stream(r);
+  // Search after the drop has settled (message 20).
+  const auto t_real = fall_time_s(real, 20);
+  const auto t_sim = fall_time_s(sim, 20);
+  ASSERT_TRUE(t_real.has_value()) << "the capture does not fall";
+  ASSERT_TRUE(t_sim.has_value()) << "the simulated robot does not fall";
+  const std::string side_real = lying_side(real);
+  const std::string side_sim = lying_side(sim);
+  std::printf(
+      "[fidelity] moving: fall at %.2f s (real) vs %.2f s (sim) after message 1, "
+      "difference %.2f s; lying on: real %s, sim %s\n",
+      *t_real, *t_sim, *t_sim - *t_real, side_real.c_str(), side_sim.c_str());
+  EXPECT_LT(std::abs(*t_sim - *t_real), 0.3);
+  EXPECT_EQ(side_sim, side_real);
+  EXPECT_NE(side_real, "upright");
+
+  // Joint tracking before the fall: RMS per joint over messages 3 .. fall.
+  const auto fall_index = static_cast<std::size_t>(std::min(*t_real, *t_sim) / kStep_s);
+  double worst_rms = 0;
+  std::printf("[fidelity] moving: per-joint RMS (deg) before the fall (messages 3-%zu):",
+              fall_index + 1);
+  for (int j = 0; j < nao::kJointCountNoToes; ++j) {
+    const nao::JointId id = nao::joint_at(j);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 2; i < fall_index; ++i) {
+      const auto a = real[i].joint(id);
+      const auto b = sim[i].joint(id);
+      ASSERT_TRUE(a && b);
+      sum += (*a - *b) * (*a - *b);
+      ++n;
+    }
+    const double rms_deg = std::sqrt(sum / n) * kRadToDeg;
+    worst_rms = std::max(worst_rms, rms_deg);
+    std::printf(" %s %.3f", std::string(nao::joint_names(id).perceptor).c_str(), rms_deg);
+  }
+  std::printf("\n[fidelity] moving: worst per-joint RMS %.4f deg\n", worst_rms);
+  EXPECT_LT(worst_rms, 1.0);
+
+  // Every other perceptor, before the fall and over the whole capture.
+  for (const bool whole : {false, true}) {
+    const std::size_t stop = whole ? r.cycles.size() : fall_index;
+    double gyr = 0, acc = 0, frp_f = 0, frp_c = 0;
+    int frp_presence_mismatch = 0;
+    auto vmax = [](const parser::Vec3& a, const parser::Vec3& b) {
+      return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+    };
+    for (std::size_t i = 2; i < stop; ++i) {
+      gyr = std::max(gyr, vmax(*real[i].gyro_radps, *sim[i].gyro_radps) * kRadToDeg);
+      acc = std::max(acc, vmax(*real[i].acc_mps2, *sim[i].acc_mps2));
+      for (FootSensor s : {FootSensor::kLeftFoot, FootSensor::kRightFoot}) {
+        const auto& a = real[i].frp(s);
+        const auto& b = sim[i].frp(s);
+        if (a.has_value() != b.has_value()) {
+          ++frp_presence_mismatch;
+        } else if (a) {
+          frp_f = std::max(frp_f, vmax(a->force_n, b->force_n));
+          frp_c = std::max(frp_c, vmax(a->point_m, b->point_m));
+        }
+      }
+    }
+    std::printf(
+        "[fidelity] moving, messages 3-%zu: max |dGYR| %.3f deg/s, max |dACC| %.3f m/s^2, "
+        "max |dFRP f| %.3f N, max |dFRP c| %.4f m, FRP present in one only: %d\n",
+        stop, gyr, acc, frp_f, frp_c, frp_presence_mismatch);
+    if (!whole) {
+      EXPECT_EQ(frp_presence_mismatch, 0);
+      EXPECT_LT(acc, 0.5);
+    }
+  }
+}
+
+TEST(Fidelity, Type4ToesAndToePressureMatchCapture) {
+  const Replay r = run_replay("type4", nao::RobotType::kType4, 2);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto real = real_stream(r);
+  const auto sim = sim_stream(r);
+  const auto t_real = fall_time_s(real, 20);
+  const auto t_sim = fall_time_s(sim, 20);
+  const std::size_t end =
+      static_cast<std::size_t>(std::min(t_real.value_or(1e9), t_sim.value_or(1e9)) / kStep_s);
+  const std::size_t stop = std::min(end, r.cycles.size());
+  double worst_rms = 0;
+  int toe_frp_real = 0, toe_frp_both = 0;
+  for (int j = 0; j < nao::kJointCount; ++j) {
+    const nao::JointId id = nao::joint_at(j);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 2; i < stop; ++i) {
+      const auto a = real[i].joint(id);
+      const auto b = sim[i].joint(id);
+      ASSERT_TRUE(a && b) << nao::joint_names(id).perceptor << " message " << i + 1;
+      sum += (*a - *b) * (*a - *b);
+      ++n;
+    }
+    worst_rms = std::max(worst_rms, std::sqrt(sum / n) * kRadToDeg);
+  }
+  for (std::size_t i = 0; i < stop; ++i)
+    for (FootSensor s : {FootSensor::kLeftToe, FootSensor::kRightToe}) {
+      toe_frp_real += real[i].frp(s) ? 1 : 0;
+      toe_frp_both += real[i].frp(s) && sim[i].frp(s) ? 1 : 0;
+    }
+  std::printf(
+      "[fidelity] type4: fall real %s sim %s; worst per-joint RMS %.4f deg over %zu "
+      "messages; toe FRP in %d capture messages, %d of them also in sim\n",
+      t_real ? std::to_string(*t_real).c_str() : "none",
+      t_sim ? std::to_string(*t_sim).c_str() : "none", worst_rms, stop, toe_frp_real, toe_frp_both);
+  EXPECT_LT(worst_rms, 1.0);
+  EXPECT_GT(toe_frp_real, 0);
+  EXPECT_EQ(toe_frp_both, toe_frp_real);
+}
+
+}  // namespace
+}  // namespace rc3d::sim::test
+
+namespace rc3d::sim::test {
+namespace {
+
+/// Worst observed vision differences of one replay, and whether each difference
+/// is explained by the real server's noise (protocol.md §5.8.5): a calibration
+/// offset of up to 0.005 m per axis (|c| ≤ 0.0087 m) plus gaussian noise, here
+/// bounded at 4 σ, plus the 3-decimal rounding of the capture.
+struct VisionDiff {
+  int objects_compared = 0;
+  int lines_compared = 0;
+  int unexplained = 0;
+  double max_d_m = 0, max_theta_deg = 0, max_phi_deg = 0;
+  std::string first_unexplained;
+
+  void compare(const parser::Polar& real, const parser::Polar& sim, const std::string& what,
+               int message) {
+    constexpr double kCal = 0.0087;
+    const double d = std::abs(real.distance_m - sim.distance_m);
+    const double t =
+        std::abs(std::remainder(real.theta_rad - sim.theta_rad, 2 * std::numbers::pi)) * kRadToDeg;
+    const double p = std::abs(real.phi_rad - sim.phi_rad) * kRadToDeg;
+    max_d_m = std::max(max_d_m, d);
+    max_theta_deg = std::max(max_theta_deg, t);
+    max_phi_deg = std::max(max_phi_deg, p);
+    const double cal_deg = std::atan2(kCal, sim.distance_m) * kRadToDeg;
+    const bool ok = d <= kCal + 4 * 0.000965 * sim.distance_m + 0.001 &&
+                    t <= 4 * 0.1480 + cal_deg + 0.001 && p <= 4 * 0.1225 + cal_deg + 0.001;
+    if (!ok && unexplained++ == 0)
+      first_unexplained = what + " in message " + std::to_string(message);
+  }
+};
+
+VisionDiff compare_vision(const Replay& r, std::size_t from) {
+  VisionDiff diff;
+  for (std::size_t i = from; i < r.cycles.size(); ++i) {
+    const auto& real = r.cycles[i].real;
+    const auto& sim = r.cycles[i].sim;
+    if (!real.has_vision) continue;
+    const int msg = static_cast<int>(i + 1);
+    for (std::size_t k = 0; k < parser::kLandmarkCount; ++k) {
+      const auto& a = real.vision.landmarks[k];
+      const auto& b = sim.vision.landmarks[k];
+      const std::string name(parser::kLandmarkNames[k]);
+      if (a.has_value() != b.has_value()) {
+        // Allowed only at the edge of the view (noise decides there).
+        const auto& seen = a ? *a : *b;
+        const bool edge = std::abs(std::abs(seen.theta_rad) * kRadToDeg - 60) < 1.5 ||
+                          std::abs(std::abs(seen.phi_rad) * kRadToDeg - 60) < 1.5;
+        if (!edge && diff.unexplained++ == 0)
+          diff.first_unexplained = name + " seen by one side only, message " + std::to_string(msg);
+        continue;
+      }
+      if (!a) continue;
+      diff.compare(*a, *b, name, msg);
+      ++diff.objects_compared;
+    }
+    if (real.vision.players.size() != sim.vision.players.size()) {
+      if (diff.unexplained++ == 0)
+        diff.first_unexplained = "player count differs, message " + std::to_string(msg);
+    } else {
+      for (std::size_t p = 0; p < real.vision.players.size(); ++p)
+        for (std::size_t k = 0; k < parser::kBodyPartCount; ++k) {
+          const auto& a = real.vision.players[p].parts[k];
+          const auto& b = sim.vision.players[p].parts[k];
+          if (a && b) {
+            diff.compare(*a, *b, std::string(parser::kBodyPartNames[k]), msg);
+            ++diff.objects_compared;
+          } else if (a.has_value() != b.has_value() && diff.unexplained++ == 0) {
+            diff.first_unexplained =
+                "body part seen by one side only, message " + std::to_string(msg);
+          }
+        }
+    }
+    if (real.vision.lines.size() != sim.vision.lines.size()) {
+      if (diff.unexplained++ == 0)
+        diff.first_unexplained = "line count differs, message " + std::to_string(msg);
+      continue;
+    }
+    for (std::size_t l = 0; l < real.vision.lines.size(); ++l) {
+      diff.compare(real.vision.lines[l].begin, sim.vision.lines[l].begin,
+                   "line " + std::to_string(l + 1) + " begin", msg);
+      diff.compare(real.vision.lines[l].end, sim.vision.lines[l].end,
+                   "line " + std::to_string(l + 1) + " end", msg);
+      ++diff.lines_compared;
+    }
+  }
+  return diff;
+}
+
+void expect_vision_matches(const char* name, int init_index) {
+  const Replay r = run_replay(name, nao::RobotType::kType0, init_index);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  // From message 3 on: placed by init at a known spot (init has no noise).
+  const VisionDiff d = compare_vision(r, 2);
+  std::printf(
+      "[fidelity] %s vision: %d objects, %d lines compared; max |dd| %.4f m, "
+      "max |dtheta| %.3f deg, max |dphi| %.3f deg; %d not explained by noise%s%s\n",
+      name, d.objects_compared, d.lines_compared, d.max_d_m, d.max_theta_deg, d.max_phi_deg,
+      d.unexplained, d.unexplained ? ", first: " : "", d.first_unexplained.c_str());
+  EXPECT_GT(d.objects_compared, 100);
+  EXPECT_GT(d.lines_compared, 100);
+  EXPECT_EQ(d.unexplained, 0) << d.first_unexplained;
+}
+
+TEST(Fidelity, StandingVisionMatchesCaptureWithinTheRealNoise) {
+  expect_vision_matches("standing", 0);
+}
+
+TEST(Fidelity, UnitvelHe1VisionFollowsTheTurningHead) {
+  expect_vision_matches("unitvel_he1", 3);
+}
+
+}  // namespace
+}  // namespace rc3d::sim::test
