@@ -1,0 +1,598 @@
+#include "rc3d/sim/server/monitor.hpp"
+
+#include <Eigen/Geometry>
+
+#include "rc3d/parser/sexp.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace rc3d::sim::server {
+
+// ---------------------------------------------------------------- game predicates
+
+std::string monitor_number(double value) {
+  std::ostringstream out;
+  out << value;  // default stream format, precision 6, as the real server
+  return out.str();
+}
+
+namespace {
+
+void append_pred(std::string& out, std::string_view name, std::string_view value) {
+  out += '(';
+  out += name;
+  out += ' ';
+  out += value;
+  out += ')';
+}
+
+void append_changes(const MonitorGameInfo& info, MonitorGameSent& sent, std::string& out,
+                    bool full) {
+  append_pred(out, "time", monitor_number(info.game_time_s));
+  if (!info.team_left.empty() && (full || !sent.team_left)) {
+    append_pred(out, "team_left", info.team_left);
+    sent.team_left = true;
+  }
+  if (!info.team_right.empty() && (full || !sent.team_right)) {
+    append_pred(out, "team_right", info.team_right);
+    sent.team_right = true;
+  }
+  if (full || sent.half != info.half) append_pred(out, "half", std::to_string(info.half));
+  if (full || sent.score_left != info.score_left)
+    append_pred(out, "score_left", std::to_string(info.score_left));
+  if (full || sent.score_right != info.score_right)
+    append_pred(out, "score_right", std::to_string(info.score_right));
+  const int pm = static_cast<int>(info.play_mode);
+  if (full || sent.play_mode != pm) append_pred(out, "play_mode", std::to_string(pm));
+  sent.half = info.half;
+  sent.score_left = info.score_left;
+  sent.score_right = info.score_right;
+  sent.play_mode = pm;
+}
+
+}  // namespace
+
+std::string monitor_game_full(const MonitorGameInfo& info, MonitorGameSent& sent) {
+  // Rule constants in the real server's order (naosoccersim.rb values, §8).
+  std::string out =
+      "((FieldLength 30)(FieldWidth 20)(FieldHeight 40)(GoalWidth 2.1)(GoalDepth 0.6)"
+      "(GoalHeight 0.8)(BorderSize 0)(FreeKickDistance 2)(WaitBeforeKickOff 30)"
+      "(AgentRadius 0.4)(BallRadius 0.042)(BallMass 0.026)(RuleGoalPauseTime 3)"
+      "(RuleKickInPauseTime 1)(RuleHalfTime 300)(PassModeMinOppBallDist 1)"
+      "(PassModeDuration 4)(play_modes";
+  for (const auto name : parser::kPlayModeNames) {
+    out += ' ';
+    out += name;
+  }
+  out += ')';
+  append_changes(info, sent, out, true);
+  out += ')';
+  return out;
+}
+
+std::string monitor_game_update(const MonitorGameInfo& info, MonitorGameSent& sent) {
+  std::string out = "(";
+  append_changes(info, sent, out, false);
+  out += ')';
+  return out;
+}
+
+// ---------------------------------------------------------------- scene graph
+
+std::array<double, 16> slt_matrix(const Pose& pose) {
+  std::array<double, 16> m{};
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m[static_cast<std::size_t>(4 * c + r)] = pose.R_world_body(r, c);
+  m[12] = pose.p_world_m.x();
+  m[13] = pose.p_world_m.y();
+  m[14] = pose.p_world_m.z();
+  m[15] = 1.0;
+  return m;
+}
+
+namespace {
+
+void append_slt(std::string& out, const std::array<double, 16>& m) {
+  out += "(SLT";
+  for (double v : m) {
+    out += ' ';
+    out += monitor_number(v);
+  }
+  out += ')';
+}
+
+// The static part of the real tree (line 1 of monitor.txt), trimmed to what a
+// viewer draws: lights, field, skybox, goals.
+constexpr std::string_view kStaticFull =
+    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -10 10 10 1)(nd Light (setDiffuse 1 1 1 1) "
+    "(setAmbient 0.8 0.8 0.8 1) (setSpecular 0.1 0.1 0.1 1)))"
+    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 10 -10 10 1)(nd Light (setDiffuse 1 1 1 1) "
+    "(setAmbient 0 0 0 1) (setSpecular 0.1 0.1 0.1 1)))"
+    "(nd TRF (SLT -1 -8.74228e-08 -3.82137e-15 0 0 -4.37114e-08 1 0 -8.74228e-08 1 "
+    "4.37114e-08 -0 0 0 0 1)(nd StaticMesh (setVisible 1) (load models/naosoccerfield.obj) "
+    "(sSc 2.5 1 2.5)(resetMaterials None_rcs-naofield.png)))"
+    "(nd TRF (SLT -1 -8.74228e-08 -3.82137e-15 0 0 -4.37114e-08 1 0 -8.74228e-08 1 "
+    "4.37114e-08 -0 0 0 0 1)(nd StaticMesh (setVisible 1) (load models/skybox.obj) "
+    "(sSc 10 10 10)(resetMaterials Material_skyrender_0001.tif Material_skyrender_0002.tif "
+    "Material_skyrender_0003.tif Material_skyrender_0004.tif Material_skyrender_0005.tif "
+    "Material_skyrender_0006.tif)))"
+    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -15.3 0 0.4 1)(nd TRF (SLT -4.37114e-08 1 "
+    "4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 1)(nd StaticMesh "
+    "(setVisible 1) (setTransparent) (load models/leftsoccergoal.obj) (sSc 2.18 0.88 0.68)"
+    "(resetMaterials naogoalnet white))))"
+    "(nd TRF (SLT -1 -8.74228e-08 -0 -0 8.74228e-08 -1 0 0 0 0 1 0 15.3 0 0.4 1)(nd TRF (SLT "
+    "-4.37114e-08 1 4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 "
+    "1)(nd StaticMesh (setVisible 1) (setTransparent) (load models/rightsoccergoal.obj) (sSc "
+    "2.18 0.88 0.68)(resetMaterials naogoalnet white))))";
+constexpr std::string_view kStaticUpdate =
+    "(nd(nd))(nd(nd))(nd(nd StaticMesh))(nd(nd StaticMesh))(nd(nd(nd StaticMesh)))"
+    "(nd(nd(nd StaticMesh)))";
+// Rotation of the NAO body/head meshes inside their body TRF (from the real tree).
+constexpr std::string_view kMeshTurn =
+    "(SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 "
+    "1)";
+
+std::string side_material(Team team) {
+  return team == Team::kRight ? "matRight" : "matLeft";
+}
+
+/// The visual of one body: (nd ...) nodes appended after its SLT. `update` says
+/// whether to write the empty update form.
+void append_body_visual(std::string& out, const MonitorRobot& robot, nao::BodyId body,
+                        bool update) {
+  using B = nao::BodyId;
+  const std::string type = std::to_string(static_cast<int>(robot.type));
+  const std::string side = side_material(robot.team);
+  const std::string num = "matNum" + std::to_string(robot.unum);
+  auto mesh = [&](std::string_view file, std::string_view scale, const std::string& materials,
+                  bool turned) {
+    if (update) {
+      out += turned ? "(nd(nd StaticMesh))" : "(nd StaticMesh)";
+      return;
+    }
+    if (turned) {
+      out += "(nd TRF ";
+      out += kMeshTurn;
+    }
+    out += "(nd StaticMesh (setVisible 1) (load ";
+    out += file;
+    out += ") (sSc ";
+    out += scale;
+    out += ")(resetMaterials ";
+    out += materials;
+    out += "))";
+    if (turned) out += ')';
+  };
+  auto sphere = [&](std::string_view material) {
+    if (update) {
+      out += "(nd SMN)";
+      return;
+    }
+    out += "(nd SMN (setVisible 1) (load StdUnitSphere) (sSc 0.01 0.01 0.01) (sMat ";
+    out += material;
+    out += "))";
+  };
+  switch (body) {
+    case B::kTorso:
+      mesh("models/naobody" + type + ".obj", "0.1 0.1 0.1",
+           num + " " + side + " matType" + type + " naowhite", true);
+      break;
+    case B::kNeck:
+      if (update) {
+        out += "(nd SMN)";
+      } else {
+        out +=
+            "(nd SMN (setVisible 1) (load StdCapsule 0.015 0.08) (sSc 1 1 1) (sMat "
+            "matDarkGrey))";
+      }
+      break;
+    case B::kHead:
+      mesh("models/naohead.obj", "0.1 0.1 0.1", side + " naoblack naogrey naowhite", true);
+      break;
+    case B::kRUpperArm:
+      mesh("models/rupperarm" + type + ".obj", "0.07 0.07 0.07",
+           side + " matType" + type + " naowhite", false);
+      break;
+    case B::kLUpperArm:
+      mesh("models/lupperarm" + type + ".obj", "0.07 0.07 0.07",
+           side + " matType" + type + " naowhite", false);
+      break;
+    case B::kRLowerArm:
+      mesh("models/rlowerarm.obj", "0.05 0.05 0.05", side + " naowhite", false);
+      break;
+    case B::kLLowerArm:
+      mesh("models/llowerarm.obj", "0.05 0.05 0.05", side + " naowhite", false);
+      break;
+    case B::kRThigh:
+      mesh("models/rthigh.obj", "0.07 0.07 0.07", num + " " + side + " naowhite", false);
+      break;
+    case B::kLThigh:
+      mesh("models/lthigh.obj", "0.07 0.07 0.07", side + " naowhite", false);
+      break;
+    case B::kRShank:
+      mesh("models/rshank" + type + ".obj", "0.08 0.08 0.08",
+           side + " matType" + type + " naowhite", false);
+      break;
+    case B::kLShank:
+      mesh("models/lshank" + type + ".obj", "0.08 0.08 0.08",
+           side + " matType" + type + " naowhite", false);
+      break;
+    case B::kRFoot:
+      mesh("models/rfoot.obj", "0.08 0.08 0.08", side + " naowhite", false);
+      break;
+    case B::kLFoot:
+      mesh("models/lfoot.obj", "0.08 0.08 0.08", side + " naowhite", false);
+      break;
+    case B::kRAnkle:
+    case B::kLAnkle:
+      sphere("matRed");
+      break;
+    default:
+      sphere("matYellow");
+      break;
+  }
+}
+
+bool changed(const std::array<double, 16>& a, const std::array<double, 16>& b) {
+  for (std::size_t i = 0; i < 16; ++i)
+    if (std::abs(a[i] - b[i]) > 0.005) return true;
+  return false;
+}
+
+int robot_key(const MonitorRobot& robot) {
+  return static_cast<int>(robot.team) * 100 + robot.unum;
+}
+
+Pose ball_pose(const Eigen::Vector3d& p) {
+  Pose pose;
+  pose.p_world_m = p;
+  return pose;
+}
+
+}  // namespace
+
+bool MonitorSceneWriter::same_structure(const MonitorScene& scene) const {
+  if (scene.robots.size() != shape_.size()) return false;
+  for (std::size_t i = 0; i < shape_.size(); ++i) {
+    if (shape_[i].first != robot_key(scene.robots[i]) ||
+        shape_[i].second != static_cast<int>(scene.robots[i].bodies.size()))
+      return false;
+  }
+  return true;
+}
+
+std::string MonitorSceneWriter::full(const MonitorScene& scene) {
+  last_.clear();
+  shape_.clear();
+  std::string out = "(";
+  out += kStaticFull;
+  const auto ball = slt_matrix(ball_pose(scene.ball_world_m));
+  last_.push_back(ball);
+  out += "(nd TRF ";
+  append_slt(out, ball);
+  out +=
+      "(nd StaticMesh (setVisible 1) (load models/soccerball.obj) (sSc 0.042 0.042 0.042)"
+      "(resetMaterials soccerball_rcs-soccerball.png)))";
+  for (const auto& robot : scene.robots) {
+    shape_.emplace_back(robot_key(robot), static_cast<int>(robot.bodies.size()));
+    out += "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1)";
+    for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+      const auto m = slt_matrix(robot.bodies[b]);
+      last_.push_back(m);
+      out += "(nd TRF ";
+      append_slt(out, m);
+      append_body_visual(out, robot, static_cast<nao::BodyId>(b), false);
+      out += ')';
+    }
+    out += ')';
+  }
+  out += ')';
+  return out;
+}
+
+std::string MonitorSceneWriter::update(const MonitorScene& scene) {
+  std::string out = "(";
+  out += kStaticUpdate;
+  std::size_t k = 0;
+  auto transform = [&](const Pose& pose) {
+    const auto m = slt_matrix(pose);
+    out += "(nd";
+    if (k < last_.size() && changed(m, last_[k])) {
+      out += ' ';
+      append_slt(out, m);
+      last_[k] = m;
+    }
+    ++k;
+  };
+  transform(ball_pose(scene.ball_world_m));
+  out += "(nd StaticMesh))";
+  for (const auto& robot : scene.robots) {
+    out += "(nd";
+    for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+      transform(robot.bodies[b]);
+      append_body_visual(out, robot, static_cast<nao::BodyId>(b), true);
+      out += ')';
+    }
+    out += ')';
+  }
+  out += ')';
+  return out;
+}
+
+// ---------------------------------------------------------------- trainer commands
+
+namespace {
+
+using parser::SexpNode;
+using parser::SexpTree;
+using Index = std::uint32_t;
+
+std::vector<Index> children(const SexpTree& tree, Index list) {
+  std::vector<Index> out;
+  for (Index c = tree.node(list).first_child; c != SexpNode::kNoNode; c = tree.node(c).next_sibling)
+    out.push_back(c);
+  return out;
+}
+
+bool is_atom(const SexpTree& tree, Index i) {
+  return tree.node(i).kind == SexpNode::Kind::kAtom;
+}
+
+std::optional<double> number_at(const SexpTree& tree, Index i) {
+  if (!is_atom(tree, i)) return std::nullopt;
+  return parser::parse_finite_number(tree.node(i).text);
+}
+
+/// The numbers after the head of a list `(name n1 n2 ...)`, exactly `count` of them.
+std::optional<std::vector<double>> numbers_of(const SexpTree& tree, Index list, std::size_t count) {
+  const auto kids = children(tree, list);
+  if (kids.size() != count + 1) return std::nullopt;
+  std::vector<double> values;
+  for (std::size_t i = 1; i < kids.size(); ++i) {
+    const auto v = number_at(tree, kids[i]);
+    if (!v) return std::nullopt;
+    values.push_back(*v);
+  }
+  return values;
+}
+
+std::optional<int> integer_of(const SexpTree& tree, Index list) {
+  const auto v = numbers_of(tree, list, 1);
+  if (!v || std::floor((*v)[0]) != (*v)[0] || std::abs((*v)[0]) > 1e6) return std::nullopt;
+  return static_cast<int>((*v)[0]);
+}
+
+std::optional<std::string_view> atom_arg(const SexpTree& tree, Index list) {
+  const auto kids = children(tree, list);
+  if (kids.size() != 2 || !is_atom(tree, kids[1])) return std::nullopt;
+  return tree.node(kids[1]).text;
+}
+
+/// Reads (unum N) and (team Left|Right) among the sub-lists; error text if bad.
+std::string read_player(const SexpTree& tree, Index sub, trainer::PlayerRef& ref) {
+  const auto head = tree.head(sub);
+  if (head == "unum") {
+    const auto n = integer_of(tree, sub);
+    if (!n) return "bad (unum ..)";
+    ref.unum = *n;
+    return {};
+  }
+  if (head == "team") {
+    const auto name = atom_arg(tree, sub);
+    const auto team = name ? team_from_trainer(*name) : std::nullopt;
+    if (!team) return "bad (team ..): expected Left or Right";
+    ref.team = *team;
+    return {};
+  }
+  return "unknown sub-list '" + std::string(head) + "'";
+}
+
+std::string to_text(std::string_view v) {
+  return std::string(v);
+}
+
+/// One command; returns an error text or fills `out`.
+std::string parse_command(const SexpTree& tree, Index cmd, std::optional<TrainerCommand>& out) {
+  if (tree.node(cmd).kind != SexpNode::Kind::kList) return "top-level atom";
+  const auto name = tree.head(cmd);
+  const auto kids = children(tree, cmd);
+  const std::string where = "(" + to_text(name) + " ..): ";
+  if (name == "playMode") {
+    const auto arg = atom_arg(tree, cmd);
+    if (!arg) return where + "expected one play mode";
+    const auto mode = parser::play_mode_from_string(*arg);
+    if (mode == PlayMode::kUnknown) return where + "unknown play mode '" + to_text(*arg) + "'";
+    out = trainer::SetPlayMode{mode};
+  } else if (name == "kickOff") {
+    const auto arg = atom_arg(tree, cmd);
+    if (!arg) return where + "expected Left, Right or None";
+    if (*arg == "None") {
+      out = trainer::KickOff{Team::kNone};
+    } else if (const auto team = team_from_trainer(*arg)) {
+      out = trainer::KickOff{*team};
+    } else {
+      return where + "expected Left, Right or None, got '" + to_text(*arg) + "'";
+    }
+  } else if (name == "dropBall") {
+    out = trainer::DropBall{};
+  } else if (name == "ball") {
+    trainer::Ball ball;
+    for (std::size_t i = 1; i < kids.size(); ++i) {
+      const auto sub = tree.head(kids[i]);
+      const auto v = numbers_of(tree, kids[i], 3);
+      if (!v) return where + "expected (pos x y z) and/or (vel x y z)";
+      const Eigen::Vector3d vec((*v)[0], (*v)[1], (*v)[2]);
+      if (sub == "pos") {
+        ball.p_world_m = vec;
+      } else if (sub == "vel") {
+        ball.v_world_mps = vec;
+      } else {
+        return where + "unknown sub-list '" + to_text(sub) + "'";
+      }
+    }
+    if (!ball.p_world_m && !ball.v_world_mps) return where + "needs (pos ..) or (vel ..)";
+    out = ball;
+  } else if (name == "agent") {
+    trainer::Agent agent;
+    for (std::size_t i = 1; i < kids.size(); ++i) {
+      const auto sub = tree.head(kids[i]);
+      if (sub == "pos") {
+        const auto v = numbers_of(tree, kids[i], 3);
+        if (!v) return where + "bad (pos x y z)";
+        agent.p_world_m = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+      } else if (sub == "move") {
+        const auto v = numbers_of(tree, kids[i], 4);
+        if (!v) return where + "bad (move x y z rot)";
+        agent.move = Eigen::Vector4d((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+      } else if (sub == "battery" || sub == "temperature") {
+        // Upstream bug kept: temperature sets the battery. Neither is perceived.
+        const auto v = numbers_of(tree, kids[i], 1);
+        if (!v) return where + "bad (" + to_text(sub) + " v)";
+        agent.battery = (*v)[0];
+      } else if (auto err = read_player(tree, kids[i], agent.player); !err.empty()) {
+        return where + err;
+      }
+    }
+    out = agent;
+  } else if (name == "select" || name == "kill" || name == "repos") {
+    trainer::PlayerRef ref;
+    for (std::size_t i = 1; i < kids.size(); ++i)
+      if (auto err = read_player(tree, kids[i], ref); !err.empty()) return where + err;
+    if (name == "select") {
+      out = trainer::Select{ref, kids.size() > 1};
+    } else if (name == "kill") {
+      out = trainer::Kill{ref};
+    } else {
+      out = trainer::Repos{ref};
+    }
+  } else if (name == "time") {
+    const auto v = numbers_of(tree, cmd, 1);
+    if (!v || (*v)[0] < 0) return where + "expected a time >= 0";
+    out = trainer::Time{(*v)[0]};
+  } else if (name == "score") {
+    std::optional<int> left;
+    std::optional<int> right;
+    for (std::size_t i = 1; i < kids.size(); ++i) {
+      const auto sub = tree.head(kids[i]);
+      const auto n = integer_of(tree, kids[i]);
+      if (!n || *n < 0) return where + "bad (" + to_text(sub) + " n)";
+      if (sub == "left") {
+        left = *n;
+      } else if (sub == "right") {
+        right = *n;
+      } else {
+        return where + "unknown sub-list '" + to_text(sub) + "'";
+      }
+    }
+    if (!left || !right) return where + "needs both (left a) and (right b)";
+    out = trainer::Score{*left, *right};
+  } else if (name == "reqfullstate") {
+    out = trainer::ReqFullState{};
+  } else if (name == "killsim") {
+    out = trainer::KillSim{};
+  } else if (name == "getAck") {
+    out = trainer::GetAck{};
+  } else if (name == "init") {
+    out = trainer::Ignored{"init"};
+  } else if (name == "rc3dGroundTruth") {
+    const auto arg = atom_arg(tree, cmd);
+    if (arg && *arg == "on") {
+      out = trainer::GroundTruthStream{trainer::GroundTruthStream::Mode::kOn};
+    } else if (arg && *arg == "off") {
+      out = trainer::GroundTruthStream{trainer::GroundTruthStream::Mode::kOff};
+    } else if (arg && *arg == "once") {
+      out = trainer::GroundTruthStream{trainer::GroundTruthStream::Mode::kOnce};
+    } else {
+      return where + "expected on, off or once";
+    }
+  } else {
+    return "unknown trainer command '" + to_text(name) + "' ignored";
+  }
+  return {};
+}
+
+}  // namespace
+
+TrainerMessage parse_trainer_message(std::string_view message) {
+  TrainerMessage result;
+  SexpTree tree;
+  const auto status = tree.parse(message);
+  if (!status) {
+    result.errors.push_back("syntax error at byte " + std::to_string(status.error().offset) + ": " +
+                            status.error().reason);
+    return result;
+  }
+  for (const Index cmd : children(tree, 0)) {
+    std::optional<TrainerCommand> command;
+    auto error = parse_command(tree, cmd, command);
+    if (!error.empty()) {
+      result.errors.push_back(std::move(error));
+    } else if (command) {
+      result.commands.push_back(std::move(*command));
+    }
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------- rc3dGT stream
+
+namespace {
+
+void append_fixed(std::string& out, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " %.6f", value);
+  out += buffer;
+}
+
+void append_vec(std::string& out, const Eigen::Vector3d& v) {
+  append_fixed(out, v.x());
+  append_fixed(out, v.y());
+  append_fixed(out, v.z());
+}
+
+void append_foot(std::string& out, std::string_view name, const FootTruth& foot) {
+  out += " (";
+  out += name;
+  append_vec(out, foot.pose.p_world_m);
+  const auto& R = foot.pose.R_world_body;
+  append_fixed(out, std::atan2(R(1, 1), R(0, 1)));  // yaw of the foot's forward axis
+  out += foot.in_contact ? " 1)" : " 0)";
+}
+
+}  // namespace
+
+std::string ground_truth_message(double sim_time_s, const std::vector<GroundTruthEntry>& agents,
+                                 const Eigen::Vector3d& ball_world_m) {
+  std::string out = "(rc3dGT (t";
+  append_fixed(out, sim_time_s);
+  out += ')';
+  for (const auto& agent : agents) {
+    out += " (agent (team ";
+    out += team_wire_name(agent.team);
+    out += ") (unum ";
+    out += std::to_string(agent.unum);
+    out += ") (torso";
+    append_vec(out, agent.truth.torso.p_world_m);
+    Eigen::Quaterniond q(agent.truth.torso.R_world_body);
+    q.normalize();
+    if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign, for stable diffs
+    append_fixed(out, q.w());
+    append_fixed(out, q.x());
+    append_fixed(out, q.y());
+    append_fixed(out, q.z());
+    out += ") (com";
+    append_vec(out, agent.truth.com_world_m);
+    out += ')';
+    append_foot(out, "lfoot", agent.truth.left_foot);
+    append_foot(out, "rfoot", agent.truth.right_foot);
+    out += ')';
+  }
+  out += " (ball";
+  append_vec(out, ball_world_m);
+  out += "))";
+  return out;
+}
+
+}  // namespace rc3d::sim::server

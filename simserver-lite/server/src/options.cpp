@@ -1,0 +1,130 @@
+#include "rc3d/sim/server/options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace rc3d::sim::server {
+namespace {
+
+bool parse_port(std::string_view text, std::uint16_t& out) {
+  unsigned value = 0;
+  const auto* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc{} || ptr != end || value > 65535) return false;
+  out = static_cast<std::uint16_t>(value);
+  return true;
+}
+
+bool parse_u64(std::string_view text, std::uint64_t& out) {
+  const auto* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc{} && ptr == end && !text.empty();
+}
+
+bool parse_nonneg_double(std::string_view text, double& out) {
+  // std::from_chars for double exists in GCC 12; keep locale out of it.
+  const auto* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc{} && ptr == end && std::isfinite(out) && out >= 0.0;
+}
+
+}  // namespace
+
+ParsedOptions parse_command_line(const std::vector<std::string_view>& args) {
+  ServerOptions opt;
+  auto fail = [](std::string reason) { return ParsedOptions{std::nullopt, std::move(reason)}; };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string_view flag = args[i];
+    std::optional<std::string_view> inline_value;
+    if (const auto eq = flag.find('='); flag.starts_with("--") && eq != std::string_view::npos) {
+      inline_value = flag.substr(eq + 1);
+      flag = flag.substr(0, eq);
+    }
+    const bool takes_value =
+        flag != "--help" && flag != "-h" && flag != "--sync" && flag != "--ground-truth-in-see";
+    std::string_view value;
+    if (takes_value) {
+      if (inline_value) {
+        value = *inline_value;
+      } else if (i + 1 < args.size()) {
+        value = args[++i];
+      } else {
+        return fail(std::string(flag) + " needs a value (see --help)");
+      }
+    } else if (inline_value) {
+      return fail(std::string(flag) + " takes no value");
+    }
+    const std::string bad = "bad value '" + std::string(value) + "' for " + std::string(flag);
+    if (flag == "--help" || flag == "-h") {
+      opt.help = true;
+    } else if (flag == "--sync") {
+      opt.sync_mode = true;
+    } else if (flag == "--ground-truth-in-see") {
+      opt.ground_truth_in_see = true;
+    } else if (flag == "--agent-port") {
+      if (!parse_port(value, opt.agent_port)) return fail(bad + " (0-65535)");
+    } else if (flag == "--monitor-port") {
+      if (!parse_port(value, opt.monitor_port)) return fail(bad + " (0-65535)");
+    } else if (flag == "--bind") {
+      if (value.empty()) return fail(bad);
+      opt.bind_address = std::string(value);
+    } else if (flag == "--noise") {
+      if (value == "on") {
+        opt.noise = true;
+      } else if (value == "off") {
+        opt.noise = false;
+      } else {
+        return fail(bad + " (on|off)");
+      }
+    } else if (flag == "--seed") {
+      if (!parse_u64(value, opt.seed)) return fail(bad + " (unsigned integer)");
+    } else if (flag == "--duration") {
+      double d = 0;
+      if (!parse_nonneg_double(value, d) || d <= 0.0) return fail(bad + " (seconds > 0)");
+      opt.duration_s = d;
+    } else if (flag == "--log") {
+      if (value.empty()) return fail(bad);
+      opt.log_path = std::string(value);
+    } else if (flag == "--sync-timeout") {
+      if (!parse_nonneg_double(value, opt.sync_timeout_s)) return fail(bad + " (seconds >= 0)");
+    } else {
+      return fail("unknown option '" + std::string(args[i]) + "' (see --help)");
+    }
+  }
+  return ParsedOptions{opt, {}};
+}
+
+std::string usage() {
+  return R"(usage: simserver-lite [options]
+
+A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
+
+  --agent-port N          TCP port for agents (default 3100; 0 = any free port)
+  --monitor-port N        TCP port for monitors and trainers (default 3200; 0 = any)
+  --bind ADDRESS          address to listen on (default 127.0.0.1)
+  --sync                  agent sync mode: each cycle waits for (syn) from every agent,
+                          then runs as fast as the CPU allows (no 20 ms padding).
+                          Without it: real-time mode, one cycle per 20 ms of wall time
+  --sync-timeout SECONDS  sync mode: disconnect an agent that sent no (syn) for this long
+                          (default 0 = wait forever like the real server, logging each second)
+  --noise on|off          vision and beam noise (default on)
+  --seed N                seed of all random draws (default 0)
+  --duration SECONDS      stop after this many simulated seconds
+  --log FILE              write the ground truth of every cycle to FILE (CSV)
+  --ground-truth-in-see   add (mypos)(myorien)(ballpos) to See, as the real server can
+  --help                  this text
+
+Once both ports are bound it prints one line on stdout:
+  simserver-lite: agent port <n> monitor port <m>
+SIGINT or SIGTERM stop it cleanly. Errors are logged on stderr.
+)";
+}
+
+std::string ports_line(std::uint16_t agent_port, std::uint16_t monitor_port) {
+  std::ostringstream out;
+  out << "simserver-lite: agent port " << agent_port << " monitor port " << monitor_port;
+  return out.str();
+}
+
+}  // namespace rc3d::sim::server

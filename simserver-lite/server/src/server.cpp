@@ -1,0 +1,1081 @@
+#include "rc3d/sim/server/server.hpp"
+
+#include <Eigen/Geometry>
+
+#include "rc3d/nao/world.hpp"
+#include "rc3d/parser/framing.hpp"
+#include "rc3d/parser/server.hpp"
+#include "rc3d/sim/server/game_state.hpp"
+#include "rc3d/sim/server/hear.hpp"
+#include "rc3d/sim/server/monitor.hpp"
+#include "rc3d/sim/world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+
+namespace rc3d::sim::server {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr auto kCyclePeriod = std::chrono::milliseconds(20);
+/// Sync mode: longest wait for an agent in its grace cycles (see server.hpp).
+constexpr auto kSyncGraceWait = std::chrono::milliseconds(100);
+/// Sync mode: how often the wait loop looks again (logs, timeouts, grace).
+constexpr auto kSyncPoll = std::chrono::milliseconds(20);
+/// Sync mode: agents count as synced during their first 5 percept cycles.
+constexpr std::uint64_t kSyncGraceCycles = 5;
+/// A client that does not read: close it once this much output is queued.
+constexpr std::size_t kMaxQueuedOutput = 8 * 1024 * 1024;
+constexpr std::size_t kReadChunk = 64 * 1024;
+/// Per connection: log every reason up to this many lines, then one in 1000.
+constexpr std::uint64_t kLogBurst = 50;
+/// A ball velocity change above this in one cycle counts as a touch (no contact
+/// information from the World yet), m/s.
+constexpr double kTouchDeltaV_mps = 0.1;
+
+std::string endpoint_text(const tcp::socket& socket) {
+  boost::system::error_code ec;
+  const auto ep = socket.remote_endpoint(ec);
+  if (ec) return "?";
+  std::ostringstream out;
+  out << ep.address().to_string() << ':' << ep.port();
+  return out.str();
+}
+
+std::string format_seconds(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", t);
+  return buffer;
+}
+
+}  // namespace
+
+struct Connection {
+  std::uint64_t id = 0;
+  tcp::socket socket;
+  std::string peer;
+  parser::FrameDecoder decoder;
+  std::vector<char> read_buffer = std::vector<char>(kReadChunk);
+  std::deque<std::string> out_queue;
+  std::size_t out_bytes = 0;
+  bool writing = false;
+  bool open = true;
+  std::uint64_t log_lines = 0;
+
+  explicit Connection(tcp::socket s) : socket(std::move(s)), peer(endpoint_text(socket)) {}
+};
+
+struct AgentSession : Connection {
+  using Connection::Connection;
+  std::vector<parser::Command> pending;  ///< commands to execute at the next StartCycle
+  parser::EffectorMessage scratch;
+  bool any_frame = false;            ///< has sent at least one complete message
+  bool synced = false;               ///< (syn) since the last percept was made
+  bool frame_since_percept = false;  ///< any message since the last percept was sent
+  bool grace_expired = false;
+  std::optional<RobotId> robot;
+  nao::RobotType type = nao::RobotType::kType0;
+  Team team = Team::kNone;
+  int unum = 0;
+  bool initialised = false;  ///< an init was accepted (or rejected: no second try)
+  bool announce = false;     ///< next GS carries unum/team
+  bool killed = false;       ///< trainer kill: robot gone, last percept repeated
+  std::uint64_t percepts_made = 0;
+  std::uint64_t percepts_sent = 0;
+  std::string next_percept;  ///< framed, made at EndCycle, sent at the next SenseAgent
+  std::string last_percept;  ///< framed, the last one sent (repeated after kill)
+  HearBudget hear_budget;
+  std::vector<parser::Hear> hear;
+  Clock::time_point waiting_since{};
+  Clock::time_point last_wait_log{};
+};
+
+struct MonitorSession : Connection {
+  using Connection::Connection;
+  std::vector<TrainerCommand> pending;
+  MonitorGameSent game_sent;
+  MonitorSceneWriter scene;
+  bool full_requested = false;
+  bool ground_truth = false;
+  bool ground_truth_once = false;
+};
+
+struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
+  Impl(asio::io_context& io_context, const ServerOptions& opt, LogSink sink)
+      : io(io_context),
+        options(opt),
+        log_sink(std::move(sink)),
+        agent_acceptor(io_context),
+        monitor_acceptor(io_context),
+        cycle_timer(io_context),
+        wait_timer(io_context),
+        world(WorldParams{opt.noise, opt.seed, opt.ground_truth_in_see}),
+        rng(opt.seed ^ 0x5eedULL) {}
+
+  asio::io_context& io;
+  ServerOptions options;
+  LogSink log_sink;
+  tcp::acceptor agent_acceptor;
+  tcp::acceptor monitor_acceptor;
+  asio::steady_timer cycle_timer;
+  asio::steady_timer wait_timer;
+  World world;
+  std::mt19937_64 rng;
+  TeamRegistry teams;
+  GameControl game;
+  std::map<std::uint64_t, std::shared_ptr<AgentSession>> agents;
+  std::map<std::uint64_t, std::shared_ptr<MonitorSession>> monitors;
+  std::uint64_t next_connection_id = 1;
+  std::ofstream log_file;
+  ServerStats counters;
+  bool finished = false;
+  bool cycle_posted = false;
+  bool waiting = false;
+  Clock::time_point next_deadline{};
+  Eigen::Vector3d last_ball_velocity = Eigen::Vector3d::Zero();
+  std::optional<std::pair<Team, int>> selected;
+
+  struct SayEvent {
+    std::uint64_t speaker;
+    std::string message;
+  };
+  std::vector<SayEvent> says;
+
+  // ------------------------------------------------------------------ logging
+
+  void log(std::string_view text) {
+    if (log_sink) {
+      log_sink(text);
+    } else {
+      std::cerr << text << '\n';
+    }
+  }
+
+  void log_client(Connection& c, std::string_view kind, std::string_view reason) {
+    ++counters.errors_logged;
+    ++c.log_lines;
+    if (c.log_lines > kLogBurst && c.log_lines % 1000 != 0) return;
+    std::string line = "simserver-lite: ";
+    line += kind;
+    line += ' ';
+    line += c.peer;
+    line += " (#" + std::to_string(c.id) + "): ";
+    line += reason;
+    if (c.log_lines == kLogBurst) line += " [further messages of this client: 1 in 1000]";
+    log(line);
+  }
+
+  // ------------------------------------------------------------------ setup
+
+  bool bind(tcp::acceptor& acceptor, std::uint16_t port, std::string& error) {
+    boost::system::error_code ec;
+    const auto address = asio::ip::make_address(options.bind_address, ec);
+    if (ec) {
+      error = "bad --bind address '" + options.bind_address + "': " + ec.message();
+      return false;
+    }
+    const tcp::endpoint endpoint(address, port);
+    acceptor.open(endpoint.protocol(), ec);
+    if (!ec) acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+    if (!ec) acceptor.bind(endpoint, ec);
+    if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
+    if (ec) {
+      error = "cannot listen on " + options.bind_address + ":" + std::to_string(port) + ": " +
+              ec.message();
+      return false;
+    }
+    return true;
+  }
+
+  void start() {
+    accept_agent();
+    accept_monitor();
+    if (options.sync_mode) {
+      schedule_sync_cycle();
+    } else {
+      next_deadline = Clock::now() + kCyclePeriod;
+      arm_cycle_timer();
+    }
+  }
+
+  void shutdown() {
+    if (finished) return;
+    finished = true;
+    boost::system::error_code ec;
+    agent_acceptor.close(ec);
+    monitor_acceptor.close(ec);
+    cycle_timer.cancel();
+    wait_timer.cancel();
+    for (auto& [id, agent] : agents) close_socket(*agent);
+    for (auto& [id, monitor] : monitors) close_socket(*monitor);
+    for (auto& [id, agent] : agents)
+      if (agent->robot) world.remove_robot(*agent->robot);
+    counters.agents_closed += agents.size();
+    agents.clear();
+    monitors.clear();
+    if (log_file.is_open()) log_file.flush();
+  }
+
+  static void close_socket(Connection& c) {
+    c.open = false;
+    boost::system::error_code ec;
+    c.socket.shutdown(tcp::socket::shutdown_both, ec);
+    c.socket.close(ec);
+  }
+
+  // ------------------------------------------------------------------ accept
+
+  void accept_agent() {
+    agent_acceptor.async_accept(
+        [self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
+          if (self->finished) return;
+          if (!ec) {
+            socket.set_option(tcp::no_delay(true), ec);
+            auto agent = std::make_shared<AgentSession>(std::move(socket));
+            agent->id = self->next_connection_id++;
+            agent->waiting_since = Clock::now();
+            agent->last_wait_log = agent->waiting_since;
+            self->agents.emplace(agent->id, agent);
+            ++self->counters.agents_connected;
+            self->log("simserver-lite: agent " + agent->peer + " (#" + std::to_string(agent->id) +
+                      ") connected");
+            self->read_agent(agent);
+          } else if (ec != asio::error::operation_aborted) {
+            self->log("simserver-lite: agent accept failed: " + ec.message());
+          }
+          self->accept_agent();
+          if (self->options.sync_mode) self->schedule_sync_cycle();
+        });
+  }
+
+  void accept_monitor() {
+    monitor_acceptor.async_accept(
+        [self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
+          if (self->finished) return;
+          if (!ec) {
+            socket.set_option(tcp::no_delay(true), ec);
+            auto monitor = std::make_shared<MonitorSession>(std::move(socket));
+            monitor->id = self->next_connection_id++;
+            self->monitors.emplace(monitor->id, monitor);
+            self->log("simserver-lite: monitor " + monitor->peer + " (#" +
+                      std::to_string(monitor->id) + ") connected");
+            // §10.1: a full state right away.
+            self->send(*monitor, self->monitor_message(*monitor, true));
+            self->read_monitor(monitor);
+          } else if (ec != asio::error::operation_aborted) {
+            self->log("simserver-lite: monitor accept failed: " + ec.message());
+          }
+          self->accept_monitor();
+        });
+  }
+
+  // ------------------------------------------------------------------ I/O
+
+  template <typename Session>
+  void send(Session& c, std::string framed) {
+    if (!c.open) return;
+    c.out_bytes += framed.size();
+    c.out_queue.push_back(std::move(framed));
+    if (c.out_bytes > kMaxQueuedOutput) {
+      // Closed later: send() runs inside loops over the sessions.
+      c.open = false;
+      asio::post(io, [self = shared_from_this(), id = c.id,
+                      reason = "does not read its messages (" + std::to_string(c.out_bytes) +
+                               " bytes queued): connection closed"] {
+        if constexpr (std::is_same_v<Session, AgentSession>) {
+          if (self->agents.count(id)) self->close_agent(id, reason);
+        } else {
+          if (self->monitors.count(id)) self->close_monitor(id, reason);
+        }
+      });
+      return;
+    }
+    if (!c.writing) write_next(c);
+  }
+
+  template <typename Session>
+  void write_next(Session& c) {
+    if (!c.open || c.out_queue.empty()) {
+      c.writing = false;
+      return;
+    }
+    c.writing = true;
+    auto keep = shared_of(c);
+    asio::async_write(c.socket, asio::buffer(c.out_queue.front()),
+                      [self = shared_from_this(), keep](boost::system::error_code ec, std::size_t) {
+                        auto& session = *keep;
+                        if (!session.open) return;
+                        session.out_bytes -= session.out_queue.front().size();
+                        session.out_queue.pop_front();
+                        if (ec) {
+                          self->log_client(session, "client",
+                                           "write failed (" + ec.message() + "): closed");
+                          self->drop(session);
+                          return;
+                        }
+                        self->write_next(session);
+                      });
+  }
+
+  std::shared_ptr<AgentSession> shared_of(AgentSession& a) { return agents.at(a.id); }
+  std::shared_ptr<MonitorSession> shared_of(MonitorSession& m) { return monitors.at(m.id); }
+
+  void drop(AgentSession& a) { close_agent(a.id, ""); }
+  void drop(MonitorSession& m) { close_monitor(m.id, ""); }
+
+  void read_agent(const std::shared_ptr<AgentSession>& agent) {
+    agent->socket.async_read_some(
+        asio::buffer(agent->read_buffer),
+        [self = shared_from_this(), agent](boost::system::error_code ec, std::size_t n) {
+          if (!agent->open || self->finished) return;
+          if (ec) {
+            self->close_agent(agent->id, ec == asio::error::eof
+                                             ? "disconnected"
+                                             : "connection lost (" + ec.message() + ")");
+            return;
+          }
+          agent->decoder.feed(std::string_view(agent->read_buffer.data(), n));
+          while (auto frame = agent->decoder.next()) self->on_agent_frame(*agent, *frame);
+          if (agent->decoder.failed()) {
+            // The real server would wait forever for the announced bytes; a stuck
+            // connection helps nobody, so it is closed with the reason.
+            self->close_agent(agent->id, "bad frame: " + agent->decoder.error()->reason +
+                                             " (at stream byte " +
+                                             std::to_string(agent->decoder.error()->offset) +
+                                             "): connection closed");
+            return;
+          }
+          self->read_agent(agent);
+          if (self->options.sync_mode) self->schedule_sync_cycle();
+        });
+  }
+
+  void read_monitor(const std::shared_ptr<MonitorSession>& monitor) {
+    monitor->socket.async_read_some(
+        asio::buffer(monitor->read_buffer),
+        [self = shared_from_this(), monitor](boost::system::error_code ec, std::size_t n) {
+          if (!monitor->open || self->finished) return;
+          if (ec) {
+            self->close_monitor(monitor->id, ec == asio::error::eof
+                                                 ? "disconnected"
+                                                 : "connection lost (" + ec.message() + ")");
+            return;
+          }
+          monitor->decoder.feed(std::string_view(monitor->read_buffer.data(), n));
+          while (auto frame = monitor->decoder.next()) {
+            auto message = parse_trainer_message(*frame);
+            for (const auto& error : message.errors) self->log_client(*monitor, "monitor", error);
+            for (auto& command : message.commands) monitor->pending.push_back(std::move(command));
+          }
+          if (monitor->decoder.failed()) {
+            self->close_monitor(monitor->id, "bad frame: " + monitor->decoder.error()->reason +
+                                                 ": connection closed");
+            return;
+          }
+          self->read_monitor(monitor);
+        });
+  }
+
+  void close_agent(std::uint64_t id, const std::string& reason) {
+    const auto it = agents.find(id);
+    if (it == agents.end()) return;
+    auto agent = it->second;
+    if (!reason.empty()) log_client(*agent, "agent", reason);
+    close_socket(*agent);
+    if (agent->robot) {
+      world.remove_robot(*agent->robot);
+      log("simserver-lite: agent #" + std::to_string(id) + ": robot removed");
+    }
+    if (agent->team != Team::kNone) teams.release(agent->team, agent->unum);
+    agents.erase(it);
+    ++counters.agents_closed;
+    if (options.sync_mode && !finished) schedule_sync_cycle();
+  }
+
+  void close_monitor(std::uint64_t id, const std::string& reason) {
+    const auto it = monitors.find(id);
+    if (it == monitors.end()) return;
+    if (!reason.empty()) log_client(*it->second, "monitor", reason);
+    close_socket(*it->second);
+    monitors.erase(it);
+  }
+
+  // ------------------------------------------------------------------ agent input
+
+  void on_agent_frame(AgentSession& agent, std::string_view frame) {
+    agent.any_frame = true;
+    agent.frame_since_percept = true;
+    parser::parse_effector_message(frame, agent.scratch);
+    for (const auto& error : agent.scratch.errors)
+      log_client(agent, "agent",
+                 "command dropped: " + error.reason + " (byte " + std::to_string(error.offset) +
+                     " of a " + std::to_string(frame.size()) + "-byte message)");
+    for (auto& command : agent.scratch.commands) {
+      if (std::holds_alternative<parser::command::Syn>(command)) {
+        agent.synced = true;
+      } else {
+        agent.pending.push_back(std::move(command));
+      }
+    }
+  }
+
+  /// StartCycle for one agent: execute its commands in arrival order.
+  void execute_agent_commands(AgentSession& agent) {
+    for (auto& command : agent.pending) {
+      std::visit([&](auto& c) { execute(agent, c); }, command);
+    }
+    agent.pending.clear();
+  }
+
+  void warn_no_effector(AgentSession& agent, std::string_view name) {
+    log_client(agent, "agent",
+               "No effector registered for predicate " + std::string(name) + " (skipped)");
+  }
+
+  void execute(AgentSession& agent, parser::command::Scene& scene) {
+    if (agent.robot || agent.killed) {
+      // The real server's behaviour is unverified (protocol.md §14); importing a
+      // second body under one connection is never what an agent wants.
+      log_client(agent, "agent", "second scene ignored (the agent already has a body)");
+      return;
+    }
+    if (!scene.robot_type) {
+      log_client(agent, "agent",
+                 "scene rejected: " + scene.robot_type.error().reason + " ('" + scene.path +
+                     "'); no body created");
+      return;
+    }
+    agent.type = *scene.robot_type;
+    agent.robot = world.add_robot(agent.type);
+    agent.percepts_made = 0;
+    agent.percepts_sent = 0;
+  }
+
+  void execute(AgentSession& agent, parser::command::Init& init) {
+    if (!agent.robot) return warn_no_effector(agent, "init");
+    if (agent.initialised) {
+      log_client(agent, "agent", "second init ignored");
+      return;
+    }
+    agent.initialised = true;
+    auto result = teams.try_init(init.unum, init.team, agent.type);
+    if (result.team == Team::kNone) {
+      log_client(agent, "agent", "init rejected: " + result.error);
+    } else {
+      agent.team = result.team;
+      agent.unum = result.unum;
+      agent.announce = true;
+      world.set_robot_identity(*agent.robot, init.team, result.unum, result.team);
+    }
+    world.place_robot(*agent.robot, result.place.p_world_m.x(), result.place.p_world_m.y(),
+                      result.place.p_world_m.z(), result.place.heading_rad);
+  }
+
+  void execute(AgentSession& agent, parser::command::Beam& beam) {
+    if (!agent.robot) return warn_no_effector(agent, "beam");
+    std::array<double, 3> noise{0, 0, 0};
+    if (options.noise) {
+      std::uniform_real_distribution<double> unit(-1.0, 1.0);
+      for (auto& n : noise) n = unit(rng);
+    }
+    const auto result = beam_target(
+        agent.team, game.play_mode(),
+        BeamRequest{beam.x_m, beam.y_m, beam.rot_rad * 180.0 / std::numbers::pi}, noise);
+    if (!result.place) {
+      log_client(agent, "agent", "beam ignored: " + result.error);
+      return;
+    }
+    const auto& p = result.place->p_world_m;
+    world.place_robot(*agent.robot, p.x(), p.y(), p.z(), result.place->heading_rad,
+                      PlacementTiming::kAfterAccelerometerSample);
+  }
+
+  void execute(AgentSession& agent, parser::command::Hinge& hinge) {
+    if (!agent.robot) return warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
+    const auto r = world.set_joint_velocity(*agent.robot, hinge.joint, hinge.velocity_radps);
+    if (r == JointCommandResult::kNoSuchJoint)
+      warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
+  }
+
+  void execute(AgentSession& agent, parser::command::Say& say) {
+    if (!agent.robot) return warn_no_effector(agent, "say");
+    if (agent.team == Team::kNone) {
+      log_client(agent, "agent", "say before a successful init dropped");
+      return;
+    }
+    says.push_back(SayEvent{agent.id, say.message});
+  }
+
+  void execute(AgentSession&, parser::command::Syn&) {}
+
+  void execute(AgentSession& agent, parser::command::Pass&) {
+    if (!agent.robot) return warn_no_effector(agent, "pass");
+    log_client(agent, "agent", "pass mode is not implemented by simserver-lite (ignored)");
+  }
+
+  void execute(AgentSession& agent, parser::command::Unknown& unknown) {
+    warn_no_effector(agent, unknown.name.empty() ? "<not an atom>" : unknown.name);
+  }
+
+  /// Say events of this StartCycle -> hear entries of the percepts made at EndCycle.
+  void deliver_says() {
+    for (const auto& say : says) {
+      const auto speaker_it = agents.find(say.speaker);
+      if (speaker_it == agents.end() || !speaker_it->second->robot) continue;
+      auto& speaker = *speaker_it->second;
+      const auto p_speaker = world.ground_truth(*speaker.robot).torso.p_world_m;
+      const std::string& team_name = teams.name(speaker.team);
+      for (auto& [id, listener] : agents) {
+        if (!listener->robot || listener->team == Team::kNone) continue;
+        parser::Hear hear;
+        hear.team = team_name;
+        hear.message = say.message;
+        if (id == speaker.id) {
+          hear.self = true;
+          // Self, teammate, opponent in that order: the self entry goes first.
+          std::erase_if(listener->hear, [](const parser::Hear& h) { return h.self; });
+          listener->hear.insert(listener->hear.begin(), std::move(hear));
+          continue;
+        }
+        const auto p_listener = world.ground_truth(*listener->robot).torso.p_world_m;
+        if (!in_hear_range(p_speaker, p_listener)) continue;
+        const bool mate = listener->team == speaker.team;
+        if (!listener->hear_budget.try_accept(mate)) continue;
+        hear.direction_rad = hear_direction_rad(listener->team, p_speaker, p_listener);
+        listener->hear.push_back(std::move(hear));
+      }
+    }
+    says.clear();
+    // Order: self, teammate, opponent.
+    for (auto& [id, listener] : agents) {
+      auto& list = listener->hear;
+      const Team own = listener->team;
+      std::stable_sort(list.begin(), list.end(), [&](const parser::Hear& a, const parser::Hear& b) {
+        auto rank = [&](const parser::Hear& h) {
+          if (h.self) return 0;
+          return teams.side_of(h.team) == own ? 1 : 2;
+        };
+        return rank(a) < rank(b);
+      });
+    }
+  }
+
+  // ------------------------------------------------------------------ trainer
+
+  AgentSession* find_player(Team team, int unum) {
+    for (auto& [id, agent] : agents)
+      if (agent->robot && agent->team == team && agent->unum == unum) return agent.get();
+    return nullptr;
+  }
+
+  /// The player a PlayerRef names, or the selected one when it is incomplete.
+  AgentSession* resolve(const trainer::PlayerRef& ref) {
+    if (ref.complete()) return find_player(*ref.team, *ref.unum);
+    if (selected) return find_player(selected->first, selected->second);
+    return nullptr;
+  }
+
+  void execute_trainer(MonitorSession& monitor, TrainerCommand& command) {
+    std::visit(
+        [&](auto& c) {
+          using T = std::decay_t<decltype(c)>;
+          if constexpr (std::is_same_v<T, trainer::SetPlayMode>) {
+            game.set_play_mode(c.mode);
+          } else if constexpr (std::is_same_v<T, trainer::KickOff>) {
+            std::bernoulli_distribution coin(0.5);
+            game.kick_off(c.team, coin(rng) ? Team::kLeft : Team::kRight);
+          } else if constexpr (std::is_same_v<T, trainer::DropBall>) {
+            // Simplified: the ball is put on the ground inside the field at rest and
+            // play goes on; players are not cleared and penalty areas not avoided.
+            auto ball = world.ball().p_world_m;
+            ball.x() = std::clamp(ball.x(), -nao::Field::kHalfLength_m, nao::Field::kHalfLength_m);
+            ball.y() = std::clamp(ball.y(), -nao::Field::kHalfWidth_m, nao::Field::kHalfWidth_m);
+            ball.z() = nao::Ball::kRadius_m;
+            world.place_ball(ball);
+            game.set_play_mode(PlayMode::kPlayOn);
+          } else if constexpr (std::is_same_v<T, trainer::Ball>) {
+            const auto now = world.ball();
+            world.place_ball(
+                c.p_world_m.value_or(now.p_world_m),
+                c.v_world_mps.value_or(c.p_world_m ? Eigen::Vector3d::Zero() : now.v_world_mps));
+          } else if constexpr (std::is_same_v<T, trainer::Agent>) {
+            if (!c.player.complete()) {
+              selected.reset();  // upstream: agent without both only clears the selection
+              return;
+            }
+            AgentSession* agent = find_player(*c.player.team, *c.player.unum);
+            if (!agent) {
+              log_client(monitor, "monitor", "agent: no such player");
+              return;
+            }
+            if (c.move) {
+              const auto& m = *c.move;
+              world.place_robot(*agent->robot, m[0], m[1], m[2], world_yaw_from_trainer_move(m[3]));
+            } else if (c.p_world_m) {
+              world.translate_robot(*agent->robot, c.p_world_m->x(), c.p_world_m->y(),
+                                    c.p_world_m->z());
+            }
+          } else if constexpr (std::is_same_v<T, trainer::Select>) {
+            if (c.player.unum && *c.player.unum == -1) {
+              selected.reset();
+            } else if (c.player.complete()) {
+              selected = std::make_pair(*c.player.team, *c.player.unum);
+            } else {
+              select_next();
+            }
+          } else if constexpr (std::is_same_v<T, trainer::Kill>) {
+            AgentSession* agent = resolve(c.player);
+            if (!agent) {
+              log_client(monitor, "monitor", "kill: no such player");
+              return;
+            }
+            kill(*agent);
+          } else if constexpr (std::is_same_v<T, trainer::Repos>) {
+            AgentSession* agent = resolve(c.player);
+            if (!agent) {
+              log_client(monitor, "monitor", "repos: no such player");
+              return;
+            }
+            // A safe place outside the field near the ball: beside the touch line on
+            // the robot's side of the field, level with the ball.
+            const auto ball = world.ball().p_world_m;
+            const auto truth = world.ground_truth(*agent->robot);
+            const double y =
+                (truth.torso.p_world_m.y() >= 0 ? 1.0 : -1.0) * (nao::Field::kHalfWidth_m + 0.5);
+            world.place_robot(*agent->robot, ball.x(), y, nao::Placement::kAgentRadius_m,
+                              truth.yaw_rad);
+          } else if constexpr (std::is_same_v<T, trainer::Time>) {
+            game.set_time(c.game_time_s);
+          } else if constexpr (std::is_same_v<T, trainer::Score>) {
+            game.set_score(c.left, c.right);
+          } else if constexpr (std::is_same_v<T, trainer::ReqFullState>) {
+            monitor.full_requested = true;
+          } else if constexpr (std::is_same_v<T, trainer::KillSim>) {
+            log("simserver-lite: killsim from monitor " + monitor.peer);
+            post_shutdown();
+          } else if constexpr (std::is_same_v<T, trainer::GroundTruthStream>) {
+            monitor.ground_truth = c.mode == trainer::GroundTruthStream::Mode::kOn;
+            monitor.ground_truth_once = c.mode == trainer::GroundTruthStream::Mode::kOnce;
+          } else {
+            // GetAck, Ignored: no effect (as upstream with the default monitor system).
+          }
+        },
+        command);
+  }
+
+  void select_next() {
+    std::vector<std::pair<Team, int>> players;
+    for (auto& [id, agent] : agents)
+      if (agent->robot && agent->team != Team::kNone)
+        players.emplace_back(agent->team, agent->unum);
+    if (players.empty()) {
+      selected.reset();
+      return;
+    }
+    std::sort(players.begin(), players.end());
+    auto it =
+        selected ? std::upper_bound(players.begin(), players.end(), *selected) : players.begin();
+    selected = it == players.end() ? players.front() : *it;
+  }
+
+  void kill(AgentSession& agent) {
+    log("simserver-lite: agent #" + std::to_string(agent.id) + " killed by the trainer");
+    world.remove_robot(*agent.robot);
+    agent.robot.reset();
+    if (agent.team != Team::kNone) teams.release(agent.team, agent.unum);
+    agent.team = Team::kNone;
+    agent.killed = true;
+    agent.next_percept.clear();
+  }
+
+  void execute_trainer_commands() {
+    for (auto& [id, monitor] : monitors) {
+      auto commands = std::move(monitor->pending);
+      monitor->pending.clear();
+      for (auto& command : commands) execute_trainer(*monitor, command);
+      if (finished) return;
+    }
+  }
+
+  void post_shutdown() {
+    asio::post(io, [self = shared_from_this()] { self->shutdown(); });
+  }
+
+  // ------------------------------------------------------------------ monitor output
+
+  MonitorGameInfo game_info() const {
+    MonitorGameInfo info;
+    info.game_time_s = game.game_time_s();
+    info.team_left = teams.name(Team::kLeft);
+    info.team_right = teams.name(Team::kRight);
+    info.half = game.half();
+    info.score_left = game.score_left();
+    info.score_right = game.score_right();
+    info.play_mode = game.play_mode();
+    return info;
+  }
+
+  MonitorScene monitor_scene() const {
+    MonitorScene scene;
+    scene.ball_world_m = world.ball().p_world_m;
+    for (const auto& [id, agent] : agents) {
+      if (!agent->robot) continue;
+      MonitorRobot robot;
+      robot.team = agent->team;
+      robot.unum = agent->unum;
+      robot.type = agent->type;
+      const auto& model = world.robot_model(*agent->robot);
+      for (int b = 0; b < model.body_count; ++b)
+        robot.bodies.push_back(world.body_pose(*agent->robot, static_cast<nao::BodyId>(b)));
+      scene.robots.push_back(std::move(robot));
+    }
+    return scene;
+  }
+
+  std::string monitor_message(MonitorSession& monitor, bool force_full) {
+    const auto scene = monitor_scene();
+    const auto info = game_info();
+    const bool full = force_full || monitor.full_requested || !monitor.scene.same_structure(scene);
+    monitor.full_requested = false;
+    std::string payload;
+    if (full) {
+      payload = monitor_game_full(info, monitor.game_sent);
+      payload += "(RSG 0 1)";
+      payload += monitor.scene.full(scene);
+    } else {
+      payload = monitor_game_update(info, monitor.game_sent);
+      payload += "(RDS 0 1)";
+      payload += monitor.scene.update(scene);
+    }
+    return parser::encode_frame(payload);
+  }
+
+  std::vector<GroundTruthEntry> ground_truth_entries() const {
+    std::vector<GroundTruthEntry> entries;
+    for (const auto& [id, agent] : agents) {
+      if (!agent->robot) continue;
+      entries.push_back(
+          GroundTruthEntry{agent->team, agent->unum, world.ground_truth(*agent->robot)});
+    }
+    return entries;
+  }
+
+  void write_log_row(const std::vector<GroundTruthEntry>& entries) {
+    if (!log_file.is_open()) return;
+    const auto ball = world.ball().p_world_m;
+    char buffer[512];
+    for (const auto& e : entries) {
+      const auto& t = e.truth;
+      Eigen::Quaterniond q(t.torso.R_world_body);
+      q.normalize();
+      std::snprintf(buffer, sizeof buffer,
+                    "%llu,%.2f,%.2f,%s,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+                    "%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f\n",
+                    static_cast<unsigned long long>(counters.cycles), world.time_s(),
+                    game.game_time_s(), std::string(to_string(game.play_mode())).c_str(),
+                    std::string(team_wire_name(e.team)).c_str(), e.unum, t.torso.p_world_m.x(),
+                    t.torso.p_world_m.y(), t.torso.p_world_m.z(), q.w(), q.x(), q.y(), q.z(),
+                    t.com_world_m.x(), t.com_world_m.y(), t.com_world_m.z(),
+                    t.left_foot.pose.p_world_m.x(), t.left_foot.pose.p_world_m.y(),
+                    t.left_foot.pose.p_world_m.z(), t.left_foot.in_contact ? 1 : 0,
+                    t.right_foot.pose.p_world_m.x(), t.right_foot.pose.p_world_m.y(),
+                    t.right_foot.pose.p_world_m.z(), t.right_foot.in_contact ? 1 : 0, ball.x(),
+                    ball.y(), ball.z());
+      log_file << buffer;
+    }
+  }
+
+  // ------------------------------------------------------------------ the cycle
+
+  void run_cycle() {
+    cycle_posted = false;
+    if (finished) return;
+    const std::uint64_t cycle = ++counters.cycles;
+    const bool monitor_cycle = cycle % 2 == 0;
+
+    // 1. StartCycle.
+    for (auto& [id, agent] : agents) execute_agent_commands(*agent);
+    if (monitor_cycle) execute_trainer_commands();
+    if (finished) return;
+    deliver_says();
+
+    // 2. SenseAgent.
+    for (auto& [id, agent] : agents) {
+      if (agent->killed) {
+        // Upstream keeps re-sending the last percept verbatim after a kill.
+        if (!agent->last_percept.empty()) send(*agent, agent->last_percept);
+        continue;
+      }
+      if (agent->next_percept.empty()) continue;
+      agent->last_percept = std::move(agent->next_percept);
+      agent->next_percept.clear();
+      agent->frame_since_percept = false;
+      agent->grace_expired = false;
+      ++agent->percepts_sent;
+      send(*agent, agent->last_percept);
+    }
+    // send() may have dropped a client that does not read.
+
+    // 3. Physics (with the BeforeKickOff rule of §6.2 before it).
+    if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half();
+    world.step();
+
+    // 4. Game control.
+    const auto ball = world.ball();
+    const bool touched = (ball.v_world_mps - last_ball_velocity).norm() > kTouchDeltaV_mps;
+    last_ball_velocity = ball.v_world_mps;
+    const auto control = game.update(kStep_s, ball.p_world_m, touched);
+    if (control.place_ball_m) {
+      world.place_ball(*control.place_ball_m);
+      last_ball_velocity.setZero();
+    }
+
+    // 5. EndCycle.
+    for (auto& [id, agent] : agents) make_percept(*agent);
+    const auto entries = ground_truth_entries();
+    if (monitor_cycle) {
+      for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false));
+    }
+    std::string gt;
+    for (auto& [id, monitor] : monitors) {
+      if (!monitor->ground_truth && !monitor->ground_truth_once) continue;
+      if (gt.empty())
+        gt = parser::encode_frame(
+            ground_truth_message(world.time_s(), entries, world.ball().p_world_m));
+      monitor->ground_truth_once = false;
+      send(*monitor, gt);
+    }
+    write_log_row(entries);
+
+    if (options.duration_s && world.time_s() >= *options.duration_s - 1e-9) {
+      log("simserver-lite: --duration " + format_seconds(*options.duration_s) +
+          " s reached after " + std::to_string(cycle) + " cycles");
+      // Let the last percepts and monitor messages go out first.
+      post_shutdown();
+      return;
+    }
+    if (options.sync_mode) schedule_sync_cycle();
+  }
+
+  void make_percept(AgentSession& agent) {
+    if (!agent.robot) return;
+    parser::Perception p;
+    p.time_s = world.time_s();
+    parser::GameState gs;
+    if (agent.announce) {
+      gs.unum = agent.unum;
+      gs.team = to_parser_side(agent.team);
+      agent.announce = false;
+    }
+    gs.score_left = game.score_left();
+    gs.score_right = game.score_right();
+    gs.game_time_s = game.game_time_s();
+    gs.play_mode = game.play_mode();
+    p.game_state = gs;
+    agent.hear_budget.tick();
+    for (auto& h : agent.hear) h.game_time_s = game.game_time_s();
+    p.hear = std::move(agent.hear);
+    agent.hear.clear();
+    const bool vision = agent.percepts_made % 3 == 0;
+    world.perceive(*agent.robot, vision, p);
+    std::string text;
+    parser::write_perception(p, text, 2);
+    agent.next_percept = parser::encode_frame(text);
+    ++agent.percepts_made;
+    agent.synced = false;
+  }
+
+  /// §6.2 BeforeKickOff rule: a robot reaching into the opponent half is moved to
+  /// x = -2.5 (own frame), y kept. The robot's extent is approximated by its torso
+  /// and feet centres plus 0.1 m (the World has no bounding-box query).
+  void clear_opponent_half() {
+    for (auto& [id, agent] : agents) {
+      if (!agent->robot || agent->team == Team::kNone) continue;
+      const auto t = world.ground_truth(*agent->robot);
+      const double sign = agent->team == Team::kRight ? -1.0 : 1.0;  // own frame x = sign·x
+      const double reach =
+          std::max({sign * t.torso.p_world_m.x(), sign * t.left_foot.pose.p_world_m.x(),
+                    sign * t.right_foot.pose.p_world_m.x()}) +
+          0.1;
+      if (reach <= 0.0) continue;
+      const double shift = sign * -RefereeRules::kFreeKickMoveDist_m - t.torso.p_world_m.x();
+      world.translate_robot(*agent->robot, t.torso.p_world_m.x() + shift, t.torso.p_world_m.y(),
+                            t.torso.p_world_m.z());
+    }
+  }
+
+  // ------------------------------------------------------------------ scheduling
+
+  void arm_cycle_timer() {
+    cycle_timer.expires_at(next_deadline);
+    cycle_timer.async_wait([self = shared_from_this()](boost::system::error_code ec) {
+      if (ec || self->finished) return;
+      self->run_cycle();
+      // No catch-up after a slow cycle: surplus real time is discarded (§2.1).
+      self->next_deadline = std::max(self->next_deadline + kCyclePeriod, Clock::now());
+      if (!self->finished) self->arm_cycle_timer();
+    });
+  }
+
+  enum class Readiness { kReady, kWaiting, kPaused };
+
+  /// Sync mode: may the next cycle start? Handles grace, logs and timeouts.
+  Readiness sync_readiness() {
+    const auto now = Clock::now();
+    bool any_active = false;
+    bool all_ready = true;
+    std::vector<std::uint64_t> timed_out;
+    for (auto& [id, agent] : agents) {
+      bool ready = true;
+      if (agent->killed) {
+        ready = true;
+      } else if (!agent->robot) {
+        const bool scene_pending = !agent->pending.empty();
+        if (!agent->any_frame) {
+          ready = false;
+          any_active = true;
+        } else if (scene_pending) {
+          any_active = true;
+        }
+      } else {
+        any_active = true;
+        if (agent->percepts_sent == 0 || agent->synced) {
+          ready = true;
+        } else if (agent->percepts_made <= kSyncGraceCycles) {
+          ready = agent->frame_since_percept || agent->grace_expired ||
+                  now - agent->waiting_since >= kSyncGraceWait;
+          if (ready && !agent->frame_since_percept) agent->grace_expired = true;
+        } else {
+          ready = false;
+        }
+      }
+      if (ready) {
+        agent->waiting_since = now;
+        agent->last_wait_log = now;
+        continue;
+      }
+      all_ready = false;
+      const auto waited = std::chrono::duration<double>(now - agent->waiting_since).count();
+      if (options.sync_timeout_s > 0 && waited >= options.sync_timeout_s) {
+        timed_out.push_back(id);
+      } else if (now - agent->last_wait_log >= std::chrono::seconds(1)) {
+        agent->last_wait_log = now;
+        log_client(*agent, "agent",
+                   "sync mode: waiting for (syn) for " + format_seconds(waited) + " s");
+      }
+    }
+    for (const auto id : timed_out)
+      close_agent(id, "sync mode: no (syn) for " + format_seconds(options.sync_timeout_s) +
+                          " s (--sync-timeout): connection closed");
+    if (!timed_out.empty()) return sync_readiness();
+    if (!any_active) return Readiness::kPaused;
+    return all_ready ? Readiness::kReady : Readiness::kWaiting;
+  }
+
+  void schedule_sync_cycle() {
+    if (finished || cycle_posted) return;
+    switch (sync_readiness()) {
+      case Readiness::kReady:
+        cycle_posted = true;
+        asio::post(io, [self = shared_from_this()] { self->run_cycle(); });
+        return;
+      case Readiness::kPaused:
+      case Readiness::kWaiting:
+        if (!waiting) {
+          waiting = true;
+          wait_timer.expires_after(kSyncPoll);
+          wait_timer.async_wait([self = shared_from_this()](boost::system::error_code ec) {
+            self->waiting = false;
+            if (ec || self->finished) return;
+            // Paused (no active agent): trainer commands still work.
+            if (self->sync_readiness() == Readiness::kPaused) self->run_paused_trainer();
+            self->schedule_sync_cycle();
+          });
+        }
+        return;
+    }
+  }
+
+  void run_paused_trainer() {
+    bool any = false;
+    for (auto& [id, monitor] : monitors) any = any || !monitor->pending.empty();
+    if (!any) return;
+    execute_trainer_commands();
+    if (finished) return;
+    for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false));
+  }
+};
+
+// ------------------------------------------------------------------ Server
+
+Server::Server(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Server::~Server() {
+  if (impl_) impl_->shutdown();
+}
+
+std::unique_ptr<Server> Server::create(asio::io_context& io, const ServerOptions& options,
+                                       LogSink log, std::string& error) {
+  auto impl = std::make_unique<Impl>(io, options, std::move(log));
+  if (!impl->bind(impl->agent_acceptor, options.agent_port, error)) return nullptr;
+  if (!impl->bind(impl->monitor_acceptor, options.monitor_port, error)) return nullptr;
+  if (!options.log_path.empty()) {
+    impl->log_file.open(options.log_path, std::ios::out | std::ios::trunc);
+    if (!impl->log_file) {
+      error = "cannot write --log file '" + options.log_path + "'";
+      return nullptr;
+    }
+    impl->log_file << "cycle,time_s,game_time_s,play_mode,team,unum,torso_x,torso_y,torso_z,"
+                      "torso_qw,torso_qx,torso_qy,torso_qz,com_x,com_y,com_z,lfoot_x,lfoot_y,"
+                      "lfoot_z,lfoot_contact,rfoot_x,rfoot_y,rfoot_z,rfoot_contact,ball_x,"
+                      "ball_y,ball_z\n";
+  }
+  return std::unique_ptr<Server>(new Server(std::move(impl)));
+}
+
+std::uint16_t Server::agent_port() const {
+  boost::system::error_code ec;
+  return impl_->agent_acceptor.local_endpoint(ec).port();
+}
+
+std::uint16_t Server::monitor_port() const {
+  boost::system::error_code ec;
+  return impl_->monitor_acceptor.local_endpoint(ec).port();
+}
+
+void Server::start() {
+  impl_->start();
+}
+
+void Server::stop() {
+  asio::post(impl_->io, [impl = impl_] { impl->shutdown(); });
+}
+
+bool Server::finished() const {
+  return impl_->finished;
+}
+
+ServerStats Server::stats() const {
+  ServerStats s = impl_->counters;
+  s.agents_open = impl_->agents.size();
+  s.monitors_open = impl_->monitors.size();
+  s.robots = impl_->world.robots().size();
+  return s;
+}
+
+}  // namespace rc3d::sim::server
