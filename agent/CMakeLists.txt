@@ -1,1 +1,24 @@
-# agent: targets are added by its issue.
+# rc3d_agent: world model (orientation filter, fall detector), behaviour,
+# motion (walk engine or stand PD), Boost.Asio client and the agent loop.
+# rc3d-agent: the thin executable.
+add_library(rc3d_agent
+  src/orientation_filter.cpp
+  src/fall_detector.cpp
+  src/world_model.cpp
+  src/behaviour.cpp
+  src/stand_motion.cpp
+  src/make_motion.cpp
+  src/think_time.cpp
+  src/tcp_client.cpp
+  src/agent.cpp)
+target_include_directories(rc3d_agent PUBLIC include)
+target_link_libraries(rc3d_agent
+  PUBLIC rc3d_parser rc3d_scenario rc3d_nao_joints Eigen3::Eigen
+  PRIVATE Boost::boost Threads::Threads rc3d_flags)
+if(TARGET rc3d_walk)
+  target_link_libraries(rc3d_agent PRIVATE rc3d_walk)
+  target_compile_definitions(rc3d_agent PRIVATE RC3D_HAVE_WALK=1)
+endif()
+
+add_executable(rc3d-agent src/main.cpp)
+target_link_libraries(rc3d-agent PRIVATE rc3d_agent rc3d_flags)

@@ -1,1 +1,9 @@
-# Tests of agent are added by its issue.
+# Agent: world model, filters, behaviour, options (unit); TCP client over loopback (protocol).
+rc3d_add_gtest(agent_world_model_test
+  SOURCES orientation_filter_test.cpp world_model_test.cpp
+  LIBS rc3d_agent
+  LABELS unit)
+rc3d_add_gtest(agent_tcp_client_test
+  SOURCES tcp_client_test.cpp
+  LIBS rc3d_agent Boost::boost Threads::Threads
+  LABELS protocol)

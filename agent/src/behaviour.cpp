@@ -1,0 +1,64 @@
+#include "rc3d/agent/behaviour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace rc3d::agent {
+namespace {
+double wrap(double a) {
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
+}  // namespace
+
+ScenarioBehaviour::ScenarioBehaviour(const scenario::Scenario& scenario, const Params& params)
+    : scenario_(scenario), params_(params) {}
+
+void ScenarioBehaviour::reset() {
+  arrived_ = false;
+  fell_at_s_.reset();
+}
+
+Pose2 ScenarioBehaviour::start_pose() const {
+  return {scenario_.start.x_m, scenario_.start.y_m, scenario_.start.rot_rad};
+}
+
+scenario::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
+  const Pose2 goal = start_pose();
+  const double ex_w = goal.x_m - pose.x_m;
+  const double ey_w = goal.y_m - pose.y_m;
+  const double dist = std::hypot(ex_w, ey_w);
+  if (arrived_ && dist > params_.goto_leave_m) arrived_ = false;
+  if (!arrived_ && dist < params_.goto_arrive_m) arrived_ = true;
+  if (arrived_) return {};
+  // Error into the robot frame (x forward, y left).
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  const double ex = c * ex_w + s * ey_w;
+  const double ey = -s * ex_w + c * ey_w;
+  scenario::WalkCommand cmd;
+  const double v = params_.goto_max_speed_mps;
+  cmd.vx_mps = std::clamp(params_.goto_gain_per_s * ex, -v, v);
+  cmd.vy_mps = std::clamp(params_.goto_gain_per_s * ey, -v, v);
+  const double w = params_.goto_max_turn_rps;
+  cmd.omega_rps =
+      std::clamp(params_.goto_heading_gain_per_s * wrap(goal.yaw_rad - pose.yaw_rad), -w, w);
+  return cmd;
+}
+
+ScenarioBehaviour::Output ScenarioBehaviour::update(const Input& in, double /*dt_s*/) {
+  Output out;
+  out.entry = scenario::entry_at(scenario_, in.t_s);
+  if (in.fallen && !fell_at_s_) fell_at_s_ = in.t_s;
+  out.finished = in.t_s >= scenario_.duration_s ||
+                 (fell_at_s_ && in.t_s - *fell_at_s_ >= params_.stop_after_fall_s);
+  if (in.fallen || fell_at_s_ || out.finished || out.entry == nullptr) return out;  // stand
+  if (out.entry->action == scenario::Action::kGoToStart) {
+    if (in.pose) out.command = go_to_start(*in.pose);
+    out.arrived = arrived_;
+  } else {
+    out.command = out.entry->command;
+  }
+  return out;
+}
+
+}  // namespace rc3d::agent

@@ -1,0 +1,36 @@
+// rc3d-agent: one NAO agent that runs a scenario against a SimSpark server.
+#include <fstream>
+#include <iostream>
+#include <variant>
+
+#include "rc3d/agent/agent.hpp"
+
+int main(int argc, char** argv) {
+  const auto parsed = rc3d::agent::parse_options(argc, argv);
+  if (std::holds_alternative<rc3d::agent::HelpRequested>(parsed)) {
+    std::cout << rc3d::agent::usage_text();
+    return 0;
+  }
+  if (const auto* err = std::get_if<std::string>(&parsed)) {
+    std::cerr << "rc3d-agent: " << *err << "\n";
+    return rc3d::agent::kExitUsage;
+  }
+  const auto& options = std::get<rc3d::agent::Options>(parsed);
+  const rc3d::agent::RunSummary summary = rc3d::agent::run_agent(options, std::cerr);
+  const auto& t = summary.think;
+  std::cerr << "rc3d-agent: " << (summary.completed ? "scenario completed" : "stopped") << " after "
+            << summary.cycles << " cycles, scenario time " << summary.scenario_time_s
+            << " s, falls " << summary.falls << ", malformed messages "
+            << summary.malformed_messages << "\n"
+            << "rc3d-agent: think time per cycle: p50 " << t.p50_ms << " ms, p99 " << t.p99_ms
+            << " ms, max " << t.max_ms << " ms\n";
+  if (!options.summary_path.empty()) {
+    std::ofstream out(options.summary_path);
+    out << rc3d::agent::to_json(summary, options) << "\n";
+    if (!out) {
+      std::cerr << "rc3d-agent: cannot write " << options.summary_path << "\n";
+      if (summary.exit_code == 0) return rc3d::agent::kExitUsage;
+    }
+  }
+  return summary.exit_code;
+}
