@@ -3,3 +3,7 @@ rc3d_add_gtest(sim_world_fidelity_test
   SOURCES fidelity_test.cpp replay.cpp
   LIBS rc3d_sim_world rc3d_parser
   LABELS sim)
+rc3d_add_gtest(sim_world_test
+  SOURCES world_test.cpp
+  LIBS rc3d_sim_world rc3d_parser
+  LABELS sim)
