@@ -200,6 +200,9 @@ BeamResult beam_target(Team team, PlayMode mode, const BeamRequest& request,
 
 // ---------------------------------------------------------------- GameControl
 
+/// Times add up 0.02 s per cycle: compare with a margin far below one cycle.
+constexpr double kTimeEps_s = 1e-6;
+
 void GameControl::set_play_mode(PlayMode mode) {
   mode_ = mode;
   mode_time_s_ = 0.0;
@@ -234,7 +237,7 @@ GameControl::Output GameControl::update(double dt_s, const Eigen::Vector3d& p_ba
     case PlayMode::kKickOffLeft:
     case PlayMode::kKickOffRight:
       // First touch -> PlayOn; no touch for 15 s -> drop ball (ball stays) -> PlayOn.
-      if (ball_touched || mode_time_s_ >= RefereeRules::kDropBallTime_s)
+      if (ball_touched || mode_time_s_ >= RefereeRules::kDropBallTime_s - kTimeEps_s)
         set_play_mode(PlayMode::kPlayOn);
       break;
     case PlayMode::kPlayOn: {
@@ -252,7 +255,7 @@ GameControl::Output GameControl::update(double dt_s, const Eigen::Vector3d& p_ba
     }
     case PlayMode::kGoalLeft:
     case PlayMode::kGoalRight:
-      if (mode_time_s_ >= RefereeRules::kGoalPauseTime_s) {
+      if (mode_time_s_ >= RefereeRules::kGoalPauseTime_s - kTimeEps_s) {
         out.place_ball_m = Eigen::Vector3d(0, 0, nao::Ball::kRadius_m);
         set_play_mode(mode_ == PlayMode::kGoalLeft ? PlayMode::kKickOffRight
                                                    : PlayMode::kKickOffLeft);
@@ -262,11 +265,11 @@ GameControl::Output GameControl::update(double dt_s, const Eigen::Vector3d& p_ba
       break;
   }
 
-  if (half_ == 1 && game_time_s_ >= RefereeRules::kHalfTime_s - 1e-9) {
+  if (half_ == 1 && game_time_s_ >= RefereeRules::kHalfTime_s - kTimeEps_s) {
     half_ = 2;
     none_kick_off_used_this_half_ = false;
     set_play_mode(PlayMode::kBeforeKickOff);
-  } else if (half_ == 2 && game_time_s_ >= 2.0 * RefereeRules::kHalfTime_s - 1e-9 &&
+  } else if (half_ == 2 && game_time_s_ >= 2.0 * RefereeRules::kHalfTime_s - kTimeEps_s &&
              mode_ != PlayMode::kGameOver) {
     set_play_mode(PlayMode::kGameOver);
   }
