@@ -126,6 +126,40 @@ double decimal_value(const DecimalScan& scan, std::string_view text) {
 }  // namespace
 
 std::optional<double> parse_finite_number(std::string_view atom) noexcept {
+  // Fast path for what the server prints: [sign] digits [. digits], at most 15
+  // digits, so the mantissa and the power of ten are exact and one division
+  // rounds correctly.
+  {
+    const char* p = atom.data();
+    const char* const end = p + atom.size();
+    bool negative = false;
+    if (p != end && (*p == '-' || *p == '+')) {
+      negative = *p == '-';
+      ++p;
+    }
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    int fraction = 0;
+    while (p != end && is_digit(*p)) {
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+      ++digits;
+      ++p;
+    }
+    if (p != end && *p == '.') {
+      ++p;
+      while (p != end && is_digit(*p)) {
+        mantissa = mantissa * 10 + static_cast<std::uint64_t>(*p - '0');
+        ++digits;
+        ++fraction;
+        ++p;
+      }
+    }
+    if (p == end && digits > 0 && digits <= 15) {
+      const double value =
+          static_cast<double>(mantissa) / kPow10[static_cast<std::size_t>(fraction)];
+      return negative ? -value : value;
+    }
+  }
   const DecimalScan scan = scan_decimal(atom);
   if (scan.length == 0 || scan.length != atom.size()) return std::nullopt;
   const double value = decimal_value(scan, atom);

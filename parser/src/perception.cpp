@@ -11,6 +11,63 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
+/// Equality with a string literal, compiled inline (these names are 1-10 bytes).
+template <std::size_t N>
+constexpr bool is(std::string_view s, const char (&literal)[N]) noexcept {
+  if (s.size() != N - 1) return false;
+  for (std::size_t i = 0; i + 1 < N; ++i)
+    if (s[i] != literal[i]) return false;
+  return true;
+}
+
+/// HJ names are <group><digit>: hj1-2, raj1-4, laj1-4, rlj1-7, llj1-7. This table,
+/// derived from nao::kJointNames at compile time, maps (group, digit) to a joint.
+constexpr int hinge_group(std::string_view name) {
+  if (name.size() == 3 && name[0] == 'h' && name[1] == 'j') return 0;
+  if (name.size() != 4 || name[2] != 'j') return -1;
+  if (name[0] == 'r' && name[1] == 'a') return 1;
+  if (name[0] == 'l' && name[1] == 'a') return 2;
+  if (name[0] == 'r' && name[1] == 'l') return 3;
+  if (name[0] == 'l' && name[1] == 'l') return 4;
+  return -1;
+}
+using HingeTable = std::array<std::array<std::int8_t, 10>, 5>;
+constexpr HingeTable make_hinge_table() {
+  HingeTable table{};
+  for (auto& row : table) row.fill(-1);
+  for (const auto& joint : nao::kJointNames) {
+    const int group = hinge_group(joint.perceptor);
+    const int digit = joint.perceptor.back() - '0';
+    if (group < 0 || digit < 0 || digit > 9) return HingeTable{};  // fails the check below
+    table[static_cast<std::size_t>(group)][static_cast<std::size_t>(digit)] =
+        static_cast<std::int8_t>(nao::index(joint.id));
+  }
+  return table;
+}
+constexpr HingeTable kHingeTable = make_hinge_table();
+constexpr bool hinge_table_complete() {
+  for (const auto& joint : nao::kJointNames) {
+    const auto& row = kHingeTable[static_cast<std::size_t>(hinge_group(joint.perceptor))];
+    if (row[static_cast<std::size_t>(joint.perceptor.back() - '0')] != nao::index(joint.id))
+      return false;
+  }
+  return true;
+}
+static_assert(hinge_table_complete(), "every HJ name must be <group><digit>");
+
+constexpr std::optional<nao::JointId> joint_from_hj_name(std::string_view name) {
+  const int group = hinge_group(name);
+  if (group < 0) return std::nullopt;
+  const int digit = name.back() - '0';
+  if (digit < 0 || digit > 9) return std::nullopt;
+  const int id = kHingeTable[static_cast<std::size_t>(group)][static_cast<std::size_t>(digit)];
+  if (id < 0) return std::nullopt;
+  return nao::joint_at(id);
+}
+static_assert(joint_from_hj_name("llj7") == nao::JointId::kLToePitch);
+static_assert(!joint_from_hj_name("llj8") && !joint_from_hj_name("hj3") &&
+              !joint_from_hj_name("xyz1"));
+
 template <typename Enum, std::size_t N>
 std::optional<Enum> lookup(const std::array<std::string_view, N>& names, std::string_view name) {
   for (std::size_t i = 0; i < N; ++i)
@@ -122,7 +179,7 @@ bool read_polar(Reader& r, Polar& polar, bool* nonfinite = nullptr) {
   std::string_view head;
   std::size_t offset = 0;
   if (!r.open("expected '(pol'") || !r.atom(head, offset, "expected 'pol'")) return false;
-  if (head != "pol") return r.fail(offset, "expected 'pol'");
+  if (!is(head, "pol")) return r.fail(offset, "expected 'pol'");
   double theta_deg = 0.0;
   double phi_deg = 0.0;
   if (!r.number(polar.distance_m, nonfinite) || !r.number(theta_deg, nonfinite) ||
@@ -144,7 +201,7 @@ bool read_time(Reader& r, std::size_t start, Perception& out) {
       case Reader::Item::kEnd:
         return out.time_s.has_value() || r.fail(start, "time without 'now'");
       case Reader::Item::kList:
-        if (field == "now") {
+        if (is(field, "now")) {
           double t = 0.0;
           if (!r.number(t) || !r.close()) return false;
           out.time_s = t;
@@ -171,30 +228,30 @@ bool read_game_state(Reader& r, std::size_t start, Perception& out) {
         if (!have_pm) return r.fail(start, "GS without 'pm'");
         return true;
       case Reader::Item::kList:
-        if (field == "unum") {
+        if (is(field, "unum")) {
           int unum = 0;
           if (!r.integer(unum) || !r.close()) return false;
           gs.unum = unum;
-        } else if (field == "team") {
+        } else if (is(field, "team")) {
           std::string_view side;
           std::size_t side_offset = 0;
           if (!r.atom(side, side_offset, "expected left or right")) return false;
-          if (side == "left") {
+          if (is(side, "left")) {
             gs.team = TeamSide::kLeft;
-          } else if (side == "right") {
+          } else if (is(side, "right")) {
             gs.team = TeamSide::kRight;
           } else {
             return r.fail(side_offset, "team must be 'left' or 'right'");
           }
           if (!r.close()) return false;
-        } else if (field == "sl") {
+        } else if (is(field, "sl")) {
           if (!r.integer(gs.score_left) || !r.close()) return false;
-        } else if (field == "sr") {
+        } else if (is(field, "sr")) {
           if (!r.integer(gs.score_right) || !r.close()) return false;
-        } else if (field == "t") {
+        } else if (is(field, "t")) {
           if (!r.number(gs.game_time_s) || !r.close()) return false;
           have_t = true;
-        } else if (field == "pm") {
+        } else if (is(field, "pm")) {
           std::string_view mode;
           if (!r.atom(mode, "expected a play mode") || !r.close()) return false;
           gs.play_mode = play_mode_from_string(mode);
@@ -226,7 +283,7 @@ bool read_hear(Reader& r, std::size_t start, Perception& out) {
   if (!time) return r.fail(atoms[i].offset, "hear time is not a finite number");
   hear.game_time_s = *time;
   ++i;
-  if (atoms[i].text == "self") {
+  if (is(atoms[i].text, "self")) {
     hear.self = true;
   } else {
     const auto direction = parse_finite_number(atoms[i].text);
@@ -287,7 +344,7 @@ bool read_hinge(Reader& r, std::size_t start, Perception& out) {
       case Reader::Item::kEnd: {
         if (!have_name) return r.fail(start, "HJ without 'n'");
         if (!have_angle) return r.fail(start, "HJ without 'ax'");
-        const auto joint = nao::joint_from_perceptor(name);
+        const auto joint = joint_from_hj_name(name);
         if (!joint) {
           ++out.unknown_perceptors;
         } else {
@@ -296,10 +353,10 @@ bool read_hinge(Reader& r, std::size_t start, Perception& out) {
         return true;
       }
       case Reader::Item::kList:
-        if (field == "n") {
+        if (is(field, "n")) {
           if (!read_name(r, name, name_offset)) return false;
           have_name = true;
-        } else if (field == "ax") {
+        } else if (is(field, "ax")) {
           if (!r.number(angle_deg) || !r.close()) return false;
           have_angle = true;
         } else if (!r.skip_rest()) {
@@ -332,13 +389,13 @@ bool read_frp(Reader& r, std::size_t start, Perception& out) {
         return true;
       }
       case Reader::Item::kList:
-        if (field == "n") {
+        if (is(field, "n")) {
           if (!read_name(r, name, name_offset)) return false;
           have |= 1u;
-        } else if (field == "c") {
+        } else if (is(field, "c")) {
           if (!r.vec3(frp.point_m) || !r.close()) return false;
           have |= 2u;
-        } else if (field == "f") {
+        } else if (is(field, "f")) {
           if (!r.vec3(frp.force_n) || !r.close()) return false;
           have |= 4u;
         } else if (!r.skip_rest()) {
@@ -368,10 +425,10 @@ bool read_touch(Reader& r, std::size_t start, Perception& out) {
         return true;
       }
       case Reader::Item::kList:
-        if (field == "n") {
+        if (is(field, "n")) {
           if (!read_name(r, name, name_offset)) return false;
           have |= 1u;
-        } else if (field == "val") {
+        } else if (is(field, "val")) {
           if (!r.integer(value) || !r.close()) return false;
           have |= 2u;
         } else if (!r.skip_rest()) {
@@ -393,17 +450,17 @@ bool read_agent_state(Reader& r, Perception& out) {
       case Reader::Item::kEnd:
         return true;
       case Reader::Item::kList:
-        if (field == "pan_tilt") {
+        if (is(field, "pan_tilt")) {
           int pan = 0;
           int tilt = 0;
           if (!r.integer(pan) || !r.integer(tilt) || !r.close()) return false;
           state.pan_rad = pan * kDegToRad;
           state.tilt_rad = tilt * kDegToRad;
-        } else if (field == "battery") {
+        } else if (is(field, "battery")) {
           double battery = 0.0;
           if (!r.number(battery) || !r.close()) return false;
           state.battery = battery;
-        } else if (field == "temp") {
+        } else if (is(field, "temp")) {
           double temp = 0.0;
           if (!r.number(temp) || !r.close()) return false;
           state.temperature_degc = temp;
@@ -418,6 +475,7 @@ bool read_agent_state(Reader& r, Perception& out) {
 bool read_player(Reader& r, std::size_t start, Perception& out) {
   SeenPlayer& player = out.vision.players.emplace_back();
   bool have_id = false;
+  bool have_team = false;
   std::string_view field;
   std::size_t offset = 0;
   for (;;) {
@@ -425,13 +483,21 @@ bool read_player(Reader& r, std::size_t start, Perception& out) {
       case Reader::Item::kError:
         return false;
       case Reader::Item::kEnd:
+        if (!have_team) return r.fail(start, "player without 'team'");
         return have_id || r.fail(start, "player without 'id'");
       case Reader::Item::kList:
-        if (field == "team") {
-          std::string_view team;
-          if (!r.atom(team, "expected a team name") || !r.close()) return false;
-          player.team.assign(team);
-        } else if (field == "id") {
+        if (is(field, "team")) {
+          // `(team )` is what the server writes for the empty name an init
+          // without teamname registers (protocol.md §6.4).
+          const Token t = r.next();
+          if (t.kind == TokenKind::kAtom) {
+            player.team.assign(t.text);
+            if (!r.close()) return false;
+          } else if (t.kind != TokenKind::kClose) {
+            return r.fail_token(t, "expected a team name");
+          }
+          have_team = true;
+        } else if (is(field, "id")) {
           if (!r.integer(player.id) || !r.close()) return false;
           have_id = true;
         } else if (const auto part = body_part_from_string(field)) {
@@ -457,7 +523,7 @@ bool read_line(Reader& r, std::size_t start, Perception& out) {
     std::string_view head;
     std::size_t offset = 0;
     if (!r.atom(head, offset)) return false;
-    if (head == "pol") {
+    if (is(head, "pol")) {
       if (polars == 2) return r.fail(offset, "line with more than two end points");
       Polar& polar = polars == 0 ? line.begin : line.end;
       double theta_deg = 0.0;
@@ -496,9 +562,9 @@ bool read_see(Reader& r, Perception& out) {
         return true;
       case Reader::Item::kList: {
         const std::size_t start = offset;
-        if (field == "L") {
+        if (is(field, "L")) {
           if (!read_line(r, start, out)) return false;
-        } else if (field == "P") {
+        } else if (is(field, "P")) {
           if (!read_player(r, start, out)) return false;
         } else if (const auto landmark = landmark_from_string(field)) {
           if (!landmark_seen) {
@@ -508,15 +574,15 @@ bool read_see(Reader& r, Perception& out) {
           Polar polar;
           if (!read_polar(r, polar) || !r.close()) return false;
           vision.landmarks[static_cast<std::size_t>(*landmark)] = polar;
-        } else if (field == "mypos") {
+        } else if (is(field, "mypos")) {
           Vec3 p;
           if (!r.vec3(p) || !r.close()) return false;
           vision.my_pos_m = p;
-        } else if (field == "myorien") {
+        } else if (is(field, "myorien")) {
           double a = 0.0;
           if (!r.number(a) || !r.close()) return false;
           vision.my_orien_rad = a * kDegToRad;
-        } else if (field == "ballpos") {
+        } else if (is(field, "ballpos")) {
           Vec3 p;
           if (!r.vec3(p) || !r.close()) return false;
           vision.ball_pos_m = p;
@@ -601,25 +667,25 @@ Status parse_perception(std::string_view msg, Perception& out) {
     std::string_view name;
     if (!r.atom(name, "expected a predicate name")) return r.error();
     bool ok = true;
-    if (name == "HJ") {
+    if (is(name, "HJ")) {
       ok = read_hinge(r, start, out);
-    } else if (name == "FRP") {
+    } else if (is(name, "FRP")) {
       ok = read_frp(r, start, out);
-    } else if (name == "time") {
+    } else if (is(name, "time")) {
       ok = read_time(r, start, out);
-    } else if (name == "GS") {
+    } else if (is(name, "GS")) {
       ok = read_game_state(r, start, out);
-    } else if (name == "GYR") {
+    } else if (is(name, "GYR")) {
       ok = read_vector_sensor(r, start, "rt", out.gyro_radps, true);
-    } else if (name == "ACC") {
+    } else if (is(name, "ACC")) {
       ok = read_vector_sensor(r, start, "a", out.acc_mps2, false);
-    } else if (name == "See") {
+    } else if (is(name, "See")) {
       ok = read_see(r, out);
-    } else if (name == "hear") {
+    } else if (is(name, "hear")) {
       ok = read_hear(r, start, out);
-    } else if (name == "TCH") {
+    } else if (is(name, "TCH")) {
       ok = read_touch(r, start, out);
-    } else if (name == "AgentState") {
+    } else if (is(name, "AgentState")) {
       ok = read_agent_state(r, out);
     } else {
       ++out.unknown_perceptors;

@@ -1,7 +1,5 @@
 #include "rc3d/parser/sexp.hpp"
 
-#include "char_class.hpp"
-
 namespace rc3d::parser {
 
 using detail::char_class;
@@ -13,37 +11,6 @@ Token Tokenizer::fail(std::size_t offset, const char* reason) noexcept {
     error_offset_ = offset;
   }
   return Token{TokenKind::kError, {}, error_offset_};
-}
-
-Token Tokenizer::next() noexcept {
-  if (error_reason_ != nullptr) return Token{TokenKind::kError, {}, error_offset_};
-  const char* data = input_.data();
-  const std::size_t size = input_.size();
-  while (pos_ < size && char_class(data[pos_]) == CharClass::kSpace) ++pos_;
-  if (pos_ == size) {
-    if (depth_ != 0) return fail(pos_, "unexpected end of input inside a list");
-    return Token{TokenKind::kEnd, {}, pos_};
-  }
-  const std::size_t start = pos_;
-  switch (char_class(data[pos_])) {
-    case CharClass::kOpen:
-      if (depth_ >= max_depth_) return fail(pos_, "lists nested too deeply");
-      ++depth_;
-      ++pos_;
-      return Token{TokenKind::kOpen, input_.substr(start, 1), start};
-    case CharClass::kClose:
-      if (depth_ == 0) return fail(pos_, "')' without a matching '('");
-      --depth_;
-      ++pos_;
-      return Token{TokenKind::kClose, input_.substr(start, 1), start};
-    case CharClass::kInvalid:
-      return fail(pos_, "invalid byte (control character)");
-    case CharClass::kAtom:
-    case CharClass::kSpace:
-      break;
-  }
-  while (pos_ < size && char_class(data[pos_]) == CharClass::kAtom) ++pos_;
-  return Token{TokenKind::kAtom, input_.substr(start, pos_ - start), start};
 }
 
 bool Tokenizer::skip_to_depth(std::size_t depth) noexcept {

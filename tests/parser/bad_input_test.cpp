@@ -59,10 +59,13 @@ std::vector<BadCase> bad_percepts() {
       {"NUL byte", std::string("(time (now 1.00))\0", 18), 17},
       {"predicate name missing", "((time))", 1},
       {"player id not an integer", "(See (P (team T) (id x)))", 21},
+      {"player without team", "(See (P (id 1) (head (pol 1.00 2.00 3.00))))", 5},
+      {"player team is a list", "(See (P (team (x)) (id 1)))", 14},
       {"100 000 nested parentheses", std::string(100000, '('), 1},  // no name after '('
       {"100 000 nested after a name", "(XYZ" + std::string(100000, '('), 4 + kDefaultMaxDepth - 1},
       {"100 000 nested in an unknown predicate",
-       "(XYZ " + std::string(100000, '(') + std::string(100000, ')') + ")", 5 + kDefaultMaxDepth - 1},
+       "(XYZ " + std::string(100000, '(') + std::string(100000, ')') + ")",
+       5 + kDefaultMaxDepth - 1},
   };
 }
 
@@ -83,7 +86,8 @@ TEST(BadInput, NanInALineDropsThatLineOnly) {
   Perception p;
   ASSERT_TRUE(parse_perception(
       "(time (now 1.00))(See (B (pol 1.00 2.00 3.00)) (L (pol nan 1.00 2.00) (pol 1.00 2.00 3.00)) "
-      "(L (pol 1.00 -nan 2.00) (pol 1.00 2.00 3.00)) (L (pol 4.00 5.00 6.00) (pol 7.00 8.00 9.00)))",
+      "(L (pol 1.00 -nan 2.00) (pol 1.00 2.00 3.00)) (L (pol 4.00 5.00 6.00) (pol 7.00 8.00 "
+      "9.00)))",
       p));
   EXPECT_TRUE(p.has_vision);
   EXPECT_EQ(p.vision.dropped_lines, 2);
@@ -165,9 +169,15 @@ TEST(BadInput, MutatedRealMessagesNeverCrash) {
     for (int e = 0; e < edits && !msg.empty(); ++e) {
       const std::size_t at = rng() % msg.size();
       switch (rng() % 3) {
-        case 0: msg[at] = alphabet[rng() % alphabet.size()]; break;
-        case 1: msg.erase(at, 1 + rng() % 8); break;
-        default: msg.insert(at, msg.substr(at, 1 + rng() % 16)); break;
+        case 0:
+          msg[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          msg.erase(at, 1 + rng() % 8);
+          break;
+        default:
+          msg.insert(at, msg.substr(at, 1 + rng() % 16));
+          break;
       }
     }
     const Status s = parse_perception(msg, p);

@@ -36,9 +36,9 @@ TEST(ParseFiniteNumber, NegativeZeroKeepsItsSign) {
 }
 
 TEST(ParseFiniteNumber, Rejects) {
-  for (const char* bad : {"", "-", "+", ".", "e5", "1e", "1e+", "1.2.3", "1,5", "0x10", "nan",
-                          "-nan", "inf", "-inf", "infinity", "1e400", "-1e400", "12a", "a12",
-                          "1 2", "--1", "1e5e5", "1e99999999999"}) {
+  for (const char* bad : {"",       "-",    "+",   ".",    "e5",  "1e",    "1e+",          "1.2.3",
+                          "1,5",    "0x10", "nan", "-nan", "inf", "-inf",  "infinity",     "1e400",
+                          "-1e400", "12a",  "a12", "1 2",  "--1", "1e5e5", "1e99999999999"}) {
     EXPECT_FALSE(parse_finite_number(bad).has_value()) << '"' << bad << '"';
   }
 }
@@ -82,9 +82,9 @@ TEST(ParseInteger, RangeAndForm) {
 
 TEST(AtofPrefix, MatchesCAtof) {
   // The server converts effector values with atof (protocol.md §6).
-  for (const char* s : {"1.5", "-0.798", "0", "abc", "", "1.5abc", "+2", "  3.25", ".5", "5.",
-                        "1e3", "1e", "-", "e5", "12,5", "0x1A", "0x", "1e-400", "-0.0",
-                        "4.5e+2xyz", "--1"}) {
+  for (const char* s : {"1.5",    "-0.798", "0",  "abc",    "",     "1.5abc",    "+2",
+                        "  3.25", ".5",     "5.", "1e3",    "1e",   "-",         "e5",
+                        "12,5",   "0x1A",   "0x", "1e-400", "-0.0", "4.5e+2xyz", "--1"}) {
     EXPECT_EQ(atof_prefix(s), std::atof(s)) << '"' << s << '"';
   }
   EXPECT_TRUE(std::isnan(atof_prefix("nan")));

@@ -53,8 +53,8 @@ TEST(WritePerception, ProtocolDocumentExampleWithTwoDecimals) {
   EXPECT_EQ(p.joint_count(), 22);
   ASSERT_EQ(p.vision.players.size(), 1u);
   EXPECT_EQ(p.vision.players[0].team, "MyTeam");
-  EXPECT_NEAR(p.vision.landmarks[static_cast<std::size_t>(Landmark::kG1R)]->theta_rad,
-              2.41 * kDeg, 1e-12);
+  EXPECT_NEAR(p.vision.landmarks[static_cast<std::size_t>(Landmark::kG1R)]->theta_rad, 2.41 * kDeg,
+              1e-12);
   // The example lists G1R before G2R, which is not the server's scene order
   // (G1L G2L G2R G1R ...); the writer uses scene order, everything else is equal.
   std::string expected = example;
@@ -88,7 +88,8 @@ Perception full_perception() {
   p.has_vision = true;
   Vision& v = p.vision;
   for (int l = 0; l < kLandmarkCount; ++l)
-    v.landmarks[static_cast<std::size_t>(l)] = Polar{10.0 + l, (l * 11.0 - 50.0) * kDeg, -2.5 * kDeg};
+    v.landmarks[static_cast<std::size_t>(l)] =
+        Polar{10.0 + l, (l * 11.0 - 50.0) * kDeg, -2.5 * kDeg};
   SeenPlayer a;
   a.team = "teamRed";
   a.id = 1;
@@ -96,10 +97,12 @@ Perception full_perception() {
   a.parts[static_cast<std::size_t>(BodyPart::kLFoot)] = Polar{16.95, -0.51 * kDeg, 1.32 * kDeg};
   SeenPlayer b = a;
   b.id = 11;
-  b.parts[static_cast<std::size_t>(BodyPart::kRLowerArm)] = Polar{0.19, -34.99 * kDeg, -22.56 * kDeg};
+  b.parts[static_cast<std::size_t>(BodyPart::kRLowerArm)] =
+      Polar{0.19, -34.99 * kDeg, -22.56 * kDeg};
   v.players = {a, b};
   v.players_before_landmarks = 1;
-  v.lines.push_back(SeenLine{Polar{12.11, -40.77 * kDeg, -2.4 * kDeg}, Polar{12.95, 59.99 * kDeg, 0}});
+  v.lines.push_back(
+      SeenLine{Polar{12.11, -40.77 * kDeg, -2.4 * kDeg}, Polar{12.95, 59.99 * kDeg, 0}});
   v.my_pos_m = Vec3{-10.0, 0.5, 0.54};
   v.my_orien_rad = 90.0 * kDeg;
   v.ball_pos_m = Vec3{0.0, 0.0, 0.04};
@@ -205,11 +208,42 @@ TEST(RoundTrip, EveryFieldTwoDecimals) {
 
 TEST(RoundTrip, UnknownPlayModeAndEmptySeeKeepTheirText) {
   Perception p;
-  ASSERT_TRUE(parse_perception("(time (now 1.00))(GS (t 0.00) (pm FancyNewMode) (k left))(See )", p));
+  ASSERT_TRUE(
+      parse_perception("(time (now 1.00))(GS (t 0.00) (pm FancyNewMode) (k left))(See )", p));
   EXPECT_EQ(p.game_state->play_mode, PlayMode::kUnknown);
   EXPECT_EQ(p.game_state->play_mode_name(), "FancyNewMode");
   EXPECT_TRUE(p.has_vision);
-  EXPECT_EQ(write_perception(p), "(time (now 1.00))(GS (sl 0) (sr 0) (t 0.00) (pm FancyNewMode))(See )");
+  EXPECT_EQ(write_perception(p),
+            "(time (now 1.00))(GS (sl 0) (sr 0) (t 0.00) (pm FancyNewMode))(See )");
+}
+
+TEST(RoundTrip, EmptyTeamNames) {
+  // An init without teamname registers the team "" (protocol.md §6.4); the
+  // server then writes "(team )" and a hear without its team label.
+  Perception p;
+  p.has_vision = true;
+  SeenPlayer& player = p.vision.players.emplace_back();
+  player.id = 3;
+  player.parts[static_cast<std::size_t>(BodyPart::kHead)] = Polar{1.0, 0.0, 0.0};
+  p.hear.push_back(Hear{"", 1.5, true, 0.0, "hi"});
+  const std::string text = write_perception(p);
+  EXPECT_EQ(text, "(hear 1.50 self hi)(See (P (team ) (id 3) (head (pol 1.00 0.00 0.00))))");
+  Perception parsed;
+  ASSERT_TRUE(parse_perception(text, parsed));
+  ASSERT_EQ(parsed.vision.players.size(), 1u);
+  EXPECT_EQ(parsed.vision.players[0].team, "");
+  EXPECT_EQ(parsed.vision.players[0].id, 3);
+  ASSERT_EQ(parsed.hear.size(), 1u);
+  EXPECT_EQ(parsed.hear[0].team, "");
+  EXPECT_TRUE(parsed.hear[0].self);
+  EXPECT_EQ(write_perception(parsed), text);
+}
+
+TEST(RoundTrip, OnlyUnknownPredicates) {
+  Perception p;
+  ASSERT_TRUE(parse_perception("(UJ (n x) (ax1 1.00) (ax2 2.00))(Battery 3)", p));
+  EXPECT_EQ(p.unknown_perceptors, 2);
+  EXPECT_EQ(write_perception(p), "");
 }
 
 TEST(RoundTrip, RandomPerceptionsThreeDecimals) {
@@ -220,9 +254,15 @@ TEST(RoundTrip, RandomPerceptionsThreeDecimals) {
   for (int round = 0; round < 300; ++round) {
     Perception p = full_perception();
     for (auto& a : p.joint_angle_rad)
-      if (rng() % 4 == 0) a.reset(); else a = angle(rng) * kDeg;
+      if (rng() % 4 == 0)
+        a.reset();
+      else
+        a = angle(rng) * kDeg;
     for (auto& f : p.foot_pressure)
-      if (rng() % 3 == 0) f.reset(); else f = ForceResistance{Vec3{any(rng), any(rng), any(rng)}, Vec3{any(rng), any(rng), any(rng)}};
+      if (rng() % 3 == 0)
+        f.reset();
+      else
+        f = ForceResistance{Vec3{any(rng), any(rng), any(rng)}, Vec3{any(rng), any(rng), any(rng)}};
     p.gyro_radps = Vec3{angle(rng) * kDeg, angle(rng) * kDeg, angle(rng) * kDeg};
     p.vision.players_before_landmarks = rng() % 3;
     if (p.vision.players_before_landmarks > p.vision.players.size())

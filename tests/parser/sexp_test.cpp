@@ -16,11 +16,19 @@ std::string kinds(std::string_view input) {
   for (;;) {
     const Token tok = t.next();
     switch (tok.kind) {
-      case TokenKind::kOpen: out += '('; break;
-      case TokenKind::kClose: out += ')'; break;
-      case TokenKind::kAtom: out += 'a'; break;
-      case TokenKind::kEnd: return out;
-      case TokenKind::kError: return out + '!';
+      case TokenKind::kOpen:
+        out += '(';
+        break;
+      case TokenKind::kClose:
+        out += ')';
+        break;
+      case TokenKind::kAtom:
+        out += 'a';
+        break;
+      case TokenKind::kEnd:
+        return out;
+      case TokenKind::kError:
+        return out + '!';
     }
   }
 }
@@ -28,10 +36,10 @@ std::string kinds(std::string_view input) {
 TEST(Tokenizer, TokensAndOffsets) {
   Tokenizer t("(HJ (n hj1) (ax -0.000))");
   const std::vector<std::pair<TokenKind, std::string_view>> expected{
-      {TokenKind::kOpen, "("},  {TokenKind::kAtom, "HJ"},     {TokenKind::kOpen, "("},
-      {TokenKind::kAtom, "n"},  {TokenKind::kAtom, "hj1"},    {TokenKind::kClose, ")"},
-      {TokenKind::kOpen, "("},  {TokenKind::kAtom, "ax"},     {TokenKind::kAtom, "-0.000"},
-      {TokenKind::kClose, ")"}, {TokenKind::kClose, ")"},     {TokenKind::kEnd, ""}};
+      {TokenKind::kOpen, "("},  {TokenKind::kAtom, "HJ"},  {TokenKind::kOpen, "("},
+      {TokenKind::kAtom, "n"},  {TokenKind::kAtom, "hj1"}, {TokenKind::kClose, ")"},
+      {TokenKind::kOpen, "("},  {TokenKind::kAtom, "ax"},  {TokenKind::kAtom, "-0.000"},
+      {TokenKind::kClose, ")"}, {TokenKind::kClose, ")"},  {TokenKind::kEnd, ""}};
   std::size_t offsets[] = {0, 1, 4, 5, 7, 10, 12, 13, 16, 22, 23, 24};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const Token tok = t.next();

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rc3d/parser/detail/char_class.hpp"
 #include "rc3d/parser/result.hpp"
 
 namespace rc3d::parser {
@@ -47,7 +48,37 @@ class Tokenizer {
       : input_(input), max_depth_(max_depth) {}
 
   /// The next token.
-  Token next() noexcept;
+  Token next() noexcept {
+    using detail::CharClass;
+    if (error_reason_ != nullptr) return Token{TokenKind::kError, {}, error_offset_};
+    const char* data = input_.data();
+    const std::size_t size = input_.size();
+    while (pos_ < size && detail::char_class(data[pos_]) == CharClass::kSpace) ++pos_;
+    if (pos_ == size) {
+      if (depth_ != 0) return fail(pos_, "unexpected end of input inside a list");
+      return Token{TokenKind::kEnd, {}, pos_};
+    }
+    const std::size_t start = pos_;
+    switch (detail::char_class(data[pos_])) {
+      case CharClass::kOpen:
+        if (depth_ >= max_depth_) return fail(pos_, "lists nested too deeply");
+        ++depth_;
+        ++pos_;
+        return Token{TokenKind::kOpen, std::string_view(data + start, 1), start};
+      case CharClass::kClose:
+        if (depth_ == 0) return fail(pos_, "')' without a matching '('");
+        --depth_;
+        ++pos_;
+        return Token{TokenKind::kClose, std::string_view(data + start, 1), start};
+      case CharClass::kInvalid:
+        return fail(pos_, "invalid byte (control character)");
+      case CharClass::kAtom:
+      case CharClass::kSpace:
+        break;
+    }
+    while (pos_ < size && detail::char_class(data[pos_]) == CharClass::kAtom) ++pos_;
+    return Token{TokenKind::kAtom, std::string_view(data + start, pos_ - start), start};
+  }
 
   /// The next token without consuming it.
   Token peek() noexcept {

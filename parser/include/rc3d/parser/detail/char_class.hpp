@@ -1,5 +1,6 @@
 #pragma once
-// Byte classes shared by the tokenizer and the perception parser (see sexp.hpp).
+// Byte classes of the tokenizer (see sexp.hpp). Internal; in the public tree only
+// so that Tokenizer::next can be inlined.
 
 #include <array>
 #include <cstdint>
