@@ -13,3 +13,7 @@ else()
   target_include_directories(rc3d_sim_world PUBLIC ${PROJECT_SOURCE_DIR}/parser/include)
   target_link_libraries(rc3d_sim_world PUBLIC rc3d_nao_joints)
 endif()
+
+# Benchmark (not a test): simulated seconds per wall second, 1 / 11 / 22 NAOs.
+add_executable(rc3d-sim-bench bench/world_bench.cpp)
+target_link_libraries(rc3d-sim-bench PRIVATE rc3d_sim_world benchmark::benchmark rc3d_flags)
