@@ -338,7 +338,7 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
         if (!beamed && beam_allowed(w.game.play_mode)) {
           (void)writer.beam(start_pose.x_m, start_pose.y_m, start_pose.yaw_rad);
           beamed = true;
-          world.set_heading(start_pose.yaw_rad);
+          world.on_beam(start_pose.yaw_rad);
         }
         if (play_started(w.game)) {
           if (!beamed && !warned_no_beam) {

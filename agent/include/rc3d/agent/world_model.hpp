@@ -78,10 +78,18 @@ class WorldModel {
 
   /// Forget everything; heading `yaw_rad` (e.g. the beam rotation).
   void reset(double yaw_rad = 0.0);
-  /// Reset the heading (after a beam), keep the rest.
+  /// Reset the heading, keep the rest.
   void set_heading(double yaw_rad) {
     filter_.set_yaw(yaw_rad);
     state_.trunk = filter_.output();
+  }
+  /// A beam puts the torso upright at heading `yaw_rad`: restart the orientation
+  /// filter (with its fast start-up gain) and the fall detector.
+  void on_beam(double yaw_rad) {
+    filter_.reset(yaw_rad);
+    fall_.reset();
+    state_.trunk = filter_.output();
+    state_.fall = fall_.output();
   }
 
   const WorldState& state() const { return state_; }

@@ -1,0 +1,547 @@
+"""Scenario runner: simserver-lite (or any server) + rc3d-agent, ground truth, report.
+
+Used by ./run scenario NAME and ./run bench. Standard library + matplotlib
+(Debian's python3-matplotlib, run with /usr/bin/python3).
+"""
+
+import json
+import math
+import os
+import queue
+import re
+import socket
+import struct
+import subprocess
+import sys
+import threading
+import time
+
+FALL_TORSO_Z_M = 0.25  # the referee's "not standing" height (protocol.md §8)
+STAND_TILT_DEG = 15.0
+STAND_SPEED_MPS = 0.05
+
+
+class RunnerError(Exception):
+    """A run that cannot go on, with the reason for the user."""
+
+
+# ----------------------------------------------------------------- processes
+
+
+def tool(build, *parts):
+    path = os.path.join(build, *parts)
+    if not os.access(path, os.X_OK):
+        raise RunnerError(f"{path} is not built (run ./run build)")
+    return path
+
+
+def load_scenario(build, name):
+    """Validated scenario as a dict (rc3d-scenario json); errors are file:line: reason."""
+    exe = tool(build, "scenarios", "rc3d-scenario")
+    proc = subprocess.run([exe, "json", name], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RunnerError(proc.stderr.strip() or f"rc3d-scenario failed on {name}")
+    return json.loads(proc.stdout)
+
+
+def start_server(build, out_dir, seed=1):
+    exe = tool(build, "simserver-lite", "simserver-lite")
+    log = open(os.path.join(out_dir, "server.log"), "w")
+    cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--sync", "--seed", str(seed),
+           "--sync-timeout", "10"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
+    deadline = time.time() + 15
+    while time.time() < deadline:
+        try:
+            line = lines.get(timeout=0.2)
+        except queue.Empty:
+            if proc.poll() is not None:
+                break
+            continue
+        m = re.search(r"agent port (\d+) monitor port (\d+)", line)
+        if m:
+            return proc, int(m.group(1)), int(m.group(2)), " ".join(cmd)
+    proc.kill()
+    raise RunnerError("simserver-lite did not print its ports (see server.log)")
+
+
+# ----------------------------------------------------------------- monitor port
+
+
+def frame(msg):
+    data = msg.encode()
+    return struct.pack(">I", len(data)) + data
+
+
+_NUM = r"(-?[0-9.eE+-]+)"
+
+
+def parse_gt(msg):
+    """One (rc3dGT ...) message (simserver-lite/README.md) -> (t, {(team, unum): dict})."""
+    m = re.match(r"\(rc3dGT \(t " + _NUM + r"\)", msg)
+    if not m:
+        return None
+    t = float(m.group(1))
+    agents = {}
+    for a in re.finditer(r"\(agent \(team (\w+)\) \(unum (\d+)\) \(torso ([^)]*)\) \(com ([^)]*)\)"
+                         r" \(lfoot ([^)]*)\) \(rfoot ([^)]*)\)\)", msg):
+        torso = [float(v) for v in a.group(3).split()]
+        com = [float(v) for v in a.group(4).split()]
+        lf = [float(v) for v in a.group(5).split()]
+        rf = [float(v) for v in a.group(6).split()]
+        agents[(a.group(1).lower(), int(a.group(2)))] = {
+            "torso": torso[:3], "q": torso[3:7], "com": com, "lfoot": lf, "rfoot": rf}
+    return t, agents
+
+
+def quat_rotate(q, v):
+    w, x, y, z = q
+    # R v for the unit quaternion (w, x, y, z)
+    tx = 2 * (y * v[2] - z * v[1])
+    ty = 2 * (z * v[0] - x * v[2])
+    tz = 2 * (x * v[1] - y * v[0])
+    return (v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz),
+            v[2] + w * tz + (x * ty - y * tx))
+
+
+def torso_angles(q):
+    """(yaw, roll, pitch) of the torso from its world quaternion; frames of agent/frames.hpp."""
+    fwd = quat_rotate(q, (0, 1, 0))
+    yaw = math.atan2(fwd[1], fwd[0])
+    # world up in the torso frame = R^T z: rotate by the conjugate
+    up = quat_rotate((q[0], -q[1], -q[2], -q[3]), (0, 0, 1))
+    pitch = math.atan2(-up[1], up[2])
+    roll = math.atan2(-up[0], up[2])
+    return yaw, roll, pitch
+
+
+class Monitor:
+    """Trainer commands out, rc3dGT ground truth in (a reader thread)."""
+
+    def __init__(self, host, port):
+        try:
+            self.sock = socket.create_connection((host, port), timeout=5)
+        except OSError as e:
+            raise RunnerError(f"cannot connect to the monitor port {host}:{port}: {e}")
+        self.sock.settimeout(1.0)
+        self.samples = []  # (t, agent dict) for our robot
+        self.messages = 0
+        self.gt_messages = 0
+        self.lock = threading.Lock()
+        self.stop = False
+        self.key = None
+        self.thread = threading.Thread(target=self._read, daemon=True)
+        self.thread.start()
+
+    def send(self, *commands):
+        self.sock.sendall(b"".join(frame(c) for c in commands))
+
+    def _read(self):
+        buf = b""
+        while not self.stop:
+            try:
+                data = self.sock.recv(1 << 16)
+            except socket.timeout:
+                continue
+            except OSError:
+                return
+            if not data:
+                return
+            buf += data
+            while len(buf) >= 4:
+                n = struct.unpack(">I", buf[:4])[0]
+                if len(buf) < 4 + n:
+                    break
+                msg = buf[4:4 + n].decode(errors="replace")
+                buf = buf[4 + n:]
+                self.messages += 1
+                if msg.startswith("(rc3dGT"):
+                    self.gt_messages += 1
+                    parsed = parse_gt(msg)
+                    if parsed and self.key in parsed[1]:
+                        with self.lock:
+                            self.samples.append((parsed[0], parsed[1][self.key]))
+
+    def latest(self):
+        with self.lock:
+            return self.samples[-1] if self.samples else None
+
+    def close(self):
+        self.stop = True
+        try:
+            self.sock.close()
+        except OSError:
+            pass
+
+
+# ----------------------------------------------------------------- agent log
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = []
+        for line in f:
+            parts = line.strip().split(",")
+            if len(parts) != len(header):
+                continue
+            row = {}
+            for k, v in zip(header, parts):
+                try:
+                    row[k] = float(v)
+                except ValueError:
+                    row[k] = v
+            rows.append(row)
+    return rows
+
+
+# ----------------------------------------------------------------- metrics
+
+
+def unwrap(angles):
+    out, prev, acc = [], None, 0.0
+    for a in angles:
+        if prev is not None:
+            d = a - prev
+            d = (d + math.pi) % (2 * math.pi) - math.pi
+            acc += d
+        else:
+            acc = a
+        out.append(acc)
+        prev = a
+    return out
+
+
+def at_time(track, t):
+    """Sample of track [(t, x, y, yaw_unwrapped)] nearest to t."""
+    best = min(track, key=lambda s: abs(s[0] - t))
+    return best
+
+
+def rms(values):
+    values = [v for v in values if v == v]
+    return math.sqrt(sum(v * v for v in values) / len(values)) if values else None
+
+
+def compute_metrics(scn, track, truth_rows, agent_rows, summary, source):
+    """track: [(t since PlayOn, x, y, yaw unwrapped)] from ground truth or the agent."""
+    m = {"position_source": source}
+    if not track:
+        m["error"] = "no positions recorded"
+        return m
+    t_end = track[-1][0]
+    start = at_time(track, 0.0)
+    end = track[-1]
+    # Path length from samples 0.1 s apart (ignores the step-by-step sway).
+    length, last = 0.0, None
+    for s in track:
+        if s[0] < 0:
+            continue
+        if last is None or s[0] - last[0] >= 0.1:
+            if last is not None:
+                length += math.hypot(s[1] - last[1], s[2] - last[2])
+            last = s
+    m["distance_m"] = round(length, 4)
+    m["displacement_m"] = round(math.hypot(end[1] - start[1], end[2] - start[2]), 4)
+    m["start_xy_m"] = [round(start[1], 4), round(start[2], 4)]
+    m["end_xy_m"] = [round(end[1], 4), round(end[2], 4)]
+    meas = scn["measure"]
+    if "speed" in meas:
+        t0, t1 = meas["speed"]["from_s"], meas["speed"]["to_s"]
+        a, b = at_time(track, t0), at_time(track, t1)
+        dt = b[0] - a[0]
+        if dt > 0:
+            dx, dy = b[1] - a[1], b[2] - a[2]
+            m["speed_mps"] = round(math.hypot(dx, dy) / dt, 4)
+            # Component along the commanded direction, in the robot's start heading.
+            cmd = [e for e in scn["timeline"] if e["t_s"] <= t0][-1]
+            v = math.hypot(cmd["vx_mps"], cmd["vy_mps"])
+            if v > 0:
+                h = start[3]
+                ux = (cmd["vx_mps"] * math.cos(h) - cmd["vy_mps"] * math.sin(h)) / v
+                uy = (cmd["vx_mps"] * math.sin(h) + cmd["vy_mps"] * math.cos(h)) / v
+                m["speed_along_command_mps"] = round((dx * ux + dy * uy) / dt, 4)
+            m["speed_window_s"] = [round(a[0], 3), round(b[0], 3)]
+    if "turn" in meas:
+        n = meas["turn"]["turns"]
+        t0 = meas["turn"]["from_s"]
+        base = at_time(track, t0)
+        done_t = None
+        for s in track:
+            if s[0] >= base[0] and abs(s[3] - base[3]) >= 2 * math.pi * n:
+                done_t = s[0]
+                break
+        if done_t is not None:
+            m["turn_time_s"] = round(done_t - base[0], 3)
+            m["turn_dps"] = round(360.0 * n / (done_t - base[0]), 3)
+            m["turns_completed"] = n
+        else:
+            span = end[0] - base[0]
+            turned = abs(end[3] - base[3])
+            m["turns_completed"] = round(turned / (2 * math.pi), 3)
+            m["turn_dps"] = round(math.degrees(turned) / span, 3) if span > 0 else 0.0
+            m["turn_incomplete"] = True
+    if "return_to_start" in meas:
+        err = math.hypot(end[1] - start[1], end[2] - start[2])
+        m["final_position_error_m"] = round(err, 4)
+        m["final_position_error_max_m"] = meas["return_to_start"]["max_error_m"]
+        m["returned_to_start"] = err <= meas["return_to_start"]["max_error_m"]
+    # Falls: the agent's detector, confirmed by ground truth where there is some.
+    gt_falls = 0
+    if truth_rows:
+        down = False
+        for r in truth_rows:
+            if r["t_s"] < 0:
+                continue
+            if not down and r["torso_z_m"] < FALL_TORSO_Z_M:
+                gt_falls += 1
+                down = True
+            elif down and r["torso_z_m"] > FALL_TORSO_Z_M + 0.05:
+                down = False
+        m["falls_ground_truth"] = gt_falls
+    m["falls_agent"] = summary.get("falls", 0) if summary else None
+    m["falls"] = max(gt_falls, m["falls_agent"] or 0)
+    # Trunk attitude RMS while the scenario ran.
+    run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
+    if run_rows:
+        m["trunk_pitch_rms_deg"] = round(math.degrees(rms([r["pitch_rad"] for r in run_rows])), 3)
+        m["trunk_roll_rms_deg"] = round(math.degrees(rms([r["roll_rad"] for r in run_rows])), 3)
+    if truth_rows:
+        tr = [r for r in truth_rows if r["t_s"] > 0]
+        if tr:
+            m["trunk_pitch_rms_deg_ground_truth"] = round(
+                math.degrees(rms([r["pitch_rad"] for r in tr])), 3)
+            m["trunk_roll_rms_deg_ground_truth"] = round(
+                math.degrees(rms([r["roll_rad"] for r in tr])), 3)
+    if meas.get("stand_at_end") and truth_rows:
+        last = [r for r in truth_rows if r["t_s"] >= t_end - 1.0]
+        if len(last) >= 2:
+            sp = math.hypot(last[-1]["torso_x_m"] - last[0]["torso_x_m"],
+                            last[-1]["torso_y_m"] - last[0]["torso_y_m"]) / max(
+                last[-1]["t_s"] - last[0]["t_s"], 1e-6)
+            tilt = max(math.degrees(math.hypot(r["roll_rad"], r["pitch_rad"])) for r in last)
+            m["stand_at_end"] = {"torso_z_m": round(last[-1]["torso_z_m"], 4),
+                                 "speed_mps": round(sp, 4), "max_tilt_deg": round(tilt, 3),
+                                 "stable": last[-1]["torso_z_m"] > FALL_TORSO_Z_M and
+                                 sp < STAND_SPEED_MPS and tilt < STAND_TILT_DEG}
+    if "min_distance_m" in meas:
+        m["min_distance_m"] = meas["min_distance_m"]
+        m["covered_min_distance"] = m["displacement_m"] >= meas["min_distance_m"]
+    return m
+
+
+# ----------------------------------------------------------------- the run
+
+
+def command_text(scn):
+    parts = []
+    for e in scn["timeline"]:
+        if e["action"] == "go_to_start":
+            parts.append(f"{e['t_s']:g}s: go to start")
+        else:
+            parts.append(f"{e['t_s']:g}s: ({e['vx_mps']:g}, {e['vy_mps']:g}) m/s "
+                         f"{e['omega_dps']:g} deg/s")
+    return "; ".join(parts)
+
+
+def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
+                 seed=1, plots=True):
+    scn = load_scenario(build, name)
+    out_dir = os.path.join(results_root, scn["name"])
+    os.makedirs(out_dir, exist_ok=True)
+    agent_exe = tool(build, "agent", "rc3d-agent")
+    server_proc, server_cmd = None, None
+    if server:
+        host, _, port = server.rpartition(":")
+        if not host or not port.isdigit():
+            raise RunnerError(f"--server {server}: expected HOST:PORT")
+        agent_port = int(port)
+        mon_port = monitor_port or 3200
+    else:
+        host = "127.0.0.1"
+        server_proc, agent_port, mon_port, server_cmd = start_server(build, out_dir, seed)
+    log = lambda s: None if quiet else print(s, flush=True)
+    log(f"==> {scn['name']}: {scn['description']}")
+    monitor = None
+    agent = None
+    wall0 = time.time()
+    try:
+        monitor = Monitor(host, mon_port)
+        monitor.key = ("left", 1)
+        monitor.send("(rc3dGroundTruth on)")
+        agent_csv = os.path.join(out_dir, "agent.csv")
+        summary_path = os.path.join(out_dir, "agent_summary.json")
+        for p in (agent_csv, summary_path):
+            if os.path.exists(p):
+                os.remove(p)
+        agent_cmd = [agent_exe, "--host", host, "--port", str(agent_port), "--sync",
+                     "--team", "rc3d", "--unum", "1", "--type", str(scn["robot_type"]),
+                     "--scenario", scn["source_path"], "--log", agent_csv,
+                     "--summary", summary_path, "--quiet"]
+        agent_err = open(os.path.join(out_dir, "agent.log"), "w")
+        agent = subprocess.Popen(agent_cmd, stdout=agent_err, stderr=subprocess.STDOUT)
+        # Kick off once the agent has beamed: its torso is near the start pose.
+        sx, sy = scn["start"]["x_m"], scn["start"]["y_m"]
+        beamed_at = None
+        kicked = False
+        deadline = time.time() + 30
+        while not kicked:
+            if agent.poll() is not None:
+                break
+            if time.time() > deadline:
+                raise RunnerError("the agent did not appear at its start pose within 30 s")
+            s = monitor.latest()
+            if s and math.hypot(s[1]["torso"][0] - sx, s[1]["torso"][1] - sy) < 0.3:
+                if beamed_at is None:
+                    beamed_at = s[0]
+                elif s[0] - beamed_at >= 1.0:  # settle after the beam
+                    monitor.send("(kickOff Left)", "(playMode PlayOn)")
+                    kicked = True
+            elif server and monitor.gt_messages == 0 and time.time() - wall0 > 3:
+                # A real rcssserver3d: no rc3dGT stream. Kick off after a delay.
+                time.sleep(1.0)
+                monitor.send("(kickOff Left)", "(playMode PlayOn)")
+                kicked = True
+            time.sleep(0.02)
+        last_print = 0
+        timeout = max(120, 20 * scn["duration_s"])
+        while agent.poll() is None:
+            if time.time() - wall0 > timeout:
+                agent.kill()
+                raise RunnerError(f"the agent did not finish within {timeout} s wall time")
+            if time.time() - last_print > 2 and not quiet:
+                last_print = time.time()
+                s = monitor.latest()
+                rows = read_csv_tail(agent_csv)
+                t = rows.get("t_s", 0.0) if rows else 0.0
+                pos = f"torso ({s[1]['torso'][0]:.2f}, {s[1]['torso'][1]:.2f}, " \
+                      f"{s[1]['torso'][2]:.2f})" if s else "no ground truth"
+                print(f"    t {t:5.1f}/{scn['duration_s']:g} s  {pos}", flush=True)
+            time.sleep(0.1)
+        agent_rc = agent.returncode
+        time.sleep(0.2)
+    finally:
+        if agent and agent.poll() is None:
+            agent.kill()
+        if monitor:
+            monitor.close()
+        if server_proc:
+            server_proc.terminate()
+            try:
+                server_proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                server_proc.kill()
+    wall = time.time() - wall0
+    summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
+    agent_rows = read_csv(agent_csv)
+    # PlayOn in server time, from the agent log (t_s = server time - start).
+    run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
+    t_start = run_rows[0]["server_time_s"] - run_rows[0]["t_s"] if run_rows else None
+    truth_rows = []
+    if monitor.samples and t_start is not None:
+        for t, a in monitor.samples:
+            yaw, roll, pitch = torso_angles(a["q"])
+            truth_rows.append({"t_s": t - t_start, "torso_x_m": a["torso"][0],
+                               "torso_y_m": a["torso"][1], "torso_z_m": a["torso"][2],
+                               "yaw_rad": yaw, "roll_rad": roll, "pitch_rad": pitch,
+                               "com_x_m": a["com"][0], "com_y_m": a["com"][1],
+                               "com_z_m": a["com"][2],
+                               "lfoot_x_m": a["lfoot"][0], "lfoot_y_m": a["lfoot"][1],
+                               "lfoot_yaw_rad": a["lfoot"][3], "lfoot_contact": a["lfoot"][4],
+                               "rfoot_x_m": a["rfoot"][0], "rfoot_y_m": a["rfoot"][1],
+                               "rfoot_yaw_rad": a["rfoot"][3], "rfoot_contact": a["rfoot"][4]})
+        # Ground truth stops where the agent's scenario stopped.
+        t_last = run_rows[-1]["t_s"] if run_rows else None
+        truth_rows = [r for r in truth_rows if t_last is None or r["t_s"] <= t_last + 1e-6]
+    if truth_rows:
+        source = "ground truth (simserver-lite rc3dGT stream, torso centre)"
+        yaws = unwrap([r["yaw_rad"] for r in truth_rows])
+        track = [(r["t_s"], r["torso_x_m"], r["torso_y_m"], y) for r, y in zip(truth_rows, yaws)]
+        write_csv(os.path.join(out_dir, "ground_truth.csv"), truth_rows)
+    else:
+        source = ("the agent's own estimate (odometry/IMU heading): the server sent no ground "
+                  "truth stream (a real rcssserver3d); positions are not measured")
+        yaws = unwrap([r["est_yaw_rad"] for r in run_rows])
+        track = [(r["t_s"], r["est_x_m"], r["est_y_m"], y) for r, y in zip(run_rows, yaws)]
+    metrics = compute_metrics(scn, track, truth_rows, agent_rows, summary, source)
+    report = {
+        "scenario": scn["name"],
+        "description": scn["description"],
+        "command": command_text(scn),
+        "timeline": scn["timeline"],
+        "robot_type": scn["robot_type"],
+        "duration_s": round(run_rows[-1]["t_s"], 3) if run_rows else 0.0,
+        "scenario_duration_s": scn["duration_s"],
+        "completed": bool(summary.get("completed")),
+        "agent_exit_code": agent_rc,
+        "agent_error": summary.get("error", "no summary written"),
+        "motion": summary.get("motion"),
+        "think_time_ms": summary.get("think_time_ms"),
+        "malformed_messages": summary.get("malformed_messages"),
+        "server": server or server_cmd,
+        "wall_time_s": round(wall, 2),
+        **metrics,
+    }
+    report["falls"] = metrics.get("falls", summary.get("falls"))
+    with open(os.path.join(out_dir, "report.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    if plots:
+        try:
+            import rc3d_plots
+            report["plots"] = rc3d_plots.scenario_plots(out_dir, scn, truth_rows, agent_rows, build)
+            with open(os.path.join(out_dir, "report.json"), "w") as f:
+                json.dump(report, f, indent=2)
+        except Exception as e:  # plots are a by-product; report why they are missing
+            print(f"    plots failed: {e}", file=sys.stderr)
+    return report
+
+
+def read_csv_tail(path):
+    try:
+        with open(path, "rb") as f:
+            header = f.readline().decode().strip().split(",")
+            f.seek(0, 2)
+            size = f.tell()
+            f.seek(max(0, size - 2048))
+            lines = f.read().decode(errors="replace").strip().split("\n")
+            parts = lines[-1].split(",")
+            if len(parts) != len(header):
+                return None
+            out = {}
+            for k, v in zip(header, parts):
+                try:
+                    out[k] = float(v)
+                except ValueError:
+                    out[k] = v
+            return out
+    except OSError:
+        return None
+
+
+def write_csv(path, rows):
+    if not rows:
+        return
+    keys = list(rows[0].keys())
+    with open(path, "w") as f:
+        f.write(",".join(keys) + "\n")
+        for r in rows:
+            f.write(",".join(f"{r[k]:.6f}" if isinstance(r[k], float) else str(r[k])
+                             for k in keys) + "\n")
+
+
+def print_report(r):
+    def fmt(k, unit=""):
+        return f"{r[k]}{unit}" if k in r and r[k] is not None else "-"
+    think = r.get("think_time_ms") or {}
+    print(f"    {r['scenario']}: completed={r['completed']} falls={r.get('falls')} "
+          f"distance={fmt('distance_m', ' m')} speed={fmt('speed_mps', ' m/s')} "
+          f"turn={fmt('turn_dps', ' deg/s')} "
+          f"final_error={fmt('final_position_error_m', ' m')} "
+          f"think p50/p99/max={think.get('p50', '-')}/{think.get('p99', '-')}/"
+          f"{think.get('max', '-')} ms")
+    if r.get("agent_exit_code") not in (0, None):
+        print(f"    agent exit code {r['agent_exit_code']}: {r.get('agent_error')}")

@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""./run scenario NAME [--server HOST:PORT]: one scenario, results in results/<name>/."""
+
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rc3d_runner  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(prog="./run scenario", description=__doc__)
+    ap.add_argument("names", nargs="+", metavar="NAME", help="bundled scenario name or file")
+    ap.add_argument("--server", help="HOST:PORT agent port of a running server "
+                    "(default: start simserver-lite in sync mode on free ports)")
+    ap.add_argument("--monitor-port", type=int, default=None,
+                    help="monitor port of --server (default 3200)")
+    ap.add_argument("--build", default="build/release", help="build folder")
+    ap.add_argument("--results", default="results", help="results folder")
+    ap.add_argument("--seed", type=int, default=1, help="simserver-lite seed")
+    ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args()
+    failed = 0
+    for name in args.names:
+        try:
+            r = rc3d_runner.run_scenario(name, args.build, args.results, server=args.server,
+                                         monitor_port=args.monitor_port, quiet=args.quiet,
+                                         seed=args.seed, plots=not args.no_plots)
+        except rc3d_runner.RunnerError as e:
+            print(f"run scenario: {e}", file=sys.stderr)
+            failed += 1
+            continue
+        rc3d_runner.print_report(r)
+        print(f"    -> {os.path.join(args.results, r['scenario'], 'report.json')}")
+        if r["agent_exit_code"] != 0 or not r["completed"]:
+            failed += 1
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

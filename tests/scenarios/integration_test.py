@@ -1,0 +1,133 @@
+#!/usr/bin/python3
+"""Integration tests over real sockets: rc3d-agent + simserver-lite (ctest label scenario).
+
+usage: integration_test.py BUILD_DIR CASE
+cases: walk_forward, stop_stands, bad_scenario, unreachable_server, server_dies
+Exit 0 = pass; a failure prints what was expected and what happened.
+"""
+
+import json
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(SOURCE, "scenarios", "runner"))
+import rc3d_runner  # noqa: E402
+
+FILES = os.path.join(HERE, "files")
+
+
+def check(cond, what):
+    if not cond:
+        print(f"FAIL: {what}")
+        sys.exit(1)
+    print(f"ok: {what}")
+
+
+def run(build, name):
+    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
+    r = rc3d_runner.run_scenario(os.path.join(FILES, name), build, out, quiet=True, plots=False)
+    print(json.dumps({k: r.get(k) for k in (
+        "completed", "agent_exit_code", "agent_error", "motion", "falls", "displacement_m",
+        "distance_m", "stand_at_end", "think_time_ms")}, indent=1))
+    return r
+
+
+def walk_forward(build):
+    r = run(build, "walk-forward-5s.yaml")
+    check(r["agent_exit_code"] == 0 and r["completed"], "the agent ran the scenario to its end")
+    check(r["position_source"].startswith("ground truth"), "positions from ground truth")
+    check(r["falls"] == 0, f"no fall (falls = {r['falls']})")
+    check(r["displacement_m"] >= 1.0, f"covered >= 1 m ({r['displacement_m']} m)")
+
+
+def stop_stands(build):
+    r = run(build, "walk-then-stop.yaml")
+    check(r["agent_exit_code"] == 0 and r["completed"], "the agent ran the scenario to its end")
+    check(r["falls"] == 0, f"no fall (falls = {r['falls']})")
+    check(r["displacement_m"] > 0.3, f"it walked before the stop ({r['displacement_m']} m)")
+    s = r.get("stand_at_end") or {}
+    check(s.get("stable") is True, f"stable stand in the last second after the stop ({s})")
+
+
+def agent(build, *args, timeout=30):
+    exe = os.path.join(build, "agent", "rc3d-agent")
+    t0 = time.time()
+    p = subprocess.run([exe, *args], capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stderr, time.time() - t0
+
+
+def bad_scenario(build):
+    path = os.path.join(FILES, "bad-speed.yaml")
+    rc, err, _ = agent(build, "--scenario", path, "--port", "1")
+    print(err.strip())
+    check(rc == 2, f"exit code 2 for a bad scenario file (got {rc})")
+    check(f"{path}:5:" in err, "the message names the file and line 5")
+    check("vx_mps" in err and "outside" in err, "the message gives the reason")
+    rc, err, _ = agent(build, "--scenario", "no-such-scenario")
+    check(rc == 2 and "no such scenario" in err, "an unknown scenario name is a clear error")
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def unreachable_server(build):
+    rc, err, took = agent(build, "--port", str(free_port()), "--scenario", "forward")
+    print(err.strip())
+    check(rc == 1, f"exit code 1 when nothing listens (got {rc})")
+    check("cannot connect" in err, "the message says it cannot connect")
+    # A server that accepts but never answers: the read timeout ends the run.
+    lsock = socket.socket()
+    lsock.bind(("127.0.0.1", 0))
+    lsock.listen(1)
+    port = lsock.getsockname()[1]
+    rc, err, took = agent(build, "--port", str(port), "--scenario", "forward",
+                          "--read-timeout-ms", "500")
+    lsock.close()
+    print(err.strip())
+    check(rc == 1, f"exit code 1 for a silent server (got {rc})")
+    check("no message from the server" in err, "the message says the server went silent")
+    check(took < 10, f"no hang ({took:.1f} s)")
+
+
+def server_dies(build):
+    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
+    proc, aport, mport, _ = rc3d_runner.start_server(build, out)
+    exe = os.path.join(build, "agent", "rc3d-agent")
+    a = subprocess.Popen([exe, "--port", str(aport), "--sync", "--scenario", "forward",
+                          "--read-timeout-ms", "2000"], stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)  # connected, waiting for kick-off (nobody kicks off)
+    proc.kill()
+    proc.wait()
+    try:
+        _, err = a.communicate(timeout=15)
+    except subprocess.TimeoutExpired:
+        a.kill()
+        check(False, "the agent exits when the server dies")
+    print(err.strip())
+    check(a.returncode == 1, f"exit code 1 when the server dies (got {a.returncode})")
+    check("closed" in err or "no message" in err, "the message says the server is gone")
+
+
+CASES = {f.__name__: f for f in (walk_forward, stop_stands, bad_scenario, unreachable_server,
+                                 server_dies)}
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3 or sys.argv[2] not in CASES:
+        print(__doc__)
+        sys.exit(2)
+    try:
+        CASES[sys.argv[2]](sys.argv[1])
+    except rc3d_runner.RunnerError as e:
+        print(f"FAIL: {e}")
+        sys.exit(1)
