@@ -198,6 +198,92 @@ double world_yaw_for_side(TeamSide side) {
   return side == TeamSide::kRight ? kPi : 0.0;
 }
 
+namespace {
+
+bool is_left(BodyId b) {
+  switch (b) {
+    case BodyId::kLUpperArm:
+    case BodyId::kLLowerArm:
+    case BodyId::kLThigh:
+    case BodyId::kLShank:
+    case BodyId::kLFoot:
+    case BodyId::kLToe:
+      return true;
+    default:
+      return false;
+  }
+}
+bool is_arm(BodyId b) {
+  return b == BodyId::kLUpperArm || b == BodyId::kLLowerArm || b == BodyId::kRUpperArm ||
+         b == BodyId::kRLowerArm;
+}
+
+/// Box colliders checked by the referee (nao-model.md §6.4); toes added for type 4.
+constexpr std::array<BodyId, 11> kRefereeBoxes{
+    BodyId::kTorso,     BodyId::kLUpperArm, BodyId::kLLowerArm, BodyId::kRUpperArm,
+    BodyId::kRLowerArm, BodyId::kLThigh,    BodyId::kLShank,    BodyId::kLFoot,
+    BodyId::kRThigh,    BodyId::kRShank,    BodyId::kRFoot};
+
+/// Pairs the referee does not test: thigh–torso, shank–thigh, foot–shank, toe–foot.
+bool excluded_pair(BodyId a, BodyId b) {
+  auto is = [&](BodyId x, BodyId y) { return (a == x && b == y) || (a == y && b == x); };
+  return is(BodyId::kLThigh, BodyId::kTorso) || is(BodyId::kRThigh, BodyId::kTorso) ||
+         is(BodyId::kLShank, BodyId::kLThigh) || is(BodyId::kRShank, BodyId::kRThigh) ||
+         is(BodyId::kLFoot, BodyId::kLShank) || is(BodyId::kRFoot, BodyId::kRShank) ||
+         is(BodyId::kLToe, BodyId::kLFoot) || is(BodyId::kRToe, BodyId::kRFoot);
+}
+
+struct Obb {
+  Vector3d centre;
+  Matrix3d axes;  ///< columns: box axes in the world frame
+  Vector3d half;
+};
+
+/// Separating-axis test: true if the boxes overlap by more than `tolerance` along
+/// each of the 15 candidate axes (degenerate cross products skipped).
+bool overlap_more_than(const Obb& a, const Obb& b, double tolerance) {
+  auto overlap_along = [&](const Vector3d& axis) {
+    double ra = 0, rb = 0;
+    for (int i = 0; i < 3; ++i) {
+      ra += a.half[i] * std::abs(a.axes.col(i).dot(axis));
+      rb += b.half[i] * std::abs(b.axes.col(i).dot(axis));
+    }
+    const double ca = a.centre.dot(axis);
+    const double cb = b.centre.dot(axis);
+    return std::min(ca + ra, cb + rb) - std::max(ca - ra, cb - rb);
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (overlap_along(a.axes.col(i)) <= tolerance) return false;
+    if (overlap_along(b.axes.col(i)) <= tolerance) return false;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const Vector3d c = a.axes.col(i).cross(b.axes.col(j));
+      if (c.norm() < 1e-9) continue;
+      if (overlap_along(c.normalized()) <= tolerance) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+std::vector<JointId> self_collision_joints(BodyId body, nao::RobotType type) {
+  std::vector<JointId> joints;
+  if (body == BodyId::kTorso) return joints;
+  const bool left = is_left(body);
+  if (is_arm(body)) {
+    const JointId first = left ? JointId::kLShoulderPitch : JointId::kRShoulderPitch;
+    for (int i = 0; i < 4; ++i) joints.push_back(nao::joint_at(nao::index(first) + i));
+    return joints;
+  }
+  const JointId first = nao::first_leg_joint(left ? nao::Side::kLeft : nao::Side::kRight);
+  for (int i = 0; i < nao::kLegJointCount; ++i)
+    joints.push_back(nao::joint_at(nao::index(first) + i));
+  if (type == nao::RobotType::kType4)
+    joints.push_back(left ? JointId::kLToePitch : JointId::kRToePitch);
+  return joints;
+}
+
 // ---------------------------------------------------------------------------------
 
 namespace {
@@ -780,6 +866,44 @@ double World::joint_target_velocity(RobotId id, JointId joint) const {
   const Robot& r = impl_->get(id);
   if (!r.model.has(joint)) return 0.0;
   return dJointGetHingeParam(r.joint(joint), dParamVel);
+}
+
+Aabb World::robot_bounds(RobotId id) const {
+  const Robot& r = impl_->get(id);
+  Aabb box;
+  bool first = true;
+  for (dGeomID g : r.geoms) {
+    if (g == nullptr) continue;
+    dReal a[6];
+    dGeomGetAABB(g, a);
+    const Vector3d lo(a[0], a[2], a[4]);
+    const Vector3d hi(a[1], a[3], a[5]);
+    box.min_world_m = first ? lo : Vector3d(box.min_world_m.cwiseMin(lo));
+    box.max_world_m = first ? hi : Vector3d(box.max_world_m.cwiseMax(hi));
+    first = false;
+  }
+  return box;
+}
+
+std::vector<SelfCollision> World::self_collisions(RobotId id, double tolerance_m) const {
+  const Robot& r = impl_->get(id);
+  std::vector<BodyId> boxes(kRefereeBoxes.begin(), kRefereeBoxes.end());
+  if (r.model.has(BodyId::kLToe)) {
+    boxes.push_back(BodyId::kLToe);
+    boxes.push_back(BodyId::kRToe);
+  }
+  auto obb = [&r](BodyId b) {
+    dBodyID body = r.body(b);
+    return Obb{to_eigen(dBodyGetPosition(body)), rotation_of(body), r.model.body(b).size_m / 2};
+  };
+  std::vector<SelfCollision> out;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      if (excluded_pair(boxes[i], boxes[j])) continue;
+      if (overlap_more_than(obb(boxes[i]), obb(boxes[j]), tolerance_m))
+        out.push_back({boxes[i], boxes[j]});
+    }
+  return out;
 }
 
 Pose World::body_pose(RobotId id, BodyId body) const {

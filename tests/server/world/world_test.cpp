@@ -483,3 +483,89 @@ TEST(WorldDeterminism, SameCallsGiveIdenticalResults) {
 
 }  // namespace
 }  // namespace rc3d::sim
+
+namespace rc3d::sim {
+namespace {
+
+TEST(WorldReferee, ZeroPoseHasNoSelfCollisionArmThroughTorsoHas) {
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  const RobotId id = world.add_robot(nao::RobotType::kType0);
+  world.place_robot(id, -3, 0, 0.4, 0);
+  EXPECT_TRUE(world.self_collisions(id).empty());
+  EXPECT_TRUE(world.self_collisions(id, 0.0).empty());  // no two boxes even touch
+  // Right arm hanging down (raj1 -> -89.4 deg), then the elbow flexed inward
+  // (raj4 -> 90 deg): the lower arm lies across the torso box, overlapping it by
+  // about 0.057 x 0.05 x 0.05 m (> 0.04 on every axis).
+  world.set_joint_velocity(id, JointId::kRShoulderPitch, -6.0);
+  world.set_joint_velocity(id, JointId::kRElbowRoll, 6.0);
+  for (int i = 0; i < 13; ++i) world.step();
+  world.set_joint_velocity(id, JointId::kRShoulderPitch, 0.0);
+  for (int i = 0; i < 5; ++i) world.step();
+  ASSERT_NEAR(world.joint_angle(id, JointId::kRShoulderPitch) / kDeg, -89.4, 2.0);
+  ASSERT_GT(world.joint_angle(id, JointId::kRElbowRoll) / kDeg, 80.0);
+  bool lowerarm_torso = false;
+  for (const auto& c : world.self_collisions(id)) {
+    lowerarm_torso =
+        lowerarm_torso || (c.a == nao::BodyId::kTorso && c.b == nao::BodyId::kRLowerArm);
+    EXPECT_FALSE(c.a == nao::BodyId::kTorso && c.b == nao::BodyId::kRThigh);  // excluded pair
+  }
+  EXPECT_TRUE(lowerarm_torso);
+  // The same pose with a tolerance larger than the overlap: no collision.
+  EXPECT_TRUE(world.self_collisions(id, 0.06).empty());
+}
+
+TEST(WorldReferee, FrozenJointListsFollowTheBoxes) {
+  EXPECT_TRUE(self_collision_joints(nao::BodyId::kTorso, nao::RobotType::kType0).empty());
+  const auto arm = self_collision_joints(nao::BodyId::kLLowerArm, nao::RobotType::kType0);
+  ASSERT_EQ(arm.size(), 4u);
+  EXPECT_EQ(arm.front(), JointId::kLShoulderPitch);
+  EXPECT_EQ(arm.back(), JointId::kLElbowRoll);
+  EXPECT_EQ(self_collision_joints(nao::BodyId::kRShank, nao::RobotType::kType0).size(), 6u);
+  const auto leg4 = self_collision_joints(nao::BodyId::kRFoot, nao::RobotType::kType4);
+  ASSERT_EQ(leg4.size(), 7u);
+  EXPECT_EQ(leg4.back(), JointId::kRToePitch);
+}
+
+TEST(WorldReferee, BoundsEncloseTheStandingRobot) {
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  const RobotId id = world.add_robot(nao::RobotType::kType0);
+  world.place_robot(id, -3, 2, 0.385, 0);
+  const Aabb b = world.robot_bounds(id);
+  EXPECT_NEAR(b.min_world_m.z(), 0.0, 1e-6);    // sole
+  EXPECT_NEAR(b.max_world_m.z(), 0.605, 1e-6);  // top of the head
+  // Facing +x: arms reach 0.14 + 0.055 = 0.195 m forward of the torso centre.
+  EXPECT_NEAR(b.max_world_m.x(), -3 + 0.195, 1e-6);
+  EXPECT_LT(b.min_world_m.y(), 2 - 0.1);
+  EXPECT_GT(b.max_world_m.y(), 2 + 0.1);
+}
+
+TEST(WorldVision, GroundTruthInSeeIsInTheTeamFrame) {
+  World world(WorldParams{.vision_noise = true, .seed = 1, .ground_truth_in_see = true});
+  const RobotId left = world.add_robot(nao::RobotType::kType0);
+  const RobotId right = world.add_robot(nao::RobotType::kType0);
+  world.set_robot_identity(left, "L", 1, TeamSide::kLeft);
+  world.set_robot_identity(right, "R", 1, TeamSide::kRight);
+  world.place_robot(left, -4, 1, 0.385, 0);
+  world.place_robot(right, 4, 1, 0.385, kPi);
+  world.place_ball(Eigen::Vector3d(1, 2, 0.042));
+  parser::Perception p;
+  world.perceive(left, true, p);
+  ASSERT_TRUE(p.vision.my_pos_m && p.vision.my_orien_rad && p.vision.ball_pos_m);
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);
+  EXPECT_NEAR(p.vision.my_pos_m->z, 0.54, 1e-9);
+  EXPECT_NEAR(*p.vision.my_orien_rad, 0.0, 1e-9);
+  EXPECT_NEAR(p.vision.ball_pos_m->y, 2, 1e-9);
+  world.perceive(right, true, p);
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);  // own frame: x and y negated
+  EXPECT_NEAR(p.vision.my_pos_m->y, -1, 1e-9);
+  EXPECT_NEAR(std::abs(*p.vision.my_orien_rad), 0.0, 1e-9);  // faces the opponent goal
+  EXPECT_NEAR(p.vision.ball_pos_m->x, -1, 1e-9);
+  // Off by default (the real NAO model disables it).
+  World plain(WorldParams{});
+  const RobotId id = plain.add_robot(nao::RobotType::kType0);
+  plain.perceive(id, true, p);
+  EXPECT_FALSE(p.vision.my_pos_m.has_value());
+}
+
+}  // namespace
+}  // namespace rc3d::sim

@@ -116,6 +116,19 @@ struct BallTruth {
   Eigen::Vector3d v_world_mps = Eigen::Vector3d::Zero();
 };
 
+/// An axis-aligned box in the world frame.
+struct Aabb {
+  Eigen::Vector3d min_world_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_world_m = Eigen::Vector3d::Zero();
+};
+
+/// Two box colliders of one robot that overlap in the referee's sense
+/// (nao-model.md §6.4): by more than the tolerance along every separating axis.
+struct SelfCollision {
+  nao::BodyId a;
+  nao::BodyId b;
+};
+
 /// What set_joint_velocity() did with a command.
 enum class JointCommandResult : std::uint8_t {
   kApplied,         ///< written to the motor as given
@@ -150,6 +163,11 @@ double world_yaw_from_trainer_move(double rot_deg);
 
 /// Heading of the default init place: left team faces +x (0), right team −x (pi).
 double world_yaw_for_side(TeamSide side);
+
+/// Effectors frozen when `body`'s box is in a self-collision (nao-model.md §6.4):
+/// an arm box lists that arm's four joints, a leg box (thigh, shank, foot, toe)
+/// that leg's six (seven with the type-4 toe), the torso none.
+std::vector<nao::JointId> self_collision_joints(nao::BodyId body, nao::RobotType type);
 
 class World {
  public:
@@ -208,6 +226,21 @@ class World {
   double joint_angle(RobotId id, nao::JointId joint) const;
   /// Target velocity currently held by a joint motor, rad/s.
   double joint_target_velocity(RobotId id, nao::JointId joint) const;
+
+  /// Bounding box of all colliders of a robot (union of the ODE geoms' AABBs),
+  /// e.g. for the referee's "touches the opponent half" rule. Precondition:
+  /// has_robot(id).
+  Aabb robot_bounds(RobotId id) const;
+
+  /// The referee's self-collision check (nao-model.md §6.4; not physics): every
+  /// pair of the robot's box colliders (torso, upper/lower arms, thighs, shanks,
+  /// feet, toes) except thigh–torso, shank–thigh, foot–shank and toe–foot of the
+  /// same side, tested with the 15-axis separating-axis test; a pair collides if
+  /// the boxes overlap by more than `tolerance_m` (SelfCollisionsTolerance, 0.04 m)
+  /// along every axis. The game layer freezes the effectors of both boxes
+  /// (self_collision_joints()) while the game is not paused. Precondition:
+  /// has_robot(id).
+  std::vector<SelfCollision> self_collisions(RobotId id, double tolerance_m = 0.04) const;
 
   /// Pose of one body of a robot (for the monitor's scene graph). Precondition:
   /// has_robot(id) and the robot type has that body.
