@@ -101,6 +101,7 @@ struct AgentSession : Connection {
   std::string last_percept;  ///< framed, the last one sent (repeated after kill)
   HearBudget hear_budget;
   std::vector<parser::Hear> hear;
+  Clock::time_point connected_at{};
   Clock::time_point waiting_since{};
   Clock::time_point last_wait_log{};
 };
@@ -248,7 +249,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
             socket.set_option(tcp::no_delay(true), ec);
             auto agent = std::make_shared<AgentSession>(std::move(socket));
             agent->id = self->next_connection_id++;
-            agent->waiting_since = Clock::now();
+            agent->connected_at = Clock::now();
+            agent->waiting_since = agent->connected_at;
             agent->last_wait_log = agent->waiting_since;
             self->agents.emplace(agent->id, agent);
             ++self->counters.agents_connected;
@@ -344,9 +346,12 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
         [self = shared_from_this(), agent](boost::system::error_code ec, std::size_t n) {
           if (!agent->open || self->finished) return;
           if (ec) {
-            self->close_agent(agent->id, ec == asio::error::eof
-                                             ? "disconnected"
-                                             : "connection lost (" + ec.message() + ")");
+            std::string reason =
+                ec == asio::error::eof ? "disconnected" : "connection lost (" + ec.message() + ")";
+            if (const auto partial = agent->decoder.buffered_bytes(); partial > 0)
+              reason +=
+                  "; " + std::to_string(partial) + " bytes of an incomplete message discarded";
+            self->close_agent(agent->id, reason);
             return;
           }
           agent->decoder.feed(std::string_view(agent->read_buffer.data(), n));
@@ -818,7 +823,11 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     for (auto& [id, agent] : agents) {
       if (agent->killed) {
         // Upstream keeps re-sending the last percept verbatim after a kill.
-        if (!agent->last_percept.empty()) send(*agent, agent->last_percept);
+        if (!agent->last_percept.empty()) {
+          send(*agent, agent->last_percept);
+          ++agent->percepts_sent;
+          agent->synced = false;
+        }
         continue;
       }
       if (agent->next_percept.empty()) continue;
@@ -943,12 +952,18 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     for (auto& [id, agent] : agents) {
       bool ready = true;
       if (agent->killed) {
-        ready = true;
+        // Its client still gets the last percept each cycle; wait for its (syn) as
+        // for any agent (it is not in the grace period any more).
+        ready = agent->synced || agent->percepts_sent == 0;
+        any_active = true;
       } else if (!agent->robot) {
         const bool scene_pending = !agent->pending.empty();
         if (!agent->any_frame) {
-          ready = false;
-          any_active = true;
+          // A new connection: wait (briefly) for its first message so that the
+          // cycle of its scene does not depend on timing; a client that connects
+          // and stays silent (a port probe) must not stop the simulation.
+          ready = now - agent->connected_at >= kSyncGraceWait;
+          any_active = !ready;
         } else if (scene_pending) {
           any_active = true;
         }

@@ -24,9 +24,13 @@
 //    (syn)) in reply to the previous percept, at most kSyncGraceWait (100 ms), then
 //    goes on. Upstream does not wait at all, which makes the cycle in which e.g.
 //    `init` lands depend on timing; this keeps sync mode deterministic for agents
-//    that answer every percept, and agents that do not still run.
-//  - A connection that has not sent its first message yet is waited for (so the
-//    cycle in which `scene` is executed does not depend on timing).
+//    that answer every percept (and send `scene` right after connecting), and
+//    agents that do not still run.
+//  - A connection that has not sent its first message yet is waited for, at most
+//    kSyncGraceWait after it connected (so the cycle in which `scene` runs does not
+//    depend on timing, while a silent port probe cannot stop the simulation).
+//  - An agent killed by the trainer keeps getting its last percept and is waited
+//    for like any agent.
 //  - A silent agent: the server keeps waiting (as upstream) and logs once a second;
 //    with --sync-timeout S it closes that agent's connection after S seconds.
 //  - No agent connected (or none with a body / a pending scene): the simulation
