@@ -1,7 +1,8 @@
 // rc3d-sim-bench: simulated seconds per wall second of rc3d::sim::World::step()
 // plus perceive() (vision every third cycle, noise on), with 1 and with 11 NAOs
-// (and 22, a full game). The counter `x_realtime` is simulated time / wall time
-// (UseRealTime: rates are per wall second; the CPU column gives the CPU-bound figure).
+// (and 22, a full game), with one physics thread and with two. The counter `x_realtime` is
+// simulated time / wall time (UseRealTime: rates are per wall second; the CPU column gives the
+// CPU-bound figure).
 //
 // Load: every robot stands on both feet and keeps moving head, arms and knees
 // with sines (a slow squat), so no body falls asleep (auto-disable) and the foot
@@ -43,7 +44,8 @@ void drive(World& world, RobotId id, std::uint64_t cycle) {
 
 void BM_StepAndPerceive(benchmark::State& state) {
   const int robots = static_cast<int>(state.range(0));
-  World world(rc3d::sim::WorldParams{.vision_noise = true, .seed = 1});
+  World world(rc3d::sim::WorldParams{
+      .vision_noise = true, .seed = 1, .physics_threads = static_cast<int>(state.range(1))});
   std::vector<RobotId> ids;
   for (int i = 0; i < robots; ++i) {
     const RobotId id = world.add_robot(rc3d::nao::RobotType::kType0);
@@ -75,10 +77,14 @@ void BM_StepAndPerceive(benchmark::State& state) {
   state.counters["standing_at_end"] = standing;
 }
 
+// Args: robots, physics threads (WorldParams::physics_threads).
 BENCHMARK(BM_StepAndPerceive)
-    ->Arg(1)
-    ->Arg(11)
-    ->Arg(22)
+    ->ArgNames({"naos", "threads"})
+    ->Args({1, 1})
+    ->Args({11, 1})
+    ->Args({11, 2})
+    ->Args({22, 1})
+    ->Args({22, 2})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->UseRealTime();

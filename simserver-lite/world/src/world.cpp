@@ -372,6 +372,8 @@ struct World::Impl {
   std::deque<dJointFeedback> feedback;  // deque: addresses stay valid while growing
   std::vector<SensorContact> sensor_contacts;
   std::vector<Segment> lines = make_field_lines();
+  dThreadingImplementationID threading = nullptr;
+  dThreadingThreadPoolID thread_pool = nullptr;
 
   explicit Impl(WorldParams p);
   ~Impl();
@@ -410,6 +412,18 @@ World::Impl::Impl(WorldParams p) : params(p) {
   space = dSimpleSpaceCreate(nullptr);
   dSpaceSetCleanup(space, 0);
   contacts = dJointGroupCreate(0);
+  if (params.physics_threads > 1) {
+    threading = dThreadingAllocateMultiThreadedImplementation();
+    thread_pool = dThreadingAllocateThreadPool(static_cast<unsigned>(params.physics_threads - 1), 0,
+                                               dAllocateFlagBasicData, nullptr);
+    if (threading != nullptr && thread_pool != nullptr) {
+      dThreadingThreadPoolServeMultiThreadedImplementation(thread_pool, threading);
+      dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                           threading);
+      dWorldSetStepIslandsProcessingMaxThreadCount(world,
+                                                   static_cast<unsigned>(params.physics_threads));
+    }
+  }
 
   dGeomID ground = dCreatePlane(space, 0, 0, 1, 0);
   dGeomSetData(ground, &ground_tag);
@@ -438,6 +452,13 @@ World::Impl::~Impl() {
   for (auto& r : robots) destroy_robot(*r);
   robots.clear();
   dJointGroupDestroy(contacts);
+  if (threading != nullptr) dThreadingImplementationShutdownProcessing(threading);
+  if (thread_pool != nullptr) {
+    dThreadingThreadPoolWaitIdleState(thread_pool);
+    dThreadingFreeThreadPool(thread_pool);
+  }
+  dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+  if (threading != nullptr) dThreadingFreeImplementation(threading);
   for (dGeomID g : static_geoms) dGeomDestroy(g);
   dGeomDestroy(ball_geom);
   dSpaceDestroy(space);

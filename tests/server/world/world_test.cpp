@@ -569,3 +569,37 @@ TEST(WorldVision, GroundTruthInSeeIsInTheTeamFrame) {
 
 }  // namespace
 }  // namespace rc3d::sim
+
+namespace rc3d::sim {
+namespace {
+
+TEST(WorldDeterminism, PhysicsThreadsDoNotChangeResults) {
+  auto run = [](int threads) {
+    World world(WorldParams{.vision_noise = false, .seed = 3, .physics_threads = threads});
+    std::vector<RobotId> ids;
+    for (int i = 0; i < 4; ++i) {
+      ids.push_back(world.add_robot(nao::RobotType::kType0));
+      world.place_robot(ids.back(), -10 + 3.0 * i, 2, 0.4, 0);
+    }
+    std::vector<double> out;
+    for (int c = 0; c < 100; ++c) {
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        world.set_joint_velocity(ids[i], JointId::kLHipPitch,
+                                 std::sin(0.1 * c + static_cast<double>(i)));
+      world.step();
+      for (RobotId id : ids) {
+        const GroundTruth gt = world.ground_truth(id);
+        out.push_back(gt.torso.p_world_m.x());
+        out.push_back(gt.torso.p_world_m.z());
+        out.push_back(world.joint_angle(id, JointId::kLHipPitch));
+      }
+    }
+    return out;
+  };
+  const auto one = run(1);
+  EXPECT_EQ(one, run(2));
+  EXPECT_EQ(one, run(1));
+}
+
+}  // namespace
+}  // namespace rc3d::sim

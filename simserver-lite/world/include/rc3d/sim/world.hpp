@@ -76,6 +76,10 @@ struct WorldParams {
   /// Add the real server's optional ground truth to See: mypos, myorien, ballpos
   /// (protocol.md §5.8, "Optional ground truth"), in the robot's team frame.
   bool ground_truth_in_see = false;
+  /// Threads for dWorldStep's island processing (each robot standing apart is
+  /// its own island). 1 = the caller's thread only (the real server's setup).
+  /// Results do not depend on it: every island is solved on its own.
+  int physics_threads = 1;
 };
 
 /// A rigid pose in the world frame.
