@@ -98,6 +98,11 @@ class Reader {
   }
 
   Token next() { return tokens_.next(); }
+  bool literal(std::string_view text) { return tokens_.consume_literal(text); }
+  std::size_t position() const { return tokens_.offset(); }
+  /// Saves / restores the reading position (for fast paths that may not match).
+  Tokenizer save() const { return tokens_; }
+  void restore(const Tokenizer& saved) { tokens_ = saved; }
 
   bool open(const char* reason = "expected '('") {
     const Token t = tokens_.next();
@@ -176,10 +181,12 @@ class Reader {
 
 /// Reads a whole `(pol d theta phi)` list (degrees on the wire).
 bool read_polar(Reader& r, Polar& polar, bool* nonfinite = nullptr) {
-  std::string_view head;
-  std::size_t offset = 0;
-  if (!r.open("expected '(pol'") || !r.atom(head, offset, "expected 'pol'")) return false;
-  if (!is(head, "pol")) return r.fail(offset, "expected 'pol'");
+  if (!r.literal(" (pol ")) {  // the server's layout in one step, else token by token
+    std::string_view head;
+    std::size_t offset = 0;
+    if (!r.open("expected '(pol'") || !r.atom(head, offset, "expected 'pol'")) return false;
+    if (!is(head, "pol")) return r.fail(offset, "expected 'pol'");
+  }
   double theta_deg = 0.0;
   double phi_deg = 0.0;
   if (!r.number(polar.distance_m, nonfinite) || !r.number(theta_deg, nonfinite) ||
@@ -328,8 +335,34 @@ bool read_name(Reader& r, std::string_view& name, std::size_t& offset) {
   return r.atom(name, offset) && r.close();
 }
 
+void store_hinge(std::string_view name, double angle_deg, Perception& out) {
+  const auto joint = joint_from_hj_name(name);
+  if (!joint) {
+    ++out.unknown_perceptors;
+  } else {
+    out.joint_angle_rad[static_cast<std::size_t>(nao::index(*joint))] = angle_deg * kDegToRad;
+  }
+}
+
 /// `(HJ (n name) (ax deg))`
 bool read_hinge(Reader& r, std::size_t start, Perception& out) {
+  {
+    // Fast path: the server's exact layout, ` (n <name>) (ax <deg>))`.
+    const Tokenizer saved = r.save();
+    if (r.literal(" (n ")) {
+      const Token name = r.next();
+      if (name.kind == TokenKind::kAtom && r.literal(") (ax ")) {
+        const Token angle = r.next();
+        if (angle.kind == TokenKind::kAtom && r.literal("))")) {
+          if (const auto deg = parse_finite_number(angle.text)) {
+            store_hinge(name.text, *deg, out);
+            return true;
+          }
+        }
+      }
+    }
+    r.restore(saved);  // anything else: the general reader below gives the error
+  }
   std::string_view name;
   std::size_t name_offset = 0;
   double angle_deg = 0.0;
@@ -344,12 +377,7 @@ bool read_hinge(Reader& r, std::size_t start, Perception& out) {
       case Reader::Item::kEnd: {
         if (!have_name) return r.fail(start, "HJ without 'n'");
         if (!have_angle) return r.fail(start, "HJ without 'ax'");
-        const auto joint = joint_from_hj_name(name);
-        if (!joint) {
-          ++out.unknown_perceptors;
-        } else {
-          out.joint_angle_rad[static_cast<std::size_t>(nao::index(*joint))] = angle_deg * kDegToRad;
-        }
+        store_hinge(name, angle_deg, out);
         return true;
       }
       case Reader::Item::kList:
@@ -517,12 +545,18 @@ bool read_line(Reader& r, std::size_t start, Perception& out) {
   bool nonfinite = false;
   int polars = 0;
   for (;;) {
-    const Token t = r.next();
-    if (t.kind == TokenKind::kClose) break;
-    if (t.kind != TokenKind::kOpen) return r.fail_token(t, "expected '(' or ')'");
     std::string_view head;
     std::size_t offset = 0;
-    if (!r.atom(head, offset)) return false;
+    const std::size_t before = r.position();
+    if (r.literal(" (pol ")) {  // the server's layout
+      head = "pol";
+      offset = before + 2;
+    } else {
+      const Token t = r.next();
+      if (t.kind == TokenKind::kClose) break;
+      if (t.kind != TokenKind::kOpen) return r.fail_token(t, "expected '(' or ')'");
+      if (!r.atom(head, offset)) return false;
+    }
     if (is(head, "pol")) {
       if (polars == 2) return r.fail(offset, "line with more than two end points");
       Polar& polar = polars == 0 ? line.begin : line.end;

@@ -239,6 +239,29 @@ TEST(RoundTrip, EmptyTeamNames) {
   EXPECT_EQ(write_perception(parsed), text);
 }
 
+TEST(ParsePerception, AnySpacingAndFieldOrderGiveTheSameValues) {
+  // The server's exact layout takes a fast path; every other layout must read the same.
+  const char* variants[] = {"(HJ (n llj3) (ax -12.50))",        "(HJ(n llj3)(ax -12.50))",
+                            "( HJ  (n  llj3 )\t(ax -12.50 ) )", "(HJ (ax -12.50) (n llj3))",
+                            "(HJ (n llj3) (ax -12.50) (rt 1))", "(HJ (n llj3) (ax -1.25e1))",
+                            "\n(HJ (n llj3) (ax -12.5))\n"};
+  for (const char* v : variants) {
+    Perception p;
+    const Status s = parse_perception(v, p);
+    ASSERT_TRUE(s) << v << ": " << s.error().reason;
+    ASSERT_TRUE(p.joint(JointId::kLHipPitch)) << v;
+    EXPECT_NEAR(*p.joint(JointId::kLHipPitch), -12.5 * kDeg, 1e-15) << v;
+    EXPECT_EQ(p.joint_count(), 1) << v;
+  }
+  Perception p;
+  ASSERT_TRUE(parse_perception("(HJ (n llj8) (ax 1.00))(HJ (n xx) (ax 1.00))", p));
+  EXPECT_EQ(p.joint_count(), 0);
+  EXPECT_EQ(p.unknown_perceptors, 2);  // not NAO joints: skipped and counted
+  EXPECT_FALSE(parse_perception("(HJ (n llj3) (ax 1.00)x)", p));
+  EXPECT_FALSE(parse_perception("(HJ (n llj3) (axe 1.00))", p));  // no 'ax'
+  EXPECT_FALSE(parse_perception("(HJ (n llj3) (ax nan))", p));
+}
+
 TEST(RoundTrip, OnlyUnknownPredicates) {
   Perception p;
   ASSERT_TRUE(parse_perception("(UJ (n x) (ax1 1.00) (ax2 2.00))(Battery 3)", p));

@@ -124,6 +124,25 @@ TEST(Tokenizer, SkipToDepth) {
   EXPECT_EQ(bad.error_offset(), 5u);
 }
 
+TEST(Tokenizer, ConsumeLiteral) {
+  Tokenizer t("(ax 1.5) (axe 2)");
+  EXPECT_FALSE(t.consume_literal("(ay"));
+  EXPECT_TRUE(t.consume_literal("(ax "));
+  EXPECT_EQ(t.depth(), 1u);
+  EXPECT_EQ(t.next().text, "1.5");
+  EXPECT_TRUE(t.consume_literal(") "));
+  EXPECT_EQ(t.depth(), 0u);
+  EXPECT_FALSE(t.consume_literal("(ax"));  // would split the atom "axe"
+  EXPECT_EQ(t.offset(), 9u);               // nothing consumed
+  EXPECT_TRUE(t.consume_literal("(axe"));
+  EXPECT_FALSE(t.consume_literal(" 2))"));    // one ')' too many for the depth
+  EXPECT_FALSE(t.consume_literal(" 2)xyz"));  // longer than the input
+  EXPECT_TRUE(t.consume_literal(" 2)"));
+  EXPECT_EQ(t.next().kind, TokenKind::kEnd);
+  Tokenizer shallow("((", 1);
+  EXPECT_FALSE(shallow.consume_literal("(("));  // deeper than max_depth
+}
+
 TEST(SexpTree, FlatTreeOfAMonitorCommand) {
   SexpTree tree;
   const std::string input = "(ball (pos 1 2 0.042) (vel 0 0 0)) (dropBall)";

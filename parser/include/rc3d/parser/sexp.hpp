@@ -88,6 +88,37 @@ class Tokenizer {
     return token;
   }
 
+  /// If the unread input starts with exactly `literal`, consumes it and returns
+  /// true; otherwise changes nothing and returns false. Parentheses in `literal`
+  /// count towards depth(). A literal that would end inside an atom does not
+  /// match. Lets a parser take the server's exact layout in one step and fall
+  /// back to tokens when the input is spaced differently.
+  bool consume_literal(std::string_view literal) noexcept {
+    if (error_reason_ != nullptr || input_.size() - pos_ < literal.size() ||
+        input_.compare(pos_, literal.size(), literal) != 0)
+      return false;
+    const std::size_t end = pos_ + literal.size();
+    if (!literal.empty() && end < input_.size() &&
+        detail::char_class(literal.back()) == detail::CharClass::kAtom &&
+        detail::char_class(input_[end]) == detail::CharClass::kAtom)
+      return false;
+    std::size_t depth = depth_;
+    for (const char c : literal) {
+      if (c == '(') {
+        if (depth >= max_depth_) return false;
+        ++depth;
+      } else if (c == ')') {
+        if (depth == 0) return false;
+        --depth;
+      } else if (detail::char_class(c) == detail::CharClass::kInvalid) {
+        return false;
+      }
+    }
+    depth_ = depth;
+    pos_ = end;
+    return true;
+  }
+
   /// Consumes tokens up to and including the ')' that brings the depth back to
   /// `depth` (call it with the depth outside the list to skip). False on error.
   bool skip_to_depth(std::size_t depth) noexcept;
