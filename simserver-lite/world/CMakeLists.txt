@@ -3,16 +3,8 @@
 add_library(rc3d_sim_world src/world.cpp)
 target_include_directories(rc3d_sim_world PUBLIC include)
 target_link_libraries(rc3d_sim_world
-  PUBLIC rc3d_nao Eigen3::Eigen
+  PUBLIC rc3d_nao rc3d_parser Eigen3::Eigen
   PRIVATE PkgConfig::ODE rc3d_flags)
-if(TARGET rc3d_parser)
-  target_link_libraries(rc3d_sim_world PUBLIC rc3d_parser)
-else()
-  # The parser library is being written: until its target exists, use its
-  # header-only types (Perception) directly.
-  target_include_directories(rc3d_sim_world PUBLIC ${PROJECT_SOURCE_DIR}/parser/include)
-  target_link_libraries(rc3d_sim_world PUBLIC rc3d_nao_joints)
-endif()
 
 # Benchmark (not a test): simulated seconds per wall second, 1 / 11 / 22 NAOs.
 add_executable(rc3d-sim-bench bench/world_bench.cpp)

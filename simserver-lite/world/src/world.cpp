@@ -949,6 +949,9 @@ BallTruth World::ball() const {
 
 void World::step() {
   Impl& w = *impl_;
+  // ODE's collision code needs per-thread data; the World may be stepped from a
+  // thread other than the one that built it (a no-op once allocated).
+  dAllocateODEDataForThread(dAllocateMaskAll);
   w.pre_physics();
   dSpaceCollide(w.space, &w, &Impl::near_callback);
   dWorldStep(w.world, kStep_s);

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 namespace rc3d::sim {
@@ -599,6 +600,26 @@ TEST(WorldDeterminism, PhysicsThreadsDoNotChangeResults) {
   const auto one = run(1);
   EXPECT_EQ(one, run(2));
   EXPECT_EQ(one, run(1));
+}
+
+}  // namespace
+}  // namespace rc3d::sim
+
+
+namespace rc3d::sim {
+namespace {
+
+TEST(WorldThreads, AWorldBuiltInOneThreadStepsInAnother) {
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  const RobotId id = world.add_robot(nao::RobotType::kType0);
+  world.place_robot(id, -3, 0, 0.4, 0);
+  std::thread t([&] {
+    for (int i = 0; i < 30; ++i) world.step();
+  });
+  t.join();
+  parser::Perception p;
+  world.perceive(id, false, p);
+  EXPECT_TRUE(p.frp(parser::FootSensor::kLeftFoot).has_value());  // collision ran
 }
 
 }  // namespace

@@ -32,7 +32,8 @@
 //   4. perceive() for every robot -> the percepts to send next cycle.
 //
 // Deterministic: the same calls with the same WorldParams::seed give bit-identical
-// results (one ODE world per World, no global random state is used).
+// results (one ODE world per World, no global random state is used). Not thread
+// safe: use one World from one thread at a time.
 
 #include "rc3d/nao/joints.hpp"
 #include "rc3d/nao/model.hpp"
