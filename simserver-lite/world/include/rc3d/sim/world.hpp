@@ -26,10 +26,15 @@
 //      (immediate, last wins); place_robot()/translate_robot()/place_ball() for
 //      init, beam and trainer commands (the real server applies init/beam in the
 //      pre-physics update of the same cycle, i.e. before the next step() — so
-//      calling them any time before step() is equivalent).
+//      calling them any time before step() is equivalent; pass
+//      PlacementTiming::kAfterAccelerometerSample for beam).
 //   2. send the percepts made at the end of the previous cycle.
 //   3. step(): drag, accelerometer sample, collision, one dWorldStep(0.02).
 //   4. perceive() for every robot -> the percepts to send next cycle.
+// Timing seen in the real server's captures (simserver-lite/FIDELITY.md): the
+// robot is built by `scene` one cycle before its first percept, i.e. the first
+// percept sent is the one made after the robot's second step(); a command read
+// after percept k is applied before the step that makes percept k+2.
 //
 // Deterministic: the same calls with the same WorldParams::seed give bit-identical
 // results (one ODE world per World, no global random state is used). Not thread
