@@ -605,7 +605,6 @@ TEST(WorldDeterminism, PhysicsThreadsDoNotChangeResults) {
 }  // namespace
 }  // namespace rc3d::sim
 
-
 namespace rc3d::sim {
 namespace {
 
@@ -621,6 +620,38 @@ TEST(WorldThreads, AWorldBuiltInOneThreadStepsInAnother) {
   world.perceive(id, false, p);
   EXPECT_TRUE(p.frp(parser::FootSensor::kLeftFoot).has_value());  // collision ran
 }
+
+}  // namespace
+}  // namespace rc3d::sim
+
+namespace rc3d::sim {
+namespace {
+
+class WorldEveryType : public ::testing::TestWithParam<int> {};
+
+TEST_P(WorldEveryType, StandsAfterInitPlacementWithItsWeightOnTheSoles) {
+  const auto type = static_cast<nao::RobotType>(GetParam());
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  const RobotId id = world.add_robot(type);
+  for (int i = 0; i < 3; ++i) world.step();
+  // init places every type at z = 0.4: types 1 and 3 start with the soles below
+  // the ground (nao-model.md §5.3) and are pushed out by the contacts.
+  world.place_robot(id, -3, 0, nao::Placement::kAgentRadius_m, 0);
+  for (int i = 0; i < 100; ++i) world.step();
+  parser::Perception p;
+  world.perceive(id, false, p);
+  EXPECT_EQ(p.joint_count(), nao::joint_count(type));
+  const GroundTruth gt = world.ground_truth(id);
+  EXPECT_NEAR(gt.torso.p_world_m.z(), world.robot_model(id).standing_torso_height_m, 0.003);
+  double fz = 0;
+  for (const auto& f : p.foot_pressure)
+    if (f) fz += f->force_n.z;
+  EXPECT_NEAR(fz, nao::kTotalMass_kg * 9.81, 0.02 * nao::kTotalMass_kg * 9.81);
+  EXPECT_EQ(p.frp(FootSensor::kLeftToe).has_value(), type == nao::RobotType::kType4);
+  EXPECT_NEAR(p.acc_mps2->z, 9.81, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Types, WorldEveryType, ::testing::Range(0, nao::kRobotTypeCount));
 
 }  // namespace
 }  // namespace rc3d::sim
