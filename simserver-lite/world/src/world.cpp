@@ -592,9 +592,9 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
 }
 
 void World::Impl::pre_physics() {
-  // Drag (nao-model.md §5.5) on every awake body.
+  // Drag (nao-model.md §5.5) on every body, asleep or not, as SimSpark's
+  // DragController does.
   auto drag = [](dBodyID b, double k_lin, double k_ang) {
-    if (!dBodyIsEnabled(b)) return;
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* w = dBodyGetAngularVel(b);
     dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
