@@ -216,7 +216,8 @@ struct Perception {
   Vision vision;                          ///< valid when has_vision
   std::optional<AgentState> agent_state;  ///< `AgentState`
   /// Predicates skipped because their name is unknown (UJ included), plus
-  /// HJ/FRP entries whose name is not a NAO joint / foot sensor.
+  /// HJ/FRP entries whose name is not a NAO joint / foot sensor, plus See
+  /// entries that are not a landmark, P, L, mypos, myorien or ballpos.
   int unknown_perceptors = 0;
 
   std::optional<double> joint(nao::JointId id) const noexcept {
