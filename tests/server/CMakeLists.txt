@@ -9,3 +9,10 @@ rc3d_add_gtest(sim_server_protocol_test
   SOURCES server_protocol_test.cpp
   LIBS rc3d_sim_server
   LABELS protocol)
+rc3d_add_gtest(sim_server_executable_test
+  SOURCES executable_test.cpp
+  LIBS rc3d_sim_server
+  LABELS protocol)
+target_compile_definitions(sim_server_executable_test PRIVATE
+  SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>")
+add_dependencies(sim_server_executable_test simserver-lite)

@@ -480,6 +480,49 @@ TEST(ServerMonitor, AgentMoveBallPosAndGroundTruthAgreeWithTheWorld) {
   EXPECT_NEAR(with_vision.vision.ball_pos_m->y, gt->ball[1], 0.02);
 }
 
+TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
+  ServerThread server(sync_options());  // noise off: exact beam targets
+  ASSERT_TRUE(server.ok());
+  Monitor monitor(server.monitor_port());
+  monitor.client.send("(rc3dGroundTruth on)");
+  Agent left(server.agent_port());
+  Agent right(server.agent_port());
+  ASSERT_TRUE(left.start());
+  ASSERT_TRUE(right.start());
+  auto step = [&](std::string_view l, std::string_view r) {
+    ASSERT_FALSE(left.next().empty());
+    left.reply(l);
+    ASSERT_FALSE(right.next().empty());
+    right.reply(r);
+  };
+  step("(init (unum 1)(teamname L))", "(init (unum 1)(teamname R))");
+  for (int k = 0; k < 3; ++k) step("", "");
+  // Left beams into its own half; right beams to own-frame (-0.1, 3): world (0.1, -3),
+  // its box reaches over the centre line: moved to own x = -2.5, i.e. world x = 2.5.
+  step("(beam -4 1 0)", "(beam -0.1 3 0)");
+  for (int k = 0; k < 6; ++k) step("", "");
+  monitor.drain();
+  std::optional<GtMessage> gt;
+  for (auto it = monitor.received.rbegin(); it != monitor.received.rend() && !gt; ++it)
+    gt = parse_gt(*it);
+  ASSERT_TRUE(gt);
+  ASSERT_EQ(gt->agents.size(), 2u);
+  EXPECT_NEAR(gt->agents[0].x, -4.0, 0.05);
+  EXPECT_NEAR(gt->agents[0].y, 1.0, 0.05);
+  EXPECT_NEAR(gt->agents[1].x, 2.5, 0.05);
+  EXPECT_NEAR(gt->agents[1].y, -3.0, 0.05);
+  // The right robot faces -x (rot 0 = towards the opponent goal).
+  const Eigen::Quaterniond q(gt->agents[1].qw, gt->agents[1].qx, gt->agents[1].qy,
+                             gt->agents[1].qz);
+  EXPECT_LT((q * Eigen::Vector3d::UnitY()).x(), -0.95);
+  // After kick-off beam is ignored (logged).
+  monitor.client.send("(kickOff Left)");
+  std::this_thread::sleep_for(50ms);
+  for (int k = 0; k < 3; ++k) step("", "");
+  step("(beam -8 0 0)", "");
+  EXPECT_TRUE(server.find_log({"beam ignored", "KickOff_Left"}));
+}
+
 TEST(ServerMonitor, KillRemovesTheRobotAndRepeatsTheLastPercept) {
   ServerThread server(sync_options());
   ASSERT_TRUE(server.ok());

@@ -101,6 +101,9 @@ struct AgentSession : Connection {
   std::string last_percept;  ///< framed, the last one sent (repeated after kill)
   HearBudget hear_budget;
   std::vector<parser::Hear> hear;
+  /// Self-collision rule (nao-model.md §6.4), simulated time per joint, s.
+  std::array<double, nao::kJointCount> frozen_until_s{};
+  std::array<double, nao::kJointCount> refreeze_allowed_at_s{};
   Clock::time_point connected_at{};
   Clock::time_point waiting_since{};
   Clock::time_point last_wait_log{};
@@ -512,7 +515,10 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void execute(AgentSession& agent, parser::command::Hinge& hinge) {
     if (!agent.robot) return warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
-    const auto r = world.set_joint_velocity(*agent.robot, hinge.joint, hinge.velocity_radps);
+    const bool frozen =
+        world.time_s() < agent.frozen_until_s[static_cast<std::size_t>(nao::index(hinge.joint))];
+    const auto r =
+        world.set_joint_velocity(*agent.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
     if (r == JointCommandResult::kNoSuchJoint)
       warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
   }
@@ -849,6 +855,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     const bool touched = (ball.v_world_mps - last_ball_velocity).norm() > kTouchDeltaV_mps;
     last_ball_velocity = ball.v_world_mps;
     const auto control = game.update(kStep_s, ball.p_world_m, touched);
+    check_self_collisions();
     if (control.place_ball_m) {
       world.place_ball(*control.place_ball_m);
       last_ball_velocity.setZero();
@@ -909,22 +916,45 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     agent.synced = false;
   }
 
-  /// §6.2 BeforeKickOff rule: a robot reaching into the opponent half is moved to
-  /// x = -2.5 (own frame), y kept. The robot's extent is approximated by its torso
-  /// and feet centres plus 0.1 m (the World has no bounding-box query).
+  /// §6.2 BeforeKickOff rule: a robot whose bounding box reaches into the
+  /// opponent half is moved to x = -2.5 (own frame), y kept.
   void clear_opponent_half() {
     for (auto& [id, agent] : agents) {
       if (!agent->robot || agent->team == Team::kNone) continue;
+      const auto box = world.robot_bounds(*agent->robot);
+      const bool over =
+          agent->team == Team::kRight ? box.min_world_m.x() < 0.0 : box.max_world_m.x() > 0.0;
+      if (!over) continue;
       const auto t = world.ground_truth(*agent->robot);
-      const double sign = agent->team == Team::kRight ? -1.0 : 1.0;  // own frame x = sign·x
-      const double reach =
-          std::max({sign * t.torso.p_world_m.x(), sign * t.left_foot.pose.p_world_m.x(),
-                    sign * t.right_foot.pose.p_world_m.x()}) +
-          0.1;
-      if (reach <= 0.0) continue;
-      const double shift = sign * -RefereeRules::kFreeKickMoveDist_m - t.torso.p_world_m.x();
-      world.translate_robot(*agent->robot, t.torso.p_world_m.x() + shift, t.torso.p_world_m.y(),
-                            t.torso.p_world_m.z());
+      const double x = agent->team == Team::kRight ? RefereeRules::kFreeKickMoveDist_m
+                                                   : -RefereeRules::kFreeKickMoveDist_m;
+      world.translate_robot(*agent->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z());
+    }
+  }
+
+  /// nao-model.md §6.4: two of a robot's boxes overlapping by more than 0.04 m
+  /// freeze the effectors of both for 1 s (velocity 0, commands replaced by 0);
+  /// a frozen effector cannot be frozen again for a further 2 s. Checked while the
+  /// game clock runs (not in BeforeKickOff / GameOver). The foul it also counts
+  /// upstream is not reported.
+  void check_self_collisions() {
+    const PlayMode mode = game.play_mode();
+    if (mode == PlayMode::kBeforeKickOff || mode == PlayMode::kGameOver) return;
+    const double now = world.time_s();
+    for (auto& [id, agent] : agents) {
+      if (!agent->robot) continue;
+      for (const auto& hit : world.self_collisions(*agent->robot)) {
+        for (const auto body : {hit.a, hit.b}) {
+          for (const auto joint : self_collision_joints(body, agent->type)) {
+            const auto j = static_cast<std::size_t>(nao::index(joint));
+            if (now < agent->refreeze_allowed_at_s[j]) continue;
+            agent->frozen_until_s[j] = now + RefereeRules::kSelfCollisionFrozenTime_s;
+            agent->refreeze_allowed_at_s[j] =
+                agent->frozen_until_s[j] + RefereeRules::kSelfCollisionThawTime_s;
+            (void)world.set_joint_velocity(*agent->robot, joint, 0.0);
+          }
+        }
+      }
     }
   }
 

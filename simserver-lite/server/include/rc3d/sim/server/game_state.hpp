@@ -39,6 +39,8 @@ struct RefereeRules {
   static constexpr double kHalfTime_s = 300.0;
   static constexpr double kGoalPauseTime_s = 3.0;
   static constexpr double kDropBallTime_s = 15.0;
+  static constexpr double kSelfCollisionFrozenTime_s = 1.0;  ///< SelfCollisionJointFrozenTime
+  static constexpr double kSelfCollisionThawTime_s = 2.0;    ///< SelfCollisionJointThawTime
   static constexpr int kMaxPlayers = 11;
   static constexpr int kMaxRobotTypeCount = 7;
   static constexpr int kMaxSumTwoRobotTypes = 9;
