@@ -1,5 +1,7 @@
 #include "rc3d/sim/world.hpp"
 
+#include "rc3d/sim/contact.hpp"
+
 #include "rc3d/nao/world.hpp"
 #include "rc3d/parser/perception.hpp"
 
@@ -57,39 +59,28 @@ Matrix3d rot_z(double angle_rad) {
   return Eigen::AngleAxisd(angle_rad, Vector3d::UnitZ()).toRotationMatrix();
 }
 
-/// Pair parameters from two surfaces, nao-model.md §6.3: mean if both enable a
-/// parameter, the one value if one does, off otherwise; mu = mu1/2 + mu2/2.
-dSurfaceParameters mix_surfaces(const nao::SurfaceSpec& a, const nao::SurfaceSpec& b) {
+/// ODE contact parameters of a mixed pair surface.
+dSurfaceParameters to_ode(const nao::SurfaceSpec& m) {
   dSurfaceParameters s{};
   s.mode = 0;
-  s.mu = std::isinf(a.mu) || std::isinf(b.mu) ? dInfinity : a.mu * 0.5 + b.mu * 0.5;
-  auto mix = [](bool on_a, double va, bool on_b, double vb, bool& on) {
-    on = on_a || on_b;
-    if (on_a && on_b) return (va + vb) / 2;
-    return on_a ? va : vb;
-  };
-  bool on = false;
-  double v = mix(a.bounce, a.bounce_value, b.bounce, b.bounce_value, on);
-  if (on) {
+  s.mu = std::isinf(m.mu) ? dInfinity : m.mu;
+  if (m.bounce) {
     s.mode |= dContactBounce;
-    s.bounce = v;
-    s.bounce_vel = mix(a.bounce, a.bounce_min_vel_mps, b.bounce, b.bounce_min_vel_mps, on);
+    s.bounce = m.bounce_value;
+    s.bounce_vel = m.bounce_min_vel_mps;
   }
-  v = mix(a.soft_erp, a.soft_erp_value, b.soft_erp, b.soft_erp_value, on);
-  if (on) {
+  if (m.soft_erp) {
     s.mode |= dContactSoftERP;
-    s.soft_erp = v;
+    s.soft_erp = m.soft_erp_value;
   }
-  v = mix(a.soft_cfm, a.soft_cfm_value, b.soft_cfm, b.soft_cfm_value, on);
-  if (on) {
+  if (m.soft_cfm) {
     s.mode |= dContactSoftCFM;
-    s.soft_cfm = v;
+    s.soft_cfm = m.soft_cfm_value;
   }
-  v = mix(a.slip, a.slip_value, b.slip, b.slip_value, on);
-  if (on) {
+  if (m.slip) {
     s.mode |= dContactSlip1 | dContactSlip2;
-    s.slip1 = v;
-    s.slip2 = v;
+    s.slip1 = m.slip_value;
+    s.slip2 = m.slip_value;
   }
   return s;
 }
@@ -186,6 +177,29 @@ bool clip_half_space(const Vector3d& n, Vector3d& a, Vector3d& b) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------
+
+nao::SurfaceSpec mix_surfaces(const nao::SurfaceSpec& a, const nao::SurfaceSpec& b) {
+  auto mix = [](bool on_a, double va, bool on_b, double vb) {
+    if (on_a && on_b) return (va + vb) / 2;
+    return on_a ? va : vb;
+  };
+  nao::SurfaceSpec m;
+  m.bounce = a.bounce || b.bounce;
+  m.bounce_value = m.bounce ? mix(a.bounce, a.bounce_value, b.bounce, b.bounce_value) : 0;
+  m.bounce_min_vel_mps =
+      m.bounce ? mix(a.bounce, a.bounce_min_vel_mps, b.bounce, b.bounce_min_vel_mps) : 0;
+  m.soft_erp = a.soft_erp || b.soft_erp;
+  m.soft_erp_value =
+      m.soft_erp ? mix(a.soft_erp, a.soft_erp_value, b.soft_erp, b.soft_erp_value) : 0;
+  m.soft_cfm = a.soft_cfm || b.soft_cfm;
+  m.soft_cfm_value =
+      m.soft_cfm ? mix(a.soft_cfm, a.soft_cfm_value, b.soft_cfm, b.soft_cfm_value) : 0;
+  m.slip = a.slip || b.slip;
+  m.slip_value = m.slip ? mix(a.slip, a.slip_value, b.slip, b.slip_value) : 0;
+  // mu1/2 + mu2/2 as SimSpark writes it; ∞ stays ∞ (ODE dInfinity).
+  m.mu = a.mu * 0.5 + b.mu * 0.5;
+  return m;
+}
 
 double world_yaw_from_beam(double rot_deg, TeamSide side) {
   const double yaw = rot_deg * kDegToRad;
@@ -573,7 +587,7 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
   std::array<dContactGeom, nao::WorldSettings::kMaxContactsPerPair> cg{};
   const int n = dCollide(g1, g2, static_cast<int>(cg.size()), cg.data(), sizeof(dContactGeom));
   if (n <= 0) return;
-  const dSurfaceParameters surface = mix_surfaces(*t1->surface, *t2->surface);
+  const dSurfaceParameters surface = to_ode(mix_surfaces(*t1->surface, *t2->surface));
   for (int i = 0; i < n; ++i) {
     dContact c{};
     c.surface = surface;

@@ -7,3 +7,7 @@ rc3d_add_gtest(sim_world_test
   SOURCES world_test.cpp
   LIBS rc3d_sim_world rc3d_parser
   LABELS sim)
+rc3d_add_gtest(sim_world_contact_test
+  SOURCES contact_test.cpp
+  LIBS rc3d_sim_world
+  LABELS unit)
