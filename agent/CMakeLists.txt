@@ -15,9 +15,16 @@ target_include_directories(rc3d_agent PUBLIC include)
 target_link_libraries(rc3d_agent
   PUBLIC rc3d_parser rc3d_scenario rc3d_nao_joints Eigen3::Eigen
   PRIVATE Boost::boost Threads::Threads rc3d_flags)
-if(TARGET rc3d_walk)
-  target_link_libraries(rc3d_agent PRIVATE rc3d_walk)
+# The walk engine joins as soon as walk/ defines rc3d_walk with the WalkEngine;
+# until then the agent holds a stand with a joint PD (StandMotion).
+if(TARGET rc3d_walk AND EXISTS ${PROJECT_SOURCE_DIR}/walk/src/walk_engine.cpp)
+  target_sources(rc3d_agent PRIVATE src/walk_motion.cpp)
+  target_link_libraries(rc3d_agent PUBLIC rc3d_walk)
   target_compile_definitions(rc3d_agent PRIVATE RC3D_HAVE_WALK=1)
+  set(RC3D_AGENT_HAS_WALK ON PARENT_SCOPE)
+else()
+  message(STATUS "rc3d-agent: no walk engine yet (walk/ has no rc3d_walk WalkEngine); "
+                 "the agent will only stand")
 endif()
 
 add_executable(rc3d-agent src/main.cpp)

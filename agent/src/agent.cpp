@@ -117,6 +117,7 @@ std::string usage_text() {
          "  --sync               agent sync mode: send (syn) after every percept\n"
          "  --log FILE           per-cycle CSV (trunk roll/pitch, walk command, CoM/ZMP)\n"
          "  --summary FILE       JSON summary at exit (think time, falls, cycles)\n"
+         "  --preview-gains FILE write the walk's preview gains G_p as CSV (paper Fig. 5)\n"
          "  --connect-timeout-ms N  (default 3000)\n"
          "  --read-timeout-ms N  no percept for this long = dead server (default 5000)\n"
          "  --kickoff-timeout-s S   give up waiting for kick-off (default 120, 0 = never)\n"
@@ -169,6 +170,8 @@ std::variant<Options, std::string, HelpRequested> parse_options(int argc, const 
       o.log_path = value;
     } else if (arg == "--summary") {
       o.summary_path = value;
+    } else if (arg == "--preview-gains") {
+      o.preview_gains_path = value;
     } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
       int ms = 0;
       err = need_int(1, 600000, ms);
@@ -227,8 +230,8 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
 
   WorldModel world;
   ScenarioBehaviour behaviour(scn);
-  std::unique_ptr<Motion> motion = make_motion(type);
-  summary.motion = motion->name();
+  std::string motion_error;
+  std::unique_ptr<Motion> motion = make_motion(type, motion_error);
   ThinkTimer think;
   const auto fail = [&](int code, std::string why) {
     summary.exit_code = code;
@@ -238,6 +241,12 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
     err << "rc3d-agent: error: " << summary.error << "\n";
     return summary;
   };
+
+  if (!motion) return fail(kExitUsage, motion_error);
+  summary.motion = motion->name();
+  if (!o.preview_gains_path.empty() && !motion->write_preview_gains(o.preview_gains_path))
+    err << "rc3d-agent: warning: no preview gains written to " << o.preview_gains_path << " ("
+        << summary.motion << ")\n";
 
   CycleLog log;
   if (!o.log_path.empty() && !log.open(o.log_path))

@@ -381,7 +381,8 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         agent_cmd = [agent_exe, "--host", host, "--port", str(agent_port), "--sync",
                      "--team", "rc3d", "--unum", "1", "--type", str(scn["robot_type"]),
                      "--scenario", scn["source_path"], "--log", agent_csv,
-                     "--summary", summary_path, "--quiet"]
+                     "--summary", summary_path, "--quiet",
+                     "--preview-gains", os.path.join(out_dir, "preview_gains.csv")]
         agent_err = open(os.path.join(out_dir, "agent.log"), "w")
         agent = subprocess.Popen(agent_cmd, stdout=agent_err, stderr=subprocess.STDOUT)
         # Kick off once the agent has beamed: its torso is near the start pose.

@@ -46,6 +46,9 @@ class Motion {
   virtual MotionOutput update(const MotionInput& input, double dt_s) = 0;
   virtual void reset() = 0;
   virtual std::string name() const = 0;
+  /// Writes the preview gains G_p (paper Fig. 5) as CSV `i,t_s,gain`; false if
+  /// this motion has none or the file cannot be written.
+  virtual bool write_preview_gains(const std::string& /*path*/) const { return false; }
 };
 
 /// Holds a slightly crouched stand with a proportional joint controller.
@@ -73,8 +76,9 @@ class StandMotion final : public Motion {
   std::array<double, nao::kJointCount> target_rad_{};
 };
 
-/// The paper's walk engine when walk/ is built, else StandMotion.
-std::unique_ptr<Motion> make_motion(nao::RobotType type);
+/// The paper's walk engine when walk/ is built, else StandMotion. On invalid
+/// walk parameters returns nullptr and sets `error`.
+std::unique_ptr<Motion> make_motion(nao::RobotType type, std::string& error);
 /// True when make_motion returns the walk engine.
 bool have_walk_engine();
 

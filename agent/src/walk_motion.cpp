@@ -1,0 +1,65 @@
+// The paper's walk engine (walk/) behind the agent's Motion interface.
+#include "rc3d/agent/walk_motion.hpp"
+
+#include <fstream>
+#include <iomanip>
+
+#include "rc3d/nao/kinematics.hpp"
+
+namespace rc3d::agent {
+
+WalkMotion::WalkMotion(walk::WalkEngine engine, nao::RobotType type)
+    : engine_(std::move(engine)), joint_count_(nao::joint_count(type)) {}
+
+MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
+  MotionOutput out;
+  if (in.world == nullptr) return out;
+  const WorldState& w = *in.world;
+  walk::MeasuredState m;
+  m.joint_angle_rad = w.joint_angle_rad;
+  m.joints_valid = true;
+  for (int j = 0; j < joint_count_; ++j)
+    m.joints_valid &= w.joint_seen[static_cast<std::size_t>(j)];
+  m.trunk_roll_rad = w.trunk.roll_rad;
+  m.trunk_pitch_rad = w.trunk.pitch_rad;
+  m.trunk_valid = w.trunk.initialised;
+  m.left_foot_contact = w.foot(parser::FootSensor::kLeftFoot).in_contact;
+  m.right_foot_contact = w.foot(parser::FootSensor::kRightFoot).in_contact;
+
+  const walk::WalkCommand command{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
+  const walk::WalkEngine::Output r = engine_.update(command, m, dt_s);
+  for (int j = 0; j < joint_count_; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    out.velocity_radps[i] = r.velocity_radps[i];
+  }
+  const walk::WalkDebug& d = r.debug;
+  out.debug.com_m = d.com_m;
+  out.debug.zmp_ref_m = d.zmp_ref_m;
+  out.debug.zmp_model_m = d.zmp_model_m;
+  out.debug.left_foot_m =
+      d.T_ground_sole[static_cast<std::size_t>(nao::side_index(nao::Side::kLeft))]
+          .translation()
+          .head<2>();
+  out.debug.right_foot_m =
+      d.T_ground_sole[static_cast<std::size_t>(nao::side_index(nao::Side::kRight))]
+          .translation()
+          .head<2>();
+  out.debug.support = r.support == walk::Support::kDouble ? 0
+                      : r.support == walk::Support::kLeft ? 1
+                                                          : 2;
+  out.odometry = Pose2{d.odometry.x_m, d.odometry.y_m, d.odometry.yaw_rad};
+  return out;
+}
+
+bool WalkMotion::write_preview_gains(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) return false;
+  const walk::PreviewGains& g = engine_.gains();
+  const double dt = engine_.tick_s();
+  f << std::setprecision(10) << "i,t_s,gain\n";
+  for (std::size_t j = 0; j < g.G_p.size(); ++j)
+    f << j + 1 << ',' << static_cast<double>(j + 1) * dt << ',' << g.G_p[j] << '\n';
+  return static_cast<bool>(f);
+}
+
+}  // namespace rc3d::agent
