@@ -1,2 +1,22 @@
 add_subdirectory(nao)
-# Walk engine targets (issue 3) are added below the NAO model.
+
+# rc3d_walk: the paper's walk engine as a pipeline of value stages (Eigen and
+# the NAO model only; never Boost, ODE or the parser).
+add_library(rc3d_walk
+  src/geometry.cpp
+  src/foot_planner.cpp
+  src/zmp_reference.cpp
+  src/preview_controller.cpp
+  src/swing_foot.cpp
+  src/active_balance.cpp
+  src/pose_solver.cpp
+  src/joint_controller.cpp
+  src/walk_engine.cpp)
+target_include_directories(rc3d_walk PUBLIC include)
+target_link_libraries(rc3d_walk PUBLIC rc3d_nao Eigen3::Eigen PRIVATE rc3d_flags)
+
+# rc3d_walk_params: walk parameter files (YAML). Separate so that rc3d_walk
+# itself stays Eigen-only.
+add_library(rc3d_walk_params params/src/params_file.cpp)
+target_include_directories(rc3d_walk_params PUBLIC params/include)
+target_link_libraries(rc3d_walk_params PUBLIC rc3d_walk PRIVATE yaml-cpp rc3d_flags)

@@ -1,1 +1,3 @@
-# Tests of walk are added by its issue.
+# Walk engine tests: no simulator, every stage alone and the whole engine.
+rc3d_add_gtest(walk_preview_test SOURCES preview_test.cpp LIBS rc3d_walk LABELS unit)
+rc3d_add_gtest(walk_planner_test SOURCES planner_test.cpp LIBS rc3d_walk LABELS unit)

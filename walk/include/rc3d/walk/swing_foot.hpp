@@ -1,0 +1,70 @@
+#pragma once
+// Swing foot trajectory (paper §1, §2): a Bézier position curve from lift-off
+// to the planned footstep with the step height as apex, the sole kept parallel
+// to the ground, the yaw interpolated to the target.
+//
+// The curve is of degree 5 with control points (P0, P0, P0, P3, P3, P3) on the
+// ground plane and heights (0, 0, c, c, 0, 0), c = 1.6 h: zero velocity at
+// lift-off and touchdown in all three axes, zero horizontal acceleration there
+// (the foot first rises, then travels), apex exactly h at mid-swing.
+
+#include <Eigen/Core>
+
+#include "rc3d/walk/geometry.hpp"
+#include "rc3d/walk/param_spec.hpp"
+
+#include <array>
+
+namespace rc3d::walk {
+
+struct SwingParams {
+  double step_height_m = 0.02;  ///< apex of the swing foot above the ground, m (Table 1)
+
+  static void fields(auto& p, auto&& visit) {
+    visit(p.step_height_m, ParamSpec{"step_height_m", "m", 0.0, 0.12, "swing apex height"});
+  }
+  ParamErrors validate(std::string_view section = "swing") const;
+  bool operator==(const SwingParams&) const = default;
+};
+
+/// A Bézier curve of degree 5 in 3D, evaluated by de Casteljau.
+struct Bezier5 {
+  std::array<Eigen::Vector3d, 6> control;
+
+  Eigen::Vector3d point(double t) const;
+  /// dB/dt.
+  Eigen::Vector3d derivative(double t) const;
+};
+
+class SwingFoot {
+ public:
+  struct Input {
+    Pose2 from;                ///< sole at lift-off, G
+    Pose2 to;                  ///< planned footstep, G
+    double phase = 0.0;        ///< 0 at lift-off .. 1 at touchdown (clamped)
+    double duration_s = 0.17;  ///< single-support time, s (for velocities)
+  };
+  struct Output {
+    Eigen::Vector3d p_ground_m = Eigen::Vector3d::Zero();    ///< sole centre, G, m
+    Eigen::Vector3d v_ground_mps = Eigen::Vector3d::Zero();  ///< G, m/s
+    double yaw_rad = 0.0;                                    ///< sole heading, G; roll = pitch = 0
+    double yaw_rate_radps = 0.0;
+    bool ok = true;
+  };
+
+  explicit SwingFoot(const SwingParams& params) : params_(params) {}
+
+  /// Stateless: the pose at `phase`. dt_s is only guarded.
+  Output update(const Input& input, double dt_s) const;
+  void reset() {}
+
+  Bezier5 curve(const Pose2& from, const Pose2& to) const;
+  /// Horizontal progress profile 10s³ - 15s⁴ + 6s⁵ (also used for the yaw).
+  static double progress(double s);
+  static double progress_rate(double s);
+
+ private:
+  SwingParams params_;
+};
+
+}  // namespace rc3d::walk

@@ -1,0 +1,128 @@
+#pragma once
+// The omnidirectional walk engine of Shafii et al. as one call per agent cycle:
+//   foot planner -> ZMP reference -> preview controller -> swing foot ->
+//   active balance -> leg IK -> joint controller -> hinge velocities.
+// Eigen only; no socket, no simulator. Frames: frames.hpp (debug signals are in
+// the ground frame G; the engine's G origin is the midpoint of the soles at reset).
+
+#include <Eigen/Geometry>
+
+#include "rc3d/nao/kinematics.hpp"
+#include "rc3d/nao/model.hpp"
+#include "rc3d/walk/walk_params.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <variant>
+
+namespace rc3d::walk {
+
+/// What the agent measured this cycle.
+struct MeasuredState {
+  nao::JointAngles joint_angle_rad{};  ///< HJ angles, rad, indexed by nao::index(JointId)
+  bool joints_valid = false;           ///< false until the agent has seen every joint
+  double trunk_roll_rad = 0.0;         ///< lean to the right (frames.hpp TrunkTilt), rad
+  double trunk_pitch_rad = 0.0;        ///< lean forward, rad
+  bool trunk_valid = false;            ///< orientation filter initialised
+  /// Foot contacts from FRP, when known. Not used by the controller yet.
+  std::optional<bool> left_foot_contact;
+  std::optional<bool> right_foot_contact;
+};
+
+enum class WalkPhase : std::uint8_t {
+  kInitialising,  ///< blending from the measured pose to the stand after reset
+  kStanding,      ///< double support, CoM over the feet's midpoint
+  kWalking,
+  kStopping,  ///< last double support, ZMP returning to the midpoint
+};
+
+enum class Support : std::uint8_t { kDouble, kLeft, kRight };
+
+/// Signals of the cycle for logs and figures; G frame, SI.
+struct WalkDebug {
+  std::int64_t tick = 0;  ///< preview ticks since reset
+  double time_s = 0.0;    ///< trajectory time since reset, s (leads the measurement by the latency)
+  WalkCommand walk_vector;                                ///< rate-limited walk vector in use
+  Eigen::Vector2d zmp_ref_m = Eigen::Vector2d::Zero();    ///< P^d
+  Eigen::Vector2d zmp_model_m = Eigen::Vector2d::Zero();  ///< cart-table ZMP
+  Eigen::Vector2d com_m = Eigen::Vector2d::Zero();        ///< cart-table CoM
+  Eigen::Vector2d com_vel_mps = Eigen::Vector2d::Zero();
+  Eigen::Vector3d com_pose_m = Eigen::Vector3d::Zero();  ///< CoM of the commanded pose (FK)
+  /// Planned soles T_G_S (walk axes, before active balance), per nao::side_index().
+  std::array<Eigen::Isometry3d, 2> T_ground_sole{Eigen::Isometry3d::Identity(),
+                                                 Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d T_ground_body = Eigen::Isometry3d::Identity();  ///< torso, walk axes
+  Pose2 odometry;  ///< torso position and heading on the ground, G
+  ActiveBalance::Output balance;
+  std::array<nao::LegIkResult, 2> ik{};
+  FootstepPlan plan;  ///< current and future footsteps
+};
+
+class WalkEngine {
+ public:
+  struct Input {
+    WalkCommand command;  ///< body frame B: forward, left, CCW
+    MeasuredState measured;
+  };
+  struct Output {
+    /// Hinge velocity commands, rad/s, indexed by nao::index(JointId); the first
+    /// joint_count entries exist for the robot type.
+    nao::JointAngles velocity_radps{};
+    /// The joint targets those commands aim at (L cycles ahead), rad.
+    nao::JointAngles target_rad{};
+    int joint_count = 0;
+    WalkPhase phase = WalkPhase::kInitialising;
+    Support support = Support::kDouble;
+    bool dt_rejected = false;       ///< zero/negative/non-finite dt: zero velocities sent
+    bool dt_clamped = false;        ///< dt above engine.max_dt_s: processed as max_dt_s
+    bool command_rejected = false;  ///< non-finite command: treated as stand
+    bool ik_limited = false;        ///< a leg target was out of reach or at a joint limit
+    WalkDebug debug;
+  };
+
+  /// The engine, or why the parameters are unusable.
+  static std::variant<WalkEngine, ParamErrors> create(const WalkParams& params);
+
+  /// One agent cycle (dt_s ≈ 0.02 s on SimSpark).
+  Output update(const Input& input, double dt_s);
+  Output update(const WalkCommand& command, const MeasuredState& measured, double dt_s) {
+    return update(Input{command, measured}, dt_s);
+  }
+  /// Standing in double support at the origin of a fresh G; the next update
+  /// blends from the measured joints to the stand.
+  void reset();
+
+  /// Replaces the parameters and resets (call while standing). The preview
+  /// gains are recomputed only if the preview parameters changed.
+  ParamErrors set_params(const WalkParams& params);
+
+  const WalkParams& params() const { return params_; }
+  const PreviewGains& gains() const { return preview_.gains(); }
+  const nao::RobotModel& model() const { return model_; }
+  const FootPlanner& planner() const { return planner_; }
+  const ZmpReference& zmp_reference() const { return zmp_; }
+  double tick_s() const { return params_.preview.dt_s; }
+
+ private:
+  WalkEngine(const WalkParams& params, PreviewGains gains);
+
+  WalkParams params_;
+  nao::RobotModel model_;
+  FootPlanner planner_;
+  ZmpReference zmp_;
+  PreviewController preview_;
+  SwingFoot swing_;
+  ActiveBalance balance_;
+  PoseSolver pose_;
+  JointController joints_;
+
+  std::int64_t tick_ = 0;
+  double tick_remainder_s_ = 0.0;
+  bool started_ = false;
+  double blend_elapsed_s_ = 0.0;
+  nao::JointAngles blend_from_{};
+  Output last_;
+};
+
+}  // namespace rc3d::walk

@@ -1,0 +1,256 @@
+#include "rc3d/walk/walk_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rc3d::walk {
+namespace {
+
+using nao::Side;
+
+nao::RobotModel model_for(const WalkParams& p) {
+  return nao::make_robot_model(*nao::robot_type_from_int(p.engine.robot_type));
+}
+
+Eigen::Isometry3d sole_transform(const Eigen::Vector3d& p, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = p;
+  return T;
+}
+
+Eigen::Isometry3d sole_transform(const Pose2& pose) {
+  return sole_transform({pose.x_m, pose.y_m, 0.0}, pose.yaw_rad);
+}
+
+}  // namespace
+
+ParamErrors validate(const WalkParams& p) {
+  ParamErrors errors;
+  check_ranges(p.engine, "engine", errors);
+  if (!errors.empty()) return errors;  // the robot type is needed below
+  const nao::RobotModel model = model_for(p);
+  const nao::LegGeometry legs = nao::make_leg_geometry(model);
+  auto append = [&errors](ParamErrors more) {
+    errors.insert(errors.end(), more.begin(), more.end());
+  };
+  append(p.planner.validate("planner", model.hip_offset_x_m));
+  append(p.zmp.validate("zmp", legs.sole_length_m, legs.sole_width_m));
+  append(p.preview.validate("preview"));
+  append(p.swing.validate("swing"));
+  append(p.balance.validate("balance"));
+  append(p.pose.validate("pose"));
+  append(p.joint_control.validate("joint_control"));
+  if (!errors.empty()) return errors;
+
+  if (p.engine.max_dt_s < p.preview.dt_s)
+    add_error(errors, "engine", "max_dt_s", "must be at least preview.dt_s");
+  const double ticks_per_step = p.planner.step_period_s / p.preview.dt_s;
+  if (ticks_per_step < 4) {
+    std::ostringstream m;
+    m << "one step must span at least 4 preview samples (step " << p.planner.step_period_s
+      << " s, preview.dt_s " << p.preview.dt_s << " s)";
+    add_error(errors, "planner", "step_period_s", m.str());
+  }
+  // The stand must be reachable by both legs.
+  PoseSolver solver(p.pose, model);
+  PoseSolver::Input standing;
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const std::size_t si = static_cast<std::size_t>(nao::side_index(side));
+    const double y =
+        -nao::side_sign(side) * (model.hip_offset_x_m + p.planner.stance_width_extra_m);
+    standing.T_ground_sole[si] = sole_transform({0.0, y, 0.0}, 0.0);
+  }
+  const PoseSolver::Output stand = solver.update(standing, 0.0);
+  for (const nao::LegIkResult& r : stand.ik) {
+    if (!r.reachable()) {
+      std::ostringstream m;
+      m << "the standing pose is not reachable (torso at "
+        << model.standing_torso_height_m - p.pose.torso_drop_m << " m, leg IK status "
+        << static_cast<int>(r.status) << ")";
+      add_error(errors, "pose", "torso_drop_m", m.str());
+      break;
+    }
+  }
+  return errors;
+}
+
+std::variant<WalkEngine, ParamErrors> WalkEngine::create(const WalkParams& params) {
+  ParamErrors errors = validate(params);
+  if (!errors.empty()) return errors;
+  return WalkEngine(params, compute_preview_gains(params.preview));
+}
+
+WalkEngine::WalkEngine(const WalkParams& p, PreviewGains gains)
+    : params_(p),
+      model_(model_for(p)),
+      planner_(p.planner, model_.hip_offset_x_m, p.preview.dt_s, p.preview.horizon_samples()),
+      zmp_(p.zmp, p.preview.horizon_samples()),
+      preview_(p.preview, std::move(gains)),
+      swing_(p.swing),
+      balance_(p.balance),
+      pose_(p.pose, model_),
+      joints_(p.joint_control, model_) {
+  reset();
+}
+
+ParamErrors WalkEngine::set_params(const WalkParams& params) {
+  ParamErrors errors = validate(params);
+  if (!errors.empty()) return errors;
+  PreviewGains gains =
+      params.preview == params_.preview ? preview_.gains() : compute_preview_gains(params.preview);
+  *this = WalkEngine(params, std::move(gains));
+  return {};
+}
+
+void WalkEngine::reset() {
+  planner_.reset();
+  zmp_.reset();
+  swing_.reset();
+  balance_.reset();
+  pose_.reset();
+  joints_.reset();
+  tick_ = 0;
+  tick_remainder_s_ = 0.0;
+  started_ = false;
+  blend_elapsed_s_ = 0.0;
+  // Cart at rest over the standing ZMP.
+  preview_.reset(zmp_.sample(planner_.plan(), 0));
+  last_ = Output{};
+  last_.joint_count = model_.joint_count;
+}
+
+WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+    Output out = last_;
+    out.velocity_radps.fill(0.0);  // hold every joint where it is
+    out.dt_rejected = true;
+    out.dt_clamped = false;
+    return out;
+  }
+  Output out;
+  out.joint_count = model_.joint_count;
+  if (dt_s > params_.engine.max_dt_s) {
+    dt_s = params_.engine.max_dt_s;
+    out.dt_clamped = true;
+  }
+  const MeasuredState& m = in.measured;
+  if (!started_) {
+    started_ = true;
+    blend_from_ = m.joints_valid ? m.joint_angle_rad : nao::JointAngles{};
+    blend_elapsed_s_ = 0.0;
+  }
+  const bool initialising = blend_elapsed_s_ < params_.engine.init_blend_s;
+  if (!in.command.is_finite()) out.command_rejected = true;
+  const WalkCommand command = initialising || out.command_rejected ? WalkCommand{} : in.command;
+
+  // 1. Foot planner (once per cycle; re-plans only what changed).
+  const FootPlanner::Output planned = planner_.update({command, tick_}, dt_s);
+  const FootstepPlan& plan = *planned.plan;
+
+  // 2.-3. ZMP window and preview controller at the preview rate.
+  const double tick_s = params_.preview.dt_s;
+  tick_remainder_s_ += dt_s;
+  const auto n = static_cast<std::int64_t>(std::floor(tick_remainder_s_ / tick_s + 1e-6));
+  tick_remainder_s_ = std::max(0.0, tick_remainder_s_ - static_cast<double>(n) * tick_s);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const ZmpReference::Output window = zmp_.update({&plan, tick_}, tick_s);
+    preview_.update({window.x_m, window.y_m}, tick_s);
+    ++tick_;
+  }
+  const PreviewController::Output& cart = preview_.output();
+
+  // 4. Feet at the current tick: support fixed, the other one on its Bézier.
+  std::array<Eigen::Isometry3d, 2> soles;
+  const Footstep* step = plan.step_at(tick_);
+  double torso_yaw = 0.0;
+  if (step == nullptr) {
+    Pose2 left = plan.left_sole, right = plan.right_sole;
+    if (plan.count > 0 && tick_ >= plan.steps[0].start_tick) {
+      const Footstep& last = plan.steps[static_cast<std::size_t>(plan.count - 1)];
+      const Pose2 landed = last.kind == StepKind::kWalk ? last.swing_to : last.swing_from;
+      (last.support == Side::kLeft ? left : right) = last.support_sole;
+      (last.support == Side::kLeft ? right : left) = landed;
+    }
+    soles[0] = sole_transform(left);
+    soles[1] = sole_transform(right);
+    torso_yaw = left.yaw_rad + 0.5 * wrap_angle(right.yaw_rad - left.yaw_rad);
+    out.phase = initialising ? WalkPhase::kInitialising : WalkPhase::kStanding;
+    out.support = Support::kDouble;
+  } else {
+    const std::size_t sup = static_cast<std::size_t>(nao::side_index(step->support));
+    const std::size_t oth = 1 - sup;
+    soles[sup] = sole_transform(step->support_sole);
+    double other_yaw = step->swing_from.yaw_rad;
+    if (tick_ < step->lift_tick || step->kind == StepKind::kStop) {
+      soles[oth] = sole_transform(step->swing_from);
+      out.support = Support::kDouble;
+    } else {
+      const double ssp = static_cast<double>(step->end_tick - step->lift_tick);
+      const SwingFoot::Output sw =
+          swing_.update({step->swing_from, step->swing_to,
+                         static_cast<double>(tick_ - step->lift_tick) / ssp, ssp * tick_s},
+                        dt_s);
+      soles[oth] = sole_transform(sw.p_ground_m, sw.yaw_rad);
+      other_yaw = sw.yaw_rad;
+      out.support = step->support == Side::kLeft ? Support::kLeft : Support::kRight;
+    }
+    torso_yaw =
+        step->support_sole.yaw_rad + 0.5 * wrap_angle(other_yaw - step->support_sole.yaw_rad);
+    out.phase = step->kind == StepKind::kStop ? WalkPhase::kStopping : WalkPhase::kWalking;
+  }
+
+  // 5. Active balance on the measured trunk tilt.
+  const ActiveBalance::Output bal = balance_.update(
+      {m.trunk_roll_rad, m.trunk_pitch_rad, m.trunk_valid, 0.0, params_.pose.torso_pitch_rad},
+      dt_s);
+
+  // 6. Whole-body pose and leg IK.
+  PoseSolver::Input pin;
+  pin.com_m = cart.com_m;
+  pin.T_ground_sole = soles;
+  pin.torso_yaw_rad = torso_yaw;
+  pin.balance_roll_rad = bal.roll_correction_rad;
+  pin.balance_pitch_rad = bal.pitch_correction_rad;
+  const PoseSolver::Output pose = pose_.update(pin, dt_s);
+  nao::JointAngles target = pose.q_rad;
+  if (initialising) {
+    blend_elapsed_s_ += dt_s;
+    const double a =
+        std::clamp(blend_elapsed_s_ / std::max(params_.engine.init_blend_s, 1e-9), 0.0, 1.0);
+    const double s = a * a * (3.0 - 2.0 * a);
+    for (int j = 0; j < model_.joint_count; ++j) {
+      const std::size_t i = static_cast<std::size_t>(j);
+      target[i] = blend_from_[i] + s * (target[i] - blend_from_[i]);
+    }
+  }
+
+  // 7. Hinge velocities.
+  const JointController::Output cmd =
+      joints_.update({target, m.joint_angle_rad, m.joints_valid}, dt_s);
+  out.velocity_radps = cmd.velocity_radps;
+  out.target_rad = cmd.target_rad;
+  out.ik_limited = !pose.ik[0].reachable() || !pose.ik[1].reachable();
+
+  WalkDebug& d = out.debug;
+  d.tick = tick_;
+  d.time_s = static_cast<double>(tick_) * tick_s;
+  d.walk_vector = planned.velocity;
+  d.zmp_ref_m = cart.zmp_ref_m;
+  d.zmp_model_m = cart.zmp_model_m;
+  d.com_m = cart.com_m;
+  d.com_vel_mps = cart.com_vel_mps;
+  d.com_pose_m = pose.com_m;
+  d.T_ground_sole = soles;
+  d.T_ground_body = pose.T_ground_body;
+  d.odometry = {pose.T_ground_body.translation().x(), pose.T_ground_body.translation().y(),
+                wrap_angle(torso_yaw)};
+  d.balance = bal;
+  d.ik = pose.ik;
+  d.plan = plan;
+  last_ = out;
+  return out;
+}
+
+}  // namespace rc3d::walk
