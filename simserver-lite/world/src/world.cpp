@@ -11,6 +11,7 @@
 #include <cassert>
 #include <cmath>
 #include <deque>
+#include <initializer_list>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -53,6 +54,10 @@ void set_rotation(dBodyID body, const Matrix3d& m) {
     r[i * 4 + 3] = 0;
   }
   dBodySetRotation(body, r);
+}
+
+bool all_finite(std::initializer_list<double> values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
 Matrix3d rot_z(double angle_rad) {
@@ -835,7 +840,7 @@ bool World::set_robot_identity(RobotId id, std::string team, int unum, TeamSide 
 bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
                         PlacementTiming timing) {
   Robot* r = impl_->find(id);
-  if (r == nullptr) return false;
+  if (r == nullptr || !all_finite({x_m, y_m, z_m, yaw_rad})) return false;
   if (timing == PlacementTiming::kAfterAccelerometerSample && !r->acc_sampled_early) {
     impl_->sample_accelerometer(*r);  // the sample of the next step(), taken before the beam
     r->acc_sampled_early = true;
@@ -862,7 +867,7 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
 
 bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m) {
   Robot* r = impl_->find(id);
-  if (r == nullptr) return false;
+  if (r == nullptr || !all_finite({x_m, y_m, z_m})) return false;
   const Vector3d delta =
       Vector3d(x_m, y_m, z_m) - to_eigen(dBodyGetPosition(r->body(BodyId::kTorso)));
   for (dBodyID b : r->bodies) {
@@ -879,6 +884,7 @@ bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m) {
 JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v_radps) {
   Robot* r = impl_->find(id);
   if (r == nullptr || !r->model.has(joint)) return JointCommandResult::kNoSuchJoint;
+  if (!std::isfinite(v_radps)) return JointCommandResult::kNotFinite;
   const nao::JointSpec& spec = r->model.joint(joint);
   dJointID j = r->joint(joint);
   // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees.
@@ -948,12 +954,14 @@ Pose World::body_pose(RobotId id, BodyId body) const {
   return Pose{to_eigen(dBodyGetPosition(b)), rotation_of(b)};
 }
 
-void World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
+bool World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
+  if (!p_world_m.allFinite() || !v_world_mps.allFinite()) return false;
   dBodyID b = impl_->ball_body;
   dBodySetPosition(b, p_world_m.x(), p_world_m.y(), p_world_m.z());
   dBodySetLinearVel(b, v_world_mps.x(), v_world_mps.y(), v_world_mps.z());
   dBodySetAngularVel(b, 0, 0, 0);
   dBodyEnable(b);
+  return true;
 }
 
 BallTruth World::ball() const {

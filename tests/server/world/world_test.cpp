@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -652,6 +653,32 @@ TEST_P(WorldEveryType, StandsAfterInitPlacementWithItsWeightOnTheSoles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Types, WorldEveryType, ::testing::Range(0, nao::kRobotTypeCount));
+
+}  // namespace
+}  // namespace rc3d::sim
+
+namespace rc3d::sim {
+namespace {
+
+TEST(WorldBadInput, NonFiniteValuesAreRejectedAndChangeNothing) {
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  const RobotId id = world.add_robot(nao::RobotType::kType0);
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(world.set_joint_velocity(id, JointId::kHeadYaw, nan), JointCommandResult::kNotFinite);
+  EXPECT_EQ(world.set_joint_velocity(id, JointId::kHeadYaw, inf), JointCommandResult::kNotFinite);
+  EXPECT_DOUBLE_EQ(world.joint_target_velocity(id, JointId::kHeadYaw), 0.0);
+  EXPECT_FALSE(world.place_robot(id, nan, 0, 0.4, 0));
+  EXPECT_FALSE(world.place_robot(id, 0, 0, 0.4, inf));
+  EXPECT_FALSE(world.translate_robot(id, 0, inf, 0.4));
+  EXPECT_NEAR(world.ground_truth(id).torso.p_world_m.z(), 1.5, 1e-12);
+  EXPECT_FALSE(world.place_ball(Eigen::Vector3d(nan, 0, 0)));
+  EXPECT_FALSE(world.place_ball(Eigen::Vector3d(1, 0, 0.042), Eigen::Vector3d(0, inf, 0)));
+  EXPECT_NEAR(world.ball().p_world_m.x(), 0.0, 1e-12);
+  EXPECT_FALSE(world.place_robot(RobotId{12345}, 0, 0, 0.4, 0));
+  world.step();
+  EXPECT_TRUE(world.ground_truth(id).torso.p_world_m.allFinite());
+}
 
 }  // namespace
 }  // namespace rc3d::sim

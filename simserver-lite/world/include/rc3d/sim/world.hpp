@@ -145,6 +145,7 @@ enum class JointCommandResult : std::uint8_t {
   kClamped,         ///< written, clamped to the joint's max speed
   kIgnoredAtLimit,  ///< current angle at/over a limit: ignored (0.7.3 rule), old velocity stays
   kNoSuchJoint,     ///< the robot type has no such joint (toes on types 0-3) or no robot
+  kNotFinite,       ///< nan/inf: ignored (the real server would hand it to ODE)
 };
 
 /// When a teleport happens relative to the accelerometer sample of the next
@@ -217,13 +218,14 @@ class World {
   /// every velocity (linear and angular, every body) set to zero; bodies woken.
   /// The accelerometer is not reset; `timing` selects how the teleport shows in
   /// ACC as in the real server: kBeforeAccelerometerSample for init and the
-  /// trainer's move, kAfterAccelerometerSample for beam. False if no robot.
+  /// trainer's move, kAfterAccelerometerSample for beam. False (and nothing
+  /// done) if there is no such robot or a coordinate is not finite.
   bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
                    PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample);
   /// Trainer `(agent ... (pos x y z))`: translate the whole robot so the torso
   /// centre is at world (x, y, z); orientation and joint pose kept, velocities
   /// zeroed (the next ACC shows the spike, as kBeforeAccelerometerSample). False
-  /// if no robot.
+  /// (and nothing done) if no robot or a coordinate is not finite.
   bool translate_robot(RobotId id, double x_m, double y_m, double z_m);
 
   /// Hinge effector (protocol §6.1): clamp abs(v) to the joint's max speed; write
@@ -259,8 +261,9 @@ class World {
   // ---- ball -------------------------------------------------------------------
 
   /// Teleport the ball: centre at `p_world_m`, linear velocity `v_world_mps`,
-  /// angular velocity zero, woken (trainer `(ball (pos ..) (vel ..))`).
-  void place_ball(const Eigen::Vector3d& p_world_m,
+  /// angular velocity zero, woken (trainer `(ball (pos ..) (vel ..))`). False
+  /// (and nothing done) if a value is not finite.
+  bool place_ball(const Eigen::Vector3d& p_world_m,
                   const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero());
   BallTruth ball() const;
 
