@@ -5,12 +5,16 @@
 
 #include "replay.hpp"
 
+#include "rc3d/parser/server.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace rc3d::sim::test {
 namespace {
@@ -341,6 +345,79 @@ TEST(Fidelity, StandingVisionMatchesCaptureWithinTheRealNoise) {
 
 TEST(Fidelity, UnitvelHe1VisionFollowsTheTurningHead) {
   expect_vision_matches("unitvel_he1", 3);
+}
+
+}  // namespace
+}  // namespace rc3d::sim::test
+
+namespace rc3d::sim::test {
+namespace {
+
+/// Numbers and the text between them of a percept message.
+struct Tokens {
+  std::vector<double> numbers;
+  std::string skeleton;  ///< the message with every number replaced by '#'
+};
+
+Tokens tokenize_numbers(const std::string& text) {
+  Tokens t;
+  std::string number;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ' ';
+    if ((c >= '0' && c <= '9') || c == '.' || (c == '-' && number.empty())) {
+      number += c;
+      continue;
+    }
+    if (!number.empty()) {
+      t.numbers.push_back(std::stod(number));
+      t.skeleton += '#';
+      number.clear();
+    }
+    t.skeleton += c;
+  }
+  return t;
+}
+
+/// Writes both percepts in the capture's 3-decimal text form (the See of the
+/// capture is used for both: it carries the real noise) and compares them.
+void expect_whole_percepts_match(const char* name, nao::RobotType type, int init_index,
+                                 double min_fraction) {
+  const Replay r = run_replay(name, type, init_index);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  int within_last_digit = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < r.cycles.size(); ++i) {
+    const parser::Perception& real = r.cycles[i].real;
+    parser::Perception sim = r.cycles[i].sim;
+    sim.time_s = real.time_s;
+    sim.game_state = real.game_state;
+    sim.hear = real.hear;
+    if (real.has_vision) sim.vision = real.vision;
+    const Tokens a = tokenize_numbers(parser::write_perception(real, 3));
+    const Tokens b = tokenize_numbers(parser::write_perception(sim, 3));
+    // Same predicates in the same order (FRP present in exactly the same messages).
+    ASSERT_EQ(a.skeleton, b.skeleton) << name << " message " << i + 1;
+    double d = 0;
+    for (std::size_t k = 0; k < a.numbers.size(); ++k)
+      d = std::max(d, std::abs(a.numbers[k] - b.numbers[k]));
+    worst = std::max(worst, d);
+    within_last_digit += d <= 0.0015 ? 1 : 0;
+  }
+  const double fraction =
+      static_cast<double>(within_last_digit) / static_cast<double>(r.cycles.size());
+  std::printf(
+      "[fidelity] %s: %d of %zu whole percepts (GYR, ACC, HJ, FRP) equal to the capture "
+      "within one unit of its 3rd decimal; worst number difference %.3f\n",
+      name, within_last_digit, r.cycles.size(), worst);
+  EXPECT_GE(fraction, min_fraction);
+}
+
+TEST(Fidelity, StandingWholePerceptsMatchToTheLastDigit) {
+  expect_whole_percepts_match("standing", nao::RobotType::kType0, 0, 0.95);
+}
+
+TEST(Fidelity, UnitvelHe1WholePerceptsMatchToTheLastDigit) {
+  expect_whole_percepts_match("unitvel_he1", nao::RobotType::kType0, 3, 0.95);
 }
 
 }  // namespace
