@@ -48,14 +48,19 @@ def main():
         rc3d_runner.print_report(r)
         reports[name] = r
         ours = r.get(metric)
+        motion_note = ""
         if r.get("turn_incomplete"):
             motion_note = f" ({r.get('turns_completed')} turns)"
-        else:
-            motion_note = ""
+        if r.get("speed_window_incomplete"):
+            motion_note = f" (stopped at {r.get('duration_s')} s)"
         values = {"this project": ours, **dict(zip(TEAMS, others))}
+        active = [e for e in r["timeline"] if e["t_s"] <= 2.0][-1]
+        commanded = (abs(active["omega_dps"]) if unit == "deg/s"
+                     else (active["vx_mps"] ** 2 + active["vy_mps"] ** 2) ** 0.5)
         think = r.get("think_time_ms") or {}
         rows.append({"motion": motion + motion_note, "scenario": name, "metric": metric,
                      "unit": unit, "values": values, "falls": r.get("falls"),
+                     "commanded": commanded,
                      "think_p50_ms": think.get("p50"), "think_p99_ms": think.get("p99"),
                      "think_max_ms": think.get("max"), "bar": BAR.get(name),
                      "meets_bar": (ours is not None and BAR.get(name) is not None and
@@ -64,7 +69,7 @@ def main():
             failed += 1
     out_dir = os.path.join(args.results, "bench")
     os.makedirs(out_dir, exist_ok=True)
-    header = (f"{'motion':<26} {'unit':<6} {'this project':>12} {'paper':>6} {'UT':>5} "
+    header = (f"{'motion':<34} {'unit':<6} {'command':>7} {'this project':>12} {'paper':>6} {'UT':>5} "
               f"{'RoboCanes':>9} {'BoldH':>6} {'magma':>6} {'falls':>5} "
               f"{'think p50/p99/max ms':>22}")
     lines = [header, "-" * len(header)]
@@ -72,7 +77,8 @@ def main():
         v = row["values"]
         d = 1 if row["unit"] == "deg/s" else 2
         think = "/".join(cell(row[k], 3) for k in ("think_p50_ms", "think_p99_ms", "think_max_ms"))
-        lines.append(f"{row['motion']:<26} {row['unit']:<6} {cell(v['this project'], d):>12} "
+        lines.append(f"{row['motion']:<34} {row['unit']:<6} {cell(row['commanded'], d):>7} "
+                     f"{cell(v['this project'], d):>12} "
                      f"{cell(v['paper'], d):>6} {cell(v['UT Austin Villa'], d):>5} "
                      f"{cell(v['RoboCanes'], d):>9} {cell(v['Bold Hearts'], d):>6} "
                      f"{cell(v['magmaOffenburg'], d):>6} {str(row['falls']):>5} {think:>22}")

@@ -35,17 +35,21 @@ def com_path(out_dir, scn, truth):
     ax.plot([r["com_x_m"] for r in run], [r["com_y_m"] for r in run], "b-", lw=1.2,
             label="CoM (ground truth)")
     for side, color in (("lfoot", "tab:green"), ("rfoot", "tab:red")):
-        prev = 1.0
-        first = True
+        prev, first, last_xy = 1.0, True, None
         for r in run:
             c = r[f"{side}_contact"]
-            if c >= 0.5 and prev < 0.5:  # touchdown
-                ax.add_patch(Polygon(footprint(r[f"{side}_x_m"], r[f"{side}_y_m"],
-                                               r[f"{side}_yaw_rad"]), closed=True, fill=False,
-                                     ec=color, lw=0.8,
+            xy = (r[f"{side}_x_m"], r[f"{side}_y_m"])
+            # A footprint per touchdown that moved the foot (contacts flicker while standing).
+            if c >= 0.5 and prev < 0.5 and (last_xy is None or math.dist(xy, last_xy) > 0.02):
+                ax.add_patch(Polygon(footprint(xy[0], xy[1], r[f"{side}_yaw_rad"]), closed=True,
+                                     fill=False, ec=color, lw=0.8,
                                      label=("left" if side == "lfoot" else "right") +
                                      " footprints" if first else None))
-                first = False
+                first, last_xy = False, xy
+            elif last_xy is None:
+                ax.add_patch(Polygon(footprint(xy[0], xy[1], r[f"{side}_yaw_rad"]), closed=True,
+                                     fill=False, ec=color, lw=0.8, ls=":"))
+                last_xy = xy
             prev = c
     ax.plot(run[0]["com_x_m"], run[0]["com_y_m"], "ko", label="start")
     ax.set_aspect("equal", adjustable="datalim")

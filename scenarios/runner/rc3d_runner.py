@@ -252,20 +252,30 @@ def compute_metrics(scn, track, truth_rows, agent_rows, summary, source):
     meas = scn["measure"]
     if "speed" in meas:
         t0, t1 = meas["speed"]["from_s"], meas["speed"]["to_s"]
-        a, b = at_time(track, t0), at_time(track, t1)
+        covered = track[0][0] <= t0 + 0.05 and track[-1][0] >= t1 - 0.05
+        a, b = at_time(track, t0), at_time(track, min(t1, t_end))
         dt = b[0] - a[0]
+        m["speed_window_s"] = [round(a[0], 3), round(b[0], 3)]
         if dt > 0:
             dx, dy = b[1] - a[1], b[2] - a[2]
-            m["speed_mps"] = round(math.hypot(dx, dy) / dt, 4)
+            speed = round(math.hypot(dx, dy) / dt, 4)
             # Component along the commanded direction, in the robot's start heading.
             cmd = [e for e in scn["timeline"] if e["t_s"] <= t0][-1]
             v = math.hypot(cmd["vx_mps"], cmd["vy_mps"])
+            along = None
             if v > 0:
                 h = start[3]
                 ux = (cmd["vx_mps"] * math.cos(h) - cmd["vy_mps"] * math.sin(h)) / v
                 uy = (cmd["vx_mps"] * math.sin(h) + cmd["vy_mps"] * math.cos(h)) / v
-                m["speed_along_command_mps"] = round((dx * ux + dy * uy) / dt, 4)
-            m["speed_window_s"] = [round(a[0], 3), round(b[0], 3)]
+                along = round((dx * ux + dy * uy) / dt, 4)
+            if covered:
+                m["speed_mps"] = speed
+                m["speed_along_command_mps"] = along
+            else:
+                # The run ended (a fall) inside the window: no Table 2 speed.
+                m["speed_mps"] = None
+                m["speed_until_stop_mps"] = speed
+                m["speed_window_incomplete"] = True
     if "turn" in meas:
         n = meas["turn"]["turns"]
         t0 = meas["turn"]["from_s"]
