@@ -8,10 +8,11 @@ rc3d_add_gtest(scenario_file_test
 # server), driven by integration_test.py under /usr/bin/python3 (the tests and
 # the runner module need only the standard library).
 set(RC3D_INTEGRATION ${CMAKE_CURRENT_SOURCE_DIR}/integration_test.py)
-foreach(case bad_scenario unreachable_server server_dies)
+foreach(case bad_scenario unreachable_server server_dies malformed_message)
   add_test(NAME scenario_${case}
            COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
-  set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 120)
+  set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 120
+                       ENVIRONMENT "RC3D_SHARED_DATA_DIR=${RC3D_SHARED_DATA_DIR}")
 endforeach()
 # The walking cases need the walk engine in the agent (RC3D_AGENT_HAS_WALK is
 # set by agent/CMakeLists.txt once rc3d_walk provides the WalkEngine).

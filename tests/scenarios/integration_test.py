@@ -2,7 +2,8 @@
 """Integration tests over real sockets: rc3d-agent + simserver-lite (ctest label scenario).
 
 usage: integration_test.py BUILD_DIR CASE
-cases: walk_forward, stop_stands, bad_scenario, unreachable_server, server_dies
+cases: walk_forward, stop_stands, bad_scenario, unreachable_server, server_dies,
+       malformed_message
 Exit 0 = pass; a failure prints what was expected and what happened.
 """
 
@@ -119,8 +120,75 @@ def server_dies(build):
     check("closed" in err or "no message" in err, "the message says the server is gone")
 
 
+def malformed_message(build):
+    """A fake server replays the real server's standing capture (sync-mode style, one
+    percept per reply), switches to PlayOn, and sends one truncated message: the agent
+    reports it, counts it, keeps its last good state and finishes the scenario."""
+    import threading
+    capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
+        SOURCE, "..", "shared", "data", "rcssserver3d")), "standing.txt")
+    check(os.path.exists(capture), f"capture {capture} exists")
+    lines = [l.rstrip("\n") for l in open(capture) if l.startswith("(")]
+    lsock = socket.socket()
+    lsock.bind(("127.0.0.1", 0))
+    lsock.listen(1)
+    port = lsock.getsockname()[1]
+    replies = []
+
+    def serve():
+        conn, _ = lsock.accept()
+        conn.settimeout(5)
+        buf = b""
+
+        def read_frame():
+            nonlocal buf
+            while len(buf) < 4 or len(buf) < 4 + int.from_bytes(buf[:4], "big"):
+                data = conn.recv(65536)
+                if not data:
+                    return None
+                buf += data
+            n = int.from_bytes(buf[:4], "big")
+            msg, buf = buf[4:4 + n].decode(), buf[4 + n:]
+            return msg
+
+        try:
+            replies.append(read_frame())  # scene
+            for i, line in enumerate(lines):
+                if i >= 50:
+                    line = line.replace("(pm BeforeKickOff)", "(pm PlayOn)")
+                if i == 100:
+                    line = line[:len(line) // 2]  # cut off mid-way: malformed
+                conn.sendall(rc3d_runner.frame(line))
+                reply = read_frame()
+                if reply is None:
+                    break
+                replies.append(reply)
+        except OSError:
+            pass
+        conn.close()
+
+    t = threading.Thread(target=serve, daemon=True)
+    t.start()
+    summary = os.path.join(tempfile.mkdtemp(prefix="rc3d-scenario-test-"), "summary.json")
+    rc, err, took = agent(build, "--port", str(port), "--sync", "--scenario",
+                          os.path.join(FILES, "stand-2s.yaml"), "--summary", summary)
+    lsock.close()
+    print(err.strip())
+    s = json.load(open(summary))
+    check(rc == 0 and s["completed"], f"the scenario completed (exit {rc})")
+    check(s["malformed_messages"] == 1, f"one malformed message counted ({s['malformed_messages']})")
+    check("malformed message" in err, "the agent says so")
+    check(s["falls"] == 0, "no fall detected on the real standing capture")
+    check(replies and replies[0].startswith("(scene rsg/agent/nao/nao.rsg)"), "scene first")
+    check(any(r and r.startswith("(init (unum 1)(teamname rc3d))") for r in replies), "init sent")
+    check(any(r and "(beam -5" in r for r in replies), "beam to the scenario's start pose")
+    check(all(r.endswith("(syn)") for r in replies if r), "every reply ends with (syn)")
+    check(len(replies) >= 150, f"a reply to every percept, the malformed one included "
+          f"({len(replies)} replies)")
+
+
 CASES = {f.__name__: f for f in (walk_forward, stop_stands, bad_scenario, unreachable_server,
-                                 server_dies)}
+                                 server_dies, malformed_message)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CASES:
