@@ -44,11 +44,13 @@ def load_scenario(build, name):
     return json.loads(proc.stdout)
 
 
-def start_server(build, out_dir, seed=1):
+def start_server(build, out_dir, seed=1, vision_ground_truth=False):
     exe = tool(build, "simserver-lite", "simserver-lite")
     log = open(os.path.join(out_dir, "server.log"), "w")
     cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--sync", "--seed", str(seed),
            "--sync-timeout", "10"]
+    if vision_ground_truth:
+        cmd.append("--ground-truth-in-see")
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
@@ -359,7 +361,7 @@ def command_text(scn):
 
 
 def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
-                 seed=1, plots=True):
+                 seed=1, plots=True, vision_ground_truth=False):
     scn = load_scenario(build, name)
     out_dir = os.path.join(results_root, scn["name"])
     os.makedirs(out_dir, exist_ok=True)
@@ -373,7 +375,8 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         mon_port = monitor_port or 3200
     else:
         host = "127.0.0.1"
-        server_proc, agent_port, mon_port, server_cmd = start_server(build, out_dir, seed)
+        server_proc, agent_port, mon_port, server_cmd = start_server(build, out_dir, seed,
+                                                                     vision_ground_truth)
     log = lambda s: None if quiet else print(s, flush=True)
     log(f"==> {scn['name']}: {scn['description']}")
     monitor = None
@@ -494,6 +497,8 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         "think_time_ms": summary.get("think_time_ms"),
         "malformed_messages": summary.get("malformed_messages"),
         "server": server or server_cmd,
+        "agent_position_source": ("vision ground truth (mypos/myorien in See)"
+                                  if vision_ground_truth else "walk odometry from the beam pose"),
         "wall_time_s": round(wall, 2),
         **metrics,
     }

@@ -17,7 +17,7 @@ endforeach()
 # The walking cases need the walk engine in the agent (RC3D_AGENT_HAS_WALK is
 # set by agent/CMakeLists.txt once rc3d_walk provides the WalkEngine).
 if(RC3D_AGENT_HAS_WALK)
-  foreach(case walk_forward stop_stands)
+  foreach(case walk_forward stop_stands return_to_start)
     add_test(NAME scenario_${case}
              COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
     set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)

@@ -2,7 +2,7 @@
 """Integration tests over real sockets: rc3d-agent + simserver-lite (ctest label scenario).
 
 usage: integration_test.py BUILD_DIR CASE
-cases: walk_forward, stop_stands, bad_scenario, unreachable_server, server_dies,
+cases: walk_forward, stop_stands, return_to_start, bad_scenario, unreachable_server, server_dies,
        malformed_message
 Exit 0 = pass; a failure prints what was expected and what happened.
 """
@@ -54,6 +54,15 @@ def stop_stands(build):
     check(r["displacement_m"] > 0.3, f"it walked before the stop ({r['displacement_m']} m)")
     s = r.get("stand_at_end") or {}
     check(s.get("stable") is True, f"stable stand in the last second after the stop ({s})")
+
+
+def return_to_start(build):
+    r = run(build, "out-and-back.yaml")
+    check(r["agent_exit_code"] == 0 and r["completed"], "the agent ran the scenario to its end")
+    check(r["falls"] == 0, f"no fall (falls = {r['falls']})")
+    check(r["distance_m"] > 1.5, f"it walked out and back ({r['distance_m']} m path)")
+    check(r["final_position_error_m"] <= 0.3,
+          f"back within 0.3 m of the start on its own odometry ({r['final_position_error_m']} m)")
 
 
 def agent(build, *args, timeout=30):
@@ -187,8 +196,8 @@ def malformed_message(build):
           f"({len(replies)} replies)")
 
 
-CASES = {f.__name__: f for f in (walk_forward, stop_stands, bad_scenario, unreachable_server,
-                                 server_dies, malformed_message)}
+CASES = {f.__name__: f for f in (walk_forward, stop_stands, return_to_start, bad_scenario,
+                                 unreachable_server, server_dies, malformed_message)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CASES:
