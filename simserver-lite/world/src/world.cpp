@@ -165,18 +165,49 @@ std::vector<Segment> make_field_lines() {
   return lines;
 }
 
-/// Clips segment [a, b] to the half-space n·p >= 0. False if nothing is left.
-bool clip_half_space(const Vector3d& n, Vector3d& a, Vector3d& b) {
-  const double da = n.dot(a);
-  const double db = n.dot(b);
-  if (da < 0 && db < 0) return false;
-  if (da >= 0 && db >= 0) return true;
-  const Vector3d p = a + (b - a) * (da / (da - db));
-  if (da < 0)
-    a = p;
-  else
-    b = p;
-  return true;
+/// Distance of SimSpark's image plane in front of the camera (RestrictedVisionPerceptor).
+constexpr double kFocalLength_m = 0.1;
+
+/// Where the camera-frame segment [a, b] crosses the borders of the view
+/// rectangle (SimSpark's SenseLine): the segment is cut at the image plane
+/// y = kFocalLength_m if it reaches behind it, projected onto that plane and
+/// intersected with each border in the given order; every crossing is mapped
+/// back onto the 3D segment. Returns the number of crossings (at most 2) written
+/// to `out`; 0 if the segment lies behind the camera.
+int view_crossings(Vector3d a, Vector3d b,
+                   const std::array<std::array<Eigen::Vector2d, 2>, 4>& borders,
+                   std::array<Vector3d, 2>& out) {
+  const double f = kFocalLength_m;
+  if (a.y() < f && b.y() >= f)
+    a = b + (a - b) * ((f - b.y()) / (a.y() - b.y()));
+  else if (b.y() < f && a.y() >= f)
+    b = a + (b - a) * ((f - a.y()) / (b.y() - a.y()));
+  if (!(a.y() > 0 && b.y() > 0)) return 0;
+  const Eigen::Vector2d pa(a.x() * f / a.y(), a.z() * f / a.y());
+  const Eigen::Vector2d pb(b.x() * f / b.y(), b.z() * f / b.y());
+  const Eigen::Vector2d r = pb - pa;
+  int n = 0;
+  for (const auto& border : borders) {
+    if (n == 2) break;
+    const Eigen::Vector2d q = border[0];
+    const Eigen::Vector2d v = border[1] - border[0];
+    const double den = r.x() * v.y() - r.y() * v.x();
+    if (std::abs(den) < 1e-15) continue;  // parallel
+    const Eigen::Vector2d qp = q - pa;
+    const double s = (qp.x() * v.y() - qp.y() * v.x()) / den;  // along the projected segment
+    const double u = (qp.x() * r.y() - qp.y() * r.x()) / den;  // along the border
+    if (s < 0 || s > 1 || u < 0 || u > 1) continue;
+    const Eigen::Vector2d ip = pa + s * r;
+    // The point P = a + t (b − a) of the 3D segment that projects onto ip:
+    // P.x·f = ip.x·P.y (or the z equation, whichever is better conditioned).
+    const Vector3d d = b - a;
+    const double den_x = f * d.x() - ip.x() * d.y();
+    const double den_z = f * d.z() - ip.y() * d.y();
+    const double t = std::abs(den_x) > std::abs(den_z) ? (ip.x() * a.y() - f * a.x()) / den_x
+                                                       : (ip.y() * a.y() - f * a.z()) / den_z;
+    out[static_cast<std::size_t>(n++)] = a + t * d;
+  }
+  return n;
 }
 
 }  // namespace
@@ -688,10 +719,13 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
   const double half_h = V::kHorizontalViewCone_deg / 2;
   const double half_v = V::kVerticalViewCone_deg / 2;
 
+  // Camera-frame position of a world point. The calibration error is a constant
+  // world-frame offset of the camera position (SimSpark subtracts it from the
+  // camera position before rotating into the head frame).
   auto rel = [&](const Vector3d& p_world) -> Vector3d {
-    Vector3d p = R_head_world * (p_world - cam);
-    if (noise) p += r.calibration_m;
-    return p;
+    Vector3d d = p_world - cam;
+    if (noise) d += r.calibration_m;
+    return R_head_world * d;
   };
   auto polar_of = [](const Vector3d& p) {
     parser::Polar pol;
@@ -700,20 +734,24 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
     pol.phi_rad = std::atan2(p.z(), std::hypot(p.x(), p.y()));
     return pol;
   };
+  auto in_view = [&](const parser::Polar& pol) {
+    return pol.distance_m > V::kMinDistance_m && std::abs(pol.theta_rad * kRadToDeg) <= half_h &&
+           std::abs(pol.phi_rad * kRadToDeg) <= half_v;
+  };
   auto add_noise = [&](parser::Polar& pol) {
     if (!noise) return;
     pol.distance_m += gauss(r.rng) * V::kDistanceSigma * pol.distance_m / 100.0;
     pol.theta_rad += gauss(r.rng) * V::kThetaSigma_deg * kDegToRad;
     pol.phi_rad += gauss(r.rng) * V::kPhiSigma_deg * kDegToRad;
   };
-  // Objects: visible iff at least 0.1 m away and inside the 120°×120° view
-  // (tested before the gaussian noise, protocol.md §5.8, §5.8.5).
+  // Objects: visible iff more than 0.1 m away and inside the 120°×120° view,
+  // tested before the gaussian noise (protocol.md §5.8, §5.8.5). As in SimSpark
+  // the reported distance is the one without the calibration offset; only the
+  // angles (and the visibility test) see the offset.
   auto object = [&](const Vector3d& p_world) -> std::optional<parser::Polar> {
-    const Vector3d p = rel(p_world);
-    parser::Polar pol = polar_of(p);
-    if (pol.distance_m < V::kMinDistance_m) return std::nullopt;
-    if (std::abs(pol.theta_rad * kRadToDeg) > half_h || std::abs(pol.phi_rad * kRadToDeg) > half_v)
-      return std::nullopt;
+    parser::Polar pol = polar_of(rel(p_world));
+    if (!in_view(pol)) return std::nullopt;
+    pol.distance_m = (p_world - cam).norm();
     add_noise(pol);
     return pol;
   };
@@ -739,21 +777,43 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
   }
   out.players_before_landmarks = 0;
 
-  // Lines: clip to the view pyramid (four planes through the camera), then noise.
-  const double ch = std::cos(half_h * kDegToRad), sh = std::sin(half_h * kDegToRad);
-  const double cv = std::cos(half_v * kDegToRad), sv = std::sin(half_v * kDegToRad);
-  const std::array<Vector3d, 4> planes{Vector3d(ch, sh, 0), Vector3d(-ch, sh, 0),
-                                       Vector3d(0, sv, -cv), Vector3d(0, sv, cv)};
+  // Lines, as SimSpark's RestrictedVisionPerceptor::SenseLine: a segment whose two
+  // end points are in view is reported as is. Otherwise it is cut at the plane
+  // 0.1 m in front of the camera, projected onto that image plane and intersected
+  // with the borders of the view rectangle in the order top, bottom, left, right;
+  // two crossings become the new end points in that order, one crossing replaces
+  // the end point that is out of view, none drops the segment.
+  const double w = std::tan(half_h * kDegToRad) * kFocalLength_m;
+  const double h = std::tan(half_v * kDegToRad) * kFocalLength_m;
+  const std::array<std::array<Eigen::Vector2d, 2>, 4> borders{{
+      {Eigen::Vector2d(-w, h), Eigen::Vector2d(w, h)},    // top
+      {Eigen::Vector2d(-w, -h), Eigen::Vector2d(w, -h)},  // bottom
+      {Eigen::Vector2d(-w, h), Eigen::Vector2d(-w, -h)},  // left (robot's left: x < 0)
+      {Eigen::Vector2d(w, h), Eigen::Vector2d(w, -h)},    // right
+  }};
   for (const Segment& seg : lines) {
     Vector3d a = rel(seg.a);
     Vector3d b = rel(seg.b);
-    bool visible = true;
-    for (const Vector3d& n : planes)
-      if (!clip_half_space(n, a, b)) {
-        visible = false;
-        break;
+    bool see_a = in_view(polar_of(a));
+    bool see_b = in_view(polar_of(b));
+    if (!(see_a && see_b)) {
+      std::array<Vector3d, 2> crossings{};
+      const int n = view_crossings(a, b, borders, crossings);
+      if (n == 2) {
+        a = crossings[0];
+        b = crossings[1];
+        see_a = see_b = true;
+      } else if (n == 1) {
+        if (!see_a) {
+          a = crossings[0];
+          see_a = true;
+        } else {
+          b = crossings[0];
+          see_b = true;
+        }
       }
-    if (!visible) continue;
+    }
+    if (!(see_a && see_b)) continue;
     parser::SeenLine line{polar_of(a), polar_of(b)};
     add_noise(line.begin);
     add_noise(line.end);

@@ -243,11 +243,24 @@ namespace {
 /// offset of up to 0.005 m per axis (|c| ≤ 0.0087 m) plus gaussian noise, here
 /// bounded at 4 σ, plus the 3-decimal rounding of the capture.
 struct VisionDiff {
+  /// Extra allowance for an uncertain robot pose (moving: the beam pose is
+  /// estimated from the capture's own noisy vision), m and deg.
+  double pose_uncertainty_m = 0;
+  double pose_uncertainty_deg = 0;
   int objects_compared = 0;
   int lines_compared = 0;
   int unexplained = 0;
   double max_d_m = 0, max_theta_deg = 0, max_phi_deg = 0;
   std::string first_unexplained;
+
+  /// Within the angle the noise can move a point of this distance, of the 60°
+  /// view edge: there the two servers may decide differently whether it is seen.
+  bool near_view_edge(const parser::Polar& seen) const {
+    const double margin_deg = 4 * 0.1480 + pose_uncertainty_deg +
+                              std::atan2(0.0087 + pose_uncertainty_m, seen.distance_m) * kRadToDeg;
+    return std::abs(std::abs(seen.theta_rad) * kRadToDeg - 60) < margin_deg ||
+           std::abs(std::abs(seen.phi_rad) * kRadToDeg - 60) < margin_deg;
+  }
 
   void compare(const parser::Polar& real, const parser::Polar& sim, const std::string& what,
                int message) {
@@ -259,17 +272,22 @@ struct VisionDiff {
     max_d_m = std::max(max_d_m, d);
     max_theta_deg = std::max(max_theta_deg, t);
     max_phi_deg = std::max(max_phi_deg, p);
-    const double cal_deg = std::atan2(kCal, sim.distance_m) * kRadToDeg;
-    const bool ok = d <= kCal + 4 * 0.000965 * sim.distance_m + 0.001 &&
+    const double cal_deg =
+        std::atan2(kCal + pose_uncertainty_m, sim.distance_m) * kRadToDeg + pose_uncertainty_deg;
+    const bool ok = d <= kCal + pose_uncertainty_m + 4 * 0.000965 * sim.distance_m + 0.001 &&
                     t <= 4 * 0.1480 + cal_deg + 0.001 && p <= 4 * 0.1225 + cal_deg + 0.001;
     if (!ok && unexplained++ == 0)
       first_unexplained = what + " in message " + std::to_string(message);
   }
 };
 
-VisionDiff compare_vision(const Replay& r, std::size_t from) {
+VisionDiff compare_vision(const Replay& r, std::size_t from,
+                          std::size_t to = static_cast<std::size_t>(-1), double pose_m = 0,
+                          double pose_deg = 0) {
   VisionDiff diff;
-  for (std::size_t i = from; i < r.cycles.size(); ++i) {
+  diff.pose_uncertainty_m = pose_m;
+  diff.pose_uncertainty_deg = pose_deg;
+  for (std::size_t i = from; i < std::min(to, r.cycles.size()); ++i) {
     const auto& real = r.cycles[i].real;
     const auto& sim = r.cycles[i].sim;
     if (!real.has_vision) continue;
@@ -280,10 +298,7 @@ VisionDiff compare_vision(const Replay& r, std::size_t from) {
       const std::string name(parser::kLandmarkNames[k]);
       if (a.has_value() != b.has_value()) {
         // Allowed only at the edge of the view (noise decides there).
-        const auto& seen = a ? *a : *b;
-        const bool edge = std::abs(std::abs(seen.theta_rad) * kRadToDeg - 60) < 1.5 ||
-                          std::abs(std::abs(seen.phi_rad) * kRadToDeg - 60) < 1.5;
-        if (!edge && diff.unexplained++ == 0)
+        if (!diff.near_view_edge(a ? *a : *b) && diff.unexplained++ == 0)
           diff.first_unexplained = name + " seen by one side only, message " + std::to_string(msg);
         continue;
       }
@@ -302,7 +317,8 @@ VisionDiff compare_vision(const Replay& r, std::size_t from) {
           if (a && b) {
             diff.compare(*a, *b, std::string(parser::kBodyPartNames[k]), msg);
             ++diff.objects_compared;
-          } else if (a.has_value() != b.has_value() && diff.unexplained++ == 0) {
+          } else if (a.has_value() != b.has_value() && !diff.near_view_edge(a ? *a : *b) &&
+                     diff.unexplained++ == 0) {
             diff.first_unexplained =
                 "body part seen by one side only, message " + std::to_string(msg);
           }
@@ -345,6 +361,39 @@ TEST(Fidelity, StandingVisionMatchesCaptureWithinTheRealNoise) {
 
 TEST(Fidelity, UnitvelHe1VisionFollowsTheTurningHead) {
   expect_vision_matches("unitvel_he1", 3);
+}
+
+TEST(Fidelity, MovingVisionMatchesOnceTheBeamNoiseIsKnown) {
+  // The real beam added noise to (-5, 0, 0): estimate where it put the robot from
+  // the first See after the beam (message 4), then replay with that pose and
+  // compare every See while head pitch/yaw, arms and knees move, until the fall.
+  const Replay first = run_replay("moving", nao::RobotType::kType0, 1);
+  ASSERT_TRUE(first.error.empty()) << first.error;
+  ASSERT_TRUE(first.cycles[3].real.has_vision);
+  const BeamPose pose = fit_pose_from_vision(first.cycles[3].real.vision);
+  std::printf(
+      "[fidelity] moving: the real beam put the robot at (%.3f, %.3f) facing %.2f deg "
+      "(noise-free target (-5, 0) facing 0)\n",
+      pose.x_m, pose.y_m, pose.yaw_rad * kRadToDeg);
+  // Within the beam noise of protocol.md §6.2: ±0.05 m, ±10°.
+  EXPECT_NEAR(pose.x_m, -5.0, 0.06);
+  EXPECT_NEAR(pose.y_m, 0.0, 0.06);
+  EXPECT_NEAR(pose.yaw_rad * kRadToDeg, 0.0, 10.5);
+  const Replay r = run_replay("moving", nao::RobotType::kType0, 1, pose);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto fall = fall_time_s(real_stream(r), 20);
+  ASSERT_TRUE(fall.has_value());
+  const auto to = static_cast<std::size_t>(*fall / kStep_s);
+  // The fitted pose is uncertain by about 2 cm and 0.1° (distance noise of the
+  // flags 2 cm at 20 m, the ball's 0.5 cm at 5 m, the 5 mm calibration offset).
+  const VisionDiff d = compare_vision(r, 3, to, 0.02, 0.1);
+  std::printf(
+      "[fidelity] moving vision (messages 4-%zu): %d objects, %d lines compared; max |dd| "
+      "%.4f m, max |dtheta| %.3f deg, max |dphi| %.3f deg; %d not explained by noise%s%s\n",
+      to, d.objects_compared, d.lines_compared, d.max_d_m, d.max_theta_deg, d.max_phi_deg,
+      d.unexplained, d.unexplained ? ", first: " : "", d.first_unexplained.c_str());
+  EXPECT_GT(d.objects_compared, 100);
+  EXPECT_EQ(d.unexplained, 0) << d.first_unexplained;
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ std::vector<std::string> read_lines(const std::string& path, std::string& error)
 
 }  // namespace
 
-Replay run_replay(const std::string& name, nao::RobotType type, int init_index) {
+Replay run_replay(const std::string& name, nao::RobotType type, int init_index,
+                  std::optional<BeamPose> beam_override) {
   Replay out;
   const std::string dir = RC3D_SHARED_DATA_DIR;
   const auto messages = read_lines(dir + "/" + name + ".txt", out.error);
@@ -58,8 +59,9 @@ Replay run_replay(const std::string& name, nao::RobotType type, int init_index) 
                                   P::kAgentRadius_m, world_yaw_for_side(side));
               } else if constexpr (std::is_same_v<T, parser::command::Beam>) {
                 // The real server adds beam noise; the physics does not depend on it.
-                world.place_robot(id, cmd.x_m, cmd.y_m, P::kAgentRadius_m,
-                                  world_yaw_from_beam(cmd.rot_rad * 180.0 / M_PI, side),
+                const BeamPose target = beam_override.value_or(BeamPose{
+                    cmd.x_m, cmd.y_m, world_yaw_from_beam(cmd.rot_rad * 180.0 / M_PI, side)});
+                world.place_robot(id, target.x_m, target.y_m, P::kAgentRadius_m, target.yaw_rad,
                                   PlacementTiming::kAfterAccelerometerSample);
               } else if constexpr (std::is_same_v<T, parser::command::Hinge>) {
                 world.set_joint_velocity(id, cmd.joint, cmd.velocity_radps);
@@ -79,6 +81,67 @@ Replay run_replay(const std::string& name, nao::RobotType type, int init_index) 
     out.cycles.push_back(std::move(cycle));
   }
   return out;
+}
+
+BeamPose fit_pose_from_vision(const parser::Vision& vision) {
+  struct Seen {
+    double x, y, z, d, theta;
+  };
+  std::vector<Seen> seen;
+  for (const nao::Landmark& lm : nao::kLandmarks)
+    for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
+      if (parser::kLandmarkNames[i] == lm.name && vision.landmarks[i])
+        seen.push_back({lm.p_world_m.x, lm.p_world_m.y, lm.p_world_m.z,
+                        vision.landmarks[i]->distance_m, vision.landmarks[i]->theta_rad});
+  // The ball rests on the centre spot before kick-off: the nearest known point.
+  const auto& ball = vision.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)];
+  if (ball)
+    seen.push_back({nao::Ball::kStart_m.x, nao::Ball::kStart_m.y, nao::Ball::kStart_m.z,
+                    ball->distance_m, ball->theta_rad});
+  constexpr double kCameraZ = 0.54;
+  auto cost = [&](double x, double y, double yaw) {
+    double c = 0;
+    for (const Seen& s : seen) {
+      const double dx = s.x - x, dy = s.y - y, dz = s.z - kCameraZ;
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double theta = std::remainder(std::atan2(dy, dx) - yaw, 2 * M_PI);
+      const double dt = std::remainder(theta - s.theta, 2 * M_PI);
+      c += (d - s.d) * (d - s.d) / (0.001 * s.d * 0.001 * s.d + 1e-4) + dt * dt / 1e-5;
+    }
+    return c;
+  };
+  // Coordinate descent with shrinking steps from the origin of the own half.
+  BeamPose best{-7.5, 0, 0};
+  double best_cost = cost(best.x_m, best.y_m, best.yaw_rad);
+  for (double x = -15; x <= 0; x += 0.5)
+    for (double y = -10; y <= 10; y += 0.5)
+      for (double yaw = -M_PI; yaw < M_PI; yaw += 0.1) {
+        const double c = cost(x, y, yaw);
+        if (c < best_cost) {
+          best_cost = c;
+          best = {x, y, yaw};
+        }
+      }
+  for (double step = 0.25; step > 1e-5; step /= 2) {
+    bool improved = true;
+    while (improved) {
+      improved = false;
+      for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-1.0, 1.0}) {
+          BeamPose t = best;
+          (axis == 0   ? t.x_m
+           : axis == 1 ? t.y_m
+                       : t.yaw_rad) += sign * step * (axis == 2 ? 0.2 : 1);
+          const double c = cost(t.x_m, t.y_m, t.yaw_rad);
+          if (c < best_cost) {
+            best_cost = c;
+            best = t;
+            improved = true;
+          }
+        }
+    }
+  }
+  return best;
 }
 
 std::optional<double> fall_time_s(const std::vector<parser::Perception>& stream,

@@ -37,7 +37,22 @@ struct Replay {
 /// and the server hands out the default places y = 9.2, 8.0, 6.8, 5.6 in init
 /// order, not by unum (each agent had unum 1); unitvel_he1's vision confirms
 /// y = 5.6 (least-squares fit of its flags: (−14.22, 5.60)).
-Replay run_replay(const std::string& name, nao::RobotType type, int init_index);
+/// Where the real server's (noisy) beam put the robot, world frame.
+struct BeamPose {
+  double x_m = 0;
+  double y_m = 0;
+  double yaw_rad = 0;  ///< rc3d/sim/world.hpp convention (0 = facing +x)
+};
+
+/// `beam_override`: place the robot here instead of at the beam command's
+/// noise-free target (the real server adds up to ±0.05 m and ±10°).
+Replay run_replay(const std::string& name, nao::RobotType type, int init_index,
+                  std::optional<BeamPose> beam_override = std::nullopt);
+
+/// Estimates the pose of a robot standing upright with its head straight from
+/// the flags, goal posts and the ball (on the centre spot before kick-off) it
+/// sees: least squares over bearing and distance, camera height 0.54 m.
+BeamPose fit_pose_from_vision(const parser::Vision& vision);
 
 /// Fall time of a percept stream, s after message 1: the first message after
 /// `from_index` where ACC z (torso up axis) is below g/2 and stays below for the
