@@ -122,7 +122,7 @@ def torso_angles(q):
 class Monitor:
     """Trainer commands out, rc3dGT ground truth in (a reader thread)."""
 
-    def __init__(self, host, port):
+    def __init__(self, host, port, track_scene=None):
         try:
             self.sock = socket.create_connection((host, port), timeout=5)
         except OSError as e:
@@ -134,6 +134,12 @@ class Monitor:
         self.lock = threading.Lock()
         self.stop = False
         self.key = None
+        # Scene-graph positions: for servers without rc3dGT; None = only while no
+        # rc3dGT message has been seen.
+        import rc3d_scene
+        self.scene = rc3d_scene.SceneTracker("left", 1)
+        self.track_scene = track_scene
+        self.scene_samples = []  # (game time, play mode, x, y, z, yaw)
         self.thread = threading.Thread(target=self._read, daemon=True)
         self.thread.start()
 
@@ -165,6 +171,13 @@ class Monitor:
                     if parsed and self.key in parsed[1]:
                         with self.lock:
                             self.samples.append((parsed[0], parsed[1][self.key]))
+                elif self.track_scene or (self.track_scene is None and self.gt_messages == 0):
+                    if self.scene.feed(msg):
+                        pose = self.scene.torso()
+                        if pose is not None and self.scene.game_time_s is not None:
+                            with self.lock:
+                                self.scene_samples.append(
+                                    (self.scene.game_time_s, self.scene.play_mode, *pose))
 
     def latest(self):
         with self.lock:
@@ -229,7 +242,7 @@ def rms(values):
     return math.sqrt(sum(v * v for v in values) / len(values)) if values else None
 
 
-def compute_metrics(scn, track, truth_rows, agent_rows, summary, source):
+def compute_metrics(scn, track, truth_rows, agent_rows, summary, source, scene_rows=()):
     """track: [(t since PlayOn, x, y, yaw unwrapped)] from ground truth or the agent."""
     m = {"position_source": source}
     if not track:
@@ -315,6 +328,15 @@ def compute_metrics(scn, track, truth_rows, agent_rows, summary, source):
             elif down and r["torso_z_m"] > FALL_TORSO_Z_M + 0.05:
                 down = False
         m["falls_ground_truth"] = gt_falls
+    elif scene_rows:
+        down = False
+        for r in scene_rows:
+            if not down and r["torso_z_m"] < FALL_TORSO_Z_M:
+                gt_falls += 1
+                down = True
+            elif down and r["torso_z_m"] > FALL_TORSO_Z_M + 0.05:
+                down = False
+        m["falls_scene_graph"] = gt_falls
     m["falls_agent"] = summary.get("falls", 0) if summary else None
     m["falls"] = max(gt_falls, m["falls_agent"] or 0)
     # Trunk attitude RMS while the scenario ran.
@@ -361,7 +383,7 @@ def command_text(scn):
 
 
 def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
-                 seed=1, plots=True, vision_ground_truth=False):
+                 seed=1, plots=True, vision_ground_truth=False, track_scene=None):
     scn = load_scenario(build, name)
     out_dir = os.path.join(results_root, scn["name"])
     os.makedirs(out_dir, exist_ok=True)
@@ -383,7 +405,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
     agent = None
     wall0 = time.time()
     try:
-        monitor = Monitor(host, mon_port)
+        monitor = Monitor(host, mon_port, track_scene=track_scene)
         monitor.key = ("left", 1)
         monitor.send("(rc3dGroundTruth on)")
         agent_csv = os.path.join(out_dir, "agent.csv")
@@ -471,17 +493,26 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         # Ground truth stops where the agent's scenario stopped.
         t_last = run_rows[-1]["t_s"] if run_rows else None
         truth_rows = [r for r in truth_rows if t_last is None or r["t_s"] <= t_last + 1e-6]
+    scene_rows = scene_track(monitor.scene_samples)
+    if scene_rows:
+        write_csv(os.path.join(out_dir, "scene_graph.csv"), scene_rows)
     if truth_rows:
         source = "ground truth (simserver-lite rc3dGT stream, torso centre)"
         yaws = unwrap([r["yaw_rad"] for r in truth_rows])
         track = [(r["t_s"], r["torso_x_m"], r["torso_y_m"], y) for r, y in zip(truth_rows, yaws)]
         write_csv(os.path.join(out_dir, "ground_truth.csv"), truth_rows)
+    elif scene_rows:
+        source = ("the monitor's scene graph (torso transform, game clock; no rc3dGT stream "
+                  "from this server)")
+        yaws = unwrap([r["yaw_rad"] for r in scene_rows])
+        track = [(r["t_s"], r["torso_x_m"], r["torso_y_m"], y) for r, y in zip(scene_rows, yaws)]
     else:
-        source = ("the agent's own estimate (odometry/IMU heading): the server sent no ground "
-                  "truth stream (a real rcssserver3d); positions are not measured")
+        source = ("the agent's own estimate (odometry/IMU heading): the server sent neither a "
+                  "ground truth stream nor a usable scene graph; positions are not measured")
         yaws = unwrap([r["est_yaw_rad"] for r in run_rows])
         track = [(r["t_s"], r["est_x_m"], r["est_y_m"], y) for r, y in zip(run_rows, yaws)]
-    metrics = compute_metrics(scn, track, truth_rows, agent_rows, summary, source)
+    metrics = compute_metrics(scn, track, truth_rows, agent_rows, summary, source,
+                              scene_rows if not truth_rows else ())
     report = {
         "scenario": scn["name"],
         "description": scn["description"],
@@ -514,6 +545,26 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         except Exception as e:  # plots are a by-product; report why they are missing
             print(f"    plots failed: {e}", file=sys.stderr)
     return report
+
+
+PLAY_ON = 3  # monitor play_mode index of PlayOn (protocol.md §9.1)
+
+
+def scene_track(samples):
+    """Scene-graph samples -> rows with t_s = game time since PlayOn (the game clock
+    starts at the kick-off; the first PlayOn sample marks t = 0)."""
+    on = [s for s in samples if s[1] == PLAY_ON]
+    if not on:
+        return []
+    t0 = on[0][0]
+    rows, seen = [], set()
+    for gt, mode, x, y, z, yaw in samples:
+        if gt < t0 or gt in seen:
+            continue  # BeforeKickOff (clock frozen) or a repeated time stamp
+        seen.add(gt)
+        rows.append({"t_s": gt - t0, "torso_x_m": x, "torso_y_m": y, "torso_z_m": z,
+                     "yaw_rad": yaw})
+    return rows
 
 
 def read_csv_tail(path):

@@ -8,7 +8,7 @@ rc3d_add_gtest(scenario_file_test
 # server), driven by integration_test.py under /usr/bin/python3 (the tests and
 # the runner module need only the standard library).
 set(RC3D_INTEGRATION ${CMAKE_CURRENT_SOURCE_DIR}/integration_test.py)
-foreach(case bad_scenario unreachable_server server_dies malformed_message)
+foreach(case bad_scenario unreachable_server server_dies malformed_message scene_graph_capture)
   add_test(NAME scenario_${case}
            COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
   set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 120
@@ -17,7 +17,7 @@ endforeach()
 # The walking cases need the walk engine in the agent (RC3D_AGENT_HAS_WALK is
 # set by agent/CMakeLists.txt once rc3d_walk provides the WalkEngine).
 if(RC3D_AGENT_HAS_WALK)
-  foreach(case walk_forward stop_stands return_to_start)
+  foreach(case walk_forward stop_stands return_to_start scene_graph)
     add_test(NAME scenario_${case}
              COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
     set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)

@@ -2,7 +2,8 @@
 """Integration tests over real sockets: rc3d-agent + simserver-lite (ctest label scenario).
 
 usage: integration_test.py BUILD_DIR CASE
-cases: walk_forward, stop_stands, return_to_start, bad_scenario, unreachable_server, server_dies,
+cases: walk_forward, stop_stands, return_to_start, scene_graph, scene_graph_capture,
+       bad_scenario, unreachable_server, server_dies,
        malformed_message
 Exit 0 = pass; a failure prints what was expected and what happened.
 """
@@ -57,12 +58,66 @@ def stop_stands(build):
 
 
 def return_to_start(build):
-    r = run(build, "out-and-back.yaml")
+    """go_to_start closes the loop on the agent's own position: with the server's vision
+    ground truth (mypos/myorien, --ground-truth-in-see) it must end within 0.1 m. (On
+    the walk's odometry alone the error is the odometry's; the bench reports it for
+    paper-scenario-1.)"""
+    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
+    r = rc3d_runner.run_scenario(os.path.join(FILES, "out-and-back.yaml"), build, out,
+                                 quiet=True, plots=False, vision_ground_truth=True)
+    print({k: r.get(k) for k in ("completed", "falls", "distance_m", "final_position_error_m")})
     check(r["agent_exit_code"] == 0 and r["completed"], "the agent ran the scenario to its end")
     check(r["falls"] == 0, f"no fall (falls = {r['falls']})")
     check(r["distance_m"] > 1.5, f"it walked out and back ({r['distance_m']} m path)")
-    check(r["final_position_error_m"] <= 0.3,
-          f"back within 0.3 m of the start on its own odometry ({r['final_position_error_m']} m)")
+    check(r["final_position_error_m"] <= 0.1,
+          f"back within 0.1 m of the start ({r['final_position_error_m']} m)")
+
+
+def scene_graph(build):
+    """Positions from the monitor's scene graph (for servers without rc3dGT) agree with
+    simserver-lite's ground truth while the robot walks."""
+    import math
+    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
+    r = rc3d_runner.run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build, out,
+                                 quiet=True, plots=False, track_scene=True)
+    base = os.path.join(out, "walk-forward-5s")
+    gt = rc3d_runner.read_csv(os.path.join(base, "ground_truth.csv"))
+    sc = rc3d_runner.read_csv(os.path.join(base, "scene_graph.csv"))
+    check(len(sc) > 100, f"scene-graph samples while running ({len(sc)})")
+    worst, worst_yaw, matched = 0.0, 0.0, 0
+    for s in sc:
+        g = min(gt, key=lambda g: abs(g["t_s"] - s["t_s"]))
+        if abs(g["t_s"] - s["t_s"]) > 0.011:
+            continue
+        matched += 1
+        worst = max(worst, math.hypot(g["torso_x_m"] - s["torso_x_m"],
+                                      g["torso_y_m"] - s["torso_y_m"]))
+        worst_yaw = max(worst_yaw, abs(math.remainder(g["yaw_rad"] - s["yaw_rad"], 2 * math.pi)))
+    check(matched > 0.9 * len(sc), f"game clock since PlayOn matches ({matched}/{len(sc)})")
+    check(r["displacement_m"] > 0.5, f"the robot moved ({r['displacement_m']} m)")
+    check(worst < 0.02, f"torso position within 2 cm of ground truth ({worst:.4f} m)")
+    check(worst_yaw < math.radians(1), f"heading within 1 deg ({math.degrees(worst_yaw):.3f} deg)")
+
+
+def scene_graph_capture(build):
+    """The real server's monitor capture: the robot of moving.txt, beamed to (-5, 0, 0)."""
+    import math
+    import rc3d_scene
+    capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
+        SOURCE, "..", "shared", "data", "rcssserver3d")), "monitor.txt")
+    check(os.path.exists(capture), f"capture {capture} exists")
+    t = rc3d_scene.SceneTracker("left", 1)
+    poses = []
+    for line in open(capture):
+        check(t.feed(line.strip()), "every monitor message parses")
+        if t.torso():
+            poses.append(t.torso())
+    check(t.errors == 0, "updates follow the full state's tree")
+    check(len(poses) >= 5, f"the robot is found once it has its team materials ({len(poses)})")
+    x, y, z, yaw = poses[-1]
+    check(abs(x + 5) < 0.1 and abs(y) < 0.1, f"at the beam position (-5, 0): ({x:.3f}, {y:.3f})")
+    check(0.3 < z < 0.45, f"torso height of a standing NAO ({z:.3f} m)")
+    check(abs(yaw) < math.radians(12), f"facing +x within the beam noise ({math.degrees(yaw):.1f} deg)")
 
 
 def agent(build, *args, timeout=30):
@@ -196,8 +251,9 @@ def malformed_message(build):
           f"({len(replies)} replies)")
 
 
-CASES = {f.__name__: f for f in (walk_forward, stop_stands, return_to_start, bad_scenario,
-                                 unreachable_server, server_dies, malformed_message)}
+CASES = {f.__name__: f for f in (walk_forward, stop_stands, return_to_start, scene_graph,
+                                 scene_graph_capture, bad_scenario, unreachable_server,
+                                 server_dies, malformed_message)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CASES:

@@ -1,4 +1,4 @@
-# Integration test: go_to_start with the walk odometry ends within 0.3 m of the start.
+# Integration test: go_to_start ends near the start (integration_test.py return_to_start).
 description: out 0.2 m/s 4 s, left 0.15 m/s 3 s, back to the start
 start: {x_m: -8.0, y_m: 0.0, rot_deg: 0}
 duration_s: 25
