@@ -75,7 +75,10 @@ enum class TeamSide : std::uint8_t { kNone, kLeft, kRight };
 /// Construction-time settings of the world.
 struct WorldParams {
   /// Vision noise of protocol.md §5.8.5 (calibration offset per robot, gaussian
-  /// distance/angle noise per vision cycle). The real server has it on.
+  /// distance/angle noise per vision cycle). The real server has it on. As in
+  /// SimSpark's source the calibration offset is a world-frame shift of the
+  /// camera position and object distances are reported without it (see
+  /// simserver-lite/FIDELITY.md).
   bool vision_noise = true;
   /// Seed of every random draw of the world (calibration offsets, vision noise).
   std::uint64_t seed = 1;
@@ -286,8 +289,8 @@ class World {
   /// last step (point and force in the foot frame; absent otherwise), and — if
   /// `vision_cycle` — See: flags, goal posts, ball, the visible parts of every
   /// robot with an identity (the observer's own parts too), the 21 field lines
-  /// clipped to the 120°×120° view, objects closer than 0.1 m dropped, noise if
-  /// WorldParams::vision_noise, optional mypos/myorien/ballpos. Fields of `out`
+  /// clipped to the 120°×120° view as SimSpark does it (FIDELITY.md), objects closer than 0.1 m
+  /// dropped, noise if WorldParams::vision_noise, optional mypos/myorien/ballpos. Fields of `out`
   /// that this world does not produce (time, game state, hear) are left as they
   /// are, so the game layer fills them before or after. Non-const: vision noise
   /// draws from the world's random generator. Precondition: has_robot(id).
