@@ -443,21 +443,26 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 monitor.send("(kickOff Left)", "(playMode PlayOn)")
                 kicked = True
             time.sleep(0.02)
-        last_print = 0
+        last_print, last_t = 0.0, -1e9
         timeout = max(120, 20 * scn["duration_s"])
         while agent.poll() is None:
             if time.time() - wall0 > timeout:
                 agent.kill()
                 raise RunnerError(f"the agent did not finish within {timeout} s wall time")
-            if time.time() - last_print > 2 and not quiet:
-                last_print = time.time()
-                s = monitor.latest()
-                rows = read_csv_tail(agent_csv)
-                t = rows.get("t_s", 0.0) if rows else 0.0
-                pos = f"torso ({s[1]['torso'][0]:.2f}, {s[1]['torso'][1]:.2f}, " \
-                      f"{s[1]['torso'][2]:.2f})" if s else "no ground truth"
-                print(f"    t {t:5.1f}/{scn['duration_s']:g} s  {pos}", flush=True)
-            time.sleep(0.1)
+            if not quiet and time.time() - last_print > 0.5:
+                row = read_csv_tail(agent_csv)
+                t = row.get("t_s", 0.0) if row else 0.0
+                # A line per 2 s of scenario time (sync mode runs faster than real time),
+                # or per 5 s of wall time when it is slow.
+                if t - last_t >= 2.0 or time.time() - last_print > 5:
+                    last_print, last_t = time.time(), t
+                    s = monitor.latest()
+                    pos = f"torso ({s[1]['torso'][0]:6.2f}, {s[1]['torso'][1]:6.2f}, " \
+                          f"{s[1]['torso'][2]:4.2f}) m" if s else "no ground truth"
+                    cmd = (f"cmd ({row['cmd_vx_mps']:.2f}, {row['cmd_vy_mps']:.2f}) m/s "
+                           f"{math.degrees(row['cmd_omega_rps']):.0f} deg/s") if row else ""
+                    print(f"    t {t:5.1f}/{scn['duration_s']:g} s  {pos}  {cmd}", flush=True)
+            time.sleep(0.05)
         agent_rc = agent.returncode
         time.sleep(0.2)
     finally:

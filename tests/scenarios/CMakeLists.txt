@@ -23,3 +23,8 @@ if(RC3D_AGENT_HAS_WALK)
     set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)
   endforeach()
 endif()
+
+# The runner's measurements on synthetic tracks (Python unittest).
+add_test(NAME scenario_runner_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.py)
+set_tests_properties(scenario_runner_test PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""Unit tests of the runner's measurements (ctest label unit): speeds, turns,
+return to start, falls and stand checks on synthetic tracks, the rc3dGT parser,
+and the scene-graph tracker on a hand-written tree."""
+
+import math
+import os
+import sys
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scenarios", "runner"))
+import rc3d_runner  # noqa: E402
+import rc3d_scene  # noqa: E402
+
+
+def scenario(measure, timeline=None):
+    return {"measure": measure, "timeline": timeline or [
+        {"t_s": 0, "action": "walk", "vx_mps": 0, "vy_mps": 0, "omega_dps": 0},
+        {"t_s": 1, "action": "walk", "vx_mps": 0.5, "vy_mps": 0, "omega_dps": 0}]}
+
+
+def truth(track, z=0.35):
+    return [{"t_s": t, "torso_x_m": x, "torso_y_m": y, "torso_z_m": z, "yaw_rad": yaw,
+             "roll_rad": 0.0, "pitch_rad": 0.0} for t, x, y, yaw in track]
+
+
+class Metrics(unittest.TestCase):
+    def test_speed_over_the_window_along_the_heading(self):
+        # Facing +y (yaw 90 deg), walking forward at 0.4 m/s from t = 1 s.
+        track = [(i * 0.02, -3.0, 1.0 + max(0.0, i * 0.02 - 1.0) * 0.4, math.pi / 2)
+                 for i in range(0, 1201)]
+        m = rc3d_runner.compute_metrics(scenario({"speed": {"from_s": 2, "to_s": 22}}), track,
+                                        truth(track), [], {"falls": 0}, "test")
+        self.assertAlmostEqual(m["speed_mps"], 0.4, places=3)
+        self.assertAlmostEqual(m["speed_along_command_mps"], 0.4, places=3)
+        self.assertAlmostEqual(m["distance_m"], 0.4 * 23, delta=0.05)
+        self.assertEqual(m["falls"], 0)
+
+    def test_no_speed_from_a_run_that_stopped_in_the_window(self):
+        track = [(i * 0.02, i * 0.01, 0.0, 0.0) for i in range(0, 400)]  # ends at 8 s
+        m = rc3d_runner.compute_metrics(scenario({"speed": {"from_s": 2, "to_s": 22}}), track,
+                                        [], [], {"falls": 1}, "test")
+        self.assertIsNone(m["speed_mps"])
+        self.assertTrue(m["speed_window_incomplete"])
+        self.assertAlmostEqual(m["speed_until_stop_mps"], 0.5, places=2)
+        self.assertEqual(m["falls"], 1)
+
+    def test_turn_time_for_n_full_turns(self):
+        rate = math.radians(90)  # 90 deg/s: 2 turns take 8 s
+        track = [(i * 0.02, 0.0, 0.0, math.remainder(max(0.0, i * 0.02 - 1) * rate, 2 * math.pi))
+                 for i in range(0, 700)]
+        rows = truth(track)
+        yaws = rc3d_runner.unwrap([r["yaw_rad"] for r in rows])
+        track = [(r["t_s"], r["torso_x_m"], r["torso_y_m"], y) for r, y in zip(rows, yaws)]
+        m = rc3d_runner.compute_metrics(scenario({"turn": {"turns": 2, "from_s": 1}}), track,
+                                        rows, [], {"falls": 0}, "test")
+        self.assertAlmostEqual(m["turn_time_s"], 8.0, delta=0.03)
+        self.assertAlmostEqual(m["turn_dps"], 90.0, delta=0.5)
+
+    def test_return_to_start_and_falls_from_ground_truth(self):
+        track = [(0.0, -5.0, 1.0, 0.0), (5.0, -3.0, 1.0, 0.0), (10.0, -4.8, 1.1, 0.0)]
+        rows = truth(track)
+        rows[1]["torso_z_m"] = 0.1  # lying in the middle
+        m = rc3d_runner.compute_metrics(scenario({"return_to_start": {"max_error_m": 0.3}}),
+                                        track, rows, [], {"falls": 0}, "test")
+        self.assertAlmostEqual(m["final_position_error_m"], math.hypot(0.2, 0.1), places=4)
+        self.assertTrue(m["returned_to_start"])
+        self.assertEqual(m["falls_ground_truth"], 1)
+        self.assertEqual(m["falls"], 1)
+
+    def test_stand_at_end(self):
+        track = [(i * 0.02, 0.0, 0.0, 0.0) for i in range(0, 200)]
+        rows = truth(track)
+        m = rc3d_runner.compute_metrics(scenario({"stand_at_end": True}), track, rows, [],
+                                        {"falls": 0}, "test")
+        self.assertTrue(m["stand_at_end"]["stable"])
+        moving = [(t, t * 0.2, 0.0, 0.0) for t, *_ in track]
+        m = rc3d_runner.compute_metrics(scenario({"stand_at_end": True}), moving, truth(moving),
+                                        [], {"falls": 0}, "test")
+        self.assertFalse(m["stand_at_end"]["stable"])
+
+
+class GroundTruthStream(unittest.TestCase):
+    def test_parse_and_angles(self):
+        c, s = math.cos(math.radians(-45)), math.sin(math.radians(-45))  # yaw -90 about z
+        msg = ("(rc3dGT (t 3.140000) (agent (team left) (unum 1) (torso -1.0 2.0 0.35 "
+               f"{c} 0 0 {s}) (com -1.0 2.0 0.27) (lfoot -1.0 2.05 0.01 0.0 1) "
+               "(rfoot -1.0 1.95 0.01 0.0 0)) (ball 0 0 0.042))")
+        t, agents = rc3d_runner.parse_gt(msg)
+        self.assertAlmostEqual(t, 3.14)
+        a = agents[("left", 1)]
+        self.assertEqual(a["torso"], [-1.0, 2.0, 0.35])
+        self.assertEqual(a["lfoot"][4], 1.0)
+        yaw, roll, pitch = rc3d_runner.torso_angles(a["q"])
+        # Torso forward (+y) rotated by -90 deg about z points along world +x: yaw 0.
+        self.assertAlmostEqual(yaw, 0.0, places=6)
+        self.assertAlmostEqual(roll, 0.0, places=6)
+        self.assertAlmostEqual(pitch, 0.0, places=6)
+        # Lean forward 10 deg: rotation about the torso's x (right) axis by -10 deg.
+        q = (math.cos(math.radians(-5)), math.sin(math.radians(-5)), 0.0, 0.0)
+        self.assertAlmostEqual(rc3d_runner.torso_angles(q)[2], math.radians(10), places=6)
+
+
+class SceneGraph(unittest.TestCase):
+    FULL = ("((time 0)(play_mode 0))(RSG 0 1)((nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1)"
+            "(nd StaticMesh (load models/soccerball.obj)))"
+            "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -2 3 0.3 1)"
+            "(nd TRF (SLT 0 1 0 0 -1 0 0 0 0 0 1 0 0 0 0 1)"
+            "(nd StaticMesh (load models/naobody0.obj) (resetMaterials matNum1 matLeft)))))")
+    UPDATE = ("((time 1.5)(play_mode 3))(RDS 0 1)((nd)(nd (SLT 0 1 0 0 -1 0 0 0 0 0 1 0 "
+              "-1 3.5 0.31 1)(nd)))")
+
+    def test_full_state_then_update(self):
+        t = rc3d_scene.SceneTracker("left", 1)
+        self.assertTrue(t.feed(self.FULL))
+        x, y, z, yaw = t.torso()
+        self.assertEqual((x, y, z), (-2.0, 3.0, 0.3))
+        # The mesh's rotation-only offset is skipped: identity torso faces +y (yaw 90 deg).
+        self.assertAlmostEqual(yaw, math.pi / 2)
+        self.assertTrue(t.feed(self.UPDATE))
+        x, y, z, yaw = t.torso()
+        self.assertEqual((x, y, z), (-1.0, 3.5, 0.31))
+        self.assertAlmostEqual(yaw, math.pi)  # forward axis (column 1) now -x
+        self.assertEqual(t.game_time_s, 1.5)
+        self.assertEqual(t.play_mode, 3)
+        self.assertIsNone(rc3d_scene.SceneTracker("right", 1).feed(self.FULL) and
+                          rc3d_scene.SceneTracker("right", 1).torso())
+
+    def test_other_robot_and_bad_input(self):
+        t = rc3d_scene.SceneTracker("left", 2)
+        t.feed(self.FULL)
+        self.assertIsNone(t.torso())
+        self.assertFalse(t.feed("((time 0)(RSG 0 1)"))
+        self.assertEqual(t.errors, 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
