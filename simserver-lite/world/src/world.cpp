@@ -693,7 +693,15 @@ void World::Impl::post_physics() {
   for (auto& r : robots)
     for (std::size_t i = 0; i < r->frp.size(); ++i) {
       FrpState& s = r->frp[i];
-      if (!s.contact || s.sum_force_norm <= 0) continue;  // zero force: keep last (§5.7)
+      if (!s.contact) {
+        // SimSpark forgets the last reading when a step has no contact.
+        s.point_foot.setZero();
+        s.force_foot.setZero();
+        s.force_world.setZero();
+        s.has_value = false;
+        continue;
+      }
+      if (s.sum_force_norm <= 0) continue;  // contacts, zero force (asleep): keep last (§5.7)
       dBodyID foot = r->body(kSensorBody[i]);
       const Vector3d p_world = s.sum_weighted_point_world / s.sum_force_norm;
       dVector3 p_local;
