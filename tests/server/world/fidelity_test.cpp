@@ -249,6 +249,7 @@ struct VisionDiff {
   double pose_uncertainty_deg = 0;
   int objects_compared = 0;
   int lines_compared = 0;
+  int edge_lines_skipped = 0;  ///< lines within the noise margin of the view edge
   int unexplained = 0;
   double max_d_m = 0, max_theta_deg = 0, max_phi_deg = 0;
   std::string first_unexplained;
@@ -262,21 +263,27 @@ struct VisionDiff {
            std::abs(std::abs(seen.phi_rad) * kRadToDeg - 60) < margin_deg;
   }
 
-  void compare(const parser::Polar& real, const parser::Polar& sim, const std::string& what,
-               int message) {
+  /// True if the difference of two sightings of one point is within the noise.
+  bool explained(const parser::Polar& real, const parser::Polar& sim) const {
     constexpr double kCal = 0.0087;
     const double d = std::abs(real.distance_m - sim.distance_m);
     const double t =
         std::abs(std::remainder(real.theta_rad - sim.theta_rad, 2 * std::numbers::pi)) * kRadToDeg;
     const double p = std::abs(real.phi_rad - sim.phi_rad) * kRadToDeg;
-    max_d_m = std::max(max_d_m, d);
-    max_theta_deg = std::max(max_theta_deg, t);
-    max_phi_deg = std::max(max_phi_deg, p);
     const double cal_deg =
         std::atan2(kCal + pose_uncertainty_m, sim.distance_m) * kRadToDeg + pose_uncertainty_deg;
-    const bool ok = d <= kCal + pose_uncertainty_m + 4 * 0.000965 * sim.distance_m + 0.001 &&
-                    t <= 4 * 0.1480 + cal_deg + 0.001 && p <= 4 * 0.1225 + cal_deg + 0.001;
-    if (!ok && unexplained++ == 0)
+    return d <= kCal + pose_uncertainty_m + 4 * 0.000965 * sim.distance_m + 0.001 &&
+           t <= 4 * 0.1480 + cal_deg + 0.001 && p <= 4 * 0.1225 + cal_deg + 0.001;
+  }
+
+  void compare(const parser::Polar& real, const parser::Polar& sim, const std::string& what,
+               int message) {
+    max_d_m = std::max(max_d_m, std::abs(real.distance_m - sim.distance_m));
+    max_theta_deg = std::max(
+        max_theta_deg,
+        std::abs(std::remainder(real.theta_rad - sim.theta_rad, 2 * std::numbers::pi)) * kRadToDeg);
+    max_phi_deg = std::max(max_phi_deg, std::abs(real.phi_rad - sim.phi_rad) * kRadToDeg);
+    if (!explained(real, sim) && unexplained++ == 0)
       first_unexplained = what + " in message " + std::to_string(message);
   }
 };
@@ -324,17 +331,43 @@ VisionDiff compare_vision(const Replay& r, std::size_t from,
           }
         }
     }
-    if (real.vision.lines.size() != sim.vision.lines.size()) {
-      if (diff.unexplained++ == 0)
-        diff.first_unexplained = "line count differs, message " + std::to_string(msg);
-      continue;
-    }
-    for (std::size_t l = 0; l < real.vision.lines.size(); ++l) {
-      diff.compare(real.vision.lines[l].begin, sim.vision.lines[l].begin,
-                   "line " + std::to_string(l + 1) + " begin", msg);
-      diff.compare(real.vision.lines[l].end, sim.vision.lines[l].end,
-                   "line " + std::to_string(l + 1) + " end", msg);
-      ++diff.lines_compared;
+    // Lines pair up in order. A line lying entirely within the noise margin of the
+    // view edge may be seen by one server only: it may be skipped on either side.
+    const auto& rl = real.vision.lines;
+    const auto& sl = sim.vision.lines;
+    auto edge = [&diff](const parser::SeenLine& l) {
+      return diff.near_view_edge(l.begin) && diff.near_view_edge(l.end);
+    };
+    auto same = [&diff](const parser::SeenLine& a, const parser::SeenLine& b) {
+      return diff.explained(a.begin, b.begin) && diff.explained(a.end, b.end);
+    };
+    std::size_t a = 0, b = 0;
+    while (a < rl.size() || b < sl.size()) {
+      if (a < rl.size() && b < sl.size() && same(rl[a], sl[b])) {
+        diff.compare(rl[a].begin, sl[b].begin, "line " + std::to_string(a + 1) + " begin", msg);
+        diff.compare(rl[a].end, sl[b].end, "line " + std::to_string(a + 1) + " end", msg);
+        ++diff.lines_compared;
+        ++a;
+        ++b;
+      } else if (a < rl.size() && edge(rl[a])) {
+        ++diff.edge_lines_skipped;
+        ++a;
+      } else if (b < sl.size() && edge(sl[b])) {
+        ++diff.edge_lines_skipped;
+        ++b;
+      } else {
+        if (a < rl.size() && b < sl.size()) {
+          // Same line, different end points: count it (and its numbers) as a difference.
+          diff.compare(rl[a].begin, sl[b].begin, "line " + std::to_string(a + 1) + " begin", msg);
+          diff.compare(rl[a].end, sl[b].end, "line " + std::to_string(a + 1) + " end", msg);
+          ++a;
+          ++b;
+        } else {
+          if (diff.unexplained++ == 0)
+            diff.first_unexplained = "line count differs, message " + std::to_string(msg);
+          break;
+        }
+      }
     }
   }
   return diff;
@@ -347,9 +380,11 @@ void expect_vision_matches(const char* name, int init_index) {
   const VisionDiff d = compare_vision(r, 2);
   std::printf(
       "[fidelity] %s vision: %d objects, %d lines compared; max |dd| %.4f m, "
-      "max |dtheta| %.3f deg, max |dphi| %.3f deg; %d not explained by noise%s%s\n",
+      "max |dtheta| %.3f deg, max |dphi| %.3f deg; %d edge lines left out; %d not explained by "
+      "noise%s%s\n",
       name, d.objects_compared, d.lines_compared, d.max_d_m, d.max_theta_deg, d.max_phi_deg,
-      d.unexplained, d.unexplained ? ", first: " : "", d.first_unexplained.c_str());
+      d.edge_lines_skipped, d.unexplained, d.unexplained ? ", first: " : "",
+      d.first_unexplained.c_str());
   EXPECT_GT(d.objects_compared, 100);
   EXPECT_GT(d.lines_compared, 100);
   EXPECT_EQ(d.unexplained, 0) << d.first_unexplained;
@@ -363,23 +398,23 @@ TEST(Fidelity, UnitvelHe1VisionFollowsTheTurningHead) {
   expect_vision_matches("unitvel_he1", 3);
 }
 
-TEST(Fidelity, MovingVisionMatchesOnceTheBeamNoiseIsKnown) {
-  // The real beam added noise to (-5, 0, 0): estimate where it put the robot from
-  // the first See after the beam (message 4), then replay with that pose and
-  // compare every See while head pitch/yaw, arms and knees move, until the fall.
-  const Replay first = run_replay("moving", nao::RobotType::kType0, 1);
+/// The real beam added noise to (-5, 0, 0): estimate where it put the robot from
+/// the first See after the beam (message 4), then replay with that pose and
+/// compare every See while head pitch/yaw, arms and knees move, until the fall.
+void expect_vision_matches_after_beam(const char* name, nao::RobotType type, int init_index) {
+  const Replay first = run_replay(name, type, init_index);
   ASSERT_TRUE(first.error.empty()) << first.error;
   ASSERT_TRUE(first.cycles[3].real.has_vision);
   const BeamPose pose = fit_pose_from_vision(first.cycles[3].real.vision);
   std::printf(
-      "[fidelity] moving: the real beam put the robot at (%.3f, %.3f) facing %.2f deg "
+      "[fidelity] %s: the real beam put the robot at (%.3f, %.3f) facing %.2f deg "
       "(noise-free target (-5, 0) facing 0)\n",
-      pose.x_m, pose.y_m, pose.yaw_rad * kRadToDeg);
+      name, pose.x_m, pose.y_m, pose.yaw_rad * kRadToDeg);
   // Within the beam noise of protocol.md §6.2: ±0.05 m, ±10°.
   EXPECT_NEAR(pose.x_m, -5.0, 0.06);
   EXPECT_NEAR(pose.y_m, 0.0, 0.06);
   EXPECT_NEAR(pose.yaw_rad * kRadToDeg, 0.0, 10.5);
-  const Replay r = run_replay("moving", nao::RobotType::kType0, 1, pose);
+  const Replay r = run_replay(name, type, init_index, pose);
   ASSERT_TRUE(r.error.empty()) << r.error;
   const auto fall = fall_time_s(real_stream(r), 20);
   ASSERT_TRUE(fall.has_value());
@@ -388,12 +423,22 @@ TEST(Fidelity, MovingVisionMatchesOnceTheBeamNoiseIsKnown) {
   // flags 2 cm at 20 m, the ball's 0.5 cm at 5 m, the 5 mm calibration offset).
   const VisionDiff d = compare_vision(r, 3, to, 0.02, 0.1);
   std::printf(
-      "[fidelity] moving vision (messages 4-%zu): %d objects, %d lines compared; max |dd| "
-      "%.4f m, max |dtheta| %.3f deg, max |dphi| %.3f deg; %d not explained by noise%s%s\n",
-      to, d.objects_compared, d.lines_compared, d.max_d_m, d.max_theta_deg, d.max_phi_deg,
-      d.unexplained, d.unexplained ? ", first: " : "", d.first_unexplained.c_str());
+      "[fidelity] %s vision (messages 4-%zu): %d objects, %d lines compared; max |dd| "
+      "%.4f m, max |dtheta| %.3f deg, max |dphi| %.3f deg; %d edge lines left out; %d not "
+      "explained by noise%s%s\n",
+      name, to, d.objects_compared, d.lines_compared, d.max_d_m, d.max_theta_deg, d.max_phi_deg,
+      d.edge_lines_skipped, d.unexplained, d.unexplained ? ", first: " : "",
+      d.first_unexplained.c_str());
   EXPECT_GT(d.objects_compared, 100);
   EXPECT_EQ(d.unexplained, 0) << d.first_unexplained;
+}
+
+TEST(Fidelity, MovingVisionMatchesOnceTheBeamNoiseIsKnown) {
+  expect_vision_matches_after_beam("moving", nao::RobotType::kType0, 1);
+}
+
+TEST(Fidelity, Type4VisionMatchesOnceTheBeamNoiseIsKnown) {
+  expect_vision_matches_after_beam("type4", nao::RobotType::kType4, 2);
 }
 
 }  // namespace
