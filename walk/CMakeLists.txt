@@ -20,3 +20,12 @@ target_link_libraries(rc3d_walk PUBLIC rc3d_nao Eigen3::Eigen PRIVATE rc3d_flags
 add_library(rc3d_walk_params params/src/params_file.cpp)
 target_include_directories(rc3d_walk_params PUBLIC params/include)
 target_link_libraries(rc3d_walk_params PUBLIC rc3d_walk PRIVATE yaml-cpp rc3d_flags)
+
+# rc3d-walk-csv: the engine alone through a command timeline -> CSV of the
+# paper's Figs. 5, 7, 8, 9 (footsteps, ZMP reference and model ZMP, CoM, feet, G_p).
+add_executable(rc3d-walk-csv tools/walk_csv.cpp)
+target_link_libraries(rc3d-walk-csv PRIVATE rc3d_walk_params rc3d_flags)
+
+# rc3d-walk-bench: Google Benchmark of WalkEngine::update and the preview gains.
+add_executable(rc3d-walk-bench bench/walk_bench.cpp)
+target_link_libraries(rc3d-walk-bench PRIVATE rc3d_walk benchmark::benchmark rc3d_flags)

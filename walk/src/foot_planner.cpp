@@ -65,6 +65,7 @@ FootPlanner::FootPlanner(const FootPlannerParams& params, double half_spacing_m,
       step_ticks_ - 1);
   start_delay_ticks_ = ticks(params_.start_delay_s);
   start_shift_ticks_ = std::max(dsp_ticks_, ticks(params_.start_shift_s));
+  commit_lead_ticks_ = ticks(params_.commit_lead_s);
   stop_shift_ticks_ = std::max<std::int64_t>(1, ticks(params_.stop_shift_s));
   // Cover the horizon plus what one engine update (up to 0.1 s) consumes and a step.
   coverage_ticks_ = horizon_ticks_ + 2 * step_ticks_ + ticks(0.1) + 2;
@@ -175,14 +176,18 @@ FootPlanner::Output FootPlanner::update(const Input& in, double dt_s) {
 }
 
 void FootPlanner::replan(std::int64_t now_tick) {
-  // Steps that have started are committed; everything after them is redone. A
-  // start from standing that is still waiting keeps its start tick.
-  const bool current_started = plan_.count > 0 && plan_.steps[0].start_tick <= now_tick;
-  pending_start_tick_ = (!current_started && plan_.count > 0 && plan_.steps[0].from_standing)
+  // Steps that start within the commit lead are kept; everything after them is
+  // redone. A start from standing that is still waiting keeps its start tick.
+  int keep = 0;
+  while (keep < plan_.count &&
+         plan_.steps[static_cast<std::size_t>(keep)].start_tick <= now_tick + commit_lead_ticks_)
+    ++keep;
+  pending_start_tick_ = (keep == 0 && plan_.count > 0 && plan_.steps[0].from_standing)
                             ? plan_.steps[0].start_tick
                             : -1;
-  plan_.count = current_started ? 1 : 0;
-  plan_.ends_standing = plan_.count == 1 && plan_.steps[0].kind == StepKind::kStop;
+  plan_.count = keep;
+  plan_.ends_standing =
+      keep > 0 && plan_.steps[static_cast<std::size_t>(keep - 1)].kind == StepKind::kStop;
   while (!plan_.ends_standing &&
          (plan_.count == 0 || plan_.steps[static_cast<std::size_t>(plan_.count - 1)].end_tick <
                                   now_tick + coverage_ticks_) &&

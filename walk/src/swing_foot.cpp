@@ -27,11 +27,18 @@ Eigen::Vector3d Bezier5::derivative(double t) const {
   return d[0];
 }
 
-double SwingFoot::progress(double s) {
-  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+double SwingFoot::progress(double s) const {
+  // Bernstein form of the control values (0, 0, a, 1-a, 1, 1).
+  const double a = params_.inner_control_ratio, t = 1.0 - s;
+  return 10.0 * s * s * t * t * t * a + 10.0 * s * s * s * t * t * (1.0 - a) +
+         5.0 * s * s * s * s * t + s * s * s * s * s;
 }
-double SwingFoot::progress_rate(double s) {
-  return 30.0 * s * s * (1.0 - s) * (1.0 - s);
+
+double SwingFoot::progress_rate(double s) const {
+  // Degree-4 Bernstein form of 5·(0, a, 1-2a, a, 0).
+  const double a = params_.inner_control_ratio, t = 1.0 - s;
+  return 5.0 * (4.0 * s * t * t * t * a + 6.0 * s * s * t * t * (1.0 - 2.0 * a) +
+                4.0 * s * s * s * t * a);
 }
 
 Bezier5 SwingFoot::curve(const Pose2& from, const Pose2& to) const {
@@ -40,7 +47,9 @@ Bezier5 SwingFoot::curve(const Pose2& from, const Pose2& to) const {
   // Bernstein weights 10 t²(1-t)³ + 10 t³(1-t)² = 10 t²(1-t)² peak at 0.625 c.
   const double c = params_.step_height_m / 0.625;
   Bezier5 b;
-  b.control = {p0, p0, p0 + Eigen::Vector3d(0, 0, c), p3 + Eigen::Vector3d(0, 0, c), p3, p3};
+  const double a = params_.inner_control_ratio;
+  const Eigen::Vector3d lift(0, 0, c);
+  b.control = {p0, p0, p0 + a * (p3 - p0) + lift, p3 - a * (p3 - p0) + lift, p3, p3};
   return b;
 }
 

@@ -48,6 +48,8 @@ struct FootPlannerParams {
   double start_delay_s = 0.2;  ///< from the first non-zero walk vector to the first weight shift, s
                                ///< (gives the preview controller time to see it coming)
   double start_shift_s = 0.2;  ///< double support of the first step from standing, s
+  double commit_lead_s = 0.3;  ///< steps starting within this time are no longer re-planned, s
+                               ///< (keeps the near ZMP reference fixed for the preview)
   double stop_shift_s = 0.2;   ///< ZMP back to the feet's midpoint when stopping, s
   double stance_width_extra_m = 0.0;  ///< added to the model's half foot spacing, m
   // Limits of a target footstep in the support-foot frame (x forward, y towards
@@ -69,31 +71,46 @@ struct FootPlannerParams {
   double max_accel_omega_radps2 = 6.0;
 
   static void fields(auto& p, auto&& visit) {
-    visit(p.step_period_s, ParamSpec{"step_period_s", "s", 0.05, 1.0, "one step"});
+    visit(p.step_period_s,
+          ParamSpec{"step_period_s", "s", 0.05, 1.0, "one step: double + single support"});
     visit(p.double_support_ratio,
           ParamSpec{"double_support_ratio", "1", 0.0, 0.6, "double-support share of a step"});
-    visit(p.start_delay_s, ParamSpec{"start_delay_s", "s", 0.0, 2.0, "delay before starting"});
-    visit(p.start_shift_s, ParamSpec{"start_shift_s", "s", 0.0, 2.0, "first weight shift"});
-    visit(p.stop_shift_s, ParamSpec{"stop_shift_s", "s", 0.02, 2.0, "final weight shift"});
+    visit(p.start_delay_s,
+          ParamSpec{"start_delay_s", "s", 0.0, 2.0, "first walk vector to first weight shift"});
+    visit(p.start_shift_s,
+          ParamSpec{"start_shift_s", "s", 0.0, 2.0, "double support of the first step"});
+    visit(p.commit_lead_s,
+          ParamSpec{"commit_lead_s", "s", 0.0, 1.0, "steps starting this soon are not re-planned"});
+    visit(p.stop_shift_s,
+          ParamSpec{"stop_shift_s", "s", 0.02, 2.0, "ZMP back to the midpoint when stopping"});
     visit(p.stance_width_extra_m,
-          ParamSpec{"stance_width_extra_m", "m", -0.02, 0.1, "extra half foot spacing"});
-    visit(p.min_step_x_m, ParamSpec{"min_step_x_m", "m", -0.3, 0.0, "A"});
-    visit(p.max_step_x_m, ParamSpec{"max_step_x_m", "m", 0.0, 0.3, "B"});
-    visit(p.min_step_y_m, ParamSpec{"min_step_y_m", "m", 0.0, 0.4, "C"});
-    visit(p.max_step_y_m, ParamSpec{"max_step_y_m", "m", 0.05, 0.5, "D"});
-    visit(p.max_step_turn_rad, ParamSpec{"max_step_turn_rad", "rad", 0.0, 1.5, "turn per step"});
+          ParamSpec{"stance_width_extra_m", "m", -0.02, 0.1, "added to the model hip offset"});
+    visit(p.min_step_x_m,
+          ParamSpec{"min_step_x_m", "m", -0.3, 0.0, "A: most backward step, support frame"});
+    visit(p.max_step_x_m,
+          ParamSpec{"max_step_x_m", "m", 0.0, 0.3, "B: most forward step, support frame"});
+    visit(p.min_step_y_m,
+          ParamSpec{"min_step_y_m", "m", 0.0, 0.4, "C: least sole spacing, support frame"});
+    visit(p.max_step_y_m,
+          ParamSpec{"max_step_y_m", "m", 0.05, 0.5, "D: most sole spacing, support frame"});
+    visit(p.max_step_turn_rad,
+          ParamSpec{"max_step_turn_rad", "rad", 0.0, 1.5, "toes-out turn of one step"});
     visit(p.max_step_turn_in_rad,
-          ParamSpec{"max_step_turn_in_rad", "rad", 0.0, 0.3, "toes-in per step"});
+          ParamSpec{"max_step_turn_in_rad", "rad", 0.0, 0.3, "toes-in turn of one step"});
     visit(p.min_y_per_turn_m_per_rad,
-          ParamSpec{"min_y_per_turn_m_per_rad", "m/rad", 0.0, 0.3, "C growth with turn"});
-    visit(p.max_vx_mps, ParamSpec{"max_vx_mps", "m/s", 0.0, 3.0, "forward speed"});
-    visit(p.max_vx_back_mps, ParamSpec{"max_vx_back_mps", "m/s", 0.0, 3.0, "backward speed"});
-    visit(p.max_vy_mps, ParamSpec{"max_vy_mps", "m/s", 0.0, 3.0, "side speed"});
-    visit(p.max_omega_radps, ParamSpec{"max_omega_radps", "rad/s", 0.0, 10.0, "turn rate"});
-    visit(p.max_accel_x_mps2, ParamSpec{"max_accel_x_mps2", "m/s^2", 0.01, 50.0, "x accel"});
-    visit(p.max_accel_y_mps2, ParamSpec{"max_accel_y_mps2", "m/s^2", 0.01, 50.0, "y accel"});
-    visit(p.max_accel_omega_radps2,
-          ParamSpec{"max_accel_omega_radps2", "rad/s^2", 0.01, 200.0, "turn accel"});
+          ParamSpec{"min_y_per_turn_m_per_rad", "m/rad", 0.0, 0.3, "C grows with the turn"});
+    visit(p.max_vx_mps, ParamSpec{"max_vx_mps", "m/s", 0.0, 3.0, "walk vector clamp, forward"});
+    visit(p.max_vx_back_mps,
+          ParamSpec{"max_vx_back_mps", "m/s", 0.0, 3.0, "walk vector clamp, backward"});
+    visit(p.max_vy_mps, ParamSpec{"max_vy_mps", "m/s", 0.0, 3.0, "walk vector clamp, sideways"});
+    visit(p.max_omega_radps,
+          ParamSpec{"max_omega_radps", "rad/s", 0.0, 10.0, "walk vector clamp, turn"});
+    visit(p.max_accel_x_mps2,
+          ParamSpec{"max_accel_x_mps2", "m/s^2", 0.01, 50.0, "walk vector rate limit, x"});
+    visit(p.max_accel_y_mps2,
+          ParamSpec{"max_accel_y_mps2", "m/s^2", 0.01, 50.0, "walk vector rate limit, y"});
+    visit(p.max_accel_omega_radps2, ParamSpec{"max_accel_omega_radps2", "rad/s^2", 0.01, 200.0,
+                                              "walk vector rate limit, turn"});
   }
   /// Range checks and A < B, C < D. `half_spacing_m` (model hip offset) is
   /// checked against C and D when > 0.
@@ -191,6 +208,7 @@ class FootPlanner {
   std::int64_t dsp_ticks_;
   std::int64_t start_delay_ticks_;
   std::int64_t start_shift_ticks_;
+  std::int64_t commit_lead_ticks_;
   std::int64_t stop_shift_ticks_;
   std::int64_t coverage_ticks_;
   FootstepPlan plan_;

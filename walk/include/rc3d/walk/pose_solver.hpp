@@ -22,7 +22,7 @@
 namespace rc3d::walk {
 
 struct PoseParams {
-  double torso_drop_m = 0.035;          ///< torso centre below its straight-leg standing height, m
+  double torso_drop_m = 0.055;          ///< torso centre below its straight-leg standing height, m
   double torso_pitch_rad = 0.0;         ///< intended lean forward of the torso, rad
   double shoulder_pitch_rad = -1.5708;  ///< both arms; -90° = hanging down, rad
   double shoulder_out_rad = 0.15;       ///< shoulder roll away from the torso, rad

@@ -3,10 +3,14 @@
 // to the planned footstep with the step height as apex, the sole kept parallel
 // to the ground, the yaw interpolated to the target.
 //
-// The curve is of degree 5 with control points (P0, P0, P0, P3, P3, P3) on the
-// ground plane and heights (0, 0, c, c, 0, 0), c = 1.6 h: zero velocity at
-// lift-off and touchdown in all three axes, zero horizontal acceleration there
-// (the foot first rises, then travels), apex exactly h at mid-swing.
+// The curve is of degree 5. On the ground plane its control points are
+// (P0, P0, P0 + a·(P3-P0), P3 - a·(P3-P0), P3, P3) with a = inner_control_ratio,
+// heights (0, 0, c, c, 0, 0) with c = 1.6 h: zero velocity at lift-off and
+// touchdown in all three axes, apex exactly h at mid-swing. a = 1/3 spaces the
+// control points evenly, so the foot travels at a nearly uniform speed (peak
+// 1.46× the mean); a = 0 gives the smoother 10s³-15s⁴+6s⁵ profile (peak 1.875×).
+// The peak matters: mid-swing is when the foot passes under the hip, where the
+// simulator's 6.14 rad/s joint speed limit binds first.
 
 #include <Eigen/Core>
 
@@ -18,10 +22,13 @@
 namespace rc3d::walk {
 
 struct SwingParams {
-  double step_height_m = 0.02;  ///< apex of the swing foot above the ground, m (Table 1)
+  double step_height_m = 0.02;             ///< apex of the swing foot above the ground, m (Table 1)
+  double inner_control_ratio = 1.0 / 3.0;  ///< a of the horizontal control points (see above)
 
   static void fields(auto& p, auto&& visit) {
     visit(p.step_height_m, ParamSpec{"step_height_m", "m", 0.0, 0.12, "swing apex height"});
+    visit(p.inner_control_ratio,
+          ParamSpec{"inner_control_ratio", "1", 0.0, 0.5, "horizontal Bezier shape"});
   }
   ParamErrors validate(std::string_view section = "swing") const;
   bool operator==(const SwingParams&) const = default;
@@ -59,9 +66,9 @@ class SwingFoot {
   void reset() {}
 
   Bezier5 curve(const Pose2& from, const Pose2& to) const;
-  /// Horizontal progress profile 10s³ - 15s⁴ + 6s⁵ (also used for the yaw).
-  static double progress(double s);
-  static double progress_rate(double s);
+  /// Horizontal progress 0..1 along the step at phase s (also used for the yaw).
+  double progress(double s) const;
+  double progress_rate(double s) const;
 
  private:
   SwingParams params_;

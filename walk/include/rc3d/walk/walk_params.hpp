@@ -20,9 +20,11 @@ struct EngineParams {
   double init_blend_s = 0.6;  ///< after reset: blend from the measured joints to the stand, s
 
   static void fields(auto& p, auto&& visit) {
-    visit(p.robot_type, ParamSpec{"robot_type", "1", 0, 4, "robot type"});
-    visit(p.max_dt_s, ParamSpec{"max_dt_s", "s", 0.005, 1.0, "dt clamp"});
-    visit(p.init_blend_s, ParamSpec{"init_blend_s", "s", 0.0, 5.0, "initial blend to stand"});
+    visit(p.robot_type, ParamSpec{"robot_type", "1", 0, 4, "nao_hetero robot type"});
+    visit(p.max_dt_s,
+          ParamSpec{"max_dt_s", "s", 0.005, 1.0, "longer update intervals are clamped"});
+    visit(p.init_blend_s,
+          ParamSpec{"init_blend_s", "s", 0.0, 5.0, "after reset: measured pose to stand"});
   }
   bool operator==(const EngineParams&) const = default;
 };
