@@ -369,6 +369,7 @@ struct Robot {
   std::array<GeomTag, nao::kBodyCount> tags{};
   std::array<dJointID, nao::kJointCount> joints{};
 
+  std::uint64_t added_at_step = 0;  ///< World step count when the robot was built
   bool has_identity = false;
   std::string team;
   int unum = 0;
@@ -864,6 +865,7 @@ RobotId World::add_robot(nao::RobotType type) {
     r->calibration_m = Vector3d(cx, cy, cz);
   }
   impl_->build_robot(*r);
+  r->added_at_step = impl_->steps;
   const RobotId id = r->id;
   impl_->robots.push_back(std::move(r));
   return id;
@@ -886,6 +888,10 @@ std::vector<RobotId> World::robots() const {
   std::vector<RobotId> ids;
   for (const auto& r : impl_->robots) ids.push_back(r->id);
   return ids;
+}
+
+std::uint64_t World::steps_since_added(RobotId id) const {
+  return impl_->steps - impl_->get(id).added_at_step;
 }
 
 nao::RobotType World::robot_type(RobotId id) const {

@@ -42,6 +42,10 @@ Replay run_replay(const std::string& name, nao::RobotType type, int init_index,
   const RobotId id = world.add_robot(type);
   TeamSide side = TeamSide::kNone;
   world.step();  // the cycle of the scene command: no percept sent for it
+  if (world.steps_since_added(id) + 1 != World::kStepsBeforeFirstPercept) {
+    out.error = "steps_since_added does not count the scene cycle";
+    return out;
+  }
 
   parser::EffectorMessage commands;
   for (std::size_t k = 1; k <= messages.size(); ++k) {

@@ -682,3 +682,23 @@ TEST(WorldBadInput, NonFiniteValuesAreRejectedAndChangeNothing) {
 
 }  // namespace
 }  // namespace rc3d::sim
+
+namespace rc3d::sim {
+namespace {
+
+TEST(WorldRobots, StepsSinceAddedCountsFromCreation) {
+  World world(WorldParams{.vision_noise = false, .seed = 1});
+  world.step();
+  const RobotId a = world.add_robot(nao::RobotType::kType0);
+  EXPECT_EQ(world.steps_since_added(a), 0u);
+  world.step();
+  const RobotId b = world.add_robot(nao::RobotType::kType0);
+  world.step();
+  EXPECT_EQ(world.steps_since_added(a), 2u);
+  EXPECT_EQ(world.steps_since_added(b), 1u);
+  EXPECT_GE(world.steps_since_added(a), World::kStepsBeforeFirstPercept);
+  EXPECT_LT(world.steps_since_added(b), World::kStepsBeforeFirstPercept);
+}
+
+}  // namespace
+}  // namespace rc3d::sim

@@ -205,6 +205,11 @@ class World {
   bool has_robot(RobotId id) const;
   /// Every existing robot, in creation order.
   std::vector<RobotId> robots() const;
+  /// Number of step() calls since add_robot(id) (precondition: has_robot(id)).
+  /// The real server's first percept of a robot is the one made after its second
+  /// step: send percepts only once this is >= kStepsBeforeFirstPercept.
+  std::uint64_t steps_since_added(RobotId id) const;
+  static constexpr std::uint64_t kStepsBeforeFirstPercept = 2;
   /// Type of an existing robot (precondition: has_robot(id)).
   nao::RobotType robot_type(RobotId id) const;
   /// The resolved model of an existing robot (precondition: has_robot(id)).
