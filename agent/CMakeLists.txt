@@ -17,9 +17,10 @@ target_link_libraries(rc3d_agent
   PRIVATE Boost::boost Threads::Threads rc3d_flags)
 # The walk engine joins as soon as walk/ defines rc3d_walk with the WalkEngine;
 # until then the agent holds a stand with a joint PD (StandMotion).
-if(TARGET rc3d_walk AND EXISTS ${PROJECT_SOURCE_DIR}/walk/src/walk_engine.cpp)
+if(TARGET rc3d_walk AND TARGET rc3d_walk_params AND
+   EXISTS ${PROJECT_SOURCE_DIR}/walk/src/walk_engine.cpp)
   target_sources(rc3d_agent PRIVATE src/walk_motion.cpp)
-  target_link_libraries(rc3d_agent PUBLIC rc3d_walk)
+  target_link_libraries(rc3d_agent PUBLIC rc3d_walk PRIVATE rc3d_walk_params)
   target_compile_definitions(rc3d_agent PRIVATE RC3D_HAVE_WALK=1)
   set(RC3D_AGENT_HAS_WALK ON PARENT_SCOPE)
 else()

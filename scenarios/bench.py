@@ -34,13 +34,15 @@ def main():
     ap.add_argument("--results", default="results")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="scenario names (default: the whole set)")
+    ap.add_argument("--walk-params", help="walk parameter file for the agent (walk/params YAML)")
     args = ap.parse_args()
     rows, reports, failed = [], {}, 0
     for motion, name, metric, unit, *others in TABLE2:
         if args.only and name not in args.only:
             continue
         try:
-            r = rc3d_runner.run_scenario(name, args.build, args.results, seed=args.seed)
+            r = rc3d_runner.run_scenario(name, args.build, args.results, seed=args.seed,
+                                         walk_params=args.walk_params)
         except rc3d_runner.RunnerError as e:
             print(f"bench: {name}: {e}", file=sys.stderr)
             failed += 1

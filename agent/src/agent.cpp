@@ -118,6 +118,7 @@ std::string usage_text() {
          "  --log FILE           per-cycle CSV (trunk roll/pitch, walk command, CoM/ZMP)\n"
          "  --summary FILE       JSON summary at exit (think time, falls, cycles)\n"
          "  --preview-gains FILE write the walk's preview gains G_p as CSV (paper Fig. 5)\n"
+         "  --walk-params FILE   walk parameter file (YAML, walk/params) over the defaults\n"
          "  --connect-timeout-ms N  (default 3000)\n"
          "  --read-timeout-ms N  no percept for this long = dead server (default 5000)\n"
          "  --kickoff-timeout-s S   give up waiting for kick-off (default 120, 0 = never)\n"
@@ -172,6 +173,8 @@ std::variant<Options, std::string, HelpRequested> parse_options(int argc, const 
       o.summary_path = value;
     } else if (arg == "--preview-gains") {
       o.preview_gains_path = value;
+    } else if (arg == "--walk-params") {
+      o.walk_params_path = value;
     } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
       int ms = 0;
       err = need_int(1, 600000, ms);
@@ -231,7 +234,7 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
   WorldModel world;
   ScenarioBehaviour behaviour(scn);
   std::string motion_error;
-  std::unique_ptr<Motion> motion = make_motion(type, motion_error);
+  std::unique_ptr<Motion> motion = make_motion(type, o.walk_params_path, motion_error);
   ThinkTimer think;
   const auto fail = [&](int code, std::string why) {
     summary.exit_code = code;
@@ -292,7 +295,10 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
           phase == Phase::kRunning
               ? " during the scenario at t = " + std::to_string(summary.scenario_time_s) + " s"
               : "";
-      return fail(kExitServer, st.reason + where);
+      const bool maybe_sync = st.code == NetStatus::Code::kTimeout && !o.sync && summary.cycles > 0;
+      return fail(kExitServer,
+                  st.reason + where +
+                      (maybe_sync ? " (a server in sync mode waits for (syn): try --sync)" : ""));
     }
     const Clock::time_point arrived = Clock::now();
     decoder.feed(in_bytes);

@@ -383,7 +383,8 @@ def command_text(scn):
 
 
 def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
-                 seed=1, plots=True, vision_ground_truth=False, track_scene=None):
+                 seed=1, plots=True, vision_ground_truth=False, track_scene=None,
+                 walk_params=None):
     scn = load_scenario(build, name)
     out_dir = os.path.join(results_root, scn["name"])
     os.makedirs(out_dir, exist_ok=True)
@@ -418,6 +419,8 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                      "--scenario", scn["source_path"], "--log", agent_csv,
                      "--summary", summary_path, "--quiet",
                      "--preview-gains", os.path.join(out_dir, "preview_gains.csv")]
+        if walk_params:
+            agent_cmd += ["--walk-params", walk_params]
         agent_err = open(os.path.join(out_dir, "agent.log"), "w")
         agent = subprocess.Popen(agent_cmd, stdout=agent_err, stderr=subprocess.STDOUT)
         # Kick off once the agent has beamed: its torso is near the start pose.
@@ -530,6 +533,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         "agent_exit_code": agent_rc,
         "agent_error": summary.get("error", "no summary written"),
         "motion": summary.get("motion"),
+        "walk_params": walk_params or "defaults (walk-paper.txt Table 1)",
         "think_time_ms": summary.get("think_time_ms"),
         "malformed_messages": summary.get("malformed_messages"),
         "server": server or server_cmd,

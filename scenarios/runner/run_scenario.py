@@ -20,6 +20,7 @@ def main():
     ap.add_argument("--results", default="results", help="results folder")
     ap.add_argument("--seed", type=int, default=1, help="simserver-lite seed")
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--walk-params", help="walk parameter file for the agent (walk/params YAML)")
     ap.add_argument("--vision-ground-truth", action="store_true",
                     help="start simserver-lite with --ground-truth-in-see: the agent then "
                     "localises with mypos/myorien instead of its walk odometry")
@@ -31,7 +32,8 @@ def main():
             r = rc3d_runner.run_scenario(name, args.build, args.results, server=args.server,
                                          monitor_port=args.monitor_port, quiet=args.quiet,
                                          seed=args.seed, plots=not args.no_plots,
-                                         vision_ground_truth=args.vision_ground_truth)
+                                         vision_ground_truth=args.vision_ground_truth,
+                                         walk_params=args.walk_params)
         except rc3d_runner.RunnerError as e:
             print(f"run scenario: {e}", file=sys.stderr)
             failed += 1

@@ -136,6 +136,13 @@ def bad_scenario(build):
     check("vx_mps" in err and "outside" in err, "the message gives the reason")
     rc, err, _ = agent(build, "--scenario", "no-such-scenario")
     check(rc == 2 and "no such scenario" in err, "an unknown scenario name is a clear error")
+    bad_params = os.path.join(tempfile.mkdtemp(prefix="rc3d-scenario-test-"), "walk.yaml")
+    with open(bad_params, "w") as f:
+        f.write("planner:\n  step_period_s: 30\n")
+    rc, err, _ = agent(build, "--walk-params", bad_params, "--port", "1")
+    print(err.strip())
+    check(rc == 2 and "walk" in err and "walk.yaml" in err,
+          "a bad walk parameter file is a clear error naming the file")
 
 
 def free_port():

@@ -76,9 +76,12 @@ class StandMotion final : public Motion {
   std::array<double, nao::kJointCount> target_rad_{};
 };
 
-/// The paper's walk engine when walk/ is built, else StandMotion. On invalid
-/// walk parameters returns nullptr and sets `error`.
-std::unique_ptr<Motion> make_motion(nao::RobotType type, std::string& error);
+/// The paper's walk engine when walk/ is built, else StandMotion.
+/// `walk_params_path`: a walk parameter file (walk/params, YAML) over the
+/// defaults, empty = defaults; its robot_type is overridden by `type`. On a bad
+/// file or invalid parameters returns nullptr and sets `error` (file, key, reason).
+std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params_path,
+                                    std::string& error);
 /// True when make_motion returns the walk engine.
 bool have_walk_engine();
 
