@@ -84,7 +84,8 @@ struct AgentSession : Connection {
   using Connection::Connection;
   std::vector<parser::Command> pending;  ///< commands to execute at the next StartCycle
   parser::EffectorMessage scratch;
-  bool any_frame = false;            ///< has sent at least one complete message
+  bool any_frame = false;  ///< has sent at least one complete message
+  std::uint64_t frames_received = 0;
   bool synced = false;               ///< (syn) since the last percept was made
   bool frame_since_percept = false;  ///< any message since the last percept was sent
   bool grace_expired = false;
@@ -427,6 +428,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void on_agent_frame(AgentSession& agent, std::string_view frame) {
     agent.any_frame = true;
+    ++agent.frames_received;
     agent.frame_since_percept = true;
     parser::parse_effector_message(frame, agent.scratch);
     for (const auto& error : agent.scratch.errors)
@@ -470,6 +472,15 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     }
     agent.type = *scene.robot_type;
     agent.robot = world.add_robot(agent.type);
+    // Deviation: upstream builds every body at the model file's place, so robots
+    // that connect together overlap until their init moves them, and ODE's
+    // dWorldStep then solves a huge contact problem (seconds per step with a few
+    // robots). A new robot whose spawn place is taken is moved sideways instead;
+    // the first one keeps the exact upstream pose.
+    constexpr auto kSpawn = nao::Placement::kFileTorso_m;
+    const auto spot = free_spot(*agent.robot, Eigen::Vector3d(kSpawn.x, kSpawn.y, kSpawn.z));
+    if (spot.x() != kSpawn.x)
+      world.place_robot(*agent.robot, spot.x(), spot.y(), spot.z(), std::numbers::pi / 2);
     agent.percepts_made = 0;
     agent.percepts_sent = 0;
   }
@@ -490,8 +501,30 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
       agent.announce = true;
       world.set_robot_identity(*agent.robot, init.team, result.unum, result.team);
     }
-    world.place_robot(*agent.robot, result.place.p_world_m.x(), result.place.p_world_m.y(),
-                      result.place.p_world_m.z(), result.place.heading_rad);
+    // A rejected init goes to (0, 0, 10); several of them would overlap (see
+    // free_spot), so later ones are put beside it.
+    const auto place = result.team == Team::kNone ? free_spot(*agent.robot, result.place.p_world_m)
+                                                  : result.place.p_world_m;
+    world.place_robot(*agent.robot, place.x(), place.y(), place.z(), result.place.heading_rad);
+  }
+
+  /// `wanted`, or the first of wanted + (1, 0, 0), wanted - (1, 0, 0), wanted +
+  /// (2, 0, 0), ... whose 1 m x 1 m column is clear of every other robot's bounds.
+  Eigen::Vector3d free_spot(RobotId self, const Eigen::Vector3d& wanted) const {
+    for (int i = 0; i < 60; ++i) {
+      const double dx = (i % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((i + 1) / 2);
+      const Eigen::Vector3d spot = wanted + Eigen::Vector3d(dx, 0, 0);
+      bool clear = true;
+      for (const auto other : world.robots()) {
+        if (other == self) continue;
+        const auto box = world.robot_bounds(other);
+        clear = clear &&
+                (box.max_world_m.x() < spot.x() - 0.5 || box.min_world_m.x() > spot.x() + 0.5 ||
+                 box.max_world_m.y() < spot.y() - 0.5 || box.min_world_m.y() > spot.y() + 0.5);
+      }
+      if (clear) return spot;
+    }
+    return wanted;
   }
 
   void execute(AgentSession& agent, parser::command::Beam& beam) {
@@ -1021,7 +1054,9 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
       } else if (now - agent->last_wait_log >= std::chrono::seconds(1)) {
         agent->last_wait_log = now;
         log_client(*agent, "agent",
-                   "sync mode: waiting for (syn) for " + format_seconds(waited) + " s");
+                   "sync mode: waiting for (syn) for " + format_seconds(waited) + " s (" +
+                       std::to_string(agent->percepts_sent) + " percepts sent, " +
+                       std::to_string(agent->frames_received) + " messages received)");
       }
     }
     for (const auto id : timed_out)

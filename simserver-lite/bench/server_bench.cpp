@@ -1,0 +1,245 @@
+// rc3d-server-bench: simulated seconds per wall second of simserver-lite in sync
+// mode, driven by minimal agents (zero velocity on every joint + (syn) each cycle).
+//
+//   rc3d-server-bench [--agents N] [--seconds S] [--repeat R] [--motion zero|sine]
+//                     [--server PATH]
+//
+// --motion zero (default): zero velocity on every joint, the brief's minimal agent;
+// the robot stands still and ODE's auto-disable lets its bodies sleep, so this is
+// the cheap case. --motion sine: every joint gets 0.5 sin(2 pi t) rad/s, which keeps
+// all bodies awake (the cost of a robot that moves).
+//
+// Robot types follow the team quota: 0 0 0 0 1 1 1 2 2 3 4 for each 11.
+// Starts `simserver-lite --sync --agent-port 0 --monitor-port 0 --noise on`,
+// connects N agents (scene, init), lets them stand for 1 simulated second, then
+// times S simulated seconds; repeats R times (a fresh server each time) and prints
+// every run and the median.
+
+// Boost 1.74 asio/awaitable.hpp uses std::exchange without <utility>.
+#include <utility>
+
+#include <boost/asio.hpp>
+
+#include "rc3d/nao/joints.hpp"
+#include "rc3d/parser/framing.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace asio = boost::asio;
+namespace parser = rc3d::parser;
+using tcp = asio::ip::tcp;
+
+struct Child {
+  pid_t pid = -1;
+  FILE* out = nullptr;
+  ~Child() {
+    if (pid > 0) {
+      ::kill(pid, SIGTERM);
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+    }
+    if (out) std::fclose(out);
+  }
+};
+
+std::unique_ptr<Child> spawn(const std::string& exe, std::vector<std::string> args) {
+  int fds[2];
+  if (::pipe(fds) != 0) return nullptr;
+  auto child = std::make_unique<Child>();
+  child->pid = ::fork();
+  if (child->pid == 0) {
+    ::dup2(fds[1], STDOUT_FILENO);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  child->out = ::fdopen(fds[0], "r");
+  return child;
+}
+
+/// A minimal agent: blocking socket, one frame in, one frame out.
+struct MiniAgent {
+  tcp::socket socket;
+  parser::FrameDecoder decoder;
+  explicit MiniAgent(asio::io_context& io) : socket(io) {}
+
+  bool send(const std::string& framed) {
+    boost::system::error_code ec;
+    asio::write(socket, asio::buffer(framed), ec);
+    return !ec;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int agents = 1;
+  double seconds = 20.0;
+  int repeat = 5;
+  std::string server = SIMSERVER_LITE_EXE;
+  bool sine = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--agents") {
+      agents = std::stoi(value());
+    } else if (a == "--seconds") {
+      seconds = std::stod(value());
+    } else if (a == "--repeat") {
+      repeat = std::stoi(value());
+    } else if (a == "--motion") {
+      const std::string m = value();
+      if (m != "zero" && m != "sine") {
+        std::cerr << "rc3d-server-bench: --motion zero|sine\n";
+        return 2;
+      }
+      sine = m == "sine";
+    } else if (a == "--server") {
+      server = value();
+    } else {
+      std::cout << "usage: rc3d-server-bench [--agents N] [--seconds S] [--repeat R] "
+                   "[--motion zero|sine] [--server PATH]\n";
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  if (agents < 1 || agents > 22 || seconds <= 0 || repeat < 1) {
+    std::cerr << "rc3d-server-bench: --agents 1-22, --seconds > 0, --repeat >= 1\n";
+    return 2;
+  }
+
+  // Zero velocity on every joint of type 0, then syn: what a standing agent sends.
+  std::string reply;
+  for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j) {
+    reply += '(';
+    reply += rc3d::nao::kJointNames[static_cast<std::size_t>(j)].effector;
+    reply += " 0.0000)";
+  }
+  reply += "(syn)";
+  const std::string framed_reply = parser::encode_frame(reply);
+
+  std::vector<double> ratios;
+  for (int run = 0; run < repeat; ++run) {
+    // The server's stderr (connect/disconnect lines) is left alone: it goes to ours.
+    auto child = spawn(server, {"--sync", "--agent-port", "0", "--monitor-port", "0", "--noise",
+                                "on", "--seed", std::to_string(run + 1)});
+    char line[512];
+    if (!child || !std::fgets(line, sizeof line, child->out)) {
+      std::cerr << "rc3d-server-bench: cannot start " << server << '\n';
+      return 1;
+    }
+    std::cmatch m;
+    if (!std::regex_search(line, m, std::regex(R"(agent port (\d+))"))) {
+      std::cerr << "rc3d-server-bench: unexpected first line: " << line;
+      return 1;
+    }
+    const auto port = static_cast<unsigned short>(std::stoi(m[1]));
+    asio::io_context io;
+    std::vector<std::unique_ptr<MiniAgent>> team;
+    for (int a = 0; a < agents; ++a) {
+      auto agent = std::make_unique<MiniAgent>(io);
+      boost::system::error_code ec;
+      agent->socket.connect({asio::ip::make_address("127.0.0.1"), port}, ec);
+      if (ec) {
+        std::cerr << "rc3d-server-bench: connect: " << ec.message() << '\n';
+        return 1;
+      }
+      agent->socket.set_option(tcp::no_delay(true));
+      // Robot types that satisfy the team quota (at most 7 of a type, 9 in the two
+      // most used, at least 3 types): 0 0 0 0 1 1 1 2 2 3 4 per team.
+      static constexpr int kTypes[11] = {0, 0, 0, 0, 1, 1, 1, 2, 2, 3, 4};
+      const int type = kTypes[a % 11];
+      agent->send(parser::encode_frame(type == 0 ? std::string("(scene rsg/agent/nao/nao.rsg)(syn)")
+                                                 : "(scene rsg/agent/nao/nao_hetero.rsg " +
+                                                       std::to_string(type) + ")(syn)"));
+      team.push_back(std::move(agent));
+    }
+    // Every agent answers each percept it gets. The sockets are polled, never read
+    // in a fixed order: in sync mode an agent whose body appears a cycle later
+    // would otherwise block the replies of the others (and the server waits).
+    const int warmup = 50;
+    const int cycles = static_cast<int>(seconds / 0.02 + 0.5);
+    std::vector<int> received(static_cast<std::size_t>(agents), 0);
+    auto answer = [&](int a) {
+      const int k = received[static_cast<std::size_t>(a)]++;
+      if (k == 0)
+        return team[a]->send(parser::encode_frame(
+            "(init (unum 0)(teamname " + std::string(a < 11 ? "Bench" : "Bench2") + "))(syn)"));
+      if (!sine) return team[a]->send(framed_reply);
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, " %.4f)", 0.5 * std::sin(2 * 3.14159265 * k * 0.02));
+      std::string cmd;
+      for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j) {
+        cmd += '(';
+        cmd += rc3d::nao::kJointNames[static_cast<std::size_t>(j)].effector;
+        cmd += buffer;
+      }
+      cmd += "(syn)";
+      return team[a]->send(parser::encode_frame(cmd));
+    };
+    std::vector<pollfd> fds;
+    for (auto& agent : team) fds.push_back(pollfd{agent->socket.native_handle(), POLLIN, 0});
+    auto pump_until = [&](int target) {
+      for (;;) {
+        const int least = *std::min_element(received.begin(), received.end());
+        if (least >= target) return true;
+        if (::poll(fds.data(), fds.size(), 5000) <= 0) {
+          for (int a = 0; a < agents; ++a)
+            std::cerr << "agent " << a << ": " << received[static_cast<std::size_t>(a)]
+                      << " percepts, " << team[a]->decoder.buffered_bytes() << " bytes buffered\n";
+          return false;
+        }
+        for (int a = 0; a < agents; ++a) {
+          if (!(fds[static_cast<std::size_t>(a)].revents & POLLIN)) continue;
+          char chunk[65536];
+          boost::system::error_code ec;
+          const auto n = team[a]->socket.read_some(asio::buffer(chunk), ec);
+          if (ec) return false;
+          team[a]->decoder.feed(std::string_view(chunk, n));
+          while (team[a]->decoder.next())
+            if (!answer(a)) return false;
+        }
+      }
+    };
+    if (!pump_until(warmup)) {
+      std::cerr << "rc3d-server-bench: lost the server during warm-up\n";
+      return 1;
+    }
+    const int start_count = *std::min_element(received.begin(), received.end());
+    const auto start = std::chrono::steady_clock::now();
+    if (!pump_until(start_count + cycles)) {
+      std::cerr << "rc3d-server-bench: lost the server\n";
+      return 1;
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double ratio = cycles * 0.02 / wall;
+    ratios.push_back(ratio);
+    std::printf("run %d: %d agent(s), %s, %.1f simulated s in %.3f wall s: %.1fx real time\n",
+                run + 1, agents, sine ? "sine" : "zero", cycles * 0.02, wall, ratio);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("median: %.1fx real time (%d agent(s), %d runs)\n", ratios[ratios.size() / 2], agents,
+              repeat);
+  return 0;
+}
