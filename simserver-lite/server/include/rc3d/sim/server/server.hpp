@@ -34,7 +34,7 @@
 //  - A silent agent: the server keeps waiting (as upstream) and logs once a second;
 //    with --sync-timeout S it closes that agent's connection after S seconds.
 //  - No agent connected (or none with a body / a pending scene): the simulation
-//    is paused; trainer commands are still executed every 100 ms.
+//    is paused; trainer commands are still executed every 20 ms.
 
 // Boost 1.74 asio/awaitable.hpp uses std::exchange without <utility> (C++20, gcc 12).
 #include <utility>
