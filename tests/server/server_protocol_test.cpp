@@ -722,10 +722,28 @@ TEST_F(ServerRobustness, InitBeforeSceneAndBadRobotType) {
   EXPECT_EQ(server().stats().robots, 1u);
 }
 
+TEST_F(ServerRobustness, InitInTheSceneMessageIsRejectedAsUpstream) {
+  // Upstream has no init effector before the body exists (built after that cycle).
+  Agent early(server().agent_port());
+  ASSERT_TRUE(early.client.send(std::string(kSceneNao) + "(init (unum 4)(teamname Good))"));
+  for (int k = 0; k < 4; ++k) {
+    const auto m = early.next(1s);
+    ASSERT_FALSE(m.empty());
+    EXPECT_EQ(m.find("(unum"), std::string::npos);
+  }
+  EXPECT_TRUE(server().find_log({"No effector registered for predicate init"}));
+  early.client.send("(init (unum 4)(teamname Good))");  // after the first percept: fine
+  bool identified = false;
+  for (int k = 0; k < 5 && !identified; ++k)
+    identified = early.next(1s).find("(unum 4)") != std::string::npos;
+  EXPECT_TRUE(identified);
+}
+
 TEST_F(ServerRobustness, AbruptDisconnectRemovesTheRobot) {
   Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send(std::string(kSceneNao) + "(init (unum 0)(teamname Good))"));
+  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
   ASSERT_TRUE(bad.receive(2s).has_value());
+  ASSERT_TRUE(bad.send("(init (unum 0)(teamname Good))"));
   std::this_thread::sleep_for(60ms);
   EXPECT_EQ(server().stats().robots, 2u);
   bad.reset();

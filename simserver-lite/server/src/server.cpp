@@ -446,10 +446,36 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   /// StartCycle for one agent: execute its commands in arrival order.
   void execute_agent_commands(AgentSession& agent) {
+    // Upstream builds the body in the pre-physics update after the StartCycle that
+    // read `scene`, so until then only `scene` exists: an `init` in the same
+    // message (or cycle) as `scene` is "No effector registered", as there.
+    const bool had_body = agent.robot.has_value();
     for (auto& command : agent.pending) {
+      if (!had_body && !agent.killed && !std::holds_alternative<parser::command::Scene>(command)) {
+        std::visit([&](auto& c) { warn_before_body(agent, c); }, command);
+        continue;
+      }
       std::visit([&](auto& c) { execute(agent, c); }, command);
     }
     agent.pending.clear();
+  }
+
+  template <typename C>
+  void warn_before_body(AgentSession& agent, const C& c) {
+    using T = std::decay_t<C>;
+    if constexpr (std::is_same_v<T, parser::command::Init>) {
+      warn_no_effector(agent, "init");
+    } else if constexpr (std::is_same_v<T, parser::command::Beam>) {
+      warn_no_effector(agent, "beam");
+    } else if constexpr (std::is_same_v<T, parser::command::Hinge>) {
+      warn_no_effector(agent, nao::joint_names(c.joint).effector);
+    } else if constexpr (std::is_same_v<T, parser::command::Say>) {
+      warn_no_effector(agent, "say");
+    } else if constexpr (std::is_same_v<T, parser::command::Pass>) {
+      warn_no_effector(agent, "pass");
+    } else if constexpr (std::is_same_v<T, parser::command::Unknown>) {
+      warn_no_effector(agent, c.name);
+    }
   }
 
   void warn_no_effector(AgentSession& agent, std::string_view name) {
