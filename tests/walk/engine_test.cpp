@@ -19,6 +19,13 @@ using test::polygon_of;
 
 constexpr double kDt = 0.02;
 constexpr double kDeg = std::numbers::pi / 180.0;
+// The sanitizer stage builds without optimisation, where one engine cycle costs
+// milliseconds instead of microseconds: it runs the long random test shorter.
+#ifdef NDEBUG
+constexpr int kRandomChanges = 10000;
+#else
+constexpr int kRandomChanges = 1500;
+#endif
 
 /// Joints of the simulator as protocol.md §2.2/§6.1 describe them: the command
 /// computed from a percept drives the physics step after the one in progress;

@@ -136,6 +136,24 @@ TEST(SwingFoot, DerivativeAndVelocityMatchFiniteDifferences) {
   }
 }
 
+TEST(SwingFoot, InnerControlRatioSetsThePeakSpeed) {
+  // Peak horizontal speed relative to the mean: 15/8 for a = 0 (10s³-15s⁴+6s⁵),
+  // 5/3·(1 - 2/16) = 35/24 for evenly spaced control points (a = 1/3).
+  const Pose2 from{0, 0, 0}, to{0.2, 0, 0};
+  const double duration = 0.17, mean = 0.2 / duration;
+  for (const auto& [a, expected] :
+       {std::pair{0.0, 15.0 / 8.0}, std::pair{1.0 / 3.0, 35.0 / 24.0}}) {
+    SwingParams sp;
+    sp.inner_control_ratio = a;
+    const SwingFoot swing(sp);
+    double peak = 0;
+    for (int i = 0; i <= 1000; ++i)
+      peak = std::max(
+          peak, swing.update({from, to, i / 1000.0, duration}, 0.02).v_ground_mps.head<2>().norm());
+    EXPECT_NEAR(peak / mean, expected, 1e-6) << a;
+  }
+}
+
 TEST(SwingFoot, YawTurnsTheShortWayAcrossPi) {
   const SwingFoot swing(SwingParams{});
   const Pose2 from{0, 0, 3.0}, to{0, 0, -3.0};
