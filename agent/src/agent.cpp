@@ -112,7 +112,7 @@ std::string usage_text() {
          "  --port N             agent port (default 3100)\n"
          "  --team NAME          team name (default rc3d)\n"
          "  --unum N             uniform number 0-11, 0 = server picks (default 1)\n"
-         "  --type N             robot type 0-4 (default 0)\n"
+         "  --type N             robot type 0-4 (default: the scenario's robot_type)\n"
          "  --scenario NAME|FILE bundled scenario name or a scenario file (default forward)\n"
          "  --sync               agent sync mode: send (syn) after every percept\n"
          "  --log FILE           per-cycle CSV (trunk roll/pitch, walk command, CoM/ZMP)\n"
@@ -206,7 +206,7 @@ std::string to_json(const RunSummary& s, const Options& o) {
   str(s.error);
   os << ", \"completed\": " << (s.completed ? "true" : "false") << ", \"scenario\": ";
   str(o.scenario);
-  os << ", \"robot_type\": " << o.robot_type << ", \"sync\": " << (o.sync ? "true" : "false")
+  os << ", \"robot_type\": " << s.robot_type << ", \"sync\": " << (o.sync ? "true" : "false")
      << ", \"motion\": ";
   str(s.motion);
   os << ", \"cycles\": " << s.cycles << ", \"malformed_messages\": " << s.malformed_messages
@@ -229,7 +229,9 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
     return summary;
   }
   const scenario::Scenario& scn = std::get<scenario::Scenario>(loaded);
-  const auto type = *nao::robot_type_from_int(o.robot_type);
+  const nao::RobotType type =
+      o.robot_type >= 0 ? *nao::robot_type_from_int(o.robot_type) : scn.robot_type;
+  summary.robot_type = static_cast<int>(type);
 
   WorldModel world;
   ScenarioBehaviour behaviour(scn);

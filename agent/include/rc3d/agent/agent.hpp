@@ -16,8 +16,8 @@ struct Options {
   std::string host = "127.0.0.1";
   int port = 3100;
   std::string team = "rc3d";
-  int unum = 1;  ///< 0 = the server picks
-  int robot_type = 0;
+  int unum = 1;                      ///< 0 = the server picks
+  int robot_type = -1;               ///< 0-4; -1 = the scenario's robot_type
   std::string scenario = "forward";  ///< bundled NAME or a file
   bool sync = false;
   std::string log_path;            ///< per-cycle CSV, empty = none
@@ -55,6 +55,7 @@ struct RunSummary {
   std::string motion;            ///< which motion generator ran
   ThinkTimeSummary think;
   double final_roll_rad = 0, final_pitch_rad = 0;
+  int robot_type = 0;  ///< the type that ran
 };
 
 /// Runs one agent to the end of its scenario. Progress and errors go to `err`.
