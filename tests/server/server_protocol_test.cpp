@@ -146,6 +146,35 @@ TEST(ServerProtocol, InitIsPlacedAtTheDefaultPlaceAndSecondTeamPlaysRight) {
   EXPECT_NEAR(pos_b->y, -9.2, 0.1);
 }
 
+TEST(ServerProtocol, TakenNumberIsRejectedAndARetryWithZeroWorks) {
+  ServerThread server(sync_options());
+  ASSERT_TRUE(server.ok());
+  Agent a(server.agent_port());
+  Agent b(server.agent_port());
+  ASSERT_TRUE(a.start());
+  ASSERT_TRUE(b.start());
+  std::optional<int> unum_b;
+  for (int k = 1; k <= 10; ++k) {
+    ASSERT_FALSE(a.next().empty());
+    a.reply(k == 1 ? "(init (unum 1)(teamname Same))" : "");
+    const auto pb = parse(b.next());
+    ASSERT_TRUE(pb.game_state);
+    if (pb.game_state->unum) unum_b = pb.game_state->unum;
+    if (k == 1)
+      b.reply("(init (unum 1)(teamname Same))");  // taken (a's init runs first)
+    else if (k == 5)
+      b.reply("(init (unum 0)(teamname Same))");
+    else
+      b.reply("");
+    if (k == 4) {
+      EXPECT_FALSE(unum_b) << "no identity after a rejected init";
+    }
+  }
+  EXPECT_TRUE(server.find_log({"init rejected", "already taken"}));
+  ASSERT_TRUE(unum_b);
+  EXPECT_EQ(*unum_b, 2);
+}
+
 // ---------------------------------------------------------------- latency
 
 TEST(ServerProtocol, HingeCommandAfterMessageKShowsInMessageKPlus2) {

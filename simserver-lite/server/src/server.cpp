@@ -93,7 +93,7 @@ struct AgentSession : Connection {
   nao::RobotType type = nao::RobotType::kType0;
   Team team = Team::kNone;
   int unum = 0;
-  bool initialised = false;  ///< an init was accepted (or rejected: no second try)
+  bool initialised = false;  ///< an init was accepted (a rejected one may be retried)
   bool announce = false;     ///< next GS carries unum/team
   bool killed = false;       ///< trainer kill: robot gone, last percept repeated
   std::uint64_t percepts_made = 0;
@@ -514,14 +514,15 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   void execute(AgentSession& agent, parser::command::Init& init) {
     if (!agent.robot) return warn_no_effector(agent, "init");
     if (agent.initialised) {
-      log_client(agent, "agent", "second init ignored");
+      log_client(agent, "agent", "second init ignored (already in a team)");
       return;
     }
-    agent.initialised = true;
     auto result = teams.try_init(init.unum, init.team, agent.type);
     if (result.team == Team::kNone) {
+      // A rejected agent stays team-less and may try again (e.g. with unum 0).
       log_client(agent, "agent", "init rejected: " + result.error);
     } else {
+      agent.initialised = true;
       agent.team = result.team;
       agent.unum = result.unum;
       agent.announce = true;
