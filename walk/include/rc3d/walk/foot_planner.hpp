@@ -161,6 +161,10 @@ struct FootstepPlan {
   bool standing_at(std::int64_t tick) const { return step_at(tick) == nullptr; }
 };
 
+/// Keeps the footstep plan. Each update (once per agent cycle) rate-limits the
+/// walk vector, retires finished steps and, only if the walk vector changed,
+/// re-plans the steps that start later than commit_lead_s from now; otherwise it
+/// only appends steps so the plan keeps covering the preview horizon.
 class FootPlanner {
  public:
   struct Input {

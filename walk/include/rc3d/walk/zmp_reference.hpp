@@ -25,7 +25,7 @@ struct ZmpParams {
     visit(p.offset_inward_m,
           ParamSpec{"offset_inward_m", "m", -0.03, 0.03, "ZMP towards the other foot"});
   }
-  /// Ranges, and the ZMP must stay `margin_m` inside a sole of the given size (when > 0).
+  /// Ranges, and the ZMP target must stay 1 cm inside a sole of the given size (when > 0).
   ParamErrors validate(std::string_view section = "zmp", double sole_length_m = 0.0,
                        double sole_width_m = 0.0) const;
   bool operator==(const ZmpParams&) const = default;
