@@ -158,6 +158,11 @@ class Client {
     boost::system::error_code ec;
     socket_.close(ec);
   }
+  /// Half close: FIN after everything sent so far (the server reads it, then EOF).
+  void shutdown_send() {
+    boost::system::error_code ec;
+    socket_.shutdown(boost::asio::ip::tcp::socket::shutdown_send, ec);
+  }
   /// Abrupt close: RST instead of FIN.
   void reset() {
     boost::system::error_code ec;

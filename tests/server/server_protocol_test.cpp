@@ -698,17 +698,23 @@ TEST_F(ServerRobustness, FrameOverTheMaximumIsLoggedAndClosed) {
 }
 
 TEST_F(ServerRobustness, FrameCutOffThenDisconnect) {
-  {
-    Client bad(server().agent_port());
-    ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-    ASSERT_TRUE(bad.receive(2s).has_value());
-    const std::string frame = parser::encode_frame("(he1 1.0)(he2 1.0)");
-    ASSERT_TRUE(bad.send_raw(frame.substr(0, 9)));
-    std::this_thread::sleep_for(60ms);
-    EXPECT_EQ(server().stats().robots, 2u);
+  Client bad(server().agent_port());
+  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
+  ASSERT_TRUE(bad.receive(2s).has_value());
+  const std::string frame = parser::encode_frame("(he1 1.0)(he2 1.0)");
+  ASSERT_TRUE(bad.send_raw(frame.substr(0, 9)));
+  std::this_thread::sleep_for(60ms);
+  EXPECT_EQ(server().stats().robots, 2u);
+  // FIN right after the cut frame (a plain close could become a RST because of
+  // unread percepts, and a RST may drop the bytes before the server reads them).
+  bad.shutdown_send();
+  const auto line =
+      server().find_log({"disconnected", "9 bytes of an incomplete message discarded"});
+  EXPECT_TRUE(line);
+  if (!line) {
+    for (const auto& l : server().logs()) ADD_FAILURE() << l;
   }
-  // FIN or RST (unread percepts make Linux reset): both are logged with the cut frame.
-  EXPECT_TRUE(server().find_log({"bytes of an incomplete message discarded"}));
+  bad.close();
   std::this_thread::sleep_for(100ms);
   EXPECT_EQ(server().stats().robots, 1u);
 }
