@@ -60,7 +60,8 @@ def main():
         commanded = (abs(active["omega_dps"]) if unit == "deg/s"
                      else (active["vx_mps"] ** 2 + active["vy_mps"] ** 2) ** 0.5)
         think = r.get("think_time_ms") or {}
-        rows.append({"motion": motion + motion_note, "scenario": name, "metric": metric,
+        rows.append({"motion": motion + motion_note, "motion_name": motion, "scenario": name,
+                     "metric": metric,
                      "unit": unit, "values": values, "falls": r.get("falls"),
                      "commanded": commanded,
                      "think_p50_ms": think.get("p50"), "think_p99_ms": think.get("p99"),

@@ -159,8 +159,14 @@ def bench_plot(out_dir, rows):
             vals = [r["values"].get(team) for r in group]
             xs = [j + i * width for j in range(len(group))]
             ax.bar(xs, [v if v is not None else 0 for v in vals], width, label=team)
+            if team == "this project":
+                for x, r, v in zip(xs, group, vals):
+                    if v is None:  # no figure: the run fell or stopped inside the window
+                        ax.text(x, 0.01, "fell" if r.get("falls") else "n/a", rotation=90,
+                                ha="center", va="bottom", fontsize=7)
         ax.set_xticks([j + 0.4 - width / 2 for j in range(len(group))])
-        ax.set_xticklabels([r["motion"] for r in group], fontsize=8)
+        ax.set_xticklabels([r.get("motion_name", r["motion"]).replace(" walk", "\nwalk")
+                            for r in group], fontsize=8)
         ax.set_ylabel(unit)
         ax.grid(True, axis="y", alpha=0.3)
     axes[0].legend(fontsize=7)
