@@ -30,3 +30,9 @@ endif()
 
 add_executable(rc3d-agent src/main.cpp)
 target_link_libraries(rc3d-agent PRIVATE rc3d_agent rc3d_flags)
+
+# rc3d-agent-bench: Google Benchmark of one agent cycle without sockets.
+add_executable(rc3d-agent-bench bench/agent_bench.cpp)
+target_link_libraries(rc3d-agent-bench PRIVATE rc3d_agent benchmark::benchmark rc3d_flags)
+target_compile_definitions(rc3d-agent-bench PRIVATE
+  RC3D_SHARED_DATA_DIR="${RC3D_SHARED_DATA_DIR}")
