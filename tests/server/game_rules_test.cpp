@@ -274,6 +274,20 @@ TEST(Hear, DirectionInTheListenersTeamFrame) {
   EXPECT_FALSE(in_hear_range(Eigen::Vector3d(50.1, 0, 0), Eigen::Vector3d::Zero()));
 }
 
+TEST(JointFreeze, FrozenOneSecondThenNoRefreezeForTwo) {
+  JointFreeze freeze;
+  const auto j = nao::JointId::kLElbowRoll;
+  EXPECT_FALSE(freeze.frozen(j, 0.0));
+  EXPECT_TRUE(freeze.freeze(j, 10.0));
+  EXPECT_TRUE(freeze.frozen(j, 10.5));
+  EXPECT_FALSE(freeze.frozen(nao::JointId::kRElbowRoll, 10.5));  // per joint
+  EXPECT_FALSE(freeze.frozen(j, 11.0));
+  EXPECT_FALSE(freeze.freeze(j, 12.9));  // thaw period: 2 s after the freeze ended
+  EXPECT_FALSE(freeze.frozen(j, 12.9));
+  EXPECT_TRUE(freeze.freeze(j, 13.0));
+  EXPECT_TRUE(freeze.frozen(j, 13.99));
+}
+
 TEST(Options, DefaultsFlagsAndErrors) {
   auto parsed = parse_command_line({});
   ASSERT_TRUE(parsed.options);

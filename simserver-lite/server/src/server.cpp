@@ -102,9 +102,7 @@ struct AgentSession : Connection {
   std::string last_percept;  ///< framed, the last one sent (repeated after kill)
   HearBudget hear_budget;
   std::vector<parser::Hear> hear;
-  /// Self-collision rule (nao-model.md §6.4), simulated time per joint, s.
-  std::array<double, nao::kJointCount> frozen_until_s{};
-  std::array<double, nao::kJointCount> refreeze_allowed_at_s{};
+  JointFreeze freeze;  ///< self-collision rule (nao-model.md §6.4)
   Clock::time_point connected_at{};
   Clock::time_point waiting_since{};
   Clock::time_point last_wait_log{};
@@ -575,8 +573,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void execute(AgentSession& agent, parser::command::Hinge& hinge) {
     if (!agent.robot) return warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
-    const bool frozen =
-        world.time_s() < agent.frozen_until_s[static_cast<std::size_t>(nao::index(hinge.joint))];
+    const bool frozen = agent.freeze.frozen(hinge.joint, world.time_s());
     const auto r =
         world.set_joint_velocity(*agent.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
     if (r == JointCommandResult::kNoSuchJoint)
@@ -1006,12 +1003,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
       for (const auto& hit : world.self_collisions(*agent->robot)) {
         for (const auto body : {hit.a, hit.b}) {
           for (const auto joint : self_collision_joints(body, agent->type)) {
-            const auto j = static_cast<std::size_t>(nao::index(joint));
-            if (now < agent->refreeze_allowed_at_s[j]) continue;
-            agent->frozen_until_s[j] = now + RefereeRules::kSelfCollisionFrozenTime_s;
-            agent->refreeze_allowed_at_s[j] =
-                agent->frozen_until_s[j] + RefereeRules::kSelfCollisionThawTime_s;
-            (void)world.set_joint_velocity(*agent->robot, joint, 0.0);
+            if (agent->freeze.freeze(joint, now))
+              (void)world.set_joint_velocity(*agent->robot, joint, 0.0);
           }
         }
       }

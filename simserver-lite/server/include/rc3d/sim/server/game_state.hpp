@@ -173,4 +173,28 @@ class GameControl {
   bool none_kick_off_used_this_half_ = false;
 };
 
+/// The self-collision rule of nao-model.md §6.4 for one robot: effectors named by
+/// a colliding box are frozen (velocity forced to 0) for 1 s and cannot be frozen
+/// again for a further 2 s. Times are simulated seconds.
+class JointFreeze {
+ public:
+  /// Freezes `joint` at `now_s` unless it is still in its no-refreeze period.
+  /// True if it was (newly) frozen: the caller sets its velocity to 0.
+  bool freeze(nao::JointId joint, double now_s) {
+    const auto j = static_cast<std::size_t>(nao::index(joint));
+    if (now_s < refreeze_allowed_at_s_[j]) return false;
+    frozen_until_s_[j] = now_s + RefereeRules::kSelfCollisionFrozenTime_s;
+    refreeze_allowed_at_s_[j] = frozen_until_s_[j] + RefereeRules::kSelfCollisionThawTime_s;
+    return true;
+  }
+  /// True while commands to `joint` must be replaced by 0.
+  bool frozen(nao::JointId joint, double now_s) const {
+    return now_s < frozen_until_s_[static_cast<std::size_t>(nao::index(joint))];
+  }
+
+ private:
+  std::array<double, nao::kJointCount> frozen_until_s_{};
+  std::array<double, nao::kJointCount> refreeze_allowed_at_s_{};
+};
+
 }  // namespace rc3d::sim::server
