@@ -2,90 +2,16 @@
 // SIGTERM, --help, bad flags, and the --log CSV.
 #include <gtest/gtest.h>
 
+#include "process_harness.hpp"
 #include "server_harness.hpp"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace rc3d::sim::server::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-/// A child process running simserver-lite with its stdout on a pipe.
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    int out[2];
-    if (::pipe(out) != 0) return;
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::dup2(out[1], STDOUT_FILENO);
-      ::close(out[0]);
-      ::close(out[1]);
-      std::vector<char*> argv;
-      static std::string exe = SIMSERVER_LITE_EXE;
-      argv.push_back(exe.data());
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(exe.c_str(), argv.data());
-      ::_exit(127);
-    }
-    ::close(out[1]);
-    stdout_ = ::fdopen(out[0], "r");
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      wait(2s);
-    }
-    if (stdout_) std::fclose(stdout_);
-  }
-  /// One line of stdout (blocking).
-  std::string line() {
-    char buffer[4096];
-    if (!stdout_ || !std::fgets(buffer, sizeof buffer, stdout_)) return {};
-    return buffer;
-  }
-  std::string rest() {
-    std::string all;
-    for (std::string l = line(); !l.empty(); l = line()) all += l;
-    return all;
-  }
-  void signal(int sig) { ::kill(pid_, sig); }
-  /// Exit code, or nullopt if still running after `timeout`.
-  std::optional<int> wait(std::chrono::milliseconds timeout) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(5ms);
-    }
-    return std::nullopt;
-  }
-
- private:
-  pid_t pid_ = -1;
-  FILE* stdout_ = nullptr;
-  bool exited_ = false;
-};
-
-std::optional<std::pair<int, int>> ports_of(const std::string& line) {
-  std::smatch m;
-  if (!std::regex_search(line, m,
-                         std::regex(R"(^simserver-lite: agent port (\d+) monitor port (\d+)\n?$)")))
-    return std::nullopt;
-  return std::make_pair(std::stoi(m[1]), std::stoi(m[2]));
-}
 
 TEST(Executable, PrintsEphemeralPortsRunsForDurationAndWritesTheLog) {
   const std::string log_path = ::testing::TempDir() + "simserver-lite-gt.csv";

@@ -296,11 +296,12 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_EQ(parsed.options->bind_address, "127.0.0.1");
   EXPECT_FALSE(parsed.options->sync_mode);
   EXPECT_TRUE(parsed.options->noise);
+  EXPECT_EQ(parsed.options->percept_decimals, 2) << "the release server prints 2 decimals";
 
-  parsed =
-      parse_command_line({"--agent-port", "0", "--monitor-port=41235", "--sync", "--noise", "off",
-                          "--seed", "42", "--duration", "2.5", "--log", "gt.csv",
-                          "--ground-truth-in-see", "--bind", "0.0.0.0", "--sync-timeout", "3"});
+  parsed = parse_command_line({"--agent-port", "0", "--monitor-port=41235", "--sync", "--noise",
+                               "off", "--seed", "42", "--duration", "2.5", "--log", "gt.csv",
+                               "--ground-truth-in-see", "--bind", "0.0.0.0", "--sync-timeout", "3",
+                               "--decimals", "3"});
   ASSERT_TRUE(parsed.options) << parsed.error;
   const auto& o = *parsed.options;
   EXPECT_EQ(o.agent_port, 0);
@@ -314,6 +315,7 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_TRUE(o.ground_truth_in_see);
   EXPECT_EQ(o.bind_address, "0.0.0.0");
   EXPECT_DOUBLE_EQ(o.sync_timeout_s, 3.0);
+  EXPECT_EQ(o.percept_decimals, 3);
 
   EXPECT_TRUE(parse_command_line({"--help"}).options->help);
   for (const auto& bad : std::vector<std::vector<std::string_view>>{{"--agent-port", "70000"},
@@ -323,7 +325,9 @@ TEST(Options, DefaultsFlagsAndErrors) {
                                                                     {"--duration", "0"},
                                                                     {"--seed", "x"},
                                                                     {"--frobnicate"},
-                                                                    {"--sync=1"}}) {
+                                                                    {"--sync=1"},
+                                                                    {"--decimals", "4"},
+                                                                    {"--decimals", "1"}}) {
     const auto r = parse_command_line(bad);
     EXPECT_FALSE(r.options) << bad[0];
     EXPECT_FALSE(r.error.empty());

@@ -86,6 +86,14 @@ ParsedOptions parse_command_line(const std::vector<std::string_view>& args) {
     } else if (flag == "--log") {
       if (value.empty()) return fail(bad);
       opt.log_path = std::string(value);
+    } else if (flag == "--decimals") {
+      if (value == "2") {
+        opt.percept_decimals = 2;
+      } else if (value == "3") {
+        opt.percept_decimals = 3;
+      } else {
+        return fail(bad + " (2|3)");
+      }
     } else if (flag == "--sync-timeout") {
       if (!parse_nonneg_double(value, opt.sync_timeout_s)) return fail(bad + " (seconds >= 0)");
     } else {
@@ -113,6 +121,8 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
   --duration SECONDS      stop after this many simulated seconds
   --log FILE              write the ground truth of every cycle to FILE (CSV)
   --ground-truth-in-see   add (mypos)(myorien)(ballpos) to See, as the real server can
+  --decimals 2|3          decimals of the numbers in agent percepts (default 2 as the
+                          release server; 3 as the build of the reference captures)
   --help                  this text
 
 Once both ports are bound it prints one line on stdout:

@@ -947,6 +947,11 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void make_percept(AgentSession& agent) {
     if (!agent.robot) return;
+    // The real server's first percept of a robot is the one made after the robot's
+    // second physics step (the step of the cycle that built it by `scene` sends
+    // nothing; FIDELITY.md "Timing facts"): message 1's ACC is the free-fall sample
+    // 0.00, not the at-rest 9.81 of the first step's sample.
+    if (world.steps_since_added(*agent.robot) < World::kStepsBeforeFirstPercept) return;
     parser::Perception p;
     p.time_s = world.time_s();
     parser::GameState gs;
@@ -967,7 +972,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     const bool vision = agent.percepts_made % 3 == 0;
     world.perceive(*agent.robot, vision, p);
     std::string text;
-    parser::write_perception(p, text, 2);
+    parser::write_perception(p, text, options.percept_decimals);
     agent.next_percept = parser::encode_frame(text);
     ++agent.percepts_made;
     agent.synced = false;
