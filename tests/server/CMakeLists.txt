@@ -24,3 +24,8 @@ rc3d_add_gtest(sim_server_capture_test
 target_compile_definitions(sim_server_capture_test PRIVATE
   SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>")
 add_dependencies(sim_server_capture_test simserver-lite)
+# World::ball_contacts() (added for the game layer's kick-off touch).
+rc3d_add_gtest(sim_server_ball_contacts_test
+  SOURCES world_ball_contacts_test.cpp
+  LIBS rc3d_sim_world
+  LABELS sim)

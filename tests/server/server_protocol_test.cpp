@@ -466,6 +466,63 @@ TEST(ServerMonitor, KickOffChangesThePlayModeAndStartsTheClock) {
   EXPECT_EQ(p.game_state->play_mode, parser::PlayMode::kPlayOn);
 }
 
+/// The latest rc3dGT message a monitor has received (draining it first).
+std::optional<GtMessage> latest_gt(Monitor& monitor) {
+  monitor.drain();
+  for (auto it = monitor.received.rbegin(); it != monitor.received.rend(); ++it)
+    if (auto gt = parse_gt(*it)) return gt;
+  return std::nullopt;
+}
+
+TEST(ServerMonitor, KickOffEndsOnTheFirstRealBallTouchNotOnABallTeleport) {
+  ServerThread server(sync_options());
+  ASSERT_TRUE(server.ok());
+  Monitor monitor(server.monitor_port());
+  monitor.client.send("(rc3dGroundTruth on)");
+  Agent agent(server.agent_port());
+  ASSERT_TRUE(agent.start());
+  // Beam beside the centre circle's edge, facing the ball (own frame, rot 0).
+  run_cycles(agent, 4, "(init (unum 1)(teamname T))");
+  run_cycles(agent, 40, "(beam -0.6 0 0)");
+  monitor.client.send("(kickOff Left)");
+  double game_time_s = -1;
+  auto mode_after = [&](int cycles_max, parser::PlayMode wanted) {
+    for (int k = 0; k < cycles_max; ++k) {
+      const auto p = run_cycles(agent, 1);
+      if (p.game_state && p.game_state->play_mode == wanted) {
+        game_time_s = p.game_state->game_time_s;
+        return true;
+      }
+    }
+    return false;
+  };
+  // Conditions with generous limits, never sleeps: the command is read whenever the
+  // server thread gets to it and executed on the next monitor cycle.
+  ASSERT_TRUE(mode_after(500, parser::PlayMode::kKickOffLeft));
+  // A trainer teleport giving the ball speed is no touch (the old velocity-change
+  // approximation took it for one): the ball rolls away from the robot.
+  monitor.client.send("(ball (pos 0 3 0.042) (vel 0 2 0))");
+  bool moved = false;
+  for (int k = 0; k < 500 && !moved; ++k) {
+    run_cycles(agent, 1);
+    const auto gt = latest_gt(monitor);
+    moved = gt && gt->ball[1] > 2.9;
+  }
+  ASSERT_TRUE(moved) << "the ball command was never executed";
+  for (int k = 0; k < 20; ++k) {
+    const auto p = run_cycles(agent, 1);
+    ASSERT_TRUE(p.game_state);
+    EXPECT_EQ(p.game_state->play_mode, parser::PlayMode::kKickOffLeft) << "cycle " << k;
+  }
+  // The ball rolled into the robot's feet (world x -0.6): PlayOn.
+  monitor.client.send("(ball (pos 0.3 0 0.042) (vel -3 0 0))");
+  EXPECT_TRUE(mode_after(500, parser::PlayMode::kPlayOn)) << "the touch did not end KickOff";
+  EXPECT_LT(game_time_s, 14.0) << "PlayOn by the touch, not by the 15 s drop ball";
+  const auto gt = latest_gt(monitor);
+  ASSERT_TRUE(gt);
+  EXPECT_LT(gt->ball[0], 0.3) << "the ball reached the robot";
+}
+
 TEST(ServerMonitor, AgentMoveBallPosAndGroundTruthAgreeWithTheWorld) {
   ServerOptions o = sync_options();
   o.ground_truth_in_see = true;

@@ -44,9 +44,6 @@ constexpr std::size_t kMaxQueuedOutput = 8 * 1024 * 1024;
 constexpr std::size_t kReadChunk = 64 * 1024;
 /// Per connection: log every reason up to this many lines, then one in 1000.
 constexpr std::uint64_t kLogBurst = 50;
-/// A ball velocity change above this in one cycle counts as a touch (no contact
-/// information from the World yet), m/s.
-constexpr double kTouchDeltaV_mps = 0.1;
 
 std::string endpoint_text(const tcp::socket& socket) {
   boost::system::error_code ec;
@@ -150,7 +147,6 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   bool cycle_posted = false;
   bool waiting = false;
   Clock::time_point next_deadline{};
-  Eigen::Vector3d last_ball_velocity = Eigen::Vector3d::Zero();
   std::optional<std::pair<Team, int>> selected;
 
   struct SayEvent {
@@ -908,15 +904,12 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     world.step();
 
     // 4. Game control.
-    const auto ball = world.ball();
-    const bool touched = (ball.v_world_mps - last_ball_velocity).norm() > kTouchDeltaV_mps;
-    last_ball_velocity = ball.v_world_mps;
-    const auto control = game.update(kStep_s, ball.p_world_m, touched);
+    // "Touched" = a robot body had a contact with the ball in this step (the
+    // World's collision callback records them), as upstream's referee.
+    const bool touched = !world.ball_contacts().empty();
+    const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
     check_self_collisions();
-    if (control.place_ball_m) {
-      world.place_ball(*control.place_ball_m);
-      last_ball_velocity.setZero();
-    }
+    if (control.place_ball_m) world.place_ball(*control.place_ball_m);
 
     // 5. EndCycle.
     for (auto& [id, agent] : agents) make_percept(*agent);

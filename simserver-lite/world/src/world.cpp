@@ -422,6 +422,8 @@ struct World::Impl {
   std::uint64_t steps = 0;
   std::deque<dJointFeedback> feedback;  // deque: addresses stay valid while growing
   std::vector<SensorContact> sensor_contacts;
+  /// Robots with a contact against the ball in the last step, in first-contact order.
+  std::vector<RobotId> ball_contacts;
   std::vector<Segment> lines = make_field_lines();
   dThreadingImplementationID threading = nullptr;
   dThreadingThreadPoolID thread_pool = nullptr;
@@ -625,6 +627,12 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
   const int n = dCollide(g1, g2, static_cast<int>(cg.size()), cg.data(), sizeof(dContactGeom));
   if (n <= 0) return;
   const dSurfaceParameters surface = to_ode(mix_surfaces(*t1->surface, *t2->surface));
+  // A robot body against the ball: a touch for the referee (kick-off -> PlayOn).
+  for (const auto& [a, b] : {std::pair{t1, t2}, std::pair{t2, t1}}) {
+    if (a->kind != GeomKind::kBall || b->kind != GeomKind::kRobot || b->robot == nullptr) continue;
+    if (std::find(ball_contacts.begin(), ball_contacts.end(), b->robot->id) == ball_contacts.end())
+      ball_contacts.push_back(b->robot->id);
+  }
   for (int i = 0; i < n; ++i) {
     dContact c{};
     c.surface = surface;
@@ -1049,10 +1057,18 @@ void World::step() {
   // thread other than the one that built it (a no-op once allocated).
   dAllocateODEDataForThread(dAllocateMaskAll);
   w.pre_physics();
+  w.ball_contacts.clear();
   dSpaceCollide(w.space, &w, &Impl::near_callback);
   dWorldStep(w.world, kStep_s);
   w.post_physics();
   ++w.steps;
+}
+
+std::vector<RobotId> World::ball_contacts() const {
+  std::vector<RobotId> out;
+  for (const RobotId id : impl_->ball_contacts)
+    if (impl_->find(id) != nullptr) out.push_back(id);  // removed since the step: gone
+  return out;
 }
 
 double World::time_s() const {

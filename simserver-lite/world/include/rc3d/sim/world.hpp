@@ -274,6 +274,11 @@ class World {
   bool place_ball(const Eigen::Vector3d& p_world_m,
                   const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero());
   BallTruth ball() const;
+  /// Robots of which at least one body had a contact with the ball in the last
+  /// step() (recorded by the collision callback; the referee's "ball touched",
+  /// protocol.md §9.2), each once, in the order the collision pass met them.
+  /// Robots removed since that step are left out. Empty before the first step.
+  std::vector<RobotId> ball_contacts() const;
 
   // ---- simulation -------------------------------------------------------------
 
