@@ -362,5 +362,84 @@ TEST(WalkEngine, EveryRobotTypeWalksAndStops) {
   }
 }
 
+/// Heading of the commanded torso pose, G.
+double planned_yaw(const WalkEngine::Output& out) {
+  const Eigen::Matrix3d R = out.debug.T_ground_body.linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+/// A robot whose feet slip `slip_radps` of yaw while walking: its real heading is
+/// the planned one minus the slip so far, reported in a field frame offset by 1 rad.
+double walk_with_yaw_slip(double heading_gain, double slip_radps, double* odometry_error) {
+  WalkParams p;
+  p.engine.heading_gain_per_s = heading_gain;
+  WalkEngine e = make_engine(p);
+  MeasuredState m;
+  m.yaw_valid = true;
+  constexpr double kFieldOffset = 1.0;
+  double slipped = 0.0, real = 0.0;
+  WalkEngine::Output out;
+  *odometry_error = 0.0;
+  for (int c = 0; c < 600; ++c) {  // 1 s standing, then 11 s at 0.3 m/s
+    const WalkCommand cmd = c < 50 ? WalkCommand{} : WalkCommand{0.3, 0, 0};
+    if (!cmd.is_zero()) slipped += slip_radps * kDt;
+    m.trunk_yaw_rad = wrap_angle(kFieldOffset + real);
+    out = e.update(cmd, m, kDt);
+    // The odometry heading is the measured one (this cycle's input), not the plan's.
+    *odometry_error =
+        std::max(*odometry_error, std::abs(wrap_angle(out.debug.odometry.yaw_rad - real)));
+    real = wrap_angle(planned_yaw(out) - slipped);
+  }
+  EXPECT_EQ(out.phase, WalkPhase::kWalking);
+  return real;
+}
+
+TEST(WalkEngine, HeadingHoldCancelsTheYawTheFeetSlip) {
+  constexpr double kSlip = 1.0 * kDeg;  // per second, as measured walking straight on ODE
+  double odometry_error = 0.0;
+  // Without the hold the robot turns away by the slip: about 11 s x 1 deg/s.
+  const double open_loop = walk_with_yaw_slip(0.0, kSlip, &odometry_error);
+  EXPECT_LT(open_loop, -9.0 * kDeg);
+  EXPECT_LT(odometry_error, 1e-9);
+  // With it the heading stays within the P error slip / gain plus the quantum.
+  const double held = walk_with_yaw_slip(2.0, kSlip, &odometry_error);
+  EXPECT_LT(std::abs(held), 1.5 * kDeg);
+  EXPECT_LT(odometry_error, 1e-9);
+}
+
+TEST(WalkEngine, LeggedOdometryFollowsTheMeasuredLegs) {
+  // Two engines see the same lagged simulator; one replays its plan as odometry,
+  // the other measures the torso through the legs from the sole on the ground.
+  WalkParams p;
+  WalkEngine plan_odo = make_engine(p);
+  p.engine.kinematic_odometry = true;
+  WalkEngine legged = make_engine(p);
+  LaggedJoints sim(plan_odo.model());
+  MeasuredState m;
+  m.joints_valid = true;
+  WalkEngine::Output a, b;
+  double x_plan_walking = 0.0, x_legged_walking = 0.0;
+  for (int c = 0; c < 500; ++c) {
+    m.joint_angle_rad = sim.q;
+    const WalkCommand cmd = c < 50 || c >= 400 ? WalkCommand{} : WalkCommand{0.2, 0.05, 0};
+    a = plan_odo.update(cmd, m, kDt);
+    b = legged.update(cmd, m, kDt);
+    for (int j = 0; j < a.joint_count; ++j) ASSERT_EQ(a.velocity_radps[j], b.velocity_radps[j]);
+    sim.step(a.velocity_radps);
+    if (c == 300) {
+      x_plan_walking = a.debug.odometry.x_m;
+      x_legged_walking = b.debug.odometry.x_m;
+    }
+  }
+  // Joints that track the plan: both agree (the legged one within the tracking
+  // lag), and the walk covered about 0.2 m/s x 7 s.
+  EXPECT_GT(a.debug.odometry.x_m, 1.0);
+  EXPECT_NEAR(b.debug.odometry.x_m, a.debug.odometry.x_m, 0.03);
+  EXPECT_NEAR(b.debug.odometry.y_m, a.debug.odometry.y_m, 0.03);
+  EXPECT_NEAR(b.debug.odometry.yaw_rad, a.debug.odometry.yaw_rad, 0.01);
+  // While walking too (mid-step, the torso between the feet).
+  EXPECT_NEAR(x_legged_walking, x_plan_walking, 0.05);
+}
+
 }  // namespace
 }  // namespace rc3d::walk

@@ -1,16 +1,36 @@
-# Walk parameters for the ODE stand-in (simserver-lite), robot types 0, 1, 3, 4.
-# Only the keys that differ from walk-defaults.yaml (the paper's Table 1).
+# Walk parameters for simserver-lite and the real rcssserver3d (same ODE physics),
+# robot type 0. Only the keys that differ from walk-defaults.yaml (the paper's
+# Table 1). Re-tune with walk/tools/tune.py (see walk/README.md).
 #
-# Why: with the paper's 2 cm swing apex the swing foot scuffs the ground above
-# about 0.3 m/s (the knee and hip of the swing leg need more than the server's
-# 6.14 rad/s joint speed near mid-swing, so they lag and the foot runs low) and
-# the robot trips. A 5 cm apex leaves room for that lag.
+# Why each value:
+# - swing.step_height_m 0.05: with the paper's 2 cm apex the swing foot scuffs
+#   the ground above about 0.3 m/s (near mid-swing the swing knee and hip need
+#   more than the 6.14 rad/s joint limit, lag, and the foot runs low), and the
+#   robot trips. 5 cm leaves room for that lag.
+# - planner.step_period_s 0.17 (paper 0.2): the same speed with shorter,
+#   quicker steps keeps the lateral CoM sway smaller. Measured end to end:
+#   0.2 s -> side 0.25 m/s, 0.17 s -> 0.28-0.29 m/s; 0.15 s loses forward speed
+#   (0.39 m/s), 0.25-0.3 s fall walking forward at 0.5 m/s.
+# - swing.inner_control_ratio 0.45 (1/3 before): the foot moves forward earlier
+#   in the swing and its peak horizontal speed drops from 1.46x to about 1.31x
+#   the mean, so it lands closer to its target: backward 0.48 -> 0.49 m/s.
+# - engine.heading_gain_per_s 2: heading hold on the measured trunk yaw. On ODE
+#   the feet slip about 1 deg/s of yaw walking straight (24 deg over the 20 s
+#   forward run) and turning in place loses 13 % of the turn; with the hold,
+#   turn 60 -> 60.5 deg/s. Needs the agent to pass MeasuredState::trunk_yaw_rad
+#   and yaw_valid (without them it does nothing).
+# - engine.kinematic_odometry true: the odometry (used by go_to_start) follows
+#   the torso through the measured legs from the sole in contact, so steps that
+#   land short do not accumulate: paper-scenario-1 ends 0.12-0.29 m from its
+#   start instead of 0.9-5 m.
 #
-# Measured on the stand-in's ODE world in-process (one-cycle action latency,
-# trunk tilt from ground truth), 8 s per command, speed over its last 6 s in the
-# robot frame, no falls, type 0: forward 0.5 -> 0.48 m/s, backward 0.5 -> 0.47-0.49,
-# side 0.3 -> 0.25-0.27, turn 60 -> 51-54 deg/s; turn 125 -> 108-118 deg/s,
-# backward 0.59 -> 0.54. Type 2 (slow ankle roll) still falls walking forward
-# at 0.5 m/s with these values.
+# Measured end to end (rc3d-agent over TCP, simserver-lite sync mode, ground
+# truth, vision noise on, seeds 1-5; walk/README.md has the table and command).
+engine:
+  heading_gain_per_s: 2
+  kinematic_odometry: true
+planner:
+  step_period_s: 0.17
 swing:
   step_height_m: 0.05
+  inner_control_ratio: 0.45

@@ -5,6 +5,9 @@ engine:
   robot_type: 0  # 1, [0, 4]: nao_hetero robot type
   max_dt_s: 0.1  # s, [0.005, 1]: longer update intervals are clamped
   init_blend_s: 0.6  # s, [0, 5]: after reset: measured pose to stand
+  heading_gain_per_s: 0  # 1/s, [0, 20]: heading hold on the measured yaw
+  heading_max_radps: 0.5  # rad/s, [0, 3]: cap of the heading-hold turn rate
+  kinematic_odometry: false  # odometry from the measured legs
 planner:
   step_period_s: 0.2  # s, [0.05, 1]: one step: double + single support
   double_support_ratio: 0.15  # 1, [0, 0.6]: double-support share of a step

@@ -1,5 +1,7 @@
 #include "rc3d/walk/walk_engine.hpp"
 
+#include "rc3d/walk/frames.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -91,7 +93,8 @@ WalkEngine::WalkEngine(const WalkParams& p, PreviewGains gains)
       swing_(p.swing),
       balance_(p.balance),
       pose_(p.pose, model_),
-      joints_(p.joint_control, model_) {
+      joints_(p.joint_control, model_),
+      legs_(nao::make_leg_geometry(model_)) {
   reset();
 }
 
@@ -115,10 +118,73 @@ void WalkEngine::reset() {
   tick_remainder_s_ = 0.0;
   started_ = false;
   blend_elapsed_s_ = 0.0;
+  have_yaw_ = false;
+  yaw_offset_rad_ = 0.0;
+  yaw_ref_rad_ = 0.0;
+  have_plan_pose_ = false;
+  have_anchor_ = false;
+  anchor_side_ = Side::kLeft;
+  anchor_sole_ = Pose2{};
+  last_plan_pose_ = Pose2{};
+  odometry_ = Pose2{};
   // Cart at rest over the standing ZMP.
   preview_.reset(zmp_.sample(planner_.plan(), 0));
   last_ = Output{};
   last_.joint_count = model_.joint_count;
+}
+
+Pose2 WalkEngine::legged_odometry(const MeasuredState& m, Support planned_support,
+                                  const Pose2& heading_source) {
+  // Each sole in the torso's yaw-aligned level frame (torso at the origin,
+  // heading along x), from the measured leg angles and trunk tilt.
+  const Eigen::Matrix3d R_level_body =
+      m.trunk_valid && std::isfinite(m.trunk_roll_rad) && std::isfinite(m.trunk_pitch_rad)
+          ? tilt_rotation(m.trunk_roll_rad, m.trunk_pitch_rad)
+          : Eigen::Matrix3d::Identity();
+  auto sole_in_torso = [&](Side side) {
+    const Eigen::Isometry3d T_body_sole =
+        to_walk(nao::leg_fk(legs_, side, nao::leg_angles(m.joint_angle_rad, side)));
+    const Eigen::Vector3d p = R_level_body * T_body_sole.translation();
+    const Eigen::Matrix3d R = R_level_body * T_body_sole.linear();
+    return Pose2{p.x(), p.y(), std::atan2(R(1, 0), R(0, 0))};
+  };
+  // The torso heading: the measured one (heading_source carries it when the
+  // yaw is valid), else the anchor sole's.
+  const bool yaw_ok = m.yaw_valid && std::isfinite(m.trunk_yaw_rad);
+  auto torso_from = [&](const Pose2& sole_world, const Pose2& sole_local) {
+    const double yaw =
+        yaw_ok ? heading_source.yaw_rad : wrap_angle(sole_world.yaw_rad - sole_local.yaw_rad);
+    const Pose2 heading{0.0, 0.0, yaw};
+    const Eigen::Vector2d p = heading.apply(sole_local.position());
+    return Pose2{sole_world.x_m - p.x(), sole_world.y_m - p.y(), yaw};
+  };
+  if (!have_anchor_) {
+    have_anchor_ = true;
+    anchor_side_ = Side::kLeft;
+    anchor_sole_ = heading_source.compose(sole_in_torso(anchor_side_));
+  }
+  Pose2 torso = torso_from(anchor_sole_, sole_in_torso(anchor_side_));
+  // Hand over to the other sole once the anchor is off the ground and the other
+  // one on it (FRP contacts; the planned support when the agent has none).
+  const Side other = anchor_side_ == Side::kLeft ? Side::kRight : Side::kLeft;
+  const std::optional<bool>& c_anchor =
+      anchor_side_ == Side::kLeft ? m.left_foot_contact : m.right_foot_contact;
+  const std::optional<bool>& c_other =
+      anchor_side_ == Side::kLeft ? m.right_foot_contact : m.left_foot_contact;
+  bool hand_over;
+  if (c_anchor.has_value() && c_other.has_value()) {
+    hand_over = !*c_anchor && *c_other;
+  } else {
+    const Support other_support = other == Side::kLeft ? Support::kLeft : Support::kRight;
+    hand_over = planned_support == other_support;
+  }
+  if (hand_over) {
+    const Pose2 local = sole_in_torso(other);
+    const Pose2 heading{torso.x_m, torso.y_m, torso.yaw_rad};
+    anchor_sole_ = heading.compose(local);
+    anchor_side_ = other;
+  }
+  return torso;
 }
 
 WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
@@ -145,8 +211,31 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
   if (!in.command.is_finite()) out.command_rejected = true;
   const WalkCommand command = initialising || out.command_rejected ? WalkCommand{} : in.command;
 
+  // 0. Heading hold (beyond the paper): the measured heading follows the
+  // integral of the commanded turn rate; the yaw the feet slip is turned back.
+  const bool yaw_usable = m.yaw_valid && std::isfinite(m.trunk_yaw_rad) && have_yaw_;
+  const double measured_yaw = yaw_usable ? wrap_angle(m.trunk_yaw_rad - yaw_offset_rad_) : 0.0;
+  WalkCommand planner_command = command;
+  double heading_error = 0.0, heading_correction = 0.0;
+  if (yaw_usable) {
+    if (command.is_zero()) {
+      yaw_ref_rad_ = measured_yaw;  // standing: hold nothing
+    } else {
+      yaw_ref_rad_ = wrap_angle(yaw_ref_rad_ + command.omega_radps * dt_s);
+      heading_error = wrap_angle(yaw_ref_rad_ - measured_yaw);
+      const double cap = params_.engine.heading_max_radps;
+      // Quantised so that the planner re-plans only when the correction moved.
+      constexpr double kQuantum_radps = 0.02;
+      heading_correction =
+          kQuantum_radps *
+          std::round(std::clamp(params_.engine.heading_gain_per_s * heading_error, -cap, cap) /
+                     kQuantum_radps);
+      planner_command.omega_radps += heading_correction;
+    }
+  }
+
   // 1. Foot planner (once per cycle; re-plans only what changed).
-  const FootPlanner::Output planned = planner_.update({command, tick_}, dt_s);
+  const FootPlanner::Output planned = planner_.update({planner_command, tick_}, dt_s);
   const FootstepPlan& plan = *planned.plan;
 
   // 2.-3. ZMP window and preview controller at the preview rate.
@@ -244,8 +333,30 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
   d.com_pose_m = pose.com_m;
   d.T_ground_sole = soles;
   d.T_ground_body = pose.T_ground_body;
-  d.odometry = {pose.T_ground_body.translation().x(), pose.T_ground_body.translation().y(),
-                wrap_angle(torso_yaw)};
+  // Odometry: the planned torso motion of this cycle, in the torso's frame,
+  // composed onto the measured heading when there is one.
+  const Pose2 plan_pose{pose.T_ground_body.translation().x(), pose.T_ground_body.translation().y(),
+                        wrap_angle(torso_yaw)};
+  if (!have_plan_pose_) {
+    odometry_ = plan_pose;
+    have_plan_pose_ = true;
+  } else {
+    odometry_ = odometry_.compose(last_plan_pose_.relative(plan_pose));
+  }
+  last_plan_pose_ = plan_pose;
+  if (m.yaw_valid && std::isfinite(m.trunk_yaw_rad)) {
+    if (!have_yaw_) {
+      have_yaw_ = true;
+      yaw_offset_rad_ = wrap_angle(m.trunk_yaw_rad - odometry_.yaw_rad);
+      yaw_ref_rad_ = odometry_.yaw_rad;
+    }
+    odometry_.yaw_rad = wrap_angle(m.trunk_yaw_rad - yaw_offset_rad_);
+  }
+  if (params_.engine.kinematic_odometry && m.joints_valid && !initialising)
+    odometry_ = legged_odometry(m, out.support, odometry_);
+  d.odometry = odometry_;
+  d.heading_error_rad = heading_error;
+  d.heading_correction_radps = heading_correction;
   d.balance = bal;
   d.ik = pose.ik;
   d.plan = plan;

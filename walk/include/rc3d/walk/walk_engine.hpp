@@ -25,6 +25,11 @@ struct MeasuredState {
   double trunk_roll_rad = 0.0;         ///< lean to the right (frames.hpp TrunkTilt), rad
   double trunk_pitch_rad = 0.0;        ///< lean forward, rad
   bool trunk_valid = false;            ///< orientation filter initialised
+  /// Trunk heading, rad, CCW, in any frame fixed to the field (only its changes
+  /// are used), e.g. the agent's gyro-integrated OrientationFilter yaw. Drives
+  /// the heading hold (EngineParams::heading_gain_per_s) and the odometry heading.
+  double trunk_yaw_rad = 0.0;
+  bool yaw_valid = false;  ///< trunk_yaw_rad is usable
   /// Foot contacts from FRP, when known. Not used by the controller yet.
   std::optional<bool> left_foot_contact;
   std::optional<bool> right_foot_contact;
@@ -53,7 +58,12 @@ struct WalkDebug {
   std::array<Eigen::Isometry3d, 2> T_ground_sole{Eigen::Isometry3d::Identity(),
                                                  Eigen::Isometry3d::Identity()};
   Eigen::Isometry3d T_ground_body = Eigen::Isometry3d::Identity();  ///< torso, walk axes
-  Pose2 odometry;  ///< torso position and heading on the ground, G
+  /// Torso position and heading on the ground, G: the planned torso motion of
+  /// each cycle (in the torso's own frame) composed onto the measured heading
+  /// when MeasuredState::yaw_valid, the planned torso pose otherwise.
+  Pose2 odometry;
+  double heading_error_rad = 0.0;         ///< commanded-turn integral minus measured yaw, rad
+  double heading_correction_radps = 0.0;  ///< turn rate added by the heading hold, rad/s
   ActiveBalance::Output balance;
   std::array<nao::LegIkResult, 2> ik{};
   FootstepPlan plan;  ///< current and future footsteps
@@ -106,6 +116,9 @@ class WalkEngine {
 
  private:
   WalkEngine(const WalkParams& params, PreviewGains gains);
+  /// Torso pose from the measured legs and the sole on the ground, G.
+  Pose2 legged_odometry(const MeasuredState& m, Support planned_support,
+                        const Pose2& heading_source);
 
   WalkParams params_;
   nao::RobotModel model_;
@@ -122,6 +135,18 @@ class WalkEngine {
   bool started_ = false;
   double blend_elapsed_s_ = 0.0;
   nao::JointAngles blend_from_{};
+  // Heading hold and odometry.
+  bool have_yaw_ = false;
+  double yaw_offset_rad_ = 0.0;  ///< measured yaw minus G heading at the first valid sample
+  double yaw_ref_rad_ = 0.0;     ///< integral of the commanded (rate-limited) turn, G
+  nao::LegGeometry legs_;
+  // Legged odometry: the sole the torso is measured from, and where it is.
+  bool have_anchor_ = false;
+  nao::Side anchor_side_ = nao::Side::kLeft;
+  Pose2 anchor_sole_;
+  bool have_plan_pose_ = false;
+  Pose2 last_plan_pose_;
+  Pose2 odometry_;
   Output last_;
 };
 
