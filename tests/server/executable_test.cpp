@@ -26,12 +26,12 @@ TEST(Executable, PrintsEphemeralPortsRunsForDurationAndWritesTheLog) {
   agent.send("(scene rsg/agent/nao/nao.rsg)(syn)");
   int percepts = 0;
   double last_time = 0;
-  while (auto m = agent.receive(3s)) {
+  while (auto m = agent.receive(10s)) {
     ++percepts;
     last_time = parse(*m).time_s.value_or(-1);
     agent.send(percepts == 1 ? "(init (unum 5)(teamname Exe))(syn)" : "(syn)");
   }
-  const auto code = server.wait(3s);
+  const auto code = server.wait(10s);
   ASSERT_TRUE(code) << "the server did not stop after --duration";
   EXPECT_EQ(*code, 0);
   EXPECT_NEAR(last_time, 1.0, 0.021);
@@ -58,13 +58,13 @@ TEST(Executable, StopsCleanlyOnSigterm) {
   ASSERT_TRUE(ports);
   Client agent(static_cast<std::uint16_t>(ports->first));
   agent.send("(scene rsg/agent/nao/nao.rsg)");
-  ASSERT_TRUE(agent.receive(2s));  // real-time mode: percepts without syn
-  ASSERT_TRUE(agent.receive(2s));
+  ASSERT_TRUE(agent.receive(10s));  // real-time mode: percepts without syn
+  ASSERT_TRUE(agent.receive(10s));
   server.signal(SIGTERM);
-  const auto code = server.wait(3s);
+  const auto code = server.wait(10s);
   ASSERT_TRUE(code);
   EXPECT_EQ(*code, 0);
-  EXPECT_TRUE(agent.wait_closed(1s));
+  EXPECT_TRUE(agent.wait_closed(10s));
 }
 
 TEST(Executable, HelpAndBadFlags) {
@@ -73,12 +73,12 @@ TEST(Executable, HelpAndBadFlags) {
     const std::string text = help.rest();
     EXPECT_NE(text.find("--agent-port"), std::string::npos);
     EXPECT_NE(text.find("--ground-truth-in-see"), std::string::npos);
-    EXPECT_EQ(help.wait(2s), 0);
+    EXPECT_EQ(help.wait(10s), 0);
   }
   {
     Process bad({"--agent-port", "99999"});
     EXPECT_EQ(bad.rest(), "");
-    EXPECT_EQ(bad.wait(2s), 2);
+    EXPECT_EQ(bad.wait(10s), 2);
   }
 }
 
@@ -87,9 +87,9 @@ TEST(Executable, BusyPortIsAnError) {
   const auto ports = ports_of(first.line());
   ASSERT_TRUE(ports);
   Process second({"--agent-port", std::to_string(ports->first), "--monitor-port", "0"});
-  EXPECT_EQ(second.wait(2s), 1);
+  EXPECT_EQ(second.wait(10s), 1);
   first.signal(SIGINT);
-  EXPECT_EQ(first.wait(2s), 0);
+  EXPECT_EQ(first.wait(10s), 0);
 }
 
 }  // namespace

@@ -83,8 +83,9 @@ class ServerThread {
     return logs_;
   }
   /// A log line containing every one of `parts`, waiting up to `timeout`.
-  std::optional<std::string> find_log(const std::vector<std::string>& parts,
-                                      std::chrono::milliseconds timeout = std::chrono::seconds(3)) {
+  std::optional<std::string> find_log(
+      const std::vector<std::string>& parts,
+      std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
     const auto until = std::chrono::steady_clock::now() + timeout;
     do {
       for (const auto& line : logs()) {

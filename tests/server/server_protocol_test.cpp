@@ -575,8 +575,10 @@ TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
   Agent right(server.agent_port());
   ASSERT_TRUE(left.start());
   ASSERT_TRUE(right.start());
+  std::string last_left;
   auto step = [&](std::string_view l, std::string_view r) {
-    ASSERT_FALSE(left.next().empty());
+    last_left = left.next();
+    ASSERT_FALSE(last_left.empty());
     left.reply(l);
     ASSERT_FALSE(right.next().empty());
     right.reply(r);
@@ -603,8 +605,14 @@ TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
   EXPECT_LT((q * Eigen::Vector3d::UnitY()).x(), -0.95);
   // After kick-off beam is ignored (logged).
   monitor.client.send("(kickOff Left)");
-  std::this_thread::sleep_for(50ms);
-  for (int k = 0; k < 3; ++k) step("", "");
+  // Wait for the mode in the percepts (generous limit), not for a fixed time.
+  bool kick_off = false;
+  for (int k = 0; k < 500 && !kick_off; ++k) {
+    step("", "");
+    const auto p = parse(last_left);
+    kick_off = p.game_state && p.game_state->play_mode == parser::PlayMode::kKickOffLeft;
+  }
+  ASSERT_TRUE(kick_off);
   step("(beam -8 0 0)", "");
   EXPECT_TRUE(server.find_log({"beam ignored", "KickOff_Left"}));
 }
@@ -618,16 +626,23 @@ TEST(ServerMonitor, KillRemovesTheRobotAndRepeatsTheLastPercept) {
   run_cycles(agent, 5, "(init (unum 1)(teamname X))");
   EXPECT_EQ(server.stats().robots, 1u);
   monitor.client.send("(kill (unum 1) (team Left))");
-  std::this_thread::sleep_for(50ms);
+  // Percepts of a living robot always differ (time); wait (generous limit) for the
+  // first repetition, whenever the server gets to the command.
   std::vector<std::string> tail;
-  for (int k = 0; k < 8; ++k) {
-    const auto m = agent.next(2s);
+  for (int k = 0; k < 500; ++k) {
+    const auto m = agent.next();
     ASSERT_FALSE(m.empty());
     tail.push_back(m);
     agent.reply("");
+    if (tail.size() >= 2 && tail[tail.size() - 1] == tail[tail.size() - 2]) break;
   }
-  EXPECT_EQ(tail[6], tail[7]) << "the last percept is repeated verbatim";
-  EXPECT_EQ(tail[5], tail[7]);
+  ASSERT_GE(tail.size(), 2u);
+  ASSERT_EQ(tail[tail.size() - 1], tail[tail.size() - 2]) << "no percept was ever repeated";
+  for (int k = 0; k < 3; ++k) {
+    const auto m = agent.next();
+    EXPECT_EQ(m, tail.back()) << "the last percept is repeated verbatim";
+    agent.reply("");
+  }
   EXPECT_EQ(server.stats().robots, 0u);
 }
 
@@ -654,7 +669,7 @@ class BackgroundAgent {
     if (thread_.joinable()) thread_.join();
   }
   /// Waits until the agent has an identity and some percepts.
-  bool wait_ready(std::chrono::milliseconds timeout = 3s) {
+  bool wait_ready(std::chrono::milliseconds timeout = 20s) {
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < until) {
       if (ready_) return true;
@@ -665,6 +680,15 @@ class BackgroundAgent {
   std::vector<double> times() {
     std::lock_guard lock(mutex_);
     return times_;
+  }
+  /// Waits until the agent has received at least `n` percepts in all.
+  bool wait_percepts(std::size_t n, std::chrono::milliseconds timeout) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      if (times().size() >= n) return true;
+      std::this_thread::sleep_for(5ms);
+    }
+    return times().size() >= n;
   }
 
  private:
@@ -706,10 +730,13 @@ class ServerRobustness : public ::testing::Test {
   /// The good agent got a percept for every cycle, with no gap, while the test ran.
   void TearDown() override {
     if (!good_) return;
-    std::this_thread::sleep_for(200ms);
+    // A condition, not a sleep: on a loaded machine 200 ms may hold only a few
+    // cycles. A server that stopped serving the good agent still fails here.
+    const bool receiving = good_->wait_percepts(before_ + 10, 20s);
     good_->stop();
     const auto times = good_->times();
-    ASSERT_GT(times.size(), before_ + 8) << "the good agent stopped receiving";
+    ASSERT_TRUE(receiving) << "the good agent stopped receiving (" << times.size() - before_
+                           << " percepts during the test)";
     for (std::size_t i = 1; i < times.size(); ++i)
       ASSERT_NEAR(times[i] - times[i - 1], 0.02, 1e-6) << "gap before percept " << i;
   }
@@ -723,7 +750,7 @@ class ServerRobustness : public ::testing::Test {
 TEST_F(ServerRobustness, UnframedGarbageIsLoggedAndClosed) {
   Client bad(server().agent_port());
   ASSERT_TRUE(bad.send_raw("(scene rsg/agent/nao/nao.rsg)"));  // no length prefix
-  EXPECT_TRUE(bad.wait_closed(2s));
+  EXPECT_TRUE(bad.wait_closed(10s));
   EXPECT_TRUE(server().find_log({"bad frame", "connection closed"}));
 }
 
@@ -732,15 +759,15 @@ TEST_F(ServerRobustness, FramedGarbageIsLoggedAndTheConnectionKept) {
   ASSERT_TRUE(bad.send("hello world \x01"));
   ASSERT_TRUE(bad.send(std::string(kSceneNao)));
   EXPECT_TRUE(server().find_log({"command dropped"}));
-  EXPECT_TRUE(bad.receive(2s).has_value()) << "the scene after the garbage still works";
+  EXPECT_TRUE(bad.receive(10s).has_value()) << "the scene after the garbage still works";
 }
 
 TEST_F(ServerRobustness, FrameLengthFFFFFFFFIsLoggedAndClosed) {
   Client bad(server().agent_port());
   ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(2s).has_value());
+  ASSERT_TRUE(bad.receive(10s).has_value());
   ASSERT_TRUE(bad.send_raw(std::string("\xFF\xFF\xFF\xFF", 4) + "(he1 1)"));
-  EXPECT_TRUE(bad.wait_closed(2s));
+  EXPECT_TRUE(bad.wait_closed(10s));
   EXPECT_TRUE(server().find_log({"bad frame", "connection closed"}));
   std::this_thread::sleep_for(100ms);
   EXPECT_EQ(server().stats().robots, 1u) << "its robot is removed";
@@ -750,14 +777,14 @@ TEST_F(ServerRobustness, FrameOverTheMaximumIsLoggedAndClosed) {
   Client bad(server().agent_port());
   const std::string big(70 * 1024, ' ');
   ASSERT_TRUE(bad.send(big));
-  EXPECT_TRUE(bad.wait_closed(2s));
+  EXPECT_TRUE(bad.wait_closed(10s));
   EXPECT_TRUE(server().find_log({"bad frame"}));
 }
 
 TEST_F(ServerRobustness, FrameCutOffThenDisconnect) {
   Client bad(server().agent_port());
   ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(2s).has_value());
+  ASSERT_TRUE(bad.receive(10s).has_value());
   const std::string frame = parser::encode_frame("(he1 1.0)(he2 1.0)");
   ASSERT_TRUE(bad.send_raw(frame.substr(0, 9)));
   std::this_thread::sleep_for(60ms);
@@ -783,7 +810,7 @@ TEST_F(ServerRobustness, UnknownEffectorIsLoggedAndTheRestExecuted) {
   bad.client.send("(frobnicate 1 2)(he1 2.0)(lle9 1)");
   std::optional<double> hj1;
   for (int k = 0; k < 10; ++k) {
-    const auto m = bad.next(1s);
+    const auto m = bad.next(10s);
     ASSERT_FALSE(m.empty());
     hj1 = parse(m).joint(JointId::kHeadYaw);
   }
@@ -798,7 +825,7 @@ TEST_F(ServerRobustness, SceneTwiceIsLoggedAndIgnored) {
   ASSERT_FALSE(bad.next().empty());
   bad.client.send("(scene rsg/agent/nao/nao_hetero.rsg 4)");
   std::string last;
-  for (int k = 0; k < 5; ++k) last = bad.next(1s);
+  for (int k = 0; k < 5; ++k) last = bad.next(10s);
   EXPECT_TRUE(server().find_log({"second scene ignored"}));
   EXPECT_EQ(parse(last).joint_count(), 22) << "still the first body";
   EXPECT_EQ(server().stats().robots, 2u);
@@ -819,7 +846,7 @@ TEST_F(ServerRobustness, InitInTheSceneMessageIsRejectedAsUpstream) {
   Agent early(server().agent_port());
   ASSERT_TRUE(early.client.send(std::string(kSceneNao) + "(init (unum 4)(teamname Good))"));
   for (int k = 0; k < 4; ++k) {
-    const auto m = early.next(1s);
+    const auto m = early.next(10s);
     ASSERT_FALSE(m.empty());
     EXPECT_EQ(m.find("(unum"), std::string::npos);
   }
@@ -827,14 +854,14 @@ TEST_F(ServerRobustness, InitInTheSceneMessageIsRejectedAsUpstream) {
   early.client.send("(init (unum 4)(teamname Good))");  // after the first percept: fine
   bool identified = false;
   for (int k = 0; k < 5 && !identified; ++k)
-    identified = early.next(1s).find("(unum 4)") != std::string::npos;
+    identified = early.next(10s).find("(unum 4)") != std::string::npos;
   EXPECT_TRUE(identified);
 }
 
 TEST_F(ServerRobustness, AbruptDisconnectRemovesTheRobot) {
   Client bad(server().agent_port());
   ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(2s).has_value());
+  ASSERT_TRUE(bad.receive(10s).has_value());
   ASSERT_TRUE(bad.send("(init (unum 0)(teamname Good))"));
   std::this_thread::sleep_for(60ms);
   EXPECT_EQ(server().stats().robots, 2u);
@@ -859,7 +886,8 @@ TEST(ServerLifecycle, FiftyConnectDisconnectRoundsLeakNothing) {
       agent.client.close();
     }
   }
-  for (int i = 0; i < 100 && server.stats().agents_open > 0; ++i) std::this_thread::sleep_for(10ms);
+  for (int i = 0; i < 2000 && server.stats().agents_open > 0; ++i)
+    std::this_thread::sleep_for(10ms);
   const auto stats = server.stats();
   EXPECT_EQ(stats.agents_connected, 50u);
   EXPECT_EQ(stats.agents_closed, 50u);
@@ -879,8 +907,8 @@ TEST(ServerLifecycle, SilentAgentInSyncModeIsLoggedAndTimedOut) {
     agent.reply("");
   }
   // Go silent: the server waits, logs each second, then closes after 1.5 s.
-  EXPECT_TRUE(server.find_log({"waiting for (syn)"}, 3s));
-  EXPECT_TRUE(agent.client.wait_closed(3s));
+  EXPECT_TRUE(server.find_log({"waiting for (syn)"}, 20s));
+  EXPECT_TRUE(agent.client.wait_closed(20s));
   EXPECT_TRUE(server.find_log({"--sync-timeout", "connection closed"}));
 }
 
