@@ -36,8 +36,15 @@ TEST(WalkParamsFile, TheSimulatorFileIsValidAndRaisesTheSwing) {
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const LoadedParams loaded = load_walk_params(path);
   for (const ParamError& e : loaded.errors) ADD_FAILURE() << to_string(e);
+  EXPECT_TRUE(validate(loaded.params).empty());
   EXPECT_GT(loaded.params.swing.step_height_m, WalkParams{}.swing.step_height_m);
-  EXPECT_EQ(loaded.params.preview, WalkParams{}.preview);
+  // The tuned set closes the loop on the measured yaw and legs.
+  EXPECT_GT(loaded.params.engine.heading_gain_per_s, 0.0);
+  EXPECT_TRUE(loaded.params.engine.kinematic_odometry);
+  // Only the cart height of the preview differs: same sampling, horizon, weights.
+  PreviewParams preview = loaded.params.preview;
+  preview.com_height_m = WalkParams{}.preview.com_height_m;
+  EXPECT_EQ(preview, WalkParams{}.preview);
 }
 
 TEST(WalkParamsFile, WritingAndReadingBackGivesTheSameParameters) {
