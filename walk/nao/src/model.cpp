@@ -7,7 +7,9 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
+constexpr double deg_to_rad(double deg) {
+  return deg * std::numbers::pi / 180.0;
+}
 
 /// The per-type numbers of naorobottypes.rb (nao-model.md §4).
 struct TypeParams {
@@ -56,8 +58,16 @@ RobotModel make_robot_model(RobotType type) {
   const Vector3d p_neck(0, 0, 0.09);
   const Vector3d p_head = p_neck + Vector3d(0, 0, 0.065);
   set_body(box(BodyId::kTorso, "torso", {0.10, 0.10, 0.18}, 1.2171, Vector3d::Zero()));
-  set_body({BodyId::kNeck, "neck", Shape::kCapsule, Vector3d(0.015, 0.08, 0), 0.05, p_neck, true,
-            false, {}, {}});
+  set_body({BodyId::kNeck,
+            "neck",
+            Shape::kCapsule,
+            Vector3d(0.015, 0.08, 0),
+            0.05,
+            p_neck,
+            true,
+            false,
+            {},
+            {}});
   BodySpec head = sphere(BodyId::kHead, "head", 0.065, 0.35, p_head, true);
   head.vision_name = "head";
   set_body(head);
@@ -95,12 +105,13 @@ RobotModel make_robot_model(RobotType type) {
                  {0.07, 0.08, 0.06}, 0.15, p.upper_arm));
     set_body(sphere(id(BodyId::kLElbow, BodyId::kRElbow), left ? "lelbow" : "relbow", 0.01, 0.035,
                     p.elbow, false));
-    BodySpec lower_arm = box(id(BodyId::kLLowerArm, BodyId::kRLowerArm),
-                             left ? "llowerarm" : "rlowerarm", {0.05, 0.11, 0.05}, 0.2, p.lower_arm);
+    BodySpec lower_arm =
+        box(id(BodyId::kLLowerArm, BodyId::kRLowerArm), left ? "llowerarm" : "rlowerarm",
+            {0.05, 0.11, 0.05}, 0.2, p.lower_arm);
     lower_arm.vision_name = lower_arm.name;
     set_body(lower_arm);
-    set_body(sphere(id(BodyId::kLHip1, BodyId::kRHip1), left ? "lhip1" : "rhip1", 0.01, 0.09,
-                    p.hip, false));
+    set_body(sphere(id(BodyId::kLHip1, BodyId::kRHip1), left ? "lhip1" : "rhip1", 0.01, 0.09, p.hip,
+                    false));
     set_body(sphere(id(BodyId::kLHip2, BodyId::kRHip2), left ? "lhip2" : "rhip2", 0.01, 0.125,
                     p.hip, false));
     set_body(box(id(BodyId::kLThigh, BodyId::kRThigh), left ? "lthigh" : "rthigh",
@@ -129,9 +140,15 @@ RobotModel make_robot_model(RobotType type) {
   auto set_joint = [&m](JointId id, BodyId child, BodyId parent, Vector3d anchor, Vector3d axis,
                         double max_speed = HingeMotor::kMaxSpeed_radps) {
     const JointNames& n = joint_names(id);
-    m.joints[static_cast<std::size_t>(id)] = {
-        id,     n,    child, parent, anchor, axis.normalized(), deg_to_rad(n.min_deg),
-        deg_to_rad(n.max_deg), max_speed};
+    m.joints[static_cast<std::size_t>(id)] = {id,
+                                              n,
+                                              child,
+                                              parent,
+                                              anchor,
+                                              axis.normalized(),
+                                              deg_to_rad(n.min_deg),
+                                              deg_to_rad(n.max_deg),
+                                              max_speed};
   };
 
   // Anchors as the files write them (§3): hj1 at the neck centre, hj2 5 mm
@@ -164,8 +181,7 @@ RobotModel make_robot_model(RobotType type) {
     set_joint(id(JointId::kLHipPitch, JointId::kRHipPitch), id(BodyId::kLThigh, BodyId::kRThigh),
               id(BodyId::kLHip2, BodyId::kRHip2), p.hip, {1, 0, 0});
     set_joint(id(JointId::kLKneePitch, JointId::kRKneePitch), id(BodyId::kLShank, BodyId::kRShank),
-              id(BodyId::kLThigh, BodyId::kRThigh), p.shank + Vector3d(0, -0.01, 0.045),
-              {1, 0, 0});
+              id(BodyId::kLThigh, BodyId::kRThigh), p.shank + Vector3d(0, -0.01, 0.045), {1, 0, 0});
     set_joint(id(JointId::kLAnklePitch, JointId::kRAnklePitch),
               id(BodyId::kLAnkle, BodyId::kRAnkle), id(BodyId::kLShank, BodyId::kRShank), p.ankle,
               {1, 0, 0}, tp.ankle_pitch_speed_radps);

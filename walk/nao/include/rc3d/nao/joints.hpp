@@ -21,26 +21,50 @@ constexpr std::optional<RobotType> robot_type_from_int(int type) {
 
 enum class Side : std::uint8_t { kLeft, kRight };
 /// +1 for the right side, -1 for the left (the rsg files' mirror factor).
-constexpr double side_sign(Side side) { return side == Side::kRight ? 1.0 : -1.0; }
+constexpr double side_sign(Side side) {
+  return side == Side::kRight ? 1.0 : -1.0;
+}
 
 /// Every hinge joint. Order: head, left arm, right arm, left leg, right leg,
 /// toes; the six leg joints of one side are contiguous (hip yaw-pitch first).
 /// kLToePitch/kRToePitch exist on type 4 only.
 enum class JointId : std::uint8_t {
-  kHeadYaw, kHeadPitch,
-  kLShoulderPitch, kLShoulderRoll, kLElbowYaw, kLElbowRoll,
-  kRShoulderPitch, kRShoulderRoll, kRElbowYaw, kRElbowRoll,
-  kLHipYawPitch, kLHipRoll, kLHipPitch, kLKneePitch, kLAnklePitch, kLAnkleRoll,
-  kRHipYawPitch, kRHipRoll, kRHipPitch, kRKneePitch, kRAnklePitch, kRAnkleRoll,
-  kLToePitch, kRToePitch,
+  kHeadYaw,
+  kHeadPitch,
+  kLShoulderPitch,
+  kLShoulderRoll,
+  kLElbowYaw,
+  kLElbowRoll,
+  kRShoulderPitch,
+  kRShoulderRoll,
+  kRElbowYaw,
+  kRElbowRoll,
+  kLHipYawPitch,
+  kLHipRoll,
+  kLHipPitch,
+  kLKneePitch,
+  kLAnklePitch,
+  kLAnkleRoll,
+  kRHipYawPitch,
+  kRHipRoll,
+  kRHipPitch,
+  kRKneePitch,
+  kRAnklePitch,
+  kRAnkleRoll,
+  kLToePitch,
+  kRToePitch,
 };
 inline constexpr int kJointCount = 24;
 /// Joints of types 0-3 (no toes).
 inline constexpr int kJointCountNoToes = 22;
 inline constexpr int kLegJointCount = 6;
 
-constexpr int index(JointId id) { return static_cast<int>(id); }
-constexpr JointId joint_at(int i) { return static_cast<JointId>(i); }
+constexpr int index(JointId id) {
+  return static_cast<int>(id);
+}
+constexpr JointId joint_at(int i) {
+  return static_cast<JointId>(i);
+}
 
 /// First leg joint of a side; kLegJointCount joints follow in the order
 /// hip yaw-pitch, hip roll, hip pitch, knee pitch, ankle pitch, ankle roll.

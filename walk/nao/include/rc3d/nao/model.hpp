@@ -19,27 +19,48 @@ namespace rc3d::nao {
 
 /// Every rigid body of the NAO (§2, §4.1). kLToe/kRToe exist on type 4 only.
 enum class BodyId : std::uint8_t {
-  kTorso, kNeck, kHead,
-  kLShoulder, kLUpperArm, kLElbow, kLLowerArm,
-  kRShoulder, kRUpperArm, kRElbow, kRLowerArm,
-  kLHip1, kLHip2, kLThigh, kLShank, kLAnkle, kLFoot,
-  kRHip1, kRHip2, kRThigh, kRShank, kRAnkle, kRFoot,
-  kLToe, kRToe,
+  kTorso,
+  kNeck,
+  kHead,
+  kLShoulder,
+  kLUpperArm,
+  kLElbow,
+  kLLowerArm,
+  kRShoulder,
+  kRUpperArm,
+  kRElbow,
+  kRLowerArm,
+  kLHip1,
+  kLHip2,
+  kLThigh,
+  kLShank,
+  kLAnkle,
+  kLFoot,
+  kRHip1,
+  kRHip2,
+  kRThigh,
+  kRShank,
+  kRAnkle,
+  kRFoot,
+  kLToe,
+  kRToe,
 };
 inline constexpr int kBodyCount = 25;
 
-constexpr int index(BodyId id) { return static_cast<int>(id); }
+constexpr int index(BodyId id) {
+  return static_cast<int>(id);
+}
 
 enum class Shape : std::uint8_t { kBox, kSphere, kCapsule };
 
 /// Hinge parameters common to every joint (§3).
 struct HingeMotor {
   static constexpr double kMaxTorque_Nm = 10.0;  ///< dParamFMax
-  static constexpr double kCfm = 1e-8;            ///< dParamCFM
-  static constexpr double kStopCfm = 1e-8;        ///< dParamStopCFM
-  static constexpr double kStopErp = 0.8;         ///< dParamStopERP
-  static constexpr double kFudgeFactor = 1e-5;    ///< dParamFudgeFactor
-  static constexpr double kBounce = 1.0;          ///< dParamBounce
+  static constexpr double kCfm = 1e-8;           ///< dParamCFM
+  static constexpr double kStopCfm = 1e-8;       ///< dParamStopCFM
+  static constexpr double kStopErp = 0.8;        ///< dParamStopERP
+  static constexpr double kFudgeFactor = 1e-5;   ///< dParamFudgeFactor
+  static constexpr double kBounce = 1.0;         ///< dParamBounce
   /// Effector clamp of every joint except the type-2 ankles (§3, protocol §6.1).
   static constexpr double kMaxSpeed_radps = 6.1395;
 };
@@ -51,27 +72,27 @@ inline constexpr double kTotalMass_kg = 4.6071;
 
 struct BodySpec {
   BodyId id;
-  std::string_view name;       ///< rsg-like name, e.g. "lthigh"
+  std::string_view name;  ///< rsg-like name, e.g. "lthigh"
   Shape shape;
-  Eigen::Vector3d size_m;      ///< box: x, y, z extents; sphere: (r, 0, 0); capsule: (r, length, 0)
+  Eigen::Vector3d size_m;  ///< box: x, y, z extents; sphere: (r, 0, 0); capsule: (r, length, 0)
   double mass_kg;
-  Eigen::Vector3d p_torso_m;   ///< body centre (= CoM) at zero pose, torso frame
-  bool has_collider;           ///< the small spheres carry mass only (§2)
-  bool has_force_sensor;       ///< feet and toes: FRP
-  std::string_view frp_name;   ///< "lf", "rf", "lf1", "rf1" or empty
+  Eigen::Vector3d p_torso_m;     ///< body centre (= CoM) at zero pose, torso frame
+  bool has_collider;             ///< the small spheres carry mass only (§2)
+  bool has_force_sensor;         ///< feet and toes: FRP
+  std::string_view frp_name;     ///< "lf", "rf", "lf1", "rf1" or empty
   std::string_view vision_name;  ///< marker name in See ("head", "lfoot", ...) or empty
 };
 
 struct JointSpec {
   JointId id;
-  JointNames names;            ///< wire names and limits in degrees as in the file
-  BodyId child;                ///< ODE body1
-  BodyId parent;               ///< ODE body2
+  JointNames names;                ///< wire names and limits in degrees as in the file
+  BodyId child;                    ///< ODE body1
+  BodyId parent;                   ///< ODE body2
   Eigen::Vector3d anchor_torso_m;  ///< at zero pose
   Eigen::Vector3d axis_torso;      ///< unit vector, at zero pose
   double min_rad;
   double max_rad;
-  double max_speed_radps;      ///< effector clamp
+  double max_speed_radps;  ///< effector clamp
 };
 
 /// One robot type, fully resolved: every body and joint at the zero pose.
