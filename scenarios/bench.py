@@ -34,7 +34,7 @@ def main():
     ap.add_argument("--results", default="results")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="scenario names (default: the whole set)")
-    ap.add_argument("--walk-params", help="walk parameter file for the agent (walk/params YAML)")
+    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default, walk/config/simserver-lite.yaml) or 'paper' (Table 1)")
     args = ap.parse_args()
     rows, reports, failed = [], {}, 0
     for motion, name, metric, unit, *others in TABLE2:

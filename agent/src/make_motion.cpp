@@ -1,56 +1,42 @@
-// Picks the motion: the walk engine of walk/ once it is built (RC3D_HAVE_WALK),
-// otherwise the stand-still PD.
-#include "rc3d/agent/motion.hpp"
-
-#ifdef RC3D_HAVE_WALK
+// Picks the walk parameters and builds the walk engine of walk/.
 #include <variant>
 
+#include "rc3d/agent/motion.hpp"
 #include "rc3d/agent/walk_motion.hpp"
 #include "rc3d/walk/params_file.hpp"
-#endif
 
 namespace rc3d::agent {
+namespace {
 
-std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params_path,
+std::string describe(const walk::ParamErrors& errors) {
+  std::string text = "walk parameters:";
+  for (const auto& e : errors) text += " " + walk::to_string(e) + ";";
+  return text;
+}
+
+}  // namespace
+
+std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params,
                                     std::string& error) {
-#ifdef RC3D_HAVE_WALK
-  walk::WalkParams params;
-  if (!walk_params_path.empty()) {
-    walk::LoadedParams loaded = walk::load_walk_params(walk_params_path);
-    if (!loaded.ok()) {
-      error = "walk parameters:";
-      for (const auto& e : loaded.errors)
-        error += " " + (e.file.empty() ? walk_params_path : e.file) + ": " + e.key + ": " +
-                 e.message + ";";
-      return nullptr;
-    }
-    params = loaded.params;
+  walk::LoadedParams loaded;
+  if (walk_params.empty() || walk_params == kTunedWalkParams) {
+    loaded = walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
+  } else if (walk_params != kPaperWalkParams) {
+    loaded = walk::load_walk_params(walk_params);
+  }  // else: the engine's built-in defaults, the paper's Table 1
+  if (!loaded.ok()) {
+    error = describe(loaded.errors);
+    return nullptr;
   }
+  walk::WalkParams params = loaded.params;
   params.engine.robot_type = static_cast<int>(type);
   auto created = walk::WalkEngine::create(params);
   if (auto* errors = std::get_if<walk::ParamErrors>(&created)) {
-    error = "walk parameters:";
-    for (const auto& e : *errors) error += " " + e.key + ": " + e.message + ";";
-    return nullptr;
-  }
-  return std::make_unique<WalkMotion>(std::move(std::get<walk::WalkEngine>(created)), type);
-#else
-  (void)type;
-  if (!walk_params_path.empty()) {
-    error = "--walk-params " + walk_params_path + ": this build has no walk engine";
+    error = describe(*errors);
     return nullptr;
   }
   error.clear();
-  return std::make_unique<StandMotion>();
-#endif
-}
-
-bool have_walk_engine() {
-#ifdef RC3D_HAVE_WALK
-  return true;
-#else
-  return false;
-#endif
+  return std::make_unique<WalkMotion>(std::move(std::get<walk::WalkEngine>(created)), type);
 }
 
 }  // namespace rc3d::agent

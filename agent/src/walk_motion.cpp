@@ -23,6 +23,10 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   m.trunk_roll_rad = w.trunk.roll_rad;
   m.trunk_pitch_rad = w.trunk.pitch_rad;
   m.trunk_valid = w.trunk.initialised;
+  // Gyro-integrated heading: drifts slowly, which the engine's heading hold tolerates
+  // (it holds the heading relative to the first sample after the reset at PlayOn).
+  m.trunk_yaw_rad = w.trunk.yaw_rad;
+  m.yaw_valid = w.trunk.initialised;
   m.left_foot_contact = w.foot(parser::FootSensor::kLeftFoot).in_contact;
   m.right_foot_contact = w.foot(parser::FootSensor::kRightFoot).in_contact;
 

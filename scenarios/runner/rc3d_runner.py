@@ -533,7 +533,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         "agent_exit_code": agent_rc,
         "agent_error": summary.get("error", "no summary written"),
         "motion": summary.get("motion"),
-        "walk_params": walk_params or "defaults (walk-paper.txt Table 1)",
+        "walk_params": walk_params or "tuned (walk/config/simserver-lite.yaml, built into rc3d-agent)",
         "think_time_ms": summary.get("think_time_ms"),
         "malformed_messages": summary.get("malformed_messages"),
         "server": server or server_cmd,

@@ -20,7 +20,7 @@ def main():
     ap.add_argument("--results", default="results", help="results folder")
     ap.add_argument("--seed", type=int, default=1, help="simserver-lite seed")
     ap.add_argument("--no-plots", action="store_true")
-    ap.add_argument("--walk-params", help="walk parameter file for the agent (walk/params YAML)")
+    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default, walk/config/simserver-lite.yaml) or 'paper' (Table 1)")
     ap.add_argument("--vision-ground-truth", action="store_true",
                     help="start simserver-lite with --ground-truth-in-see: the agent then "
                     "localises with mypos/myorien instead of its walk odometry")

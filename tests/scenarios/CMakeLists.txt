@@ -14,15 +14,12 @@ foreach(case bad_scenario unreachable_server server_dies malformed_message scene
   set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 120
                        ENVIRONMENT "RC3D_SHARED_DATA_DIR=${RC3D_SHARED_DATA_DIR}")
 endforeach()
-# The walking cases need the walk engine in the agent (RC3D_AGENT_HAS_WALK is
-# set by agent/CMakeLists.txt once rc3d_walk provides the WalkEngine).
-if(RC3D_AGENT_HAS_WALK)
-  foreach(case walk_forward stop_stands return_to_start scene_graph)
-    add_test(NAME scenario_${case}
-             COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
-    set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)
-  endforeach()
-endif()
+# The walking cases: agent + simserver-lite through real sockets.
+foreach(case walk_forward stop_stands return_to_start scene_graph)
+  add_test(NAME scenario_${case}
+           COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
+  set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()
 
 # The runner's measurements on synthetic tracks (Python unittest).
 add_test(NAME scenario_runner_test

@@ -51,38 +51,21 @@ class Motion {
   virtual bool write_preview_gains(const std::string& /*path*/) const { return false; }
 };
 
-/// Holds a slightly crouched stand with a proportional joint controller.
-class StandMotion final : public Motion {
- public:
-  struct Params {
-    double gain_per_s = 8.0;            ///< velocity per rad of angle error, 1/s
-    double max_speed_radps = 6.0;       ///< below the server clamp (6.1395 rad/s)
-    double hip_pitch_rad = 0.45;        ///< thigh forward
-    double knee_pitch_rad = -0.9;       ///< knee bends with negative angles
-    double ankle_pitch_rad = 0.45;      ///< keeps the sole parallel to the torso
-    double shoulder_pitch_rad = -1.57;  ///< arms down
-  };
-  StandMotion() : StandMotion(Params{}) {}
-  explicit StandMotion(const Params& params);
-  MotionOutput update(const MotionInput& input, double dt_s) override;
-  void reset() override {}
-  std::string name() const override { return "stand (joint PD; no walk engine)"; }
+/// `--walk-params` values that name a built-in set instead of a file.
+/// The tuned set (the default): walk/config/simserver-lite.yaml, compiled in.
+inline constexpr std::string_view kTunedWalkParams = "tuned";
+inline constexpr std::string_view kTunedWalkParamsFile = "walk/config/simserver-lite.yaml";
+/// The paper's Table 1 set: the walk engine's built-in defaults.
+inline constexpr std::string_view kPaperWalkParams = "paper";
 
-  /// The stand's target angle of every joint, rad.
-  const std::array<double, nao::kJointCount>& targets() const { return target_rad_; }
+/// The text of walk/config/simserver-lite.yaml as it was when the agent was built.
+std::string_view tuned_walk_params_yaml();
 
- private:
-  Params params_;
-  std::array<double, nao::kJointCount> target_rad_{};
-};
-
-/// The paper's walk engine when walk/ is built, else StandMotion.
-/// `walk_params_path`: a walk parameter file (walk/params, YAML) over the
-/// defaults, empty = defaults; its robot_type is overridden by `type`. On a bad
-/// file or invalid parameters returns nullptr and sets `error` (file, key, reason).
-std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params_path,
+/// The paper's walk engine. `walk_params`: empty or kTunedWalkParams for the tuned
+/// set, kPaperWalkParams for Table 1, else a walk parameter file (walk/params,
+/// YAML) over the Table 1 defaults; its robot_type is overridden by `type`. On a
+/// bad file or invalid parameters returns nullptr and sets `error` (file, key, reason).
+std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params,
                                     std::string& error);
-/// True when make_motion returns the walk engine.
-bool have_walk_engine();
 
 }  // namespace rc3d::agent
