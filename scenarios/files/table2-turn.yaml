@@ -1,11 +1,14 @@
 # Table 2 the paper's way: 10 full turns in place, timed.
-description: "Table 2: turn in place at 60 deg/s (Table 1 bar), 10 full turns timed"
+# The command is the fastest this walk sustains with zero falls on seeds 1-5
+# (Table 2 reports each team's top speed; the issue's bar is the Table 1 speed,
+# measured). Measured 2026-12-13 with the tuned walk: see README.md.
+description: "Table 2: turn in place, commanded 125 deg/s (bar 60), 10 full turns timed"
 start: {x_m: -8.0, y_m: 0.0, rot_deg: 0}
-duration_s: 75
+duration_s: 37
 timeline:
   - {t_s: 0, action: stop}
-  - {t_s: 1, omega_dps: 60}
-  - {t_s: 72, action: stop}
+  - {t_s: 1, omega_dps: 125}
+  - {t_s: 34, action: stop}
 measure:
   turn: {turns: 10, from_s: 2}
   stand_at_end: true
