@@ -3,6 +3,7 @@
 // rc3dGT message.
 #include <gtest/gtest.h>
 
+#include "capture_text.hpp"
 #include "rc3d/parser/sexp.hpp"
 #include "rc3d/sim/server/monitor.hpp"
 
@@ -14,23 +15,8 @@
 namespace rc3d::sim::server {
 namespace {
 
-std::string capture_line(const std::string& file, int line_number) {
-  std::ifstream in(std::string(RC3D_SHARED_DATA_DIR) + "/" + file);
-  std::string line;
-  for (int i = 0; i < line_number && std::getline(in, line); ++i) {
-  }
-  return line;
-}
-
-/// The first balanced list of a monitor message.
-std::string first_list(const std::string& message) {
-  int depth = 0;
-  for (std::size_t i = 0; i < message.size(); ++i) {
-    if (message[i] == '(') ++depth;
-    if (message[i] == ')' && --depth == 0) return message.substr(0, i + 1);
-  }
-  return {};
-}
+using test::capture_line;
+using test::first_list;
 
 TEST(MonitorGame, FullStateListEqualsTheRealServersHeader) {
   const std::string real = capture_line("monitor.txt", 1);

@@ -4,6 +4,7 @@
 // clients, and an unmodified replay of a real agent's commands.
 #include <gtest/gtest.h>
 
+#include "capture_text.hpp"
 #include "server_harness.hpp"
 
 #include "rc3d/parser/sexp.hpp"
@@ -301,23 +302,6 @@ struct Monitor {
     while (auto m = client.receive(30ms)) received.push_back(*m);
   }
 };
-
-std::string capture_line(const std::string& file, int line_number) {
-  std::ifstream in(std::string(RC3D_SHARED_DATA_DIR) + "/" + file);
-  std::string line;
-  for (int i = 0; i < line_number && std::getline(in, line); ++i) {
-  }
-  return line;
-}
-
-std::string first_list(const std::string& message) {
-  int depth = 0;
-  for (std::size_t i = 0; i < message.size(); ++i) {
-    if (message[i] == '(') ++depth;
-    if (message[i] == ')' && --depth == 0) return message.substr(0, i + 1);
-  }
-  return {};
-}
 
 struct GtAgent {
   double x = 0, y = 0, z = 0, qw = 1, qx = 0, qy = 0, qz = 0;
