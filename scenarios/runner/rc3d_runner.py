@@ -194,6 +194,17 @@ class Monitor:
 # ----------------------------------------------------------------- agent log
 
 
+def csv_row(header, parts):
+    """One CSV row as a dict: numbers as floats, anything else as the text."""
+    row = {}
+    for k, v in zip(header, parts):
+        try:
+            row[k] = float(v)
+        except ValueError:
+            row[k] = v
+    return row
+
+
 def read_csv(path):
     if not os.path.exists(path):
         return []
@@ -202,15 +213,8 @@ def read_csv(path):
         rows = []
         for line in f:
             parts = line.strip().split(",")
-            if len(parts) != len(header):
-                continue
-            row = {}
-            for k, v in zip(header, parts):
-                try:
-                    row[k] = float(v)
-                except ValueError:
-                    row[k] = v
-            rows.append(row)
+            if len(parts) == len(header):
+                rows.append(csv_row(header, parts))
     return rows
 
 
@@ -587,13 +591,7 @@ def read_csv_tail(path):
             parts = lines[-1].split(",")
             if len(parts) != len(header):
                 return None
-            out = {}
-            for k, v in zip(header, parts):
-                try:
-                    out[k] = float(v)
-                except ValueError:
-                    out[k] = v
-            return out
+            return csv_row(header, parts)
     except OSError:
         return None
 
