@@ -18,6 +18,7 @@ add_library(rc3d_agent
   ${CMAKE_CURRENT_BINARY_DIR}/tuned_walk_params.cpp
   src/think_time.cpp
   src/tcp_client.cpp
+  src/agent_cycle.cpp
   src/agent.cpp)
 target_include_directories(rc3d_agent PUBLIC include)
 target_link_libraries(rc3d_agent

@@ -48,7 +48,7 @@ def start_server(build, out_dir, seed=1, vision_ground_truth=False):
     exe = tool(build, "simserver-lite", "simserver-lite")
     log = open(os.path.join(out_dir, "server.log"), "w")
     cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--sync", "--seed", str(seed),
-           "--sync-timeout", "10"]
+           "--sync-timeout", "10", "--log", os.path.join(out_dir, "server_log.csv")]
     if vision_ground_truth:
         cmd.append("--ground-truth-in-see")
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
@@ -484,14 +484,23 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
             except subprocess.TimeoutExpired:
                 server_proc.kill()
     wall = time.time() - wall0
+    return make_report(scn, out_dir, build, monitor.samples, monitor.scene_samples, agent_rc,
+                       wall, server or server_cmd, walk_params, vision_ground_truth, plots)
+
+
+def make_report(scn, out_dir, build, samples, scene_samples, agent_rc, wall, server_desc,
+                walk_params, vision_ground_truth, plots):
+    """The run's files in out_dir (agent.csv, agent_summary.json) and the ground
+    truth samples [(t, agent dict)] -> report.json, ground_truth.csv, plots."""
+    summary_path = os.path.join(out_dir, "agent_summary.json")
     summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
-    agent_rows = read_csv(agent_csv)
+    agent_rows = read_csv(os.path.join(out_dir, "agent.csv"))
     # PlayOn in server time, from the agent log (t_s = server time - start).
     run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
     t_start = run_rows[0]["server_time_s"] - run_rows[0]["t_s"] if run_rows else None
     truth_rows = []
-    if monitor.samples and t_start is not None:
-        for t, a in monitor.samples:
+    if samples and t_start is not None:
+        for t, a in samples:
             yaw, roll, pitch = torso_angles(a["q"])
             truth_rows.append({"t_s": t - t_start, "torso_x_m": a["torso"][0],
                                "torso_y_m": a["torso"][1], "torso_z_m": a["torso"][2],
@@ -505,7 +514,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         # Ground truth stops where the agent's scenario stopped.
         t_last = run_rows[-1]["t_s"] if run_rows else None
         truth_rows = [r for r in truth_rows if t_last is None or r["t_s"] <= t_last + 1e-6]
-    scene_rows = scene_track(monitor.scene_samples)
+    scene_rows = scene_track(scene_samples)
     if scene_rows:
         write_csv(os.path.join(out_dir, "scene_graph.csv"), scene_rows)
     if truth_rows:
@@ -540,7 +549,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         "walk_params": walk_params or "tuned (walk/config/simserver-lite.yaml, built into rc3d-agent)",
         "think_time_ms": summary.get("think_time_ms"),
         "malformed_messages": summary.get("malformed_messages"),
-        "server": server or server_cmd,
+        "server": server_desc,
         "agent_position_source": ("vision ground truth (mypos/myorien in See)"
                                   if vision_ground_truth else "walk odometry from the beam pose"),
         "wall_time_s": round(wall, 2),
@@ -557,6 +566,59 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 json.dump(report, f, indent=2)
         except Exception as e:  # plots are a by-product; report why they are missing
             print(f"    plots failed: {e}", file=sys.stderr)
+    return report
+
+
+def read_ground_truth_file(path, key=("left", 1)):
+    """rc3d-episode's ground_truth.txt (one rc3dGT message a line) -> [(t, agent dict)],
+    the samples the monitor port would have delivered."""
+    samples = []
+    with open(path) as f:
+        for line in f:
+            parsed = parse_gt(line.strip())
+            if parsed and key in parsed[1]:
+                samples.append((parsed[0], parsed[1][key]))
+    return samples
+
+
+def run_episode(name, build, results_root, seed=1, walk_params=None, plots=True, quiet=False,
+                kickoff_cycle=None, noise=True, robot_type=None):
+    """The scenario in one process (rc3d-episode: simserver-lite's cycle and the same
+    agent, no sockets), then the same report as run_scenario()."""
+    scn = load_scenario(build, name)
+    if robot_type is not None:
+        scn["robot_type"] = robot_type
+    out_dir = os.path.join(results_root, scn["name"])
+    os.makedirs(out_dir, exist_ok=True)
+    for f in ("agent.csv", "agent_summary.json", "ground_truth.txt"):
+        if os.path.exists(os.path.join(out_dir, f)):
+            os.remove(os.path.join(out_dir, f))
+    cmd = [tool(build, "optimize", "rc3d-episode"), "--scenario", scn["source_path"],
+           "--seed", str(seed), "--type", str(scn["robot_type"]), "--out", out_dir,
+           "--noise", "on" if noise else "off"]
+    if walk_params:
+        cmd += ["--walk-params", walk_params]
+    if kickoff_cycle is not None:
+        cmd += ["--kickoff-cycle", str(kickoff_cycle)]
+    if not quiet:
+        print(f"==> {scn['name']}: {scn['description']} (in process)", flush=True)
+    wall0 = time.time()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.time() - wall0
+    with open(os.path.join(out_dir, "agent.log"), "w") as f:
+        f.write(proc.stderr)
+    try:
+        episode = json.loads(proc.stdout.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        raise RunnerError(f"rc3d-episode gave no result (exit {proc.returncode}): "
+                          f"{proc.stderr.strip()[-500:]}")
+    gt_path = os.path.join(out_dir, "ground_truth.txt")
+    samples = read_ground_truth_file(gt_path) if os.path.exists(gt_path) else []
+    report = make_report(scn, out_dir, build, samples, [], proc.returncode, wall,
+                         "in process: " + " ".join(cmd), walk_params, False, plots)
+    report["episode"] = episode
+    with open(os.path.join(out_dir, "report.json"), "w") as f:
+        json.dump(report, f, indent=2)
     return report
 
 

@@ -24,16 +24,27 @@ def main():
     ap.add_argument("--vision-ground-truth", action="store_true",
                     help="start simserver-lite with --ground-truth-in-see: the agent then "
                     "localises with mypos/myorien instead of its walk odometry")
+    ap.add_argument("--in-process", action="store_true",
+                    help="run simserver-lite's cycle and the agent in one process "
+                    "(rc3d-episode, no sockets, same trajectory for the same seed)")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args()
     failed = 0
     for name in args.names:
         try:
-            r = rc3d_runner.run_scenario(name, args.build, args.results, server=args.server,
-                                         monitor_port=args.monitor_port, quiet=args.quiet,
-                                         seed=args.seed, plots=not args.no_plots,
-                                         vision_ground_truth=args.vision_ground_truth,
-                                         walk_params=args.walk_params)
+            if args.in_process and args.server:
+                raise rc3d_runner.RunnerError("--in-process runs its own simserver-lite: "
+                                              "drop --server")
+            if args.in_process:
+                r = rc3d_runner.run_episode(name, args.build, args.results, seed=args.seed,
+                                            walk_params=args.walk_params,
+                                            plots=not args.no_plots, quiet=args.quiet)
+            else:
+                r = rc3d_runner.run_scenario(name, args.build, args.results, server=args.server,
+                                             monitor_port=args.monitor_port, quiet=args.quiet,
+                                             seed=args.seed, plots=not args.no_plots,
+                                             vision_ground_truth=args.vision_ground_truth,
+                                             walk_params=args.walk_params)
         except rc3d_runner.RunnerError as e:
             print(f"run scenario: {e}", file=sys.stderr)
             failed += 1

@@ -6,6 +6,7 @@ add_library(rc3d_sim_server
   src/options.cpp
   src/game_state.cpp
   src/monitor.cpp
+  src/simulation.cpp
   src/server.cpp)
 target_include_directories(rc3d_sim_server PUBLIC include)
 target_link_libraries(rc3d_sim_server

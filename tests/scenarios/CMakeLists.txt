@@ -15,7 +15,7 @@ foreach(case bad_scenario unreachable_server server_dies malformed_message scene
                        ENVIRONMENT "RC3D_SHARED_DATA_DIR=${RC3D_SHARED_DATA_DIR}")
 endforeach()
 # The walking cases: agent + simserver-lite through real sockets.
-foreach(case walk_forward stop_stands return_to_start scene_graph)
+foreach(case walk_forward stop_stands return_to_start scene_graph episode_matches_sockets)
   add_test(NAME scenario_${case}
            COMMAND /usr/bin/python3 ${RC3D_INTEGRATION} ${CMAKE_BINARY_DIR} ${case})
   set_tests_properties(scenario_${case} PROPERTIES LABELS scenario TIMEOUT 300)

@@ -3,6 +3,7 @@
 
 usage: integration_test.py BUILD_DIR CASE
 cases: walk_forward, stop_stands, return_to_start, scene_graph, scene_graph_capture,
+       episode_matches_sockets,
        bad_scenario, unreachable_server, server_dies,
        malformed_message
 Exit 0 = pass; a failure prints what was expected and what happened.
@@ -261,9 +262,57 @@ def malformed_message(build):
           f"({len(replies)} replies)")
 
 
+def kickoff_cycle(server_log):
+    """The cycle whose StartCycle ran the runner's (kickOff Left)(playMode PlayOn)."""
+    rows = rc3d_runner.read_csv(server_log)
+    return next(int(r["cycle"]) for r in rows if r["play_mode"] == "PlayOn")
+
+
+def episode(build, scenario, out, seed, kick=None):
+    cmd = [os.path.join(build, "optimize", "rc3d-episode"), "--scenario", scenario,
+           "--seed", str(seed), "--out", out]
+    if kick is not None:
+        cmd += ["--kickoff-cycle", str(kick)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    print(proc.stdout.strip())
+    check(proc.returncode == 0, f"rc3d-episode ran the scenario (exit {proc.returncode}: "
+          f"{proc.stderr.strip()[-300:]})")
+    with open(os.path.join(out, "server_log.csv")) as f:
+        return f.read().splitlines()
+
+
+def episode_matches_sockets(build):
+    """rc3d-episode (one process) gives the ground-truth trajectory of ./run scenario
+    (agent and simserver-lite over TCP) for the same seed and parameters, cycle for
+    cycle, byte for byte, once the kick-off cycle (wall-clock dependent over
+    sockets) is the same."""
+    name = os.path.join(FILES, "walk-then-stop.yaml")
+    out = tempfile.mkdtemp(prefix="rc3d-episode-test-")
+    r = rc3d_runner.run_scenario(name, build, out, quiet=True, plots=False, seed=3)
+    check(r["completed"] and r["falls"] == 0, "the socket run completed without a fall")
+    sock = open(os.path.join(out, "walk-then-stop", "server_log.csv")).read().splitlines()
+    kick = kickoff_cycle(os.path.join(out, "walk-then-stop", "server_log.csv"))
+    mine = episode(build, name, os.path.join(out, "episode"), 3, kick)
+    check(len(mine) > 300, f"the episode logged the whole run ({len(mine) - 1} cycles)")
+    first = next((i for i, (a, b) in enumerate(zip(sock, mine)) if a != b), None)
+    check(first is None, "every cycle's ground truth equals the socket run's"
+          + ("" if first is None else f" (first difference at line {first + 1}:\n"
+             f"  sockets {sock[first]}\n  episode {mine[first]})"))
+    check(len(sock) >= len(mine), "the socket run lasted at least as long")
+    moved = [float(l.split(",")[6]) for l in mine[1:]]
+    check(max(moved) - min(moved) > 0.3, "the robot walked (torso x changed by > 0.3 m)")
+    other = episode(build, name, os.path.join(out, "episode-seed4"), 4, kick)
+    check(other[1:] != mine[1:], "another seed (beam and vision noise) gives another trajectory")
+    r2 = rc3d_runner.run_episode(name, build, os.path.join(out, "report"), seed=3, plots=False,
+                                 quiet=True, kickoff_cycle=kick)
+    for key in ("displacement_m", "distance_m", "falls"):
+        check(r2[key] == r[key], f"the in-process report has the socket run's {key} "
+              f"({r2[key]} vs {r[key]})")
+
+
 CASES = {f.__name__: f for f in (walk_forward, stop_stands, return_to_start, scene_graph,
                                  scene_graph_capture, bad_scenario, unreachable_server,
-                                 server_dies, malformed_message)}
+                                 server_dies, malformed_message, episode_matches_sockets)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CASES:

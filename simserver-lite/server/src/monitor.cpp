@@ -595,4 +595,38 @@ std::string ground_truth_message(double sim_time_s, const std::vector<GroundTrut
   return out;
 }
 
+std::string_view ground_truth_log_header() {
+  return "cycle,time_s,game_time_s,play_mode,team,unum,torso_x,torso_y,torso_z,"
+         "torso_qw,torso_qx,torso_qy,torso_qz,com_x,com_y,com_z,lfoot_x,lfoot_y,"
+         "lfoot_z,lfoot_contact,rfoot_x,rfoot_y,rfoot_z,rfoot_contact,ball_x,"
+         "ball_y,ball_z\n";
+}
+
+std::string ground_truth_log_rows(std::uint64_t cycle, double sim_time_s, double game_time_s,
+                                  PlayMode play_mode, const std::vector<GroundTruthEntry>& agents,
+                                  const Eigen::Vector3d& ball) {
+  std::string out;
+  char buffer[512];
+  for (const auto& e : agents) {
+    const auto& t = e.truth;
+    Eigen::Quaterniond q(t.torso.R_world_body);
+    q.normalize();
+    std::snprintf(buffer, sizeof buffer,
+                  "%llu,%.2f,%.2f,%s,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+                  "%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f\n",
+                  static_cast<unsigned long long>(cycle), sim_time_s, game_time_s,
+                  std::string(to_string(play_mode)).c_str(),
+                  std::string(team_wire_name(e.team)).c_str(), e.unum, t.torso.p_world_m.x(),
+                  t.torso.p_world_m.y(), t.torso.p_world_m.z(), q.w(), q.x(), q.y(), q.z(),
+                  t.com_world_m.x(), t.com_world_m.y(), t.com_world_m.z(),
+                  t.left_foot.pose.p_world_m.x(), t.left_foot.pose.p_world_m.y(),
+                  t.left_foot.pose.p_world_m.z(), t.left_foot.in_contact ? 1 : 0,
+                  t.right_foot.pose.p_world_m.x(), t.right_foot.pose.p_world_m.y(),
+                  t.right_foot.pose.p_world_m.z(), t.right_foot.in_contact ? 1 : 0, ball.x(),
+                  ball.y(), ball.z());
+    out += buffer;
+  }
+  return out;
+}
+
 }  // namespace rc3d::sim::server

@@ -8,6 +8,7 @@
 #include "rc3d/sim/server/game_state.hpp"
 #include "rc3d/sim/server/hear.hpp"
 #include "rc3d/sim/server/monitor.hpp"
+#include "rc3d/sim/server/simulation.hpp"
 #include "rc3d/sim/world.hpp"
 
 #include <algorithm>
@@ -77,29 +78,19 @@ struct Connection {
   explicit Connection(tcp::socket s) : socket(std::move(s)), peer(endpoint_text(socket)) {}
 };
 
-struct AgentSession : Connection {
+/// An agent connection: the transport and sync-mode state around the Player the
+/// Simulation acts on.
+struct AgentSession : Connection, Player {
   using Connection::Connection;
-  std::vector<parser::Command> pending;  ///< commands to execute at the next StartCycle
   parser::EffectorMessage scratch;
   bool any_frame = false;  ///< has sent at least one complete message
   std::uint64_t frames_received = 0;
   bool synced = false;               ///< (syn) since the last percept was made
   bool frame_since_percept = false;  ///< any message since the last percept was sent
   bool grace_expired = false;
-  std::optional<RobotId> robot;
-  nao::RobotType type = nao::RobotType::kType0;
-  Team team = Team::kNone;
-  int unum = 0;
-  bool initialised = false;  ///< an init was accepted (a rejected one may be retried)
-  bool announce = false;     ///< next GS carries unum/team
-  bool killed = false;       ///< trainer kill: robot gone, last percept repeated
-  std::uint64_t percepts_made = 0;
   std::uint64_t percepts_sent = 0;
   std::string next_percept;  ///< framed, made at EndCycle, sent at the next SenseAgent
   std::string last_percept;  ///< framed, the last one sent (repeated after kill)
-  HearBudget hear_budget;
-  std::vector<parser::Hear> hear;
-  JointFreeze freeze;  ///< self-collision rule (nao-model.md §6.4)
   Clock::time_point connected_at{};
   Clock::time_point waiting_since{};
   Clock::time_point last_wait_log{};
@@ -124,8 +115,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
         monitor_acceptor(io_context),
         cycle_timer(io_context),
         wait_timer(io_context),
-        world(WorldParams{opt.noise, opt.seed, opt.ground_truth_in_see}),
-        rng(opt.seed ^ 0x5eedULL) {}
+        sim(opt) {}
 
   asio::io_context& io;
   ServerOptions options;
@@ -134,10 +124,11 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   tcp::acceptor monitor_acceptor;
   asio::steady_timer cycle_timer;
   asio::steady_timer wait_timer;
-  World world;
-  std::mt19937_64 rng;
-  TeamRegistry teams;
-  GameControl game;
+  Simulation sim;
+  World& world = sim.world;
+  std::mt19937_64& rng = sim.rng;
+  TeamRegistry& teams = sim.teams;
+  GameControl& game = sim.game;
   std::map<std::uint64_t, std::shared_ptr<AgentSession>> agents;
   std::map<std::uint64_t, std::shared_ptr<MonitorSession>> monitors;
   std::uint64_t next_connection_id = 1;
@@ -149,11 +140,6 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   Clock::time_point next_deadline{};
   std::optional<std::pair<Team, int>> selected;
 
-  struct SayEvent {
-    std::uint64_t speaker;
-    std::string message;
-  };
-  std::vector<SayEvent> says;
 
   // ------------------------------------------------------------------ logging
 
@@ -440,203 +426,15 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   /// StartCycle for one agent: execute its commands in arrival order.
   void execute_agent_commands(AgentSession& agent) {
-    // Upstream builds the body in the pre-physics update after the StartCycle that
-    // read `scene`, so until then only `scene` exists: an `init` in the same
-    // message (or cycle) as `scene` is "No effector registered", as there.
-    const bool had_body = agent.robot.has_value();
-    for (auto& command : agent.pending) {
-      if (!had_body && !agent.killed && !std::holds_alternative<parser::command::Scene>(command)) {
-        std::visit([&](auto& c) { warn_before_body(agent, c); }, command);
-        continue;
-      }
-      std::visit([&](auto& c) { execute(agent, c); }, command);
-    }
-    agent.pending.clear();
+    sim.execute_commands(agent, [&](std::string_view reason) { log_client(agent, "agent", reason); });
   }
 
-  template <typename C>
-  void warn_before_body(AgentSession& agent, const C& c) {
-    using T = std::decay_t<C>;
-    if constexpr (std::is_same_v<T, parser::command::Init>) {
-      warn_no_effector(agent, "init");
-    } else if constexpr (std::is_same_v<T, parser::command::Beam>) {
-      warn_no_effector(agent, "beam");
-    } else if constexpr (std::is_same_v<T, parser::command::Hinge>) {
-      warn_no_effector(agent, nao::joint_names(c.joint).effector);
-    } else if constexpr (std::is_same_v<T, parser::command::Say>) {
-      warn_no_effector(agent, "say");
-    } else if constexpr (std::is_same_v<T, parser::command::Pass>) {
-      warn_no_effector(agent, "pass");
-    } else if constexpr (std::is_same_v<T, parser::command::Unknown>) {
-      warn_no_effector(agent, c.name);
-    }
-  }
-
-  void warn_no_effector(AgentSession& agent, std::string_view name) {
-    log_client(agent, "agent",
-               "No effector registered for predicate " + std::string(name) + " (skipped)");
-  }
-
-  void execute(AgentSession& agent, parser::command::Scene& scene) {
-    if (agent.robot || agent.killed) {
-      // The real server's behaviour is unverified (protocol.md §14); importing a
-      // second body under one connection is never what an agent wants.
-      log_client(agent, "agent", "second scene ignored (the agent already has a body)");
-      return;
-    }
-    if (!scene.robot_type) {
-      log_client(agent, "agent",
-                 "scene rejected: " + scene.robot_type.error().reason + " ('" + scene.path +
-                     "'); no body created");
-      return;
-    }
-    agent.type = *scene.robot_type;
-    agent.robot = world.add_robot(agent.type);
-    // Deviation: upstream builds every body at the model file's place, so robots
-    // that connect together overlap until their init moves them, and ODE's
-    // dWorldStep then solves a huge contact problem (seconds per step with a few
-    // robots). A new robot whose spawn place is taken is moved sideways instead;
-    // the first one keeps the exact upstream pose.
-    constexpr auto kSpawn = nao::Placement::kFileTorso_m;
-    const auto spot = free_spot(*agent.robot, Eigen::Vector3d(kSpawn.x, kSpawn.y, kSpawn.z));
-    if (spot.x() != kSpawn.x)
-      world.place_robot(*agent.robot, spot.x(), spot.y(), spot.z(), std::numbers::pi / 2);
-    agent.percepts_made = 0;
-    agent.percepts_sent = 0;
-  }
-
-  void execute(AgentSession& agent, parser::command::Init& init) {
-    if (!agent.robot) return warn_no_effector(agent, "init");
-    if (agent.initialised) {
-      log_client(agent, "agent", "second init ignored (already in a team)");
-      return;
-    }
-    auto result = teams.try_init(init.unum, init.team, agent.type);
-    if (result.team == Team::kNone) {
-      // A rejected agent stays team-less and may try again (e.g. with unum 0).
-      log_client(agent, "agent", "init rejected: " + result.error);
-    } else {
-      agent.initialised = true;
-      agent.team = result.team;
-      agent.unum = result.unum;
-      agent.announce = true;
-      world.set_robot_identity(*agent.robot, init.team, result.unum, result.team);
-    }
-    // A rejected init goes to (0, 0, 10); several of them would overlap (see
-    // free_spot), so later ones are put beside it.
-    const auto place = result.team == Team::kNone ? free_spot(*agent.robot, result.place.p_world_m)
-                                                  : result.place.p_world_m;
-    world.place_robot(*agent.robot, place.x(), place.y(), place.z(), result.place.heading_rad);
-  }
-
-  /// `wanted`, or the first of wanted + (1, 0, 0), wanted - (1, 0, 0), wanted +
-  /// (2, 0, 0), ... whose 1 m x 1 m column is clear of every other robot's bounds.
-  Eigen::Vector3d free_spot(RobotId self, const Eigen::Vector3d& wanted) const {
-    for (int i = 0; i < 60; ++i) {
-      const double dx = (i % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((i + 1) / 2);
-      const Eigen::Vector3d spot = wanted + Eigen::Vector3d(dx, 0, 0);
-      bool clear = true;
-      for (const auto other : world.robots()) {
-        if (other == self) continue;
-        const auto box = world.robot_bounds(other);
-        clear = clear &&
-                (box.max_world_m.x() < spot.x() - 0.5 || box.min_world_m.x() > spot.x() + 0.5 ||
-                 box.max_world_m.y() < spot.y() - 0.5 || box.min_world_m.y() > spot.y() + 0.5);
-      }
-      if (clear) return spot;
-    }
-    return wanted;
-  }
-
-  void execute(AgentSession& agent, parser::command::Beam& beam) {
-    if (!agent.robot) return warn_no_effector(agent, "beam");
-    std::array<double, 3> noise{0, 0, 0};
-    if (options.noise) {
-      std::uniform_real_distribution<double> unit(-1.0, 1.0);
-      for (auto& n : noise) n = unit(rng);
-    }
-    const auto result = beam_target(
-        agent.team, game.play_mode(),
-        BeamRequest{beam.x_m, beam.y_m, beam.rot_rad * 180.0 / std::numbers::pi}, noise);
-    if (!result.place) {
-      log_client(agent, "agent", "beam ignored: " + result.error);
-      return;
-    }
-    const auto& p = result.place->p_world_m;
-    world.place_robot(*agent.robot, p.x(), p.y(), p.z(), result.place->heading_rad,
-                      PlacementTiming::kAfterAccelerometerSample);
-  }
-
-  void execute(AgentSession& agent, parser::command::Hinge& hinge) {
-    if (!agent.robot) return warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
-    const bool frozen = agent.freeze.frozen(hinge.joint, world.time_s());
-    const auto r =
-        world.set_joint_velocity(*agent.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
-    if (r == JointCommandResult::kNoSuchJoint)
-      warn_no_effector(agent, nao::joint_names(hinge.joint).effector);
-  }
-
-  void execute(AgentSession& agent, parser::command::Say& say) {
-    if (!agent.robot) return warn_no_effector(agent, "say");
-    if (agent.team == Team::kNone) {
-      log_client(agent, "agent", "say before a successful init dropped");
-      return;
-    }
-    says.push_back(SayEvent{agent.id, say.message});
-  }
-
-  void execute(AgentSession&, parser::command::Syn&) {}
-
-  void execute(AgentSession& agent, parser::command::Pass&) {
-    if (!agent.robot) return warn_no_effector(agent, "pass");
-    log_client(agent, "agent", "pass mode is not implemented by simserver-lite (ignored)");
-  }
-
-  void execute(AgentSession& agent, parser::command::Unknown& unknown) {
-    warn_no_effector(agent, unknown.name.empty() ? "<not an atom>" : unknown.name);
-  }
-
-  /// Say events of this StartCycle -> hear entries of the percepts made at EndCycle.
-  void deliver_says() {
-    for (const auto& say : says) {
-      const auto speaker_it = agents.find(say.speaker);
-      if (speaker_it == agents.end() || !speaker_it->second->robot) continue;
-      auto& speaker = *speaker_it->second;
-      const auto p_speaker = world.ground_truth(*speaker.robot).torso.p_world_m;
-      const std::string& team_name = teams.name(speaker.team);
-      for (auto& [id, listener] : agents) {
-        if (!listener->robot || listener->team == Team::kNone) continue;
-        parser::Hear hear;
-        hear.team = team_name;
-        hear.message = say.message;
-        if (id == speaker.id) {
-          hear.self = true;
-          // Self, teammate, opponent in that order: the self entry goes first.
-          std::erase_if(listener->hear, [](const parser::Hear& h) { return h.self; });
-          listener->hear.insert(listener->hear.begin(), std::move(hear));
-          continue;
-        }
-        const auto p_listener = world.ground_truth(*listener->robot).torso.p_world_m;
-        if (!in_hear_range(p_speaker, p_listener)) continue;
-        const bool mate = listener->team == speaker.team;
-        if (!listener->hear_budget.try_accept(mate)) continue;
-        hear.direction_rad = hear_direction_rad(listener->team, p_speaker, p_listener);
-        listener->hear.push_back(std::move(hear));
-      }
-    }
-    says.clear();
-    // Order: self, teammate, opponent.
-    for (auto& [id, listener] : agents) {
-      auto& list = listener->hear;
-      const Team own = listener->team;
-      std::stable_sort(list.begin(), list.end(), [&](const parser::Hear& a, const parser::Hear& b) {
-        auto rank = [&](const parser::Hear& h) {
-          if (h.self) return 0;
-          return teams.side_of(h.team) == own ? 1 : 2;
-        };
-        return rank(a) < rank(b);
-      });
-    }
+  /// Connected agents, in connection order (the Simulation's view of them).
+  std::vector<Player*> players() {
+    std::vector<Player*> list;
+    list.reserve(agents.size());
+    for (auto& [id, agent] : agents) list.push_back(agent.get());
+    return list;
   }
 
   // ------------------------------------------------------------------ trainer
@@ -661,8 +459,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
           if constexpr (std::is_same_v<T, trainer::SetPlayMode>) {
             game.set_play_mode(c.mode);
           } else if constexpr (std::is_same_v<T, trainer::KickOff>) {
-            std::bernoulli_distribution coin(0.5);
-            game.kick_off(c.team, coin(rng) ? Team::kLeft : Team::kRight);
+            sim.kick_off(c.team);
           } else if constexpr (std::is_same_v<T, trainer::DropBall>) {
             // Simplified: the ball is put on the ground inside the field at rest and
             // play goes on; players are not cleared and penalty areas not avoided.
@@ -841,27 +638,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void write_log_row(const std::vector<GroundTruthEntry>& entries) {
     if (!log_file.is_open()) return;
-    const auto ball = world.ball().p_world_m;
-    char buffer[512];
-    for (const auto& e : entries) {
-      const auto& t = e.truth;
-      Eigen::Quaterniond q(t.torso.R_world_body);
-      q.normalize();
-      std::snprintf(buffer, sizeof buffer,
-                    "%llu,%.2f,%.2f,%s,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
-                    "%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f,%d,%.6f,%.6f,%.6f\n",
-                    static_cast<unsigned long long>(counters.cycles), world.time_s(),
-                    game.game_time_s(), std::string(to_string(game.play_mode())).c_str(),
-                    std::string(team_wire_name(e.team)).c_str(), e.unum, t.torso.p_world_m.x(),
-                    t.torso.p_world_m.y(), t.torso.p_world_m.z(), q.w(), q.x(), q.y(), q.z(),
-                    t.com_world_m.x(), t.com_world_m.y(), t.com_world_m.z(),
-                    t.left_foot.pose.p_world_m.x(), t.left_foot.pose.p_world_m.y(),
-                    t.left_foot.pose.p_world_m.z(), t.left_foot.in_contact ? 1 : 0,
-                    t.right_foot.pose.p_world_m.x(), t.right_foot.pose.p_world_m.y(),
-                    t.right_foot.pose.p_world_m.z(), t.right_foot.in_contact ? 1 : 0, ball.x(),
-                    ball.y(), ball.z());
-      log_file << buffer;
-    }
+    log_file << ground_truth_log_rows(counters.cycles, world.time_s(), game.game_time_s(),
+                                      game.play_mode(), entries, world.ball().p_world_m);
   }
 
   // ------------------------------------------------------------------ the cycle
@@ -876,7 +654,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     for (auto& [id, agent] : agents) execute_agent_commands(*agent);
     if (monitor_cycle) execute_trainer_commands();
     if (finished) return;
-    deliver_says();
+    const std::vector<Player*> cycle_players = players();
+    sim.deliver_says(cycle_players);
 
     // 2. SenseAgent.
     for (auto& [id, agent] : agents) {
@@ -899,17 +678,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     }
     // send() may have dropped a client that does not read.
 
-    // 3. Physics (with the BeforeKickOff rule of §6.2 before it).
-    if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half();
-    world.step();
-
-    // 4. Game control.
-    // "Touched" = a robot body had a contact with the ball in this step (the
-    // World's collision callback records them), as upstream's referee.
-    const bool touched = !world.ball_contacts().empty();
-    const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
-    check_self_collisions();
-    if (control.place_ball_m) world.place_ball(*control.place_ball_m);
+    // 3. Physics (with the BeforeKickOff rule of §6.2 before it), 4. game control.
+    sim.physics_and_referee(players());
 
     // 5. EndCycle.
     for (auto& [id, agent] : agents) make_percept(*agent);
@@ -939,74 +709,10 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   }
 
   void make_percept(AgentSession& agent) {
-    if (!agent.robot) return;
-    // The real server's first percept of a robot is the one made after the robot's
-    // second physics step (the step of the cycle that built it by `scene` sends
-    // nothing; FIDELITY.md "Timing facts"): message 1's ACC is the free-fall sample
-    // 0.00, not the at-rest 9.81 of the first step's sample.
-    if (world.steps_since_added(*agent.robot) < World::kStepsBeforeFirstPercept) return;
-    parser::Perception p;
-    p.time_s = world.time_s();
-    parser::GameState gs;
-    if (agent.announce) {
-      gs.unum = agent.unum;
-      gs.team = to_parser_side(agent.team);
-      agent.announce = false;
-    }
-    gs.score_left = game.score_left();
-    gs.score_right = game.score_right();
-    gs.game_time_s = game.game_time_s();
-    gs.play_mode = game.play_mode();
-    p.game_state = gs;
-    agent.hear_budget.tick();
-    for (auto& h : agent.hear) h.game_time_s = game.game_time_s();
-    p.hear = std::move(agent.hear);
-    agent.hear.clear();
-    const bool vision = agent.percepts_made % 3 == 0;
-    world.perceive(*agent.robot, vision, p);
-    std::string text;
-    parser::write_perception(p, text, options.percept_decimals);
-    agent.next_percept = parser::encode_frame(text);
-    ++agent.percepts_made;
+    std::string framed = sim.make_percept(agent);
+    if (framed.empty()) return;
+    agent.next_percept = std::move(framed);
     agent.synced = false;
-  }
-
-  /// §6.2 BeforeKickOff rule: a robot whose bounding box reaches into the
-  /// opponent half is moved to x = -2.5 (own frame), y kept.
-  void clear_opponent_half() {
-    for (auto& [id, agent] : agents) {
-      if (!agent->robot || agent->team == Team::kNone) continue;
-      const auto box = world.robot_bounds(*agent->robot);
-      const bool over =
-          agent->team == Team::kRight ? box.min_world_m.x() < 0.0 : box.max_world_m.x() > 0.0;
-      if (!over) continue;
-      const auto t = world.ground_truth(*agent->robot);
-      const double x = agent->team == Team::kRight ? RefereeRules::kFreeKickMoveDist_m
-                                                   : -RefereeRules::kFreeKickMoveDist_m;
-      world.translate_robot(*agent->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z());
-    }
-  }
-
-  /// nao-model.md §6.4: two of a robot's boxes overlapping by more than 0.04 m
-  /// freeze the effectors of both for 1 s (velocity 0, commands replaced by 0);
-  /// a frozen effector cannot be frozen again for a further 2 s. Checked while the
-  /// game clock runs (not in BeforeKickOff / GameOver). The foul it also counts
-  /// upstream is not reported.
-  void check_self_collisions() {
-    const PlayMode mode = game.play_mode();
-    if (mode == PlayMode::kBeforeKickOff || mode == PlayMode::kGameOver) return;
-    const double now = world.time_s();
-    for (auto& [id, agent] : agents) {
-      if (!agent->robot) continue;
-      for (const auto& hit : world.self_collisions(*agent->robot)) {
-        for (const auto body : {hit.a, hit.b}) {
-          for (const auto joint : self_collision_joints(body, agent->type)) {
-            if (agent->freeze.freeze(joint, now))
-              (void)world.set_joint_velocity(*agent->robot, joint, 0.0);
-          }
-        }
-      }
-    }
   }
 
   // ------------------------------------------------------------------ scheduling
@@ -1138,10 +844,7 @@ std::unique_ptr<Server> Server::create(asio::io_context& io, const ServerOptions
       error = "cannot write --log file '" + options.log_path + "'";
       return nullptr;
     }
-    impl->log_file << "cycle,time_s,game_time_s,play_mode,team,unum,torso_x,torso_y,torso_z,"
-                      "torso_qw,torso_qx,torso_qy,torso_qz,com_x,com_y,com_z,lfoot_x,lfoot_y,"
-                      "lfoot_z,lfoot_contact,rfoot_x,rfoot_y,rfoot_z,rfoot_contact,ball_x,"
-                      "ball_y,ball_z\n";
+    impl->log_file << ground_truth_log_header();
   }
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }

@@ -187,4 +187,11 @@ struct GroundTruthEntry {
 std::string ground_truth_message(double sim_time_s, const std::vector<GroundTruthEntry>& agents,
                                  const Eigen::Vector3d& ball_world_m);
 
+/// The header line (with newline) of the --log file: ground truth per cycle as CSV.
+std::string_view ground_truth_log_header();
+/// The --log rows of one cycle: one line per robot (see ground_truth_log_header()).
+std::string ground_truth_log_rows(std::uint64_t cycle, double sim_time_s, double game_time_s,
+                                  PlayMode play_mode, const std::vector<GroundTruthEntry>& agents,
+                                  const Eigen::Vector3d& ball_world_m);
+
 }  // namespace rc3d::sim::server

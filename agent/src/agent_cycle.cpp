@@ -1,0 +1,353 @@
+// The agent's cycle without a transport (agent_cycle.hpp).
+#include "rc3d/agent/agent_cycle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <variant>
+
+#include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/motion.hpp"
+#include "rc3d/agent/world_model.hpp"
+#include "rc3d/parser/effectors.hpp"
+#include "rc3d/parser/framing.hpp"
+#include "rc3d/parser/perception.hpp"
+#include "rc3d/scenario/scenario.hpp"
+
+namespace rc3d::agent {
+namespace {
+
+using parser::PlayMode;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kCycleS = 0.02;        // SimSpark cycle (protocol.md §2.1)
+constexpr double kMaxDtS = 0.5;         // larger gaps: treat as one cycle (filters guard dt)
+constexpr double kInitWaitS = 3.0;      // percept time to wait for unum/team after init
+constexpr double kVisionFreshS = 0.25;  // vision pose older than this is not used
+constexpr int kMaxReportedParseErrors = 5;
+
+bool beam_allowed(PlayMode m) {
+  return m == PlayMode::kBeforeKickOff || m == PlayMode::kGoalLeft || m == PlayMode::kGoalRight;
+}
+
+/// The walk starts in PlayOn, or in the own team's kick-off (the kicking team plays then).
+bool play_started(const GameInfo& g) {
+  if (g.play_mode == PlayMode::kPlayOn) return true;
+  if (!g.side) return false;
+  return (g.play_mode == PlayMode::kKickOffLeft && *g.side == parser::TeamSide::kLeft) ||
+         (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
+}
+
+/// Compose start pose (world) with odometry (start frame).
+Pose2 compose(const Pose2& start, const Pose2& odo) {
+  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
+  return {start.x_m + c * odo.x_m - s * odo.y_m, start.y_m + s * odo.x_m + c * odo.y_m,
+          std::remainder(start.yaw_rad + odo.yaw_rad, 2.0 * std::numbers::pi)};
+}
+
+class CycleLog {
+ public:
+  bool open(const std::string& path) {
+    out_.open(path);
+    if (!out_) return false;
+    out_ << "server_time_s,t_s,play_mode,roll_rad,pitch_rad,yaw_rad,tilt_rad,gyro_x_radps,"
+            "gyro_y_radps,gyro_z_radps,acc_x_mps2,acc_y_mps2,acc_z_mps2,cmd_vx_mps,cmd_vy_mps,"
+            "cmd_omega_rps,contact_left,contact_right,fall_state,est_x_m,est_y_m,est_yaw_rad,"
+            "com_x_m,com_y_m,zmp_ref_x_m,zmp_ref_y_m,zmp_x_m,zmp_y_m,left_foot_x_m,"
+            "left_foot_y_m,right_foot_x_m,right_foot_y_m,support,think_ms\n";
+    return true;
+  }
+  bool is_open() const { return out_.is_open(); }
+  void row(const WorldState& w, double t_s, const scenario::WalkCommand& cmd, const Pose2& est,
+           const MotionDebug& d, double think_ms) {
+    char buf[1024];
+    const int n = std::snprintf(
+        buf, sizeof buf,
+        "%.3f,%.3f,%s,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%d,%d,%d,"
+        "%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.4f\n",
+        w.server_time_s, t_s, std::string(parser::to_string(w.game.play_mode)).c_str(),
+        w.trunk.roll_rad, w.trunk.pitch_rad, w.trunk.yaw_rad, w.trunk.tilt_rad, w.gyro_radps.x(),
+        w.gyro_radps.y(), w.gyro_radps.z(), w.acc_mps2.x(), w.acc_mps2.y(), w.acc_mps2.z(),
+        cmd.vx_mps, cmd.vy_mps, cmd.omega_rps, w.foot(parser::FootSensor::kLeftFoot).in_contact,
+        w.foot(parser::FootSensor::kRightFoot).in_contact, static_cast<int>(w.fall.state), est.x_m,
+        est.y_m, est.yaw_rad, d.com_m.x(), d.com_m.y(), d.zmp_ref_m.x(), d.zmp_ref_m.y(),
+        d.zmp_model_m.x(), d.zmp_model_m.y(), d.left_foot_m.x(), d.left_foot_m.y(),
+        d.right_foot_m.x(), d.right_foot_m.y(), d.support, think_ms);
+    if (n > 0) out_.write(buf, std::min<int>(n, static_cast<int>(sizeof buf) - 1));
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+enum class Phase { kWaitBody, kWaitInit, kWaitKickOff, kRunning, kDone };
+
+}  // namespace
+
+struct AgentCycle::Impl {
+  Impl(const Options& options, std::ostream& err_stream, scenario::Scenario scn)
+      : o(options), err(err_stream), scenario(std::move(scn)), behaviour(scenario) {}
+
+  Options o;
+  std::ostream& err;
+  scenario::Scenario scenario;
+  nao::RobotType type = nao::RobotType::kType0;
+  RunSummary summary;
+  WorldModel world;
+  ScenarioBehaviour behaviour;
+  std::unique_ptr<Motion> motion;
+  ThinkTimer think;
+  CycleLog log;
+  parser::CommandWriter writer;
+  parser::FrameDecoder decoder;
+  parser::Perception perception;
+  Phase phase = Phase::kWaitBody;
+  double init_sent_at_s = 0.0, wait_kickoff_since_s = 0.0, start_time_s = 0.0, last_time_s = NAN;
+  double last_progress_s = -1e9;
+  bool beamed = false, warned_no_beam = false;
+  Pose2 start_pose;
+  Pose2 estimate;
+  scenario::WalkCommand command;
+  MotionOutput motion_out;
+
+  void fail(int code, std::string why) {
+    summary.exit_code = code;
+    summary.error = std::move(why);
+    summary.falls = world.state().fall.falls;
+    summary.think = think.summary();
+    err << "rc3d-agent: error: " << summary.error << "\n";
+    phase = Phase::kDone;
+  }
+
+  /// The framed reply in the writer (with (syn) in sync mode), or nothing.
+  std::string take_reply() {
+    if (o.sync) writer.syn();
+    std::string out;
+    if (!writer.empty()) writer.append_frame_to(out);
+    writer.clear();
+    return out;
+  }
+
+  /// Every whole percept in `bytes` into the world model; false if none.
+  bool take_percepts(std::string_view bytes) {
+    decoder.feed(bytes);
+    if (decoder.failed()) {
+      fail(kExitProtocol, "broken framing from the server: " + decoder.error()->reason);
+      return false;
+    }
+    int percepts = 0;
+    while (auto frame = decoder.next()) {
+      ++percepts;
+      if (parser::Status st = parser::parse_perception(*frame, perception); !st) {
+        ++summary.malformed_messages;
+        if (summary.malformed_messages <= kMaxReportedParseErrors)
+          err << "rc3d-agent: malformed message (byte " << st.error().offset << ": "
+              << st.error().reason << "); keeping the last good state\n";
+        continue;
+      }
+      double dt = kCycleS;
+      if (perception.time_s && std::isfinite(last_time_s)) {
+        const double d = *perception.time_s - last_time_s;
+        if (d > 0.0 && d <= kMaxDtS) dt = d;
+      }
+      if (perception.time_s) last_time_s = *perception.time_s;
+      world.update(perception, dt);
+    }
+    return percepts > 0;
+  }
+
+  /// The connection sequence: init, beam, wait for the kick-off.
+  void advance_phase(const WorldState& w) {
+    const double now_s = w.server_time_s;
+    switch (phase) {
+      case Phase::kWaitBody:
+        if (parser::Status st = writer.init(o.unum, o.team); !st)
+          return fail(kExitUsage, "init: " + st.error().reason);
+        init_sent_at_s = now_s;
+        phase = Phase::kWaitInit;
+        break;
+      case Phase::kWaitInit:
+        if (w.game.unum && w.game.side) {
+          phase = Phase::kWaitKickOff;
+          wait_kickoff_since_s = now_s;
+          if (!o.quiet)
+            err << "rc3d-agent: playing as number " << *w.game.unum << " on the "
+                << (*w.game.side == parser::TeamSide::kLeft ? "left" : "right") << "\n";
+        } else if (now_s - init_sent_at_s > kInitWaitS) {
+          return fail(kExitProtocol, "the server did not accept (init (unum " +
+                                         std::to_string(o.unum) + ")(teamname " + o.team +
+                                         ")) within " + std::to_string(kInitWaitS) +
+                                         " s (team full or number taken?)");
+        }
+        break;
+      case Phase::kWaitKickOff:
+        if (!beamed && beam_allowed(w.game.play_mode)) {
+          (void)writer.beam(start_pose.x_m, start_pose.y_m, start_pose.yaw_rad);
+          beamed = true;
+          world.on_beam(start_pose.yaw_rad);
+        }
+        if (play_started(w.game)) {
+          if (!beamed && !warned_no_beam) {
+            err << "rc3d-agent: warning: play started before a beam was possible; "
+                   "starting from where the robot is\n";
+            warned_no_beam = true;
+          }
+          phase = Phase::kRunning;
+          start_time_s = now_s;
+          motion->reset();
+          if (!o.quiet)
+            err << "rc3d-agent: " << parser::to_string(w.game.play_mode) << ", starting\n";
+        } else if (o.kickoff_timeout_s > 0 && now_s - wait_kickoff_since_s > o.kickoff_timeout_s) {
+          return fail(kExitProtocol, "no kick-off within " + std::to_string(o.kickoff_timeout_s) +
+                                         " s (play mode " +
+                                         std::string(w.game.play_mode == PlayMode::kUnknown
+                                                         ? "unknown"
+                                                         : parser::to_string(w.game.play_mode)) +
+                                         "); send (kickOff Left) on the monitor port");
+        }
+        break;
+      case Phase::kRunning:
+      case Phase::kDone:
+        break;
+    }
+  }
+
+  /// The scenario's walk command of this cycle (zero outside kRunning).
+  void run_behaviour(const WorldState& w) {
+    command = {};
+    if (phase != Phase::kRunning) return;
+    const double now_s = w.server_time_s;
+    const double t_s = now_s - start_time_s;
+    summary.scenario_time_s = t_s;
+    std::optional<Pose2> pose = estimate;
+    if (w.vision_pose && now_s - w.vision_pose_time_s < kVisionFreshS) pose = w.vision_pose;
+    const auto b =
+        behaviour.update({t_s, pose, w.fall.state == FallDetector::State::kFallen}, kCycleS);
+    command = b.command;
+    if (w.fall.fell_now) err << "rc3d-agent: FALL detected at t = " << t_s << " s\n";
+    if (b.finished) {
+      summary.completed = t_s >= scenario.duration_s;
+      phase = Phase::kDone;
+    }
+    if (!o.quiet && t_s - last_progress_s >= 2.0) {
+      last_progress_s = t_s;
+      err << "rc3d-agent: t " << std::fixed << std::setprecision(1) << t_s << "/"
+          << scenario.duration_s << " s  cmd (" << std::setprecision(2) << command.vx_mps << ", "
+          << command.vy_mps << ", " << command.omega_rps * 180 / std::numbers::pi
+          << " deg/s)  roll " << w.trunk.roll_rad * 180 / std::numbers::pi << " pitch "
+          << w.trunk.pitch_rad * 180 / std::numbers::pi << " deg" << std::defaultfloat << "\n";
+    }
+  }
+
+  /// Motion, odometry and the hinge commands of this cycle.
+  void run_motion(const WorldState& w) {
+    motion_out = motion->update({command, &w}, kCycleS);
+    if (motion_out.odometry) estimate = compose(start_pose, *motion_out.odometry);
+    if (!motion_out.odometry && phase == Phase::kRunning) {
+      // Dead reckoning from the command and the IMU heading.
+      estimate.yaw_rad = w.trunk.yaw_rad;
+      const double c = std::cos(estimate.yaw_rad), s = std::sin(estimate.yaw_rad);
+      estimate.x_m += (c * command.vx_mps - s * command.vy_mps) * kCycleS;
+      estimate.y_m += (s * command.vx_mps + c * command.vy_mps) * kCycleS;
+    }
+    const int joints = nao::joint_count(type);
+    for (int j = 0; j < joints; ++j) {
+      const double v =
+          phase == Phase::kDone ? 0.0 : motion_out.velocity_radps[static_cast<std::size_t>(j)];
+      (void)writer.hinge(nao::joint_at(j), v);
+    }
+  }
+
+  std::string on_bytes(std::string_view bytes, Clock::time_point arrived) {
+    if (phase == Phase::kDone) return {};
+    if (!take_percepts(bytes)) return {};  // only part of a frame arrived, or broken framing
+    ++summary.cycles;
+    const WorldState& w = world.state();
+    advance_phase(w);
+    if (summary.exit_code != kExitOk) return {};
+    const bool running = phase == Phase::kRunning;
+    run_behaviour(w);
+    const double t_s = running ? summary.scenario_time_s : 0.0;
+    if (phase != Phase::kWaitBody) run_motion(w);
+    const double think_ms = std::chrono::duration<double, std::milli>(Clock::now() - arrived).count();
+    think.add(think_ms);
+    if (log.is_open() && phase != Phase::kWaitBody)
+      log.row(w, t_s, command, estimate, motion_out.debug, think_ms);
+    if (phase == Phase::kDone) finish();
+    return take_reply();
+  }
+
+  void finish() {
+    const WorldState& w = world.state();
+    summary.falls = w.fall.falls;
+    summary.think = think.summary();
+    summary.final_roll_rad = w.trunk.roll_rad;
+    summary.final_pitch_rad = w.trunk.pitch_rad;
+  }
+};
+
+AgentCycle::AgentCycle(const Options& o, std::ostream& err) {
+  scenario::LoadResult loaded = scenario::load_scenario(o.scenario);
+  if (auto* e = std::get_if<scenario::ScenarioError>(&loaded)) {
+    impl_ = std::make_unique<Impl>(o, err, scenario::Scenario{});
+    impl_->fail(kExitUsage, e->message());
+    return;
+  }
+  impl_ = std::make_unique<Impl>(o, err, std::move(std::get<scenario::Scenario>(loaded)));
+  Impl& a = *impl_;
+  a.type = o.robot_type >= 0 ? *nao::robot_type_from_int(o.robot_type) : a.scenario.robot_type;
+  a.summary.robot_type = static_cast<int>(a.type);
+  a.start_pose = a.behaviour.start_pose();
+  a.estimate = a.start_pose;
+  std::string motion_error;
+  a.motion = make_motion(a.type, o.walk_params_path, motion_error);
+  if (!a.motion) {
+    a.fail(kExitUsage, motion_error);
+    return;
+  }
+  a.summary.motion = a.motion->name();
+  if (!o.preview_gains_path.empty() && !a.motion->write_preview_gains(o.preview_gains_path))
+    err << "rc3d-agent: warning: no preview gains written to " << o.preview_gains_path << " ("
+        << a.summary.motion << ")\n";
+  if (!o.log_path.empty() && !a.log.open(o.log_path))
+    a.fail(kExitUsage, "cannot write the log file " + o.log_path);
+}
+
+AgentCycle::~AgentCycle() = default;
+AgentCycle::AgentCycle(AgentCycle&&) noexcept = default;
+AgentCycle& AgentCycle::operator=(AgentCycle&&) noexcept = default;
+
+std::string AgentCycle::start() {
+  if (finished()) return {};
+  impl_->writer.scene(impl_->type);
+  return impl_->take_reply();
+}
+
+std::string AgentCycle::on_bytes(std::string_view bytes, Clock::time_point arrived) {
+  return impl_->on_bytes(bytes, arrived);
+}
+
+bool AgentCycle::finished() const { return impl_->phase == Phase::kDone; }
+
+void AgentCycle::fail_transport(int exit_code, const std::string& reason, bool read_timeout) {
+  const Impl& a = *impl_;
+  const std::string where =
+      a.phase == Phase::kRunning
+          ? " during the scenario at t = " + std::to_string(a.summary.scenario_time_s) + " s"
+          : "";
+  const bool maybe_sync = read_timeout && !a.o.sync && a.summary.cycles > 0;
+  impl_->fail(exit_code,
+              reason + where +
+                  (maybe_sync ? " (a server in sync mode waits for (syn): try --sync)" : ""));
+}
+
+RunSummary AgentCycle::summary() const { return impl_->summary; }
+
+const scenario::Scenario& AgentCycle::scenario() const { return impl_->scenario; }
+
+}  // namespace rc3d::agent

@@ -1,0 +1,109 @@
+// rc3d-episode: one headless walk episode (rc3d/optimize/episode.hpp): simserver-lite
+// and rc3d-agent in one process, no sockets. Prints one JSON line on stdout.
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <string_view>
+
+#include "rc3d/optimize/episode.hpp"
+
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: rc3d-episode --scenario NAME|FILE [options]\n"
+    "  --scenario NAME|FILE  bundled scenario name or a scenario file (default forward)\n"
+    "  --type N              robot type 0-4 (default: the scenario's robot_type)\n"
+    "  --walk-params FILE|tuned|paper  as rc3d-agent --walk-params (default tuned)\n"
+    "  --seed N              simserver-lite seed: beam and vision noise (default 1)\n"
+    "  --noise on|off        vision and beam noise (default on)\n"
+    "  --decimals 2|3        percept number decimals (default 2, the release server)\n"
+    "  --kickoff-cycle N     run (kickOff Left)(playMode PlayOn) at cycle N (even);\n"
+    "                        default: the runner's rule (1 s at the start pose)\n"
+    "  --max-cycles N        stop after N cycles (default 100000)\n"
+    "  --out DIR             write ground_truth.txt, server_log.csv, agent.csv,\n"
+    "                        agent_summary.json, preview_gains.csv into DIR\n"
+    "  --progress            the agent's progress lines on stderr\n"
+    "Exit codes: as rc3d-agent (0 the scenario ran to its end, 2 bad options or files).\n";
+
+bool to_u64(std::string_view s, std::uint64_t& out) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+std::string json_string(const std::string& v) {
+  std::string out = "\"";
+  for (const char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rc3d::optimize::EpisodeOptions o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (arg == "--progress") {
+      o.quiet = false;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "rc3d-episode: option " << arg << " needs a value\n" << kUsage;
+      return 2;
+    }
+    const std::string value = argv[++i];
+    std::uint64_t n = 0;
+    const auto bad = [&](std::string_view expected) {
+      std::cerr << "rc3d-episode: " << arg << " " << value << ": expected " << expected << "\n";
+      return 2;
+    };
+    if (arg == "--scenario") {
+      o.scenario = value;
+    } else if (arg == "--type") {
+      if (!to_u64(value, n) || n > 4) return bad("0-4");
+      o.robot_type = static_cast<int>(n);
+    } else if (arg == "--walk-params") {
+      o.walk_params = value;
+    } else if (arg == "--seed") {
+      if (!to_u64(value, n)) return bad("a whole number >= 0");
+      o.seed = n;
+    } else if (arg == "--noise") {
+      if (value != "on" && value != "off") return bad("on or off");
+      o.noise = value == "on";
+    } else if (arg == "--decimals") {
+      if (value != "2" && value != "3") return bad("2 or 3");
+      o.percept_decimals = value == "2" ? 2 : 3;
+    } else if (arg == "--kickoff-cycle") {
+      if (!to_u64(value, n) || n == 0 || n % 2 != 0) return bad("an even cycle number > 0");
+      o.kickoff_cycle = n;
+    } else if (arg == "--max-cycles") {
+      if (!to_u64(value, n) || n == 0) return bad("a whole number > 0");
+      o.max_cycles = n;
+    } else if (arg == "--out") {
+      o.out_dir = value;
+    } else {
+      std::cerr << "rc3d-episode: unknown option " << arg << "\n" << kUsage;
+      return 2;
+    }
+  }
+  const auto r = rc3d::optimize::run_episode(o, std::cerr);
+  if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";
+  char numbers[256];
+  std::snprintf(numbers, sizeof numbers,
+                "\"cycles\": %llu, \"simulated_s\": %.2f, \"wall_s\": %.4f, \"realtime_factor\": "
+                "%.1f",
+                static_cast<unsigned long long>(r.cycles), r.simulated_s, r.wall_s,
+                r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0);
+  std::cout << "{\"exit_code\": " << r.agent_exit_code << ", \"error\": " << json_string(r.error)
+            << ", \"completed\": " << (r.completed ? "true" : "false") << ", \"kickoff_cycle\": "
+            << (r.kickoff_cycle ? std::to_string(*r.kickoff_cycle) : "null") << ", " << numbers
+            << "}\n";
+  return r.agent_exit_code;
+}

@@ -1,0 +1,106 @@
+#pragma once
+// The transport-free part of simserver-lite's cycle (server.hpp has the order):
+// the world, the referee and the per-agent rules (scene, init, beam, hinge, say,
+// percept schedule, self-collision freeze). The Asio Server feeds it commands read
+// from sockets; rc3d-episode (optimize/) feeds it an agent in the same process.
+// Both run exactly these steps, so one seed gives one trajectory either way.
+
+#include "rc3d/parser/server.hpp"
+#include "rc3d/parser/perception.hpp"
+#include "rc3d/sim/server/game_state.hpp"
+#include "rc3d/sim/server/hear.hpp"
+#include "rc3d/sim/server/options.hpp"
+#include "rc3d/sim/world.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rc3d::sim::server {
+
+/// What the server knows of one agent apart from its connection: the commands
+/// waiting for the next StartCycle, its robot, its identity and percept count.
+struct Player {
+  std::vector<parser::Command> pending;  ///< commands to execute at the next StartCycle
+  std::optional<RobotId> robot;
+  nao::RobotType type = nao::RobotType::kType0;
+  Team team = Team::kNone;
+  int unum = 0;
+  bool initialised = false;  ///< an init was accepted (a rejected one may be retried)
+  bool announce = false;     ///< next GS carries unum/team
+  bool killed = false;       ///< trainer kill: robot gone, last percept repeated
+  std::uint64_t percepts_made = 0;
+  HearBudget hear_budget;
+  std::vector<parser::Hear> hear;
+  JointFreeze freeze;  ///< self-collision rule (nao-model.md §6.4)
+};
+
+/// Receives a complaint about one player's input (the server logs it with the peer).
+using Complaint = std::function<void(std::string_view reason)>;
+
+class Simulation {
+ public:
+  /// Uses options.noise, seed, ground_truth_in_see and percept_decimals.
+  explicit Simulation(const ServerOptions& options);
+
+  World world;
+  std::mt19937_64 rng;  ///< beam noise and the kick-off coin
+  TeamRegistry teams;
+  GameControl game;
+
+  /// StartCycle for one player: its pending commands in arrival order (`syn` is
+  /// the transport's business and never reaches here). Say events are kept for
+  /// deliver_says().
+  void execute_commands(Player& player, const Complaint& complain);
+  /// Say events of this StartCycle -> hear entries of every listener, in the
+  /// order self, teammate, opponent. `players` in connection order.
+  void deliver_says(const std::vector<Player*>& players);
+  /// Steps 3 and 4 of the cycle: the BeforeKickOff rule, World::step(), the
+  /// referee (clock, play mode, ball), the self-collision freeze.
+  void physics_and_referee(const std::vector<Player*>& players);
+  /// EndCycle for one player: the framed percept to send at the next SenseAgent,
+  /// or an empty string (no robot, or before its first percept).
+  std::string make_percept(Player& player);
+
+  /// The trainer's (kickOff TEAM): the coin for kNone is drawn in every case, as
+  /// the server always drew it.
+  void kick_off(Team team);
+  /// Frees the player's robot and team slot (connection closed or trainer kill).
+  void remove_player(Player& player);
+
+  /// `wanted`, or the first of wanted + (1, 0, 0), wanted - (1, 0, 0), wanted +
+  /// (2, 0, 0), ... whose 1 m x 1 m column is clear of every other robot's bounds.
+  Eigen::Vector3d free_spot(RobotId self, const Eigen::Vector3d& wanted) const;
+
+ private:
+  struct SayEvent {
+    const Player* speaker;
+    std::string message;
+  };
+
+  void execute(Player& p, const Complaint& c, parser::command::Scene& scene);
+  void execute(Player& p, const Complaint& c, parser::command::Init& init);
+  void execute(Player& p, const Complaint& c, parser::command::Beam& beam);
+  void execute(Player& p, const Complaint& c, parser::command::Hinge& hinge);
+  void execute(Player& p, const Complaint& c, parser::command::Say& say);
+  void execute(Player& p, const Complaint& c, parser::command::Syn& syn);
+  void execute(Player& p, const Complaint& c, parser::command::Pass& pass);
+  void execute(Player& p, const Complaint& c, parser::command::Unknown& unknown);
+  template <typename C>
+  static void warn_before_body(const Complaint& complain, const C& command);
+  static void warn_no_effector(const Complaint& complain, std::string_view name);
+  void clear_opponent_half(const std::vector<Player*>& players);
+  void check_self_collisions(const std::vector<Player*>& players);
+
+  bool noise_;
+  int percept_decimals_;
+  std::vector<SayEvent> says_;
+};
+
+}  // namespace rc3d::sim::server

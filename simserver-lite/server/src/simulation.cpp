@@ -1,0 +1,315 @@
+#include "rc3d/sim/server/simulation.hpp"
+
+#include "rc3d/nao/world.hpp"
+#include "rc3d/parser/framing.hpp"
+#include "rc3d/parser/server.hpp"
+
+#include <algorithm>
+#include <array>
+#include <numbers>
+#include <type_traits>
+#include <variant>
+
+namespace rc3d::sim::server {
+
+Simulation::Simulation(const ServerOptions& options)
+    : world(WorldParams{options.noise, options.seed, options.ground_truth_in_see}),
+      rng(options.seed ^ 0x5eedULL),
+      noise_(options.noise),
+      percept_decimals_(options.percept_decimals) {}
+
+// ------------------------------------------------------------------ StartCycle
+
+void Simulation::execute_commands(Player& player, const Complaint& complain) {
+  // Upstream builds the body in the pre-physics update after the StartCycle that
+  // read `scene`, so until then only `scene` exists: an `init` in the same
+  // message (or cycle) as `scene` is "No effector registered", as there.
+  const bool had_body = player.robot.has_value();
+  for (auto& command : player.pending) {
+    if (!had_body && !player.killed && !std::holds_alternative<parser::command::Scene>(command)) {
+      std::visit([&](auto& c) { warn_before_body(complain, c); }, command);
+      continue;
+    }
+    std::visit([&](auto& c) { execute(player, complain, c); }, command);
+  }
+  player.pending.clear();
+}
+
+template <typename C>
+void Simulation::warn_before_body(const Complaint& complain, const C& c) {
+  using T = std::decay_t<C>;
+  if constexpr (std::is_same_v<T, parser::command::Init>) {
+    warn_no_effector(complain, "init");
+  } else if constexpr (std::is_same_v<T, parser::command::Beam>) {
+    warn_no_effector(complain, "beam");
+  } else if constexpr (std::is_same_v<T, parser::command::Hinge>) {
+    warn_no_effector(complain, nao::joint_names(c.joint).effector);
+  } else if constexpr (std::is_same_v<T, parser::command::Say>) {
+    warn_no_effector(complain, "say");
+  } else if constexpr (std::is_same_v<T, parser::command::Pass>) {
+    warn_no_effector(complain, "pass");
+  } else if constexpr (std::is_same_v<T, parser::command::Unknown>) {
+    warn_no_effector(complain, c.name);
+  }
+}
+
+void Simulation::warn_no_effector(const Complaint& complain, std::string_view name) {
+  complain("No effector registered for predicate " + std::string(name) + " (skipped)");
+}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Scene& scene) {
+  if (p.robot || p.killed) {
+    // The real server's behaviour is unverified (protocol.md §14); importing a
+    // second body under one connection is never what an agent wants.
+    complain("second scene ignored (the agent already has a body)");
+    return;
+  }
+  if (!scene.robot_type) {
+    complain("scene rejected: " + scene.robot_type.error().reason + " ('" + scene.path +
+             "'); no body created");
+    return;
+  }
+  p.type = *scene.robot_type;
+  p.robot = world.add_robot(p.type);
+  // Deviation: upstream builds every body at the model file's place, so robots
+  // that connect together overlap until their init moves them, and ODE's
+  // dWorldStep then solves a huge contact problem (seconds per step with a few
+  // robots). A new robot whose spawn place is taken is moved sideways instead;
+  // the first one keeps the exact upstream pose.
+  constexpr auto kSpawn = nao::Placement::kFileTorso_m;
+  const auto spot = free_spot(*p.robot, Eigen::Vector3d(kSpawn.x, kSpawn.y, kSpawn.z));
+  if (spot.x() != kSpawn.x)
+    world.place_robot(*p.robot, spot.x(), spot.y(), spot.z(), std::numbers::pi / 2);
+  p.percepts_made = 0;
+}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Init& init) {
+  if (!p.robot) return warn_no_effector(complain, "init");
+  if (p.initialised) {
+    complain("second init ignored (already in a team)");
+    return;
+  }
+  auto result = teams.try_init(init.unum, init.team, p.type);
+  if (result.team == Team::kNone) {
+    // A rejected agent stays team-less and may try again (e.g. with unum 0).
+    complain("init rejected: " + result.error);
+  } else {
+    p.initialised = true;
+    p.team = result.team;
+    p.unum = result.unum;
+    p.announce = true;
+    world.set_robot_identity(*p.robot, init.team, result.unum, result.team);
+  }
+  // A rejected init goes to (0, 0, 10); several of them would overlap (see
+  // free_spot), so later ones are put beside it.
+  const auto place = result.team == Team::kNone ? free_spot(*p.robot, result.place.p_world_m)
+                                                : result.place.p_world_m;
+  world.place_robot(*p.robot, place.x(), place.y(), place.z(), result.place.heading_rad);
+}
+
+Eigen::Vector3d Simulation::free_spot(RobotId self, const Eigen::Vector3d& wanted) const {
+  for (int i = 0; i < 60; ++i) {
+    const double dx = (i % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((i + 1) / 2);
+    const Eigen::Vector3d spot = wanted + Eigen::Vector3d(dx, 0, 0);
+    bool clear = true;
+    for (const auto other : world.robots()) {
+      if (other == self) continue;
+      const auto box = world.robot_bounds(other);
+      clear = clear &&
+              (box.max_world_m.x() < spot.x() - 0.5 || box.min_world_m.x() > spot.x() + 0.5 ||
+               box.max_world_m.y() < spot.y() - 0.5 || box.min_world_m.y() > spot.y() + 0.5);
+    }
+    if (clear) return spot;
+  }
+  return wanted;
+}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Beam& beam) {
+  if (!p.robot) return warn_no_effector(complain, "beam");
+  std::array<double, 3> noise{0, 0, 0};
+  if (noise_) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (auto& n : noise) n = unit(rng);
+  }
+  const auto result =
+      beam_target(p.team, game.play_mode(),
+                  BeamRequest{beam.x_m, beam.y_m, beam.rot_rad * 180.0 / std::numbers::pi}, noise);
+  if (!result.place) {
+    complain("beam ignored: " + result.error);
+    return;
+  }
+  const auto& at = result.place->p_world_m;
+  world.place_robot(*p.robot, at.x(), at.y(), at.z(), result.place->heading_rad,
+                    PlacementTiming::kAfterAccelerometerSample);
+}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Hinge& hinge) {
+  if (!p.robot) return warn_no_effector(complain, nao::joint_names(hinge.joint).effector);
+  const bool frozen = p.freeze.frozen(hinge.joint, world.time_s());
+  const auto r =
+      world.set_joint_velocity(*p.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
+  if (r == JointCommandResult::kNoSuchJoint)
+    warn_no_effector(complain, nao::joint_names(hinge.joint).effector);
+}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Say& say) {
+  if (!p.robot) return warn_no_effector(complain, "say");
+  if (p.team == Team::kNone) {
+    complain("say before a successful init dropped");
+    return;
+  }
+  says_.push_back(SayEvent{&p, say.message});
+}
+
+void Simulation::execute(Player&, const Complaint&, parser::command::Syn&) {}
+
+void Simulation::execute(Player& p, const Complaint& complain, parser::command::Pass&) {
+  if (!p.robot) return warn_no_effector(complain, "pass");
+  complain("pass mode is not implemented by simserver-lite (ignored)");
+}
+
+void Simulation::execute(Player&, const Complaint& complain, parser::command::Unknown& unknown) {
+  warn_no_effector(complain, unknown.name.empty() ? "<not an atom>" : unknown.name);
+}
+
+void Simulation::deliver_says(const std::vector<Player*>& players) {
+  for (const auto& say : says_) {
+    const bool speaker_here =
+        std::find(players.begin(), players.end(), say.speaker) != players.end();
+    if (!speaker_here || !say.speaker->robot) continue;
+    const Player& speaker = *say.speaker;
+    const auto p_speaker = world.ground_truth(*speaker.robot).torso.p_world_m;
+    const std::string& team_name = teams.name(speaker.team);
+    for (Player* listener : players) {
+      if (!listener->robot || listener->team == Team::kNone) continue;
+      parser::Hear hear;
+      hear.team = team_name;
+      hear.message = say.message;
+      if (listener == &speaker) {
+        hear.self = true;
+        // Self, teammate, opponent in that order: the self entry goes first.
+        std::erase_if(listener->hear, [](const parser::Hear& h) { return h.self; });
+        listener->hear.insert(listener->hear.begin(), std::move(hear));
+        continue;
+      }
+      const auto p_listener = world.ground_truth(*listener->robot).torso.p_world_m;
+      if (!in_hear_range(p_speaker, p_listener)) continue;
+      const bool mate = listener->team == speaker.team;
+      if (!listener->hear_budget.try_accept(mate)) continue;
+      hear.direction_rad = hear_direction_rad(listener->team, p_speaker, p_listener);
+      listener->hear.push_back(std::move(hear));
+    }
+  }
+  says_.clear();
+  // Order: self, teammate, opponent.
+  for (Player* listener : players) {
+    auto& list = listener->hear;
+    const Team own = listener->team;
+    std::stable_sort(list.begin(), list.end(), [&](const parser::Hear& a, const parser::Hear& b) {
+      auto rank = [&](const parser::Hear& h) {
+        if (h.self) return 0;
+        return teams.side_of(h.team) == own ? 1 : 2;
+      };
+      return rank(a) < rank(b);
+    });
+  }
+}
+
+// ------------------------------------------------------------------ physics and referee
+
+void Simulation::physics_and_referee(const std::vector<Player*>& players) {
+  if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
+  world.step();
+  // "Touched" = a robot body had a contact with the ball in this step (the
+  // World's collision callback records them), as upstream's referee.
+  const bool touched = !world.ball_contacts().empty();
+  const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
+  check_self_collisions(players);
+  if (control.place_ball_m) world.place_ball(*control.place_ball_m);
+}
+
+/// §6.2 BeforeKickOff rule: a robot whose bounding box reaches into the
+/// opponent half is moved to x = -2.5 (own frame), y kept.
+void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
+  for (const Player* p : players) {
+    if (!p->robot || p->team == Team::kNone) continue;
+    const auto box = world.robot_bounds(*p->robot);
+    const bool over =
+        p->team == Team::kRight ? box.min_world_m.x() < 0.0 : box.max_world_m.x() > 0.0;
+    if (!over) continue;
+    const auto t = world.ground_truth(*p->robot);
+    const double x = p->team == Team::kRight ? RefereeRules::kFreeKickMoveDist_m
+                                             : -RefereeRules::kFreeKickMoveDist_m;
+    world.translate_robot(*p->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z());
+  }
+}
+
+/// nao-model.md §6.4: two of a robot's boxes overlapping by more than 0.04 m
+/// freeze the effectors of both for 1 s (velocity 0, commands replaced by 0);
+/// a frozen effector cannot be frozen again for a further 2 s. Checked while the
+/// game clock runs (not in BeforeKickOff / GameOver). The foul it also counts
+/// upstream is not reported.
+void Simulation::check_self_collisions(const std::vector<Player*>& players) {
+  const PlayMode mode = game.play_mode();
+  if (mode == PlayMode::kBeforeKickOff || mode == PlayMode::kGameOver) return;
+  const double now = world.time_s();
+  for (Player* p : players) {
+    if (!p->robot) continue;
+    for (const auto& hit : world.self_collisions(*p->robot)) {
+      for (const auto body : {hit.a, hit.b}) {
+        for (const auto joint : self_collision_joints(body, p->type)) {
+          if (p->freeze.freeze(joint, now)) (void)world.set_joint_velocity(*p->robot, joint, 0.0);
+        }
+      }
+    }
+  }
+}
+
+// ------------------------------------------------------------------ EndCycle
+
+std::string Simulation::make_percept(Player& p) {
+  if (!p.robot) return {};
+  // The real server's first percept of a robot is the one made after the robot's
+  // second physics step (the step of the cycle that built it by `scene` sends
+  // nothing; FIDELITY.md "Timing facts"): message 1's ACC is the free-fall sample
+  // 0.00, not the at-rest 9.81 of the first step's sample.
+  if (world.steps_since_added(*p.robot) < World::kStepsBeforeFirstPercept) return {};
+  parser::Perception perception;
+  perception.time_s = world.time_s();
+  parser::GameState gs;
+  if (p.announce) {
+    gs.unum = p.unum;
+    gs.team = to_parser_side(p.team);
+    p.announce = false;
+  }
+  gs.score_left = game.score_left();
+  gs.score_right = game.score_right();
+  gs.game_time_s = game.game_time_s();
+  gs.play_mode = game.play_mode();
+  perception.game_state = gs;
+  p.hear_budget.tick();
+  for (auto& h : p.hear) h.game_time_s = game.game_time_s();
+  perception.hear = std::move(p.hear);
+  p.hear.clear();
+  const bool vision = p.percepts_made % 3 == 0;
+  world.perceive(*p.robot, vision, perception);
+  std::string text;
+  parser::write_perception(perception, text, percept_decimals_);
+  ++p.percepts_made;
+  return parser::encode_frame(text);
+}
+
+// ------------------------------------------------------------------ trainer helpers
+
+void Simulation::kick_off(Team team) {
+  std::bernoulli_distribution coin(0.5);
+  game.kick_off(team, coin(rng) ? Team::kLeft : Team::kRight);
+}
+
+void Simulation::remove_player(Player& p) {
+  if (p.robot) world.remove_robot(*p.robot);
+  p.robot.reset();
+  if (p.team != Team::kNone) teams.release(p.team, p.unum);
+}
+
+}  // namespace rc3d::sim::server
