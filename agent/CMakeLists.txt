@@ -7,6 +7,22 @@ file(READ ${RC3D_TUNED_WALK_FILE} RC3D_TUNED_WALK_YAML)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RC3D_TUNED_WALK_FILE})
 configure_file(src/tuned_walk_params.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/tuned_walk_params.cpp
                @ONLY)
+# The per-motion sets (walk/config/type<N>/<motion>.yaml, written by ./run optimize)
+# are compiled in as well.
+set(RC3D_WALK_SET_ENTRIES "")
+foreach(type 0 1 2 3 4)
+  foreach(motion forward backward side turn)
+    set(file ${PROJECT_SOURCE_DIR}/walk/config/type${type}/${motion}.yaml)
+    if(EXISTS ${file})
+      file(READ ${file} text)
+      string(APPEND RC3D_WALK_SET_ENTRIES
+             "    {${type}, \"${motion}\", \"walk/config/type${type}/${motion}.yaml\", R\"rc3d_yaml(${text})rc3d_yaml\"},\n")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    endif()
+  endforeach()
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/walk/config)
+configure_file(src/builtin_walk_sets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_walk_sets.cpp @ONLY)
 
 add_library(rc3d_agent
   src/orientation_filter.cpp
@@ -16,6 +32,7 @@ add_library(rc3d_agent
   src/make_motion.cpp
   src/walk_motion.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/tuned_walk_params.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_walk_sets.cpp
   src/think_time.cpp
   src/tcp_client.cpp
   src/agent_cycle.cpp

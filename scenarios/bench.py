@@ -28,48 +28,100 @@ def cell(v, digits=2):
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+def parse_seeds(text):
+    """'1-5' or '1,3,7' -> [1, 2, 3, 4, 5] / [1, 3, 7]."""
+    seeds = []
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        seeds += list(range(int(lo), int(hi) + 1)) if hi else [int(lo)]
+    if not seeds or min(seeds) < 0:
+        raise ValueError(text)
+    return seeds
+
+
+def run_one(args, name, seed, results):
+    if args.in_process:
+        return rc3d_runner.run_episode(name, args.build, results, seed=seed,
+                                       walk_params=args.walk_params, plots=seed == args.seeds[0],
+                                       quiet=True, robot_type=args.robot_type)
+    return rc3d_runner.run_scenario(name, args.build, results, seed=seed,
+                                    walk_params=args.walk_params, server=args.server,
+                                    monitor_port=args.monitor_port, quiet=True,
+                                    plots=seed == args.seeds[0], robot_type=args.robot_type)
+
+
+def median(values):
+    values = sorted(values)
+    n = len(values)
+    return None if n == 0 else (values[n // 2] if n % 2 else (values[n // 2 - 1] + values[n // 2]) / 2)
+
+
 def main():
     ap = argparse.ArgumentParser(prog="./run bench", description=__doc__)
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--results", default="results")
-    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--seeds", default="1-5", help="simserver-lite seeds, e.g. 1-5 or 1,4 "
+                    "(default 1-5; each motion runs once per seed, the table shows the median)")
+    ap.add_argument("--robot-type", type=int, choices=range(5), default=None,
+                    help="robot type 0-4 (default: the scenarios' type 0, Table 2's robot)")
+    ap.add_argument("--in-process", action="store_true",
+                    help="rc3d-episode instead of agent + simserver-lite over TCP (same "
+                    "trajectories for the same kick-off cycle, faster)")
+    ap.add_argument("--server", help="HOST:PORT of a running server instead of simserver-lite")
+    ap.add_argument("--monitor-port", type=int, default=None)
     ap.add_argument("--only", nargs="*", help="scenario names (default: the whole set)")
-    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default, walk/config/simserver-lite.yaml) or 'paper' (Table 1)")
+    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default: the tuned sets built into rc3d-agent) or 'paper' (Table 1)")
     args = ap.parse_args()
+    try:
+        args.seeds = parse_seeds(args.seeds)
+    except ValueError:
+        ap.error(f"--seeds {args.seeds}: expected N, N-M or a comma list")
+    if args.server and args.in_process:
+        ap.error("--in-process runs its own simserver-lite: drop --server")
     rows, reports, failed = [], {}, 0
     for motion, name, metric, unit, *others in TABLE2:
         if args.only and name not in args.only:
             continue
-        try:
-            r = rc3d_runner.run_scenario(name, args.build, args.results, seed=args.seed,
-                                         walk_params=args.walk_params)
-        except rc3d_runner.RunnerError as e:
-            print(f"bench: {name}: {e}", file=sys.stderr)
-            failed += 1
+        runs = []
+        for seed in args.seeds:
+            results = args.results if seed == args.seeds[0] else os.path.join(
+                args.results, "bench", "seeds", str(seed))
+            try:
+                r = run_one(args, name, seed, results)
+            except rc3d_runner.RunnerError as e:
+                print(f"bench: {name} seed {seed}: {e}", file=sys.stderr)
+                failed += 1
+                continue
+            print(f"  seed {seed}:", end="")
+            rc3d_runner.print_report(r)
+            runs.append(r)
+            if r["agent_exit_code"] != 0:
+                failed += 1
+        if not runs:
             continue
-        rc3d_runner.print_report(r)
+        r = runs[0]
         reports[name] = r
-        ours = r.get(metric)
+        per_seed = [x.get(metric) for x in runs]
+        ours = median(per_seed) if None not in per_seed else None
+        falls = sum(x.get("falls") or 0 for x in runs)
         motion_note = ""
-        if r.get("turn_incomplete"):
-            motion_note = f" ({r.get('turns_completed')} turns)"
-        if r.get("speed_window_incomplete"):
-            motion_note = f" (stopped at {r.get('duration_s')} s)"
+        if any(x.get("turn_incomplete") for x in runs):
+            motion_note = " (turns incomplete)"
+        if any(x.get("speed_window_incomplete") for x in runs):
+            motion_note = " (stopped early)"
         values = {"this project": ours, **dict(zip(TEAMS, others))}
         active = [e for e in r["timeline"] if e["t_s"] <= 2.0][-1]
         commanded = (abs(active["omega_dps"]) if unit == "deg/s"
                      else (active["vx_mps"] ** 2 + active["vy_mps"] ** 2) ** 0.5)
         think = r.get("think_time_ms") or {}
         rows.append({"motion": motion + motion_note, "motion_name": motion, "scenario": name,
-                     "metric": metric,
-                     "unit": unit, "values": values, "falls": r.get("falls"),
+                     "metric": metric, "seeds": args.seeds, "per_seed": per_seed,
+                     "unit": unit, "values": values, "falls": falls,
                      "commanded": commanded,
                      "think_p50_ms": think.get("p50"), "think_p99_ms": think.get("p99"),
                      "think_max_ms": think.get("max"), "bar": BAR.get(name),
                      "meets_bar": (ours is not None and BAR.get(name) is not None and
-                                   ours >= BAR[name] and r.get("falls") == 0)})
-        if r["agent_exit_code"] != 0:
-            failed += 1
+                                   ours >= BAR[name] and falls == 0)})
     out_dir = os.path.join(args.results, "bench")
     os.makedirs(out_dir, exist_ok=True)
     header = (f"{'motion':<34} {'unit':<6} {'command':>7} {'this project':>12} {'paper':>6} {'UT':>5} "
@@ -91,6 +143,12 @@ def main():
                  f"{next((r.get('position_source') for r in reports.values()), '-')}")
     lines.append("speeds: distance between the recorded positions at 2 s and 22 s after "
                  "PlayOn / 20 s; turn: time for 10 full turns (walk-paper.txt §3)")
+    lines.append(f"median over seeds {args.seeds[0]}-{args.seeds[-1]}" if len(args.seeds) > 1
+                 and args.seeds == list(range(args.seeds[0], args.seeds[-1] + 1))
+                 else f"median over seeds {args.seeds}")
+    lines.append(f"falls: summed over the seeds; robot type "
+                 f"{args.robot_type if args.robot_type is not None else 0}; "
+                 f"{'in process (rc3d-episode)' if args.in_process else 'agent over TCP'}")
     table = "\n".join(lines)
     print()
     print(table)

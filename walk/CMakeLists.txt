@@ -11,7 +11,8 @@ add_library(rc3d_walk
   src/active_balance.cpp
   src/pose_solver.cpp
   src/joint_controller.cpp
-  src/walk_engine.cpp)
+  src/walk_engine.cpp
+  src/motion_sets.cpp)
 target_include_directories(rc3d_walk PUBLIC include)
 target_link_libraries(rc3d_walk PUBLIC rc3d_nao Eigen3::Eigen PRIVATE rc3d_flags)
 

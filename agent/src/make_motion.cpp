@@ -1,4 +1,5 @@
 // Picks the walk parameters and builds the walk engine of walk/.
+#include <filesystem>
 #include <variant>
 
 #include "rc3d/agent/motion.hpp"
@@ -14,12 +15,92 @@ std::string describe(const walk::ParamErrors& errors) {
   return text;
 }
 
+/// The per-motion sets of `type`: from the folder `dir`, or built in (empty dir).
+/// False with `error` set when a file is missing or bad; false with `error` empty
+/// when nothing is built in.
+bool load_sets(const std::string& dir, nao::RobotType type,
+               std::array<walk::WalkParams, walk::kMotionCount>& sets, std::string& error) {
+  const int wanted = static_cast<int>(type);
+  const auto builtin = builtin_walk_sets();
+  int from_type = wanted;
+  if (dir.empty()) {
+    const auto has = [&](int t) {
+      for (const auto& s : builtin)
+        if (s.robot_type == t) return true;
+      return false;
+    };
+    if (!has(wanted)) from_type = 0;
+    if (!has(from_type)) return false;
+  }
+  for (std::size_t i = 0; i < walk::kMotionCount; ++i) {
+    const std::string_view motion = kWalkSetMotions[i];
+    walk::LoadedParams loaded;
+    if (dir.empty()) {
+      const BuiltinWalkSet* found = nullptr;
+      for (const auto& s : builtin)
+        if (s.robot_type == from_type && s.motion == motion) found = &s;
+      if (!found) {
+        error = "no built-in walk set walk/config/type" + std::to_string(from_type) + "/" +
+                std::string(motion) + ".yaml";
+        return false;
+      }
+      loaded = walk::parse_walk_params(found->yaml, found->file);
+    } else {
+      const std::string path = (std::filesystem::path(dir) / (std::string(motion) + ".yaml"));
+      if (!std::filesystem::exists(path)) {
+        error = "walk parameter folder " + dir + ": " + std::string(motion) + ".yaml is missing";
+        return false;
+      }
+      loaded = walk::load_walk_params(path);
+    }
+    if (!loaded.ok()) {
+      error = describe(loaded.errors);
+      return false;
+    }
+    sets[i] = loaded.params;
+    sets[i].engine.robot_type = wanted;
+    if (auto errors = walk::validate(sets[i]); !errors.empty()) {
+      error = describe(errors);
+      return false;
+    }
+  }
+  // The engine retunes between the sets while walking: these must agree.
+  for (const auto& s : sets) {
+    if (s.preview.dt_s != sets[0].preview.dt_s || s.preview.horizon_s != sets[0].preview.horizon_s) {
+      error = "walk sets: preview.dt_s and preview.horizon_s must be the same in every set";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::unique_ptr<Motion> make_engine(const walk::WalkParams& params, nao::RobotType type,
+                                    std::optional<walk::MotionSets> sets, std::string& error) {
+  auto created = walk::WalkEngine::create(params);
+  if (auto* errors = std::get_if<walk::ParamErrors>(&created)) {
+    error = describe(*errors);
+    return nullptr;
+  }
+  error.clear();
+  return std::make_unique<WalkMotion>(std::move(std::get<walk::WalkEngine>(created)), type,
+                                      std::move(sets));
+}
+
 }  // namespace
 
 std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params,
                                     std::string& error) {
+  const bool tuned = walk_params.empty() || walk_params == kTunedWalkParams;
+  std::error_code ec;
+  const bool folder = !tuned && std::filesystem::is_directory(walk_params, ec);
+  if (tuned || folder) {
+    std::array<walk::WalkParams, walk::kMotionCount> sets;
+    if (load_sets(folder ? walk_params : "", type, sets, error))
+      return make_engine(sets[0], type, walk::MotionSets(sets, {}), error);
+    if (!error.empty()) return nullptr;
+  }
   walk::LoadedParams loaded;
-  if (walk_params.empty() || walk_params == kTunedWalkParams) {
+  if (tuned) {
     loaded = walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
   } else if (walk_params != kPaperWalkParams) {
     loaded = walk::load_walk_params(walk_params);
@@ -30,13 +111,7 @@ std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk
   }
   walk::WalkParams params = loaded.params;
   params.engine.robot_type = static_cast<int>(type);
-  auto created = walk::WalkEngine::create(params);
-  if (auto* errors = std::get_if<walk::ParamErrors>(&created)) {
-    error = describe(*errors);
-    return nullptr;
-  }
-  error.clear();
-  return std::make_unique<WalkMotion>(std::move(std::get<walk::WalkEngine>(created)), type);
+  return make_engine(params, type, std::nullopt, error);
 }
 
 }  // namespace rc3d::agent

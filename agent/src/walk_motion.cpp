@@ -8,12 +8,34 @@
 
 namespace rc3d::agent {
 
-WalkMotion::WalkMotion(walk::WalkEngine engine, nao::RobotType type)
-    : engine_(std::move(engine)), joint_count_(nao::joint_count(type)) {}
+WalkMotion::WalkMotion(walk::WalkEngine engine, nao::RobotType type,
+                       std::optional<walk::MotionSets> sets)
+    : engine_(std::move(engine)), joint_count_(nao::joint_count(type)), sets_(std::move(sets)) {}
+
+void WalkMotion::reset() {
+  if (sets_) {
+    sets_->reset();
+    (void)engine_.set_params(sets_->set(walk::Motion::kForward));  // resets the engine too
+  }
+  engine_.reset();
+  standing_ = true;
+}
+
+std::string WalkMotion::name() const {
+  return sets_ ? "walk engine (Shafii et al., walk/), per-motion sets blended by the walk vector"
+               : "walk engine (Shafii et al., walk/)";
+}
 
 MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   MotionOutput out;
   if (in.world == nullptr) return out;
+  if (sets_) {
+    const walk::WalkCommand c{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
+    const walk::MotionSets::Output blend = sets_->update({c, standing_}, dt_s);
+    // Every set is valid; a blend of them is too (the checks are convex), so a
+    // refused blend only keeps the previous one.
+    if (blend.changed) (void)engine_.retune(*blend.params);
+  }
   const WorldState& w = *in.world;
   walk::MeasuredState m;
   m.joint_angle_rad = w.joint_angle_rad;
@@ -32,6 +54,7 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
 
   const walk::WalkCommand command{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
   const walk::WalkEngine::Output r = engine_.update(command, m, dt_s);
+  standing_ = r.phase == walk::WalkPhase::kStanding || r.phase == walk::WalkPhase::kInitialising;
   for (int j = 0; j < joint_count_; ++j) {
     const auto i = static_cast<std::size_t>(j);
     out.velocity_radps[i] = r.velocity_radps[i];

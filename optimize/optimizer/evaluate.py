@@ -77,6 +77,10 @@ def evaluate(task):
     except subprocess.TimeoutExpired:
         out.update(score=None, fell=True, fell_at_s=0.0, done=0.0, speeds={},
                    error=f"rc3d-episode took longer than {EPISODE_TIMEOUT_S} s")
+    except OSError as e:
+        # Not the candidate's fault (no binary, a rebuild under way): the run stops
+        # with the reason and can be resumed from its last checkpoint.
+        out.update(score=None, fell=True, speeds={}, infra_error=f"{cmd[0]}: {e}")
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     out["wall_s"] = time.time() - t0

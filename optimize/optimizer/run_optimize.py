@@ -290,6 +290,10 @@ def run_generation(client, state, build, progress):
         if progress:
             progress.update(1)
     wall = time.time() - t0
+    broken = [r for r in results if r.get("infra_error")]
+    if broken:
+        raise OptimizeError(f"{len(broken)} episode(s) of generation {gen} could not run "
+                            f"({broken[0]['infra_error']})")
     fits = []
     for i, v in enumerate(decoded):
         runs = sorted((r for r in results if r["candidate"] == i), key=lambda r: r["seed"])
@@ -375,6 +379,24 @@ def main(argv=None):
         print(f"optimize: {build}/optimize/rc3d-episode not found: build first", file=sys.stderr)
         return 2
     client = connect(args)
+    try:
+        run_generations(client, state, args, build, directory)
+        if args.remeasure_seeds > 0:
+            seeds = REMEASURE_SEEDS[:args.remeasure_seeds]
+            for name, s in remeasure(client, state, build, directory, seeds).items():
+                key = "turn_dps" if name == "table2-turn" else "speed_mps"
+                print(f"  {name} (command {s['command']}): {key} {s[key]} median {s['median']}"
+                      f" falls {s['falls']} on unseen seeds {list(seeds)}")
+    except OptimizeError as e:
+        print(f"\noptimize: {e}; the last checkpoint is generation {state['generation']}: "
+              f"continue with --resume {directory}", file=sys.stderr)
+        return 1
+    finally:
+        client.close()
+    return 0
+
+
+def run_generations(client, state, args, build, directory):
     per_gen = state["population"] * len(state["seeds"])
     progress = None
     if not args.no_progress:
@@ -388,27 +410,19 @@ def main(argv=None):
             write_history(state, directory)
             write_best(state, directory)
             write_plot(state, directory)
-            line = (f"gen {state['generation']}/{args.generations} best {state['best']['fitness']:.4f}"
-                    f" gen-best {max(fits):.4f} median {statistics.median(fits):.4f} "
-                    f"{rate:.1f} ep/s")
+            line = (f"gen {state['generation']}/{args.generations} "
+                    f"best {state['best']['fitness']:.4f} gen-best {max(fits):.4f} "
+                    f"median {statistics.median(fits):.4f} {rate:.1f} ep/s")
             if progress:
                 progress.set_postfix_str(line)
             else:
                 print(line, flush=True)
+    finally:
         if progress:
             progress.close()
-        print(f"optimize: {state['evaluations']} episodes in {state['wall_s']:.0f} s on "
-              f"{len(state['workers_seen'])} worker(s); best fitness "
-              f"{state['best']['fitness']:.4f} -> {os.path.join(directory, 'best.yaml')}")
-        if args.remeasure_seeds > 0:
-            seeds = REMEASURE_SEEDS[:args.remeasure_seeds]
-            for name, s in remeasure(client, state, build, directory, seeds).items():
-                key = "turn_dps" if name == "table2-turn" else "speed_mps"
-                print(f"  {name} (command {s['command']}): {key} {s[key]} median {s['median']}"
-                      f" falls {s['falls']} on unseen seeds {list(seeds)}")
-    finally:
-        client.close()
-    return 0
+    print(f"optimize: {state['evaluations']} episodes in {state['wall_s']:.0f} s on "
+          f"{len(state['workers_seen'])} worker(s); best fitness "
+          f"{state['best']['fitness']:.4f} -> {os.path.join(directory, 'best.yaml')}")
 
 
 if __name__ == "__main__":

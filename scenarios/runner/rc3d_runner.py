@@ -388,8 +388,10 @@ def command_text(scn):
 
 def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
                  seed=1, plots=True, vision_ground_truth=False, track_scene=None,
-                 walk_params=None):
+                 walk_params=None, robot_type=None):
     scn = load_scenario(build, name)
+    if robot_type is not None:
+        scn["robot_type"] = robot_type
     out_dir = os.path.join(results_root, scn["name"])
     os.makedirs(out_dir, exist_ok=True)
     agent_exe = tool(build, "agent", "rc3d-agent")

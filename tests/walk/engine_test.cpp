@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rc3d/walk/frames.hpp"
+#include "rc3d/walk/motion_sets.hpp"
 #include "walk_test_util.hpp"
 
 #include <cmath>
@@ -439,6 +440,92 @@ TEST(WalkEngine, LeggedOdometryFollowsTheMeasuredLegs) {
   EXPECT_NEAR(b.debug.odometry.yaw_rad, a.debug.odometry.yaw_rad, 0.01);
   // While walking too (mid-step, the torso between the feet).
   EXPECT_NEAR(x_legged_walking, x_plan_walking, 0.05);
+}
+
+}  // namespace
+}  // namespace rc3d::walk
+
+namespace rc3d::walk {
+namespace {
+
+WalkParams quick_set() {
+  WalkParams p;
+  p.planner.step_period_s = 0.16;
+  p.planner.max_step_x_m = 0.2;
+  p.swing.step_height_m = 0.04;
+  p.preview.com_height_m = 0.25;
+  p.pose.torso_drop_m = 0.06;
+  p.balance.kp_pitch = 0.3;
+  return p;
+}
+
+TEST(WalkEngine, RetuneWithTheSameParametersChangesNothing) {
+  WalkEngine a = make_engine(), b = make_engine();
+  for (int c = 0; c < 300; ++c) {
+    const WalkCommand cmd = c < 20 ? WalkCommand{} : WalkCommand{0.3, 0.05, 0.2};
+    if (c % 7 == 0) ASSERT_TRUE(b.retune(b.params()).empty());
+    const auto oa = a.update(cmd, MeasuredState{}, kDt);
+    const auto ob = b.update(cmd, MeasuredState{}, kDt);
+    for (int j = 0; j < oa.joint_count; ++j) ASSERT_EQ(oa.target_rad[j], ob.target_rad[j]) << c;
+  }
+}
+
+TEST(WalkEngine, RetuneWhileWalkingKeepsEveryInvariantAndTakesTheNewTiming) {
+  // Walking at 0.3 m/s, the parameters move in 20 small steps to another set
+  // (shorter steps, higher cart, deeper crouch), as a blend between per-motion
+  // sets does: the walk stays continuous and valid, and the steps planned after
+  // the commit lead take the new period.
+  const WalkParams from = WalkParams{}, to = quick_set();
+  WalkEngine e = make_engine(from);
+  Checker checker(e);
+  run(e, checker, {{1.0, {}}, {2.0, {0.3, 0, 0}}});
+  ASSERT_FALSE(HasFatalFailure());
+  const std::array<WalkParams, 2> sets{from, to};
+  for (int k = 1; k <= 20; ++k) {
+    const std::array<double, 2> w{1.0 - k / 20.0, k / 20.0};
+    ASSERT_TRUE(e.retune(blend_params(sets, w)).empty());
+    run(e, checker, {{0.05, {0.3, 0, 0}}});
+    ASSERT_FALSE(HasFatalFailure());
+  }
+  run(e, checker, {{1.0, {0.3, 0, 0}}, {2.0, {}}});
+  ASSERT_FALSE(HasFatalFailure());
+  EXPECT_EQ(e.params().planner.step_period_s, 0.16);
+  EXPECT_NEAR(e.gains().G_i, compute_preview_gains(to.preview).G_i, 1e-12);
+  EXPECT_GE(checker.min_zmp_ref_margin, 0.0);
+  // The plan made after the retune: every walking step lasts the new period.
+  WalkEngine f = make_engine(from);
+  Checker again(f);
+  run(f, again, {{1.0, {}}, {2.0, {0.3, 0, 0}}});
+  ASSERT_TRUE(f.retune(to).empty());
+  run(f, again, {{0.5, {0.3, 0, 0}}});
+  ASSERT_FALSE(HasFatalFailure());
+  const FootstepPlan& plan = f.planner().plan();
+  const std::int64_t period = std::llround(0.16 / to.preview.dt_s);
+  int checked = 0;
+  for (int i = 1; i < plan.count; ++i) {
+    if (plan.steps[i].kind != StepKind::kWalk) continue;
+    EXPECT_EQ(plan.steps[i].end_tick - plan.steps[i].start_tick, period) << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 3);
+}
+
+TEST(WalkEngine, RetuneRefusesWhatOnlyAResetMayChange) {
+  WalkEngine e = make_engine();
+  WalkParams p = e.params();
+  p.engine.robot_type = 3;
+  ParamErrors errors = e.retune(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].key, "engine.robot_type");
+  p = e.params();
+  p.preview.horizon_s = 1.5;
+  errors = e.retune(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].key, "preview.horizon_s");
+  p = e.params();
+  p.planner.step_period_s = 7;
+  EXPECT_FALSE(e.retune(p).empty());
+  EXPECT_EQ(e.params().planner.step_period_s, WalkParams{}.planner.step_period_s);
 }
 
 }  // namespace

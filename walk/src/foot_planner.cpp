@@ -56,9 +56,22 @@ const Footstep* FootstepPlan::step_at(std::int64_t tick) const {
 FootPlanner::FootPlanner(const FootPlannerParams& params, double half_spacing_m, double tick_s,
                          int horizon_ticks)
     : params_(params),
+      model_half_spacing_m_(half_spacing_m),
       half_spacing_m_(half_spacing_m + params.stance_width_extra_m),
       tick_s_(tick_s),
       horizon_ticks_(horizon_ticks) {
+  derive_ticks();
+  reset();
+}
+
+void FootPlanner::retune(const FootPlannerParams& params) {
+  params_ = params;
+  half_spacing_m_ = model_half_spacing_m_ + params.stance_width_extra_m;
+  derive_ticks();
+  replan_due_ = true;
+}
+
+void FootPlanner::derive_ticks() {
   step_ticks_ = std::max<std::int64_t>(2, ticks(params_.step_period_s));
   dsp_ticks_ = std::clamp<std::int64_t>(
       std::llround(params_.double_support_ratio * static_cast<double>(step_ticks_)), 0,
@@ -69,7 +82,6 @@ FootPlanner::FootPlanner(const FootPlannerParams& params, double half_spacing_m,
   stop_shift_ticks_ = std::max<std::int64_t>(1, ticks(params_.stop_shift_s));
   // Cover the horizon plus what one engine update (up to 0.1 s) consumes and a step.
   coverage_ticks_ = horizon_ticks_ + 2 * step_ticks_ + ticks(0.1) + 2;
-  reset();
 }
 
 std::int64_t FootPlanner::ticks(double seconds) const {
@@ -84,6 +96,7 @@ void FootPlanner::reset() {
   plan_.right_sole = {0.0, -half_spacing_m_, 0.0};
   plan_.ends_standing = true;
   planned_with_ = WalkCommand{};
+  replan_due_ = false;
 }
 
 Pose2 FootPlanner::target(nao::Side support, const Pose2& support_sole,
@@ -162,7 +175,8 @@ FootPlanner::Output FootPlanner::update(const Input& in, double dt_s) {
     if (plan_.count == 0) plan_.ends_standing = true;
   }
 
-  if (!(v == planned_with_) || (plan_.count == 0 && !v.is_zero())) {
+  if (replan_due_ || !(v == planned_with_) || (plan_.count == 0 && !v.is_zero())) {
+    replan_due_ = false;
     replan(in.now_tick);
   } else {
     while (!plan_.ends_standing &&

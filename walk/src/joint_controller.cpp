@@ -13,6 +13,16 @@ ParamErrors JointControlParams::validate(std::string_view section) const {
 
 JointController::JointController(const JointControlParams& params, const nao::RobotModel& model)
     : params_(params), joint_count_(model.joint_count) {
+  set_limits(model);
+  reset();
+}
+
+void JointController::retune(const JointControlParams& params, const nao::RobotModel& model) {
+  params_ = params;
+  set_limits(model);
+}
+
+void JointController::set_limits(const nao::RobotModel& model) {
   for (int j = 0; j < joint_count_; ++j) {
     const nao::JointSpec& s = model.joints[static_cast<std::size_t>(j)];
     const double margin = std::min(params_.limit_margin_rad, 0.25 * (s.max_rad - s.min_rad));
@@ -20,7 +30,6 @@ JointController::JointController(const JointControlParams& params, const nao::Ro
     max_rad_[static_cast<std::size_t>(j)] = s.max_rad - margin;
     max_speed_radps_[static_cast<std::size_t>(j)] = s.max_speed_radps * params_.speed_fraction;
   }
-  reset();
 }
 
 void JointController::reset() {

@@ -21,6 +21,17 @@ PoseSolver::PoseSolver(const PoseParams& params, const nao::RobotModel& model)
       model_(model),
       legs_(nao::make_leg_geometry(model)),
       torso_height_m_(model.standing_torso_height_m - params.torso_drop_m) {
+  set_fixed_joints();
+  reset();
+}
+
+void PoseSolver::retune(const PoseParams& params) {
+  params_ = params;
+  torso_height_m_ = model_.standing_torso_height_m - params.torso_drop_m;
+  set_fixed_joints();
+}
+
+void PoseSolver::set_fixed_joints() {
   auto set = [this](JointId id, double v) {
     const nao::JointSpec& j = model_.joint(id);
     fixed_q_[static_cast<std::size_t>(nao::index(id))] = std::clamp(v, j.min_rad, j.max_rad);
@@ -36,7 +47,6 @@ PoseSolver::PoseSolver(const PoseParams& params, const nao::RobotModel& model)
   set(JointId::kRElbowYaw, params_.elbow_yaw_rad);
   set(JointId::kLElbowRoll, -params_.elbow_flex_rad);
   set(JointId::kRElbowRoll, params_.elbow_flex_rad);
-  reset();
 }
 
 void PoseSolver::reset() {

@@ -114,6 +114,11 @@ PreviewController::PreviewController(const PreviewParams& params, PreviewGains g
   reset();
 }
 
+void PreviewController::retune(const PreviewParams& params, PreviewGains gains) {
+  params_ = params;
+  gains_ = std::move(gains);
+}
+
 void PreviewController::reset(const Eigen::Vector2d& com_m) {
   x_ = CartState{};
   y_ = CartState{};

@@ -107,6 +107,28 @@ ParamErrors WalkEngine::set_params(const WalkParams& params) {
   return {};
 }
 
+ParamErrors WalkEngine::retune(const WalkParams& params) {
+  ParamErrors errors = validate(params);
+  if (!errors.empty()) return errors;
+  if (params.engine.robot_type != params_.engine.robot_type)
+    add_error(errors, "engine", "robot_type", "cannot change while walking (use set_params)");
+  if (params.preview.dt_s != params_.preview.dt_s)
+    add_error(errors, "preview", "dt_s", "cannot change while walking (use set_params)");
+  if (params.preview.horizon_samples() != params_.preview.horizon_samples())
+    add_error(errors, "preview", "horizon_s", "cannot change while walking (use set_params)");
+  if (!errors.empty()) return errors;
+  if (!(params.preview == params_.preview))
+    preview_.retune(params.preview, compute_preview_gains(params.preview));
+  planner_.retune(params.planner);
+  zmp_.retune(params.zmp);
+  swing_.retune(params.swing);
+  balance_.retune(params.balance);
+  pose_.retune(params.pose);
+  joints_.retune(params.joint_control, model_);
+  params_ = params;
+  return {};
+}
+
 void WalkEngine::reset() {
   planner_.reset();
   zmp_.reset();

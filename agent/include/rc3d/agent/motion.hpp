@@ -7,7 +7,9 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/nao/joints.hpp"
@@ -61,10 +63,30 @@ inline constexpr std::string_view kPaperWalkParams = "paper";
 /// The text of walk/config/simserver-lite.yaml as it was when the agent was built.
 std::string_view tuned_walk_params_yaml();
 
-/// The paper's walk engine. `walk_params`: empty or kTunedWalkParams for the tuned
-/// set, kPaperWalkParams for Table 1, else a walk parameter file (walk/params,
-/// YAML) over the Table 1 defaults; its robot_type is overridden by `type`. On a
-/// bad file or invalid parameters returns nullptr and sets `error` (file, key, reason).
+/// One per-motion parameter set compiled into the agent.
+struct BuiltinWalkSet {
+  int robot_type;            ///< 0-4
+  std::string_view motion;   ///< forward, backward, side or turn
+  std::string_view file;     ///< walk/config/type<N>/<motion>.yaml
+  std::string_view yaml;     ///< its text when the agent was built
+};
+/// Every walk/config/type<N>/<motion>.yaml there was when the agent was built.
+std::span<const BuiltinWalkSet> builtin_walk_sets();
+
+/// The motions of a per-motion set, in rc3d::walk::Motion order; a folder given to
+/// make_motion() holds one <motion>.yaml for each.
+inline constexpr std::array<std::string_view, 4> kWalkSetMotions = {"forward", "backward", "side",
+                                                                    "turn"};
+
+/// The paper's walk engine. `walk_params`:
+///  - empty or kTunedWalkParams: the per-motion sets built in for `type` (type 0's
+///    when the type has none of its own), blended by the walk vector; the tuned
+///    single set if none was built in;
+///  - kPaperWalkParams: Table 1;
+///  - a folder: its forward.yaml, backward.yaml, side.yaml and turn.yaml, blended;
+///  - else one walk parameter file (walk/params, YAML) over the Table 1 defaults.
+/// Every robot_type is overridden by `type`. On a bad file or invalid parameters
+/// returns nullptr and sets `error` (file, key, reason).
 std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk_params,
                                     std::string& error);
 

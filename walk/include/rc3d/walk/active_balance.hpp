@@ -58,6 +58,8 @@ class ActiveBalance {
 
   Output update(const Input& input, double dt_s);
   void reset();
+  /// New gains; the integrators and the last error carry over.
+  void retune(const ActiveBalanceParams& params) { params_ = params; }
 
  private:
   struct Axis {

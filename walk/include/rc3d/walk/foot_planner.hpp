@@ -186,6 +186,9 @@ class FootPlanner {
   Output update(const Input& input, double dt_s);
   /// Standing in double support, feet neutral about the origin of G, heading 0.
   void reset();
+  /// New parameters while walking: steps within the commit lead keep their
+  /// shape and timing, the next update re-plans every later one with `params`.
+  void retune(const FootPlannerParams& params);
 
   const FootstepPlan& plan() const { return plan_; }
   const FootPlannerParams& params() const { return params_; }
@@ -203,8 +206,10 @@ class FootPlanner {
   void replan(std::int64_t now_tick);
   bool append_step(std::int64_t now_tick);
   std::int64_t ticks(double seconds) const;
+  void derive_ticks();
 
   FootPlannerParams params_;
+  double model_half_spacing_m_;
   double half_spacing_m_;
   double tick_s_;
   int horizon_ticks_;
@@ -218,6 +223,7 @@ class FootPlanner {
   FootstepPlan plan_;
   WalkCommand planned_with_;
   std::int64_t pending_start_tick_ = -1;
+  bool replan_due_ = false;  ///< retune(): re-plan at the next update
 };
 
 }  // namespace rc3d::walk

@@ -62,8 +62,12 @@ class JointController {
   Output update(const Input& input, double dt_s);
   /// Forget the command history (the server starts every joint at velocity 0).
   void reset();
+  /// New gains, margins and speed share; the command history carries over.
+  void retune(const JointControlParams& params, const nao::RobotModel& model);
 
  private:
+  void set_limits(const nao::RobotModel& model);
+
   JointControlParams params_;
   int joint_count_;
   std::array<double, nao::kJointCount> min_rad_{};

@@ -70,6 +70,9 @@ class PoseSolver {
   Output update(const Input& input, double dt_s);
   /// Warm start from the standing pose.
   void reset();
+  /// New posture (crouch, lean, arms) while walking; the warm start carries over.
+  /// The torso height follows torso_drop_m at once: change it in small steps.
+  void retune(const PoseParams& params);
 
   /// Torso centre height above the ground while walking, m.
   double torso_height_m() const { return torso_height_m_; }
@@ -77,6 +80,7 @@ class PoseSolver {
 
  private:
   Output solve(const Input& input, int iterations);
+  void set_fixed_joints();
 
   PoseParams params_;
   nao::RobotModel model_;

@@ -101,6 +101,10 @@ class PreviewController {
   Output update(const Input& input, double dt_s);
   /// Cart at rest at `com_m` (G), integrators cleared.
   void reset(const Eigen::Vector2d& com_m = Eigen::Vector2d::Zero());
+  /// New cart height or weights while walking: the cart state (CoM position,
+  /// velocity, acceleration, error sum) carries over. Precondition: the same
+  /// dt_s and horizon (the window length), and `gains` computed from `params`.
+  void retune(const PreviewParams& params, PreviewGains gains);
 
   const PreviewGains& gains() const { return gains_; }
   const PreviewParams& params() const { return params_; }

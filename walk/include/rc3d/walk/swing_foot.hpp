@@ -64,6 +64,8 @@ class SwingFoot {
   /// Stateless: the pose at `phase`. dt_s is only guarded.
   Output update(const Input& input, double dt_s) const;
   void reset() {}
+  /// New apex and shape, from the next update on.
+  void retune(const SwingParams& params) { params_ = params; }
 
   Bezier5 curve(const Pose2& from, const Pose2& to) const;
   /// Horizontal progress 0..1 along the step at phase s (also used for the yaw).

@@ -106,6 +106,12 @@ class WalkEngine {
   /// Replaces the parameters and resets (call while standing). The preview
   /// gains are recomputed only if the preview parameters changed.
   ParamErrors set_params(const WalkParams& params);
+  /// Replaces the parameters without a reset, standing or walking (e.g. a blend
+  /// between per-motion sets): every stage keeps its state; steps starting
+  /// within planner.commit_lead_s keep their plan, later ones are re-planned.
+  /// The robot type, preview.dt_s and preview.horizon_s cannot change this way.
+  /// Continuity is the caller's: small changes per cycle move the torso smoothly.
+  ParamErrors retune(const WalkParams& params);
 
   const WalkParams& params() const { return params_; }
   const PreviewGains& gains() const { return preview_.gains(); }

@@ -51,6 +51,9 @@ class ZmpReference {
   /// authoritative).
   Output update(const Input& input, double dt_s);
   void reset();
+  /// New offsets: samples entering the window from now on use them (the window
+  /// is resampled whole at the next plan revision).
+  void retune(const ZmpParams& params) { params_ = params; }
 
   /// The reference at one tick; a pure function of the plan.
   Eigen::Vector2d sample(const FootstepPlan& plan, std::int64_t tick) const;
