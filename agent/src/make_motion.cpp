@@ -15,33 +15,32 @@ std::string describe(const walk::ParamErrors& errors) {
   return text;
 }
 
-/// The per-motion sets of `type`: from the folder `dir`, or built in (empty dir).
-/// False with `error` set when a file is missing or bad; false with `error` empty
-/// when nothing is built in.
+/// The per-motion sets of `type`: from the folder `dir`, or built in (empty dir;
+/// a motion the type has no set for takes type 0's). False with `error` set when
+/// a file is missing or bad; false with `error` empty when nothing is built in.
 bool load_sets(const std::string& dir, nao::RobotType type,
                std::array<walk::WalkParams, walk::kMotionCount>& sets, std::string& error) {
   const int wanted = static_cast<int>(type);
   const auto builtin = builtin_walk_sets();
-  int from_type = wanted;
-  if (dir.empty()) {
-    const auto has = [&](int t) {
-      for (const auto& s : builtin)
-        if (s.robot_type == t) return true;
-      return false;
-    };
-    if (!has(wanted)) from_type = 0;
-    if (!has(from_type)) return false;
-  }
+  const auto find = [&](int t, std::string_view motion) -> const BuiltinWalkSet* {
+    for (const auto& s : builtin)
+      if (s.robot_type == t && s.motion == motion) return &s;
+    return nullptr;
+  };
+  if (dir.empty() && builtin.empty()) return false;
   for (std::size_t i = 0; i < walk::kMotionCount; ++i) {
-    const std::string_view motion = kWalkSetMotions[i];
     walk::LoadedParams loaded;
-    if (dir.empty()) {
-      const BuiltinWalkSet* found = nullptr;
-      for (const auto& s : builtin)
-        if (s.robot_type == from_type && s.motion == motion) found = &s;
+    if (i == static_cast<std::size_t>(walk::Motion::kBase)) {
+      // The slow speeds: DIR/base.yaml when the folder has one, else the tuned set.
+      const std::string path = (std::filesystem::path(dir) / "base.yaml");
+      loaded = !dir.empty() && std::filesystem::exists(path)
+                   ? walk::load_walk_params(path)
+                   : walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
+    } else if (const std::string_view motion = kWalkSetMotions[i]; dir.empty()) {
+      const BuiltinWalkSet* found = find(wanted, motion);
+      if (!found) found = find(0, motion);
       if (!found) {
-        error = "no built-in walk set walk/config/type" + std::to_string(from_type) + "/" +
-                std::string(motion) + ".yaml";
+        error = "no built-in walk set walk/config/type0/" + std::string(motion) + ".yaml";
         return false;
       }
       loaded = walk::parse_walk_params(found->yaml, found->file);
@@ -96,7 +95,8 @@ std::unique_ptr<Motion> make_motion(nao::RobotType type, const std::string& walk
   if (tuned || folder) {
     std::array<walk::WalkParams, walk::kMotionCount> sets;
     if (load_sets(folder ? walk_params : "", type, sets, error))
-      return make_engine(sets[0], type, walk::MotionSets(sets, {}), error);
+      return make_engine(sets[static_cast<std::size_t>(walk::Motion::kBase)], type,
+                         walk::MotionSets(sets, {}), error);
     if (!error.empty()) return nullptr;
   }
   walk::LoadedParams loaded;

@@ -15,7 +15,7 @@ WalkMotion::WalkMotion(walk::WalkEngine engine, nao::RobotType type,
 void WalkMotion::reset() {
   if (sets_) {
     sets_->reset();
-    (void)engine_.set_params(sets_->set(walk::Motion::kForward));  // resets the engine too
+    (void)engine_.set_params(sets_->set(walk::Motion::kBase));  // resets the engine too
   }
   engine_.reset();
   standing_ = true;

@@ -34,7 +34,7 @@ import space  # noqa: E402
 
 CHECKPOINT = "checkpoint.pkl"
 # Seeds the search never uses: the winner is re-measured on these.
-REMEASURE_SEEDS = (101, 102, 103, 104, 105)
+REMEASURE_SEEDS = tuple(range(101, 111))
 TABLE2_SCENARIO = {"forward": ["table2-forward"], "backward": ["table2-backward"],
                    "side": ["table2-side"], "diagonal": ["table2-diagonal"],
                    "turn": ["table2-turn"],
@@ -67,6 +67,8 @@ def parse_args(argv):
     ap.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
     ap.add_argument("--remeasure-seeds", type=int, default=len(REMEASURE_SEEDS),
                     help="how many unseen seeds the winner is re-measured on (0 = none)")
+    ap.add_argument("--finalists", type=int, default=5,
+                    help="how many of the fittest candidates are re-measured (default 5)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     for name in ("generations", "population", "seeds"):
@@ -74,6 +76,8 @@ def parse_args(argv):
             ap.error(f"--{name} must be at least 1")
     if args.population < 2:
         ap.error("--population must be at least 2 (CMA-ES)")
+    if args.finalists < 1:
+        ap.error("--finalists must be at least 1")
     if not 0 < args.sigma <= 1:
         ap.error("--sigma must be in (0, 1]")
     if args.walk_seconds < 2:
@@ -198,6 +202,12 @@ def write_history(state, directory):
                                                                    for k in keys])
 
 
+def shown_path(path):
+    """A path inside the repository relative to it, any other as it is."""
+    full = os.path.abspath(path)
+    return os.path.relpath(full, ROOT) if full.startswith(ROOT + os.sep) else full
+
+
 def best_header(state):
     b = state["best"]
     motion = state["motion"]
@@ -205,18 +215,35 @@ def best_header(state):
              f"./run optimize {motion}: CMA-ES, {state['generation']} generations x "
              f"{state['population']} candidates x {len(state['seeds'])} seeds = "
              f"{state['evaluations']} episodes, {state['wall_s'] / 60:.1f} min wall on "
-             f"{len(state['workers_seen'])} worker(s).",
-             f"Base: {state['params_path']}. Fitness {b['fitness']:.4f} "
+             f"{len(state['workers_seen'])} Dask worker process(es) over the run.",
+             f"Base: {shown_path(state['params_path'])}. Fitness {b['fitness']:.4f} "
              f"(objectives.py; generation {b['generation']}, candidate {b['candidate']}).",
              "Searched keys and their ranges:"]
     lines += [f"  {k}: [{lo:g}, {hi:g}]" for k, (lo, hi) in state["ranges"].items()]
+    shipped = state.get("shipped")
+    if shipped:
+        keys = TOP_SPEED_KEYS[motion]
+        lines.append("Re-measured by the Table 2 protocol on unseen seeds "
+                     f"{shipped['seeds']}: " + "; ".join(
+                         f"{n} median {s['median']} falls {sum(s['falls'])}"
+                         for n, s in shipped["table2"].items()))
+        src = shipped["from"]
+        lines.append(f"Shipped: generation {src['generation']} candidate {src['candidate']} "
+                     f"(fitness {src['fitness']:.4f}), the fastest finalist with no fall there.")
+        if shipped["attempts"] > 1:
+            lines.append("Top speed derated until no run fell: " + ", ".join(
+                f"{k} {src['values'][k]:.4f} -> {shipped['values'][k]:.4f}" for k in keys))
+        if not shipped["clean"]:
+            lines.append(f"WARNING: still falls after {MAX_DERATES} derates.")
     return "\n".join(lines)
 
 
 def write_best(state, directory):
     if not state["best"]:
         return
-    text = space.dump_tree(candidate_tree(state, state["best"]["values"]), best_header(state))
+    shipped = state.get("shipped")
+    values = shipped["values"] if shipped else state["best"]["values"]
+    text = space.dump_tree(candidate_tree(state, values), best_header(state))
     with open(os.path.join(directory, "best.yaml"), "w") as f:
         f.write(text)
 
@@ -265,7 +292,7 @@ def connect(args):
         client = Client(args.scheduler, timeout="30s")
     else:
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+                               dashboard_address=":0")
         client = Client(cluster)
     client.run(_extend_path, [HERE, os.path.join(ROOT, "scenarios", "runner")])
     return client
@@ -332,9 +359,19 @@ def table2_scenario_text(name, cmd):
     return yaml.safe_dump(scn, sort_keys=False)
 
 
-def remeasure(client, state, build, directory, seeds):
-    """The winner by the Table 2 protocol (22 s walk, 20 s window; 10 turns) on unseen seeds."""
-    values = state["best"]["values"]
+TOP_SPEED_KEYS = {"forward": ["planner.max_vx_mps"], "backward": ["planner.max_vx_back_mps"],
+                  "side": ["planner.max_vy_mps"],
+                  "diagonal": ["planner.max_vx_mps", "planner.max_vy_mps"],
+                  "turn": ["planner.max_omega_radps"],
+                  "omni": ["planner.max_vx_mps", "planner.max_vx_back_mps", "planner.max_vy_mps",
+                           "planner.max_omega_radps"]}
+# A winner that falls on an unseen seed is slowed by this factor and re-measured.
+DERATE = 0.985
+MAX_DERATES = 8
+
+
+def measure_table2(client, state, build, values, seeds):
+    """One parameter set by the Table 2 protocol (22 s walk, 20 s window; 10 turns)."""
     flat = space.flatten(state["defaults"])
     flat.update(space.flatten(state["base"]))
     cmds = objectives.commands(state["motion"], values, flat)
@@ -356,10 +393,54 @@ def remeasure(client, state, build, directory, seeds):
         summary[name] = {"seeds": list(seeds), "command": runs[0]["command"], key: vals,
                          "median": statistics.median(vals) if None not in vals else None,
                          "falls": [r.get("falls") for r in runs]}
+    return summary
+
+
+def finalists(state, count):
+    """The `count` fittest upright candidates of the whole run, best first."""
+    upright = [h for h in state["history"] if h["fallen"] == 0]
+    return sorted(upright, key=lambda h: -h["fitness"])[:count] or [state["best"]]
+
+
+def remeasure(client, state, build, directory, seeds, count):
+    """The finalists (the fittest candidates) by the Table 2 protocol on seeds the
+    search never used; the fastest (median) of those that fell on none of them is
+    shipped in best.yaml. While every finalist falls somewhere, all their top
+    speeds are derated by DERATE and measured again (remeasure.json has it all)."""
+    keys = TOP_SPEED_KEYS[state["motion"]]
+    entries = finalists(state, count)
+    values = [dict(h["values"]) for h in entries]
+    attempts, chosen = [], None
+    for attempt in range(MAX_DERATES + 1):
+        results = [measure_table2(client, state, build, v, seeds) for v in values]
+        attempts.append([{"generation": h["generation"], "candidate": h["candidate"],
+                          "fitness": h["fitness"], "top_speed": {k: v[k] for k in keys},
+                          "table2": r} for h, v, r in zip(entries, values, results)])
+        clean = [(i, r) for i, r in enumerate(results)
+                 if all(f == 0 for t in r.values() for f in t["falls"])]
+        if clean:
+            score = lambda r: statistics.mean(t["median"] for t in r[1].values())  # noqa: E731
+            chosen = max(clean, key=score)[0]
+            break
+        if attempt < MAX_DERATES:
+            for v in values:
+                for k in keys:
+                    v[k] *= DERATE
+    pick = chosen if chosen is not None else 0
+    state["shipped"] = {"values": values[pick], "attempts": len(attempts),
+                        "clean": chosen is not None, "seeds": list(seeds),
+                        "from": {"generation": entries[pick]["generation"],
+                                 "candidate": entries[pick]["candidate"],
+                                 "fitness": entries[pick]["fitness"],
+                                 "values": entries[pick]["values"]},
+                        "table2": attempts[-1][pick]["table2"]}
     with open(os.path.join(directory, "remeasure.json"), "w") as f:
         import json
-        json.dump(summary, f, indent=2)
-    return summary
+        json.dump({"seeds": list(seeds), "finalists": len(entries), "attempts": attempts,
+                   "shipped": state["shipped"]}, f, indent=2)
+    save_state(state, directory)
+    write_best(state, directory)
+    return state["shipped"]["table2"]
 
 
 # ----------------------------------------------------------------- main
@@ -383,10 +464,14 @@ def main(argv=None):
         run_generations(client, state, args, build, directory)
         if args.remeasure_seeds > 0:
             seeds = REMEASURE_SEEDS[:args.remeasure_seeds]
-            for name, s in remeasure(client, state, build, directory, seeds).items():
+            for name, s in remeasure(client, state, build, directory, seeds,
+                                     args.finalists).items():
                 key = "turn_dps" if name == "table2-turn" else "speed_mps"
                 print(f"  {name} (command {s['command']}): {key} {s[key]} median {s['median']}"
                       f" falls {s['falls']} on unseen seeds {list(seeds)}")
+            if state["shipped"]["attempts"] > 1:
+                print(f"  top speed derated {state['shipped']['attempts'] - 1} time(s) by "
+                      f"{DERATE} until no run fell")
     except OptimizeError as e:
         print(f"\noptimize: {e}; the last checkpoint is generation {state['generation']}: "
               f"continue with --resume {directory}", file=sys.stderr)

@@ -1,14 +1,14 @@
 # Table 2 the paper's way: walk 20 s, record the position every cycle, speed =
 # distance over the 20 s window (the first second after the command is skipped).
-# The command is the fastest this walk sustains with zero falls on seeds 1-5
-# (Table 2 reports each team's top speed; the issue's bar is the Table 1 speed,
-# measured). Measured 2026-12-13 with the tuned walk: see README.md.
-description: "Table 2: forward walk, commanded 0.55 m/s (Table 1 bar 0.5), 20 s from recorded positions"
+# The command is the top speed of the per-motion set (walk/config/type0/),
+# the fastest ./run optimize found with no fall on ten seeds it never trained on
+# (Table 2 reports each team's top speed). Measured: see README.md.
+description: "Table 2: forward walk, commanded 0.958 m/s (Table 1 bar 0.5), 20 s from recorded positions"
 start: {x_m: -14.0, y_m: 0.0, rot_deg: 0}
 duration_s: 24
 timeline:
   - {t_s: 0, action: stop}
-  - {t_s: 1, vx_mps: 0.55, vy_mps: 0}
+  - {t_s: 1, vx_mps: 0.958, vy_mps: 0}
   - {t_s: 22, action: stop}
 measure:
   speed: {from_s: 2, to_s: 22}

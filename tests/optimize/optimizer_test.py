@@ -71,6 +71,28 @@ class Objectives(unittest.TestCase):
         walking = objectives.score_run("turn", rows, [("turn", 1.0, 5.0, (0, 0, 2.0))])
         self.assertAlmostEqual(walking["score"], 1.5, places=3)
 
+    def test_omni_switches_through_every_direction_without_a_stop(self):
+        defaults = {"planner.max_vx_mps": 0.8, "planner.max_vx_back_mps": 0.6,
+                    "planner.max_vy_mps": 0.5, "planner.max_omega_radps": 4.0}
+        cmds = objectives.commands("omni", {}, defaults)
+        self.assertEqual(list(cmds), ["forward", "side", "backward", "side-right", "turn",
+                                      "diagonal"])
+        self.assertEqual(cmds["turn"], (0.0, 0.0, 3.0))  # capped at 3 rad/s
+        text, windows = objectives.scenario_yaml("omni", cmds, segment_s=3.0)
+        self.assertEqual(text.count("action: stop"), 2)  # at the start and the end only
+        self.assertEqual([w[1:3] for w in windows][:2], [(2.0, 4.0), (5.0, 7.0)])
+        path = os.path.join(tempfile.mkdtemp(), "omni.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        check = subprocess.run([os.path.join(BUILD, "scenarios", "rc3d-scenario"), "check",
+                                path], capture_output=True, text=True)
+        self.assertEqual(check.returncode, 0, check.stderr)
+        # Every segment counts against the best Table 2 figure of its direction.
+        rows = [{"t_s": t / 10, "torso_x_m": 0.0, "torso_y_m": 0.0, "torso_z_m": 0.33,
+                 "yaw_rad": 0.0} for t in range(200)]
+        still = objectives.score_run("omni", rows, windows)
+        self.assertAlmostEqual(still["score"], 0.0, places=6)
+
     def test_scenario_commands_the_candidates_top_speed(self):
         cmds = objectives.commands("forward", {"planner.max_vx_mps": 0.9}, {})
         text, windows = objectives.scenario_yaml("forward", cmds, walk_s=6.0)
@@ -127,7 +149,8 @@ class Cluster(unittest.TestCase):
         common = ["forward", "--population", "4", "--seeds", "2", "--walk-seconds", "2",
                   "--workers", "2", "--remeasure-seeds", "0"]
         whole = os.path.join(tmp, "whole")
-        proc = optimize(*common, "--generations", "2", "--results", whole)
+        proc = optimize(*common, "--generations", "2", "--results", whole,
+                        "--remeasure-seeds", "1", "--finalists", "2")
         self.assertEqual(proc.returncode, 0)
         d = os.path.join(whole, "optimize", "forward")
         import pickle
@@ -149,6 +172,17 @@ class Cluster(unittest.TestCase):
         self.assertEqual(ep.returncode, 0, ep.stderr)
         top = max(float(r["fitness"]) for r in rows)
         self.assertIn(f"Fitness {top:.4f}", open(best).read())
+        # The winner re-measured by the Table 2 protocol on an unseen seed (101).
+        import json
+        with open(os.path.join(d, "remeasure.json")) as f:
+            remeasured = json.load(f)
+        self.assertEqual(remeasured["seeds"], [101])
+        self.assertEqual(len(remeasured["attempts"][0]), remeasured["finalists"])
+        first = remeasured["attempts"][0][0]["table2"]["table2-forward"]
+        self.assertEqual(len(first["falls"]), 1)
+        fits = [f["fitness"] for f in remeasured["attempts"][0]]
+        self.assertEqual(fits, sorted(fits, reverse=True))
+        self.assertIn("Re-measured by the Table 2 protocol", open(best).read())
 
         # One generation, then --resume to two: the same history, bit for bit.
         split = os.path.join(tmp, "split")

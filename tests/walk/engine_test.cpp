@@ -463,7 +463,9 @@ TEST(WalkEngine, RetuneWithTheSameParametersChangesNothing) {
   WalkEngine a = make_engine(), b = make_engine();
   for (int c = 0; c < 300; ++c) {
     const WalkCommand cmd = c < 20 ? WalkCommand{} : WalkCommand{0.3, 0.05, 0.2};
-    if (c % 7 == 0) ASSERT_TRUE(b.retune(b.params()).empty());
+    if (c % 7 == 0) {
+      ASSERT_TRUE(b.retune(b.params()).empty());
+    }
     const auto oa = a.update(cmd, MeasuredState{}, kDt);
     const auto ob = b.update(cmd, MeasuredState{}, kDt);
     for (int j = 0; j < oa.joint_count; ++j) ASSERT_EQ(oa.target_rad[j], ob.target_rad[j]) << c;

@@ -1,6 +1,7 @@
 # Walk parameters for simserver-lite and the real rcssserver3d (same ODE physics),
 # robot type 0. Only the keys that differ from walk-defaults.yaml (the paper's
-# Table 1). Re-tune with walk/tools/tune.py (see walk/README.md).
+# Table 1). The base of ./run optimize (optimize/README.md), and the single set
+# the agent falls back to when no per-motion set (walk/config/type<N>/) is built in.
 #
 # Why each value:
 # - swing.step_height_m 0.05: with the paper's 2 cm apex the swing foot scuffs

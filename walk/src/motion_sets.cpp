@@ -56,9 +56,10 @@ MotionSets::MotionSets(const std::array<WalkParams, kMotionCount>& sets,
 }
 
 void MotionSets::reset() {
-  weights_ = {1.0, 0.0, 0.0, 0.0};
+  weights_ = {};
+  weights_[static_cast<std::size_t>(Motion::kBase)] = 1.0;
   blended_weights_ = weights_;
-  blended_ = sets_[0];
+  blended_ = set(Motion::kBase);
 }
 
 std::array<double, kMotionCount> MotionSets::target_weights(const WalkCommand& c) const {
@@ -69,16 +70,24 @@ std::array<double, kMotionCount> MotionSets::target_weights(const WalkCommand& c
   w[1] = share(std::max(-c.vx_mps, 0.0), set(Motion::kBackward).planner.max_vx_back_mps);
   w[2] = share(std::abs(c.vy_mps), set(Motion::kSide).planner.max_vy_mps);
   w[3] = share(std::abs(c.omega_radps), set(Motion::kTurn).planner.max_omega_radps);
-  double total = 0.0;
-  for (double& x : w) total += (x = x * x);
-  if (total > 0.0)
-    for (double& x : w) x /= total;
+  double total = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    largest = std::max(largest, w[i]);
+    total += (w[i] = w[i] * w[i]);
+  }
+  if (!(total > 0.0)) return {};
+  const double span = std::max(params_.sprint_full_share - params_.sprint_from_share, 1e-9);
+  const double sprint = std::clamp((largest - params_.sprint_from_share) / span, 0.0, 1.0);
+  for (std::size_t i = 0; i < 4; ++i) w[i] *= sprint / total;
+  w[static_cast<std::size_t>(Motion::kBase)] = 1.0 - sprint;
   return w;
 }
 
 MotionSets::Output MotionSets::update(const Input& in, double dt_s) {
   const std::array<double, kMotionCount> target = target_weights(in.command);
-  const bool any = target[0] + target[1] + target[2] + target[3] > 0.0;
+  double target_sum = 0.0;
+  for (const double t : target) target_sum += t;
+  const bool any = target_sum > 0.0;
   if (any && std::isfinite(dt_s) && dt_s > 0.0) {
     const double step = in.standing ? 1.0 : params_.blend_rate_per_s * dt_s;
     double total = 0.0;

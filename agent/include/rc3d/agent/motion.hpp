@@ -73,17 +73,18 @@ struct BuiltinWalkSet {
 /// Every walk/config/type<N>/<motion>.yaml there was when the agent was built.
 std::span<const BuiltinWalkSet> builtin_walk_sets();
 
-/// The motions of a per-motion set, in rc3d::walk::Motion order; a folder given to
-/// make_motion() holds one <motion>.yaml for each.
+/// The sprint sets, in rc3d::walk::Motion order; a folder given to make_motion()
+/// holds one <motion>.yaml for each (and base.yaml, optionally).
 inline constexpr std::array<std::string_view, 4> kWalkSetMotions = {"forward", "backward", "side",
                                                                     "turn"};
 
 /// The paper's walk engine. `walk_params`:
 ///  - empty or kTunedWalkParams: the per-motion sets built in for `type` (type 0's
-///    when the type has none of its own), blended by the walk vector; the tuned
-///    single set if none was built in;
+///    for a motion the type has none of its own), blended by the walk vector with
+///    the tuned set for the slow speeds; the tuned set alone if none was built in;
 ///  - kPaperWalkParams: Table 1;
-///  - a folder: its forward.yaml, backward.yaml, side.yaml and turn.yaml, blended;
+///  - a folder: its forward.yaml, backward.yaml, side.yaml and turn.yaml, blended,
+///    and base.yaml for the slow speeds (the tuned set when it has none);
 ///  - else one walk parameter file (walk/params, YAML) over the Table 1 defaults.
 /// Every robot_type is overridden by `type`. On a bad file or invalid parameters
 /// returns nullptr and sets `error` (file, key, reason).

@@ -13,7 +13,7 @@ namespace rc3d::agent {
 
 class WalkMotion final : public Motion {
  public:
-  /// `sets`: per-motion sets to blend (the engine starts with the forward one);
+  /// `sets`: per-motion sets to blend (the engine starts with the base one);
   /// nullopt = the engine's own parameters throughout.
   WalkMotion(walk::WalkEngine engine, nao::RobotType type,
              std::optional<walk::MotionSets> sets = std::nullopt);
