@@ -30,8 +30,12 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   MotionOutput out;
   if (in.world == nullptr) return out;
   if (sets_) {
-    const walk::WalkCommand c{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
-    const walk::MotionSets::Output blend = sets_->update({c, standing_}, dt_s);
+    // The walk vector asked for picks the sets, except for a stop while walking:
+    // then the one the planner still walks (rate-limited, slowing down), so that
+    // a stop from a sprint hands over to the base set, which stops well.
+    const walk::WalkCommand asked{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
+    const walk::WalkCommand basis = asked.is_zero() && !standing_ ? walking_vector_ : asked;
+    const walk::MotionSets::Output blend = sets_->update({basis, standing_}, dt_s);
     // Every set is valid; a blend of them is too (the checks are convex), so a
     // refused blend only keeps the previous one.
     if (blend.changed) (void)engine_.retune(*blend.params);
@@ -55,6 +59,7 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   const walk::WalkCommand command{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
   const walk::WalkEngine::Output r = engine_.update(command, m, dt_s);
   standing_ = r.phase == walk::WalkPhase::kStanding || r.phase == walk::WalkPhase::kInitialising;
+  walking_vector_ = r.debug.walk_vector;
   for (int j = 0; j < joint_count_; ++j) {
     const auto i = static_cast<std::size_t>(j);
     out.velocity_radps[i] = r.velocity_radps[i];

@@ -20,14 +20,14 @@ PoseSolver::PoseSolver(const PoseParams& params, const nao::RobotModel& model)
     : params_(params),
       model_(model),
       legs_(nao::make_leg_geometry(model)),
-      torso_height_m_(model.standing_torso_height_m - params.torso_drop_m) {
+      torso_height_m_(model.standing_torso_height_m - params.torso_drop_m),
+      torso_pitch_rad_(params.torso_pitch_rad) {
   set_fixed_joints();
   reset();
 }
 
 void PoseSolver::retune(const PoseParams& params) {
-  params_ = params;
-  torso_height_m_ = model_.standing_torso_height_m - params.torso_drop_m;
+  params_ = params;  // torso height and lean follow in update()
   set_fixed_joints();
 }
 
@@ -58,6 +58,8 @@ void PoseSolver::reset() {
     standing.T_ground_sole[static_cast<std::size_t>(nao::side_index(side))] = T;
   }
   com_offset_m_ = Eigen::Vector3d::Zero();
+  torso_height_m_ = model_.standing_torso_height_m - params_.torso_drop_m;
+  torso_pitch_rad_ = params_.torso_pitch_rad;
   solve(standing, 10);
 }
 
@@ -71,6 +73,12 @@ PoseSolver::Output PoseSolver::update(const Input& in, double dt_s) {
     out.ok = false;
     return out;
   }
+  const auto approach = [dt_s](double from, double to, double rate) {
+    return from + std::clamp(to - from, -rate * dt_s, rate * dt_s);
+  };
+  torso_height_m_ = approach(torso_height_m_, model_.standing_torso_height_m - params_.torso_drop_m,
+                             kPostureRate_mps);
+  torso_pitch_rad_ = approach(torso_pitch_rad_, params_.torso_pitch_rad, kLeanRate_radps);
   return solve(in, params_.com_iterations);
 }
 
@@ -81,7 +89,7 @@ PoseSolver::Output PoseSolver::solve(const Input& in, int iterations) {
       Eigen::AngleAxisd(in.torso_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d R_ground_body =
       R_yaw *
-      Eigen::AngleAxisd(params_.torso_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      Eigen::AngleAxisd(torso_pitch_rad_, Eigen::Vector3d::UnitY()).toRotationMatrix();
   // Active balance, paper §2.3 eq. (11): the feet rotate about the CoM frame C.
   const Eigen::Matrix3d R_corr_t =
       tilt_rotation(in.balance_roll_rad, in.balance_pitch_rad).transpose();

@@ -314,7 +314,7 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
 
   // 5. Active balance on the measured trunk tilt.
   const ActiveBalance::Output bal = balance_.update(
-      {m.trunk_roll_rad, m.trunk_pitch_rad, m.trunk_valid, 0.0, params_.pose.torso_pitch_rad},
+      {m.trunk_roll_rad, m.trunk_pitch_rad, m.trunk_valid, 0.0, pose_.torso_pitch_rad()},
       dt_s);
 
   // 6. Whole-body pose and leg IK.

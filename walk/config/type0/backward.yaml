@@ -1,6 +1,7 @@
 # Walk parameters optimized for 'backward' (robot type 0) by
-# ./run optimize backward: CMA-ES, 97 generations x 14 candidates x 3 seeds = 4074 episodes, 17.2 min wall on 3 Dask worker process(es) over the run.
-# Base: walk/config/simserver-lite.yaml. Fitness 0.8717 (objectives.py; generation 87, candidate 12).
+# ./run optimize backward: CMA-ES, 30 generations x 12 candidates x 4 seeds = 1440 episodes, 9.5 min wall on 2 Dask worker process(es) over the run.
+# Base: the winner of a first run (8 s episodes, 3 seeds, 97 generations), whose
+# Table 2 runs fell in about one in ten; this second run used 16 s episodes and 4 seeds. Fitness 0.8176 (objectives.py; generation 29, candidate 11).
 # Searched keys and their ranges:
 #   planner.step_period_s: [0.12, 0.3]
 #   planner.double_support_ratio: [0, 0.4]
@@ -17,30 +18,29 @@
 #   planner.max_vx_back_mps: [0.4, 1.1]
 #   planner.min_step_x_m: [-0.3, -0.06]
 #   planner.max_accel_x_mps2: [0.5, 4]
-# Re-measured by the Table 2 protocol on unseen seeds [101, 102, 103, 104, 105, 106, 107, 108, 109, 110]: table2-backward median 0.82055 falls 0
-# Shipped: generation 63 candidate 0 (fitness 0.8457), the fastest finalist with no fall there.
-# Top speed derated until no run fell: planner.max_vx_back_mps 0.7645 -> 0.7089
+# Re-measured by the Table 2 protocol on unseen seeds [101, 102, 103, 104, 105, 106, 107, 108, 109, 110]: table2-backward median 0.8255 falls 0
+# Shipped: generation 29 candidate 11 (fitness 0.8176), the fastest finalist with no fall there.
 engine:
   heading_gain_per_s: 2
   kinematic_odometry: true
 planner:
-  step_period_s: 0.160921
-  double_support_ratio: 0.002949
-  stance_width_extra_m: -0.003956
-  max_vx_back_mps: 0.708871
-  min_step_x_m: -0.123825
-  max_accel_x_mps2: 1.454893
+  step_period_s: 0.160905
+  double_support_ratio: 0.029732
+  stance_width_extra_m: -0.006569
+  max_vx_back_mps: 0.688338
+  min_step_x_m: -0.131031
+  max_accel_x_mps2: 0.990986
 preview:
-  com_height_m: 0.239178
+  com_height_m: 0.24623
 balance:
-  kp_pitch: 0.148245
-  kp_roll: 0.074101
+  kp_pitch: 0.237937
+  kp_roll: 0.153037
 swing:
-  step_height_m: 0.075871
-  inner_control_ratio: 0.466512
+  step_height_m: 0.069272
+  inner_control_ratio: 0.477189
 pose:
-  torso_drop_m: 0.046555
-  torso_pitch_rad: 0.010449
+  torso_drop_m: 0.043917
+  torso_pitch_rad: -0.03345
 zmp:
-  offset_x_m: 0.012844
-  offset_inward_m: -0.00331
+  offset_x_m: 0.014814
+  offset_inward_m: 0.007193

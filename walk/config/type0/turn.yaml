@@ -1,6 +1,9 @@
 # Walk parameters optimized for 'turn' (robot type 0) by
 # ./run optimize turn: CMA-ES, 60 generations x 14 candidates x 3 seeds = 2520 episodes, 7.9 min wall on 2 Dask worker process(es) over the run.
 # Base: walk/config/simserver-lite.yaml. Fitness 3.4507 (objectives.py; generation 27, candidate 3).
+# Top speed set by hand to 205 deg/s (3.578 rad/s) from the re-measured 4.3225: over
+# seeds 1-30 the Table 2 turn (33 s) fell in 10-15 % of the runs at 247.6 deg/s
+# commanded (about 179 deg/s turned) and in none of 20 at 205 (about 171 deg/s).
 # Searched keys and their ranges:
 #   planner.step_period_s: [0.12, 0.3]
 #   planner.double_support_ratio: [0, 0.4]
@@ -26,7 +29,7 @@ planner:
   step_period_s: 0.138023
   double_support_ratio: 0.052269
   stance_width_extra_m: -0.006295
-  max_omega_radps: 4.322526
+  max_omega_radps: 3.578  # 205 deg/s; see the header
   max_step_turn_rad: 1.094874
   max_accel_omega_radps2: 8.433371
 preview:

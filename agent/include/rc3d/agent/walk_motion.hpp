@@ -27,6 +27,7 @@ class WalkMotion final : public Motion {
   int joint_count_;
   std::optional<walk::MotionSets> sets_;
   bool standing_ = true;  ///< the engine stood at the last update
+  walk::WalkCommand walking_vector_;  ///< the planner's walk vector at the last update
 };
 
 }  // namespace rc3d::agent

@@ -34,7 +34,7 @@ struct MotionSetsParams {
   double retune_step = 0.05;
   /// The sprint sets take over from the base set between these shares of the
   /// top speed (the largest share over the four directions), linearly.
-  double sprint_from_share = 0.6;
+  double sprint_from_share = 0.75;
   double sprint_full_share = 0.95;
 };
 

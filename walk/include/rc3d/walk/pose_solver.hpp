@@ -71,11 +71,18 @@ class PoseSolver {
   /// Warm start from the standing pose.
   void reset();
   /// New posture (crouch, lean, arms) while walking; the warm start carries over.
-  /// The torso height follows torso_drop_m at once: change it in small steps.
+  /// The torso height and lean move to the new values at kPostureRate_mps and
+  /// kLeanRate_radps (a jump of 1 cm in the crouch just before a step made the
+  /// robot pitch over three steps later); the arms and head at once.
   void retune(const PoseParams& params);
+  static constexpr double kPostureRate_mps = 0.05;
+  static constexpr double kLeanRate_radps = 0.25;
 
-  /// Torso centre height above the ground while walking, m.
+  /// Torso centre height above the ground while walking, m (during a retune, on
+  /// its way to the new one).
   double torso_height_m() const { return torso_height_m_; }
+  /// Torso lean forward in use, rad (during a retune, on its way to the new one).
+  double torso_pitch_rad() const { return torso_pitch_rad_; }
   const nao::LegGeometry& leg_geometry() const { return legs_; }
 
  private:
@@ -86,6 +93,7 @@ class PoseSolver {
   nao::RobotModel model_;
   nao::LegGeometry legs_;
   double torso_height_m_;
+  double torso_pitch_rad_;
   nao::JointAngles fixed_q_{};  ///< arms, head, toes
   /// CoM minus torso centre, G axes, from the last solution (warm start).
   Eigen::Vector3d com_offset_m_ = Eigen::Vector3d::Zero();
