@@ -11,7 +11,7 @@ configure_file(src/tuned_walk_params.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/tuned_wa
 # are compiled in as well.
 set(RC3D_WALK_SET_ENTRIES "")
 foreach(type 0 1 2 3 4)
-  foreach(motion forward backward side turn)
+  foreach(motion forward backward side turn base)
     set(file ${PROJECT_SOURCE_DIR}/walk/config/type${type}/${motion}.yaml)
     if(EXISTS ${file})
       file(READ ${file} text)

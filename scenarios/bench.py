@@ -39,7 +39,46 @@ def parse_seeds(text):
     return seeds
 
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# Which per-motion set and key hold a Table 2 walk's top speed.
+TOP_SPEED = {"table2-forward": ("forward", "max_vx_mps", "vx_mps", 1.0),
+             "table2-backward": ("backward", "max_vx_back_mps", "vx_mps", -1.0),
+             "table2-side": ("side", "max_vy_mps", "vy_mps", 1.0),
+             "table2-turn": ("turn", "max_omega_radps", "omega_dps", 1.0)}
+
+
+def top_speed_scenario(name, robot_type, out_dir):
+    """The Table 2 scenario commanding robot_type's own top speed (the walk-vector
+    clamp of its per-motion set, type 0's when it has none); the bundled files
+    command type 0's. Returns the bundled name when nothing changes."""
+    if name not in TOP_SPEED or robot_type in (None, 0):
+        return name
+    import math
+    import yaml
+    motion, key, axis, sign = TOP_SPEED[name]
+    for t in (robot_type, 0):
+        path = os.path.join(ROOT, "walk", "config", f"type{t}", f"{motion}.yaml")
+        if os.path.exists(path):
+            break
+    else:
+        return name
+    with open(path) as f:
+        top = float(yaml.safe_load(f)["planner"][key])
+    with open(os.path.join(ROOT, "scenarios", "files", f"{name}.yaml")) as f:
+        scn = yaml.safe_load(f)
+    value = math.floor((math.degrees(top) if axis == "omega_dps" else top) * 1000) / 1000
+    scn["timeline"][1][axis] = sign * value
+    scn["description"] += f" (robot type {robot_type}: its top speed {value:g})"
+    os.makedirs(out_dir, exist_ok=True)
+    out = os.path.join(out_dir, f"{name}.yaml")
+    with open(out, "w") as f:
+        yaml.safe_dump(scn, f, sort_keys=False)
+    return out
+
+
 def run_one(args, name, seed, results):
+    name = top_speed_scenario(name, args.robot_type, os.path.join(args.results, "bench",
+                                                                   "scenarios"))
     if args.in_process:
         return rc3d_runner.run_episode(name, args.build, results, seed=seed,
                                        walk_params=args.walk_params, plots=seed == args.seeds[0],
@@ -63,7 +102,8 @@ def main():
     ap.add_argument("--seeds", default="1-5", help="simserver-lite seeds, e.g. 1-5 or 1,4 "
                     "(default 1-5; each motion runs once per seed, the table shows the median)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None,
-                    help="robot type 0-4 (default: the scenarios' type 0, Table 2's robot)")
+                    help="robot type 0-4 (default: the scenarios' type 0, Table 2's robot); "
+                    "types 1-4 walk each direction at their own sets' top speed")
     ap.add_argument("--in-process", action="store_true",
                     help="rc3d-episode instead of agent + simserver-lite over TCP (same "
                     "trajectories for the same kick-off cycle, faster)")

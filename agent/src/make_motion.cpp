@@ -31,11 +31,17 @@ bool load_sets(const std::string& dir, nao::RobotType type,
   for (std::size_t i = 0; i < walk::kMotionCount; ++i) {
     walk::LoadedParams loaded;
     if (i == static_cast<std::size_t>(walk::Motion::kBase)) {
-      // The slow speeds: DIR/base.yaml when the folder has one, else the tuned set.
+      // The slow speeds: DIR/base.yaml when the folder has one, the type's built-in
+      // base.yaml, else the tuned set (tuned for type 0).
       const std::string path = (std::filesystem::path(dir) / "base.yaml");
-      loaded = !dir.empty() && std::filesystem::exists(path)
-                   ? walk::load_walk_params(path)
-                   : walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
+      const BuiltinWalkSet* own = dir.empty() ? find(wanted, "base") : nullptr;
+      if (!dir.empty() && std::filesystem::exists(path)) {
+        loaded = walk::load_walk_params(path);
+      } else if (own) {
+        loaded = walk::parse_walk_params(own->yaml, own->file);
+      } else {
+        loaded = walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
+      }
     } else if (const std::string_view motion = kWalkSetMotions[i]; dir.empty()) {
       const BuiltinWalkSet* found = find(wanted, motion);
       if (!found) found = find(0, motion);

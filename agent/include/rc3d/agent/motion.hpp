@@ -66,7 +66,7 @@ std::string_view tuned_walk_params_yaml();
 /// One per-motion parameter set compiled into the agent.
 struct BuiltinWalkSet {
   int robot_type;            ///< 0-4
-  std::string_view motion;   ///< forward, backward, side or turn
+  std::string_view motion;   ///< forward, backward, side, turn or base
   std::string_view file;     ///< walk/config/type<N>/<motion>.yaml
   std::string_view yaml;     ///< its text when the agent was built
 };
@@ -81,7 +81,8 @@ inline constexpr std::array<std::string_view, 4> kWalkSetMotions = {"forward", "
 /// The paper's walk engine. `walk_params`:
 ///  - empty or kTunedWalkParams: the per-motion sets built in for `type` (type 0's
 ///    for a motion the type has none of its own), blended by the walk vector with
-///    the tuned set for the slow speeds; the tuned set alone if none was built in;
+///    the type's base.yaml (else the tuned set) for the slow speeds; the tuned set
+///    alone if none was built in;
 ///  - kPaperWalkParams: Table 1;
 ///  - a folder: its forward.yaml, backward.yaml, side.yaml and turn.yaml, blended,
 ///    and base.yaml for the slow speeds (the tuned set when it has none);
