@@ -60,6 +60,8 @@ def parse_args(argv):
                     help="LocalCluster workers (default: one per core)")
     ap.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler "
                     "(its workers need this repository built at the same path)")
+    ap.add_argument("--scheduler-timeout", type=float, default=30.0, metavar="S",
+                    help="how long to try to reach --scheduler (default 30 s)")
     ap.add_argument("--resume", metavar="DIR", help="continue the run whose checkpoint is in DIR")
     ap.add_argument("--params", help="base walk parameter file (default: the tuned set of "
                     "this robot type)")
@@ -289,7 +291,7 @@ def _extend_path(paths):
 def connect(args):
     from distributed import Client, LocalCluster
     if args.scheduler:
-        client = Client(args.scheduler, timeout="30s")
+        client = Client(args.scheduler, timeout=f"{args.scheduler_timeout}s")
     else:
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
                                dashboard_address=":0")
@@ -450,6 +452,11 @@ def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         state = load_state(args.resume) if args.resume else new_state(args)
+        if args.resume and (state["motion"], state["robot_type"]) != (args.motion,
+                                                                        args.robot_type):
+            raise OptimizeError(f"--resume {args.resume} holds a '{state['motion']}' run for "
+                                f"robot type {state['robot_type']}, not '{args.motion}' type "
+                                f"{args.robot_type}")
     except (OptimizeError, space.SpaceError) as e:
         print(f"optimize: {e}", file=sys.stderr)
         return 2
@@ -459,7 +466,11 @@ def main(argv=None):
     if not os.path.exists(os.path.join(build, "optimize", "rc3d-episode")):
         print(f"optimize: {build}/optimize/rc3d-episode not found: build first", file=sys.stderr)
         return 2
-    client = connect(args)
+    try:
+        client = connect(args)
+    except (OSError, TimeoutError) as e:
+        print(f"optimize: cannot reach the Dask scheduler {args.scheduler}: {e}", file=sys.stderr)
+        return 2
     try:
         run_generations(client, state, args, build, directory)
         if args.remeasure_seeds > 0:

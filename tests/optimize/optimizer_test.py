@@ -189,6 +189,9 @@ class Cluster(unittest.TestCase):
         self.assertEqual(optimize(*common, "--generations", "1", "--results", split).returncode, 0)
         sd = os.path.join(split, "optimize", "forward")
         self.assertEqual(len(history(sd)), 4)
+        wrong = optimize("side", "--generations", "2", "--resume", sd)
+        self.assertEqual(wrong.returncode, 2)
+        self.assertIn("holds a 'forward' run", wrong.stderr)
         self.assertEqual(optimize(*common, "--generations", "2", "--resume", sd).returncode, 0)
         resumed = history(sd)
         key = lambda r: {k: v for k, v in r.items() if k != "wall_s"}  # noqa: E731
@@ -203,6 +206,10 @@ class Cluster(unittest.TestCase):
         self.assertIn("invalid choice", proc.stderr)
         proc = optimize("forward", "--population", "1")
         self.assertEqual(proc.returncode, 2)
+        proc = optimize("forward", "--scheduler", "tcp://127.0.0.1:1", "--generations", "1",
+                        "--scheduler-timeout", "2")
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("cannot reach the Dask scheduler", proc.stderr)
 
 
 if __name__ == "__main__":
