@@ -27,6 +27,7 @@ function(rc3d_add_gtest name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
 endfunction()
 
-# Captured rcssserver3d messages live beside the project in ../shared/data.
-set(RC3D_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/rcssserver3d"
+# Messages captured from the real rcssserver3d, kept in the repository
+# (tests/data/rcssserver3d/README.md says how they were recorded).
+set(RC3D_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data/rcssserver3d"
     CACHE PATH "Folder of messages captured from the real rcssserver3d")

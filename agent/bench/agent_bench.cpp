@@ -1,5 +1,5 @@
 // rc3d-agent-bench: the agent's per-cycle work without sockets, on a percept
-// captured from the real rcssserver3d (shared/data/rcssserver3d/standing.txt):
+// captured from the real rcssserver3d (tests/data/rcssserver3d/standing.txt):
 // parse, world model, motion (walk engine when built), command writing.
 #include <benchmark/benchmark.h>
 

@@ -24,7 +24,7 @@ constexpr std::string_view kUsage =
     "usage: rc3d-parse [--json] [--effectors] FILE...\n"
     "\n"
     "Parses logs of SimSpark messages, one message per line without the 4-byte\n"
-    "length prefix (as in shared/data/rcssserver3d/*.txt). Empty lines are skipped.\n"
+    "length prefix (as in tests/data/rcssserver3d/*.txt). Empty lines are skipped.\n"
     "Prints a summary (messages, perceptors by kind, joints seen, vision frames) and\n"
     "every error as FILE:LINE: byte OFFSET: REASON on stderr.\n"
     "\n"

@@ -90,7 +90,7 @@ TEST(WorldModel, TiltFromTheImuAndAFallOnTheGround) {
 }
 
 TEST(WorldModel, CapturedRealServerMessages) {
-  // Real percepts of a robot standing after the drop (shared/data): upright,
+  // Real percepts of a robot standing after the drop (tests/data/rcssserver3d): upright,
   // both feet loaded.
   const std::filesystem::path dir = RC3D_SHARED_DATA_DIR;
   ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;

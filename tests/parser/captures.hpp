@@ -1,5 +1,5 @@
 #pragma once
-// Access to the messages captured from the real rcssserver3d (shared/data/rcssserver3d).
+// Access to the messages captured from the real rcssserver3d (tests/data/rcssserver3d).
 
 #include <gtest/gtest.h>
 

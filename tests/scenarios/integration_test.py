@@ -108,7 +108,7 @@ def scene_graph_capture(build):
     import math
     import rc3d_scene
     capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
-        SOURCE, "..", "shared", "data", "rcssserver3d")), "monitor.txt")
+        SOURCE, "tests", "data", "rcssserver3d")), "monitor.txt")
     check(os.path.exists(capture), f"capture {capture} exists")
     t = rc3d_scene.SceneTracker("left", 1)
     poses = []
@@ -201,7 +201,7 @@ def malformed_message(build):
     reports it, counts it, keeps its last good state and finishes the scenario."""
     import threading
     capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
-        SOURCE, "..", "shared", "data", "rcssserver3d")), "standing.txt")
+        SOURCE, "tests", "data", "rcssserver3d")), "standing.txt")
     check(os.path.exists(capture), f"capture {capture} exists")
     lines = [l.rstrip("\n") for l in open(capture) if l.startswith("(")]
     lsock = socket.socket()

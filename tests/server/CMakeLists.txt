@@ -16,7 +16,7 @@ rc3d_add_gtest(sim_server_executable_test
 target_compile_definitions(sim_server_executable_test PRIVATE
   SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>")
 add_dependencies(sim_server_executable_test simserver-lite)
-# End to end: the executable against the real server's captures (shared/data).
+# End to end: the executable against the real server's captures (tests/data/rcssserver3d).
 rc3d_add_gtest(sim_server_capture_test
   SOURCES capture_replay_test.cpp
   LIBS rc3d_sim_server

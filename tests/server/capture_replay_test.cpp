@@ -1,6 +1,6 @@
 // End to end through the simserver-lite EXECUTABLE: start it with --sync --noise off
 // --decimals 3 on ephemeral ports, connect a client that sends exactly what the real
-// agent sent (shared/data/rcssserver3d/X.sent.txt: `scene` first, then line k after
+// agent sent (tests/data/rcssserver3d/X.sent.txt: `scene` first, then line k after
 // message k), parse every message with rc3d::parser and compare it with the real
 // server's capture X.txt message by message: time steps, GS, GYR, ACC, every HJ,
 // FRP presence and values, See presence (See contents excluded: vision noise).

@@ -7,7 +7,7 @@
 
 namespace rc3d::sim::server::test {
 
-/// Line `line_number` (1-based) of a capture in shared/data/rcssserver3d; empty if absent.
+/// Line `line_number` (1-based) of a capture in tests/data/rcssserver3d; empty if absent.
 inline std::string capture_line(const std::string& file, int line_number) {
   std::ifstream in(std::string(RC3D_SHARED_DATA_DIR) + "/" + file);
   std::string line;

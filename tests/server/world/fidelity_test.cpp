@@ -1,5 +1,5 @@
 // Fidelity of rc3d::sim::World against the real rcssserver3d: the captures in
-// shared/data/rcssserver3d/ are replayed with the same commands and timing and the
+// tests/data/rcssserver3d/ are replayed with the same commands and timing and the
 // percepts are compared message by message (issue 4, "Fidelity"). The measured
 // differences are printed; FIDELITY.md tables them.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Replays a capture of the real rcssserver3d (shared/data/rcssserver3d/X.txt with
+// Replays a capture of the real rcssserver3d (tests/data/rcssserver3d/X.txt with
 // the agent's commands X.sent.txt) into an rc3d::sim::World with the real
 // server's timing, and keeps both percept streams side by side.
 //

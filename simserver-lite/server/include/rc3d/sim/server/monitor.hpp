@@ -45,7 +45,7 @@ struct MonitorGameSent {
 };
 
 /// The first list of a full state: the rule constants in the real server's order
-/// and spelling (compare line 1 of shared/data/rcssserver3d/monitor.txt), play_modes,
+/// and spelling (compare line 1 of tests/data/rcssserver3d/monitor.txt), play_modes,
 /// time, teams, half, scores, play_mode. Updates `sent`.
 std::string monitor_game_full(const MonitorGameInfo& info, MonitorGameSent& sent);
 /// The first list of an update: (time t), then what changed since `sent`.

@@ -24,7 +24,7 @@ struct ServerOptions {
   std::string log_path;              ///< ground truth per cycle as CSV; empty = none
   bool ground_truth_in_see = false;  ///< (mypos)(myorien)(ballpos) in See (protocol §5.8)
   /// Decimals of every number in the agent percepts: 2 as the release rcssserver3d,
-  /// 3 as the build that made shared/data/rcssserver3d's captures.
+  /// 3 as the build that made tests/data/rcssserver3d's captures.
   int percept_decimals = 2;
   /// Sync mode only: disconnect an agent that has not sent (syn) for this many wall
   /// seconds; 0 = wait forever (the real server's behaviour), logging once a second.
