@@ -4,6 +4,7 @@
 import argparse
 import json
 import os
+import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner"))
@@ -89,12 +90,6 @@ def run_one(args, name, seed, results):
                                     plots=seed == args.seeds[0], robot_type=args.robot_type)
 
 
-def median(values):
-    values = sorted(values)
-    n = len(values)
-    return None if n == 0 else (values[n // 2] if n % 2 else (values[n // 2 - 1] + values[n // 2]) / 2)
-
-
 def main():
     ap = argparse.ArgumentParser(prog="./run bench", description=__doc__)
     ap.add_argument("--build", default="build/release")
@@ -142,7 +137,7 @@ def main():
         r = runs[0]
         reports[name] = r
         per_seed = [x.get(metric) for x in runs]
-        ours = median(per_seed) if None not in per_seed else None
+        ours = statistics.median(per_seed) if None not in per_seed else None
         falls = sum(x.get("falls") or 0 for x in runs)
         motion_note = ""
         if any(x.get("turn_incomplete") for x in runs):

@@ -1,5 +1,6 @@
 // Picks the walk parameters and builds the walk engine of walk/.
 #include <filesystem>
+#include <optional>
 #include <variant>
 
 #include "rc3d/agent/motion.hpp"
@@ -15,54 +16,55 @@ std::string describe(const walk::ParamErrors& errors) {
   return text;
 }
 
-/// The per-motion sets of `type`: from the folder `dir`, or built in (empty dir;
-/// a motion the type has no set for takes type 0's). False with `error` set when
-/// a file is missing or bad; false with `error` empty when nothing is built in.
+const BuiltinWalkSet* find_builtin(int type, std::string_view motion) {
+  for (const auto& s : builtin_walk_sets())
+    if (s.robot_type == type && s.motion == motion) return &s;
+  return nullptr;
+}
+
+/// One set, unchecked: DIR/<motion>.yaml from a folder, else built in for `type`
+/// (type 0's for a sprint set the type has none of). The base set, when neither
+/// has one, is the tuned set (tuned for type 0). Empty with `error` set when a
+/// sprint set is missing.
+std::optional<walk::LoadedParams> load_set(std::string_view motion, const std::string& dir,
+                                           int type, std::string& error) {
+  const bool base = motion == "base";
+  if (!dir.empty()) {
+    const std::string path = std::filesystem::path(dir) / (std::string(motion) + ".yaml");
+    if (std::filesystem::exists(path)) return walk::load_walk_params(path);
+    if (!base) {
+      error = "walk parameter folder " + dir + ": " + std::string(motion) + ".yaml is missing";
+      return std::nullopt;
+    }
+  } else {
+    const BuiltinWalkSet* s = find_builtin(type, motion);
+    if (!s && !base) s = find_builtin(0, motion);
+    if (s) return walk::parse_walk_params(s->yaml, s->file);
+    if (!base) {
+      error = "no built-in walk set walk/config/type0/" + std::string(motion) + ".yaml";
+      return std::nullopt;
+    }
+  }
+  return walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
+}
+
+/// The per-motion sets of `type` (rc3d::walk::Motion order), from the folder `dir`
+/// or built in (empty dir). False with `error` set when a file is missing or bad;
+/// false with `error` empty when nothing is built in.
 bool load_sets(const std::string& dir, nao::RobotType type,
                std::array<walk::WalkParams, walk::kMotionCount>& sets, std::string& error) {
+  if (dir.empty() && builtin_walk_sets().empty()) return false;
   const int wanted = static_cast<int>(type);
-  const auto builtin = builtin_walk_sets();
-  const auto find = [&](int t, std::string_view motion) -> const BuiltinWalkSet* {
-    for (const auto& s : builtin)
-      if (s.robot_type == t && s.motion == motion) return &s;
-    return nullptr;
-  };
-  if (dir.empty() && builtin.empty()) return false;
   for (std::size_t i = 0; i < walk::kMotionCount; ++i) {
-    walk::LoadedParams loaded;
-    if (i == static_cast<std::size_t>(walk::Motion::kBase)) {
-      // The slow speeds: DIR/base.yaml when the folder has one, the type's built-in
-      // base.yaml, else the tuned set (tuned for type 0).
-      const std::string path = (std::filesystem::path(dir) / "base.yaml");
-      const BuiltinWalkSet* own = dir.empty() ? find(wanted, "base") : nullptr;
-      if (!dir.empty() && std::filesystem::exists(path)) {
-        loaded = walk::load_walk_params(path);
-      } else if (own) {
-        loaded = walk::parse_walk_params(own->yaml, own->file);
-      } else {
-        loaded = walk::parse_walk_params(tuned_walk_params_yaml(), kTunedWalkParamsFile);
-      }
-    } else if (const std::string_view motion = kWalkSetMotions[i]; dir.empty()) {
-      const BuiltinWalkSet* found = find(wanted, motion);
-      if (!found) found = find(0, motion);
-      if (!found) {
-        error = "no built-in walk set walk/config/type0/" + std::string(motion) + ".yaml";
-        return false;
-      }
-      loaded = walk::parse_walk_params(found->yaml, found->file);
-    } else {
-      const std::string path = (std::filesystem::path(dir) / (std::string(motion) + ".yaml"));
-      if (!std::filesystem::exists(path)) {
-        error = "walk parameter folder " + dir + ": " + std::string(motion) + ".yaml is missing";
-        return false;
-      }
-      loaded = walk::load_walk_params(path);
-    }
-    if (!loaded.ok()) {
-      error = describe(loaded.errors);
+    const std::string_view motion =
+        i == static_cast<std::size_t>(walk::Motion::kBase) ? "base" : kWalkSetMotions[i];
+    const std::optional<walk::LoadedParams> loaded = load_set(motion, dir, wanted, error);
+    if (!loaded) return false;
+    if (!loaded->ok()) {
+      error = describe(loaded->errors);
       return false;
     }
-    sets[i] = loaded.params;
+    sets[i] = loaded->params;
     sets[i].engine.robot_type = wanted;
     if (auto errors = walk::validate(sets[i]); !errors.empty()) {
       error = describe(errors);

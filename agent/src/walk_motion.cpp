@@ -16,8 +16,9 @@ void WalkMotion::reset() {
   if (sets_) {
     sets_->reset();
     (void)engine_.set_params(sets_->set(walk::Motion::kBase));  // resets the engine too
+  } else {
+    engine_.reset();
   }
-  engine_.reset();
   standing_ = true;
 }
 

@@ -61,15 +61,7 @@ def evaluate(task):
         samples = rc3d_runner.read_ground_truth_file(os.path.join(scratch, "run",
                                                                   "ground_truth.txt"))
         agent_rows = rc3d_runner.read_csv(os.path.join(scratch, "run", "agent.csv"))
-        run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
-        t_start = run_rows[0]["server_time_s"] - run_rows[0]["t_s"] if run_rows else None
-        truth = []
-        if t_start is not None:
-            for t, a in samples:
-                yaw, roll, pitch = rc3d_runner.torso_angles(a["q"])
-                truth.append({"t_s": t - t_start, "torso_x_m": a["torso"][0],
-                              "torso_y_m": a["torso"][1], "torso_z_m": a["torso"][2],
-                              "yaw_rad": yaw})
+        truth = rc3d_runner.truth_rows_of(samples, agent_rows)
         out.update(objectives.score_run(task["motion"], truth, task["windows"]))
         out["error"] = episode.get("error", "")
         out["episode_wall_s"] = episode.get("wall_s")

@@ -23,8 +23,14 @@ score when no run fell, else the fall score above.
 """
 
 import math
+import os
+import sys
 
-FALL_TORSO_Z_M = 0.25
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scenarios", "runner"))
+# The runner's fall height and angle unwrapping: one definition for both.
+from rc3d_runner import FALL_TORSO_Z_M, unwrap  # noqa: E402
+
 UPRIGHT_FLOOR = -0.5
 
 # Best Table 2 figure per direction (walk-paper.txt; m/s, turn rad/s): the omni
@@ -90,18 +96,6 @@ def entry(t, c):
             f"omega_dps: {math.degrees(c[2]):.6f}}}")
 
 
-def unwrap(angles):
-    out, prev, acc = [], None, 0.0
-    for a in angles:
-        if prev is None:
-            acc = a
-        else:
-            acc += (a - prev + math.pi) % (2 * math.pi) - math.pi
-        out.append(acc)
-        prev = a
-    return out
-
-
 def window_score(rows, yaws, name, t0, t1, c):
     """Speed along the command over [t0, t1] (turn: rad/s minus drift), from truth rows."""
     a = min(range(len(rows)), key=lambda i: abs(rows[i]["t_s"] - t0))
@@ -126,16 +120,13 @@ def score_run(motion, truth_rows, windows):
     rows = [r for r in truth_rows if r["t_s"] >= 0]
     walk_from, walk_to = windows[0][1] - 1.0, windows[-1][2]
     if not rows:
-        return {"score": -2.0, "fell": True, "fell_at_s": 0.0, "speeds": {}}
+        return {"score": None, "fell": True, "fell_at_s": 0.0, "done": 0.0, "speeds": {}}
     fell_at = next((r["t_s"] for r in rows if r["torso_z_m"] < FALL_TORSO_Z_M), None)
-    speeds = {}
-    if fell_at is None:
-        yaws = unwrap([r["yaw_rad"] for r in rows])
-        for name, t0, t1, c in windows:
-            speeds[name] = window_score(rows, yaws, name, t0, t1, c)
     if fell_at is not None:
         done = min(max((fell_at - walk_from) / (walk_to - walk_from), 0.0), 1.0)
         return {"score": None, "fell": True, "fell_at_s": fell_at, "done": done, "speeds": {}}
+    yaws = unwrap([r["yaw_rad"] for r in rows])
+    speeds = {name: window_score(rows, yaws, name, t0, t1, c) for name, t0, t1, c in windows}
     if motion == "omni":
         unit = {n: TABLE2_BEST["side" if n.startswith("side") else n] for n in speeds}
         score = sum(speeds[n] / unit[n] for n in speeds) / len(speeds)

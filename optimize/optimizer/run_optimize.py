@@ -13,6 +13,7 @@ search never used).
 
 import argparse
 import csv
+import json
 import math
 import os
 import pickle
@@ -25,6 +26,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
 
+import cmaes  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
@@ -119,7 +121,6 @@ def table2_top_speeds(motion, base):
 
 
 def new_state(args):
-    import cmaes
     walk_csv = os.path.join(args.build, "walk", "rc3d-walk-csv")
     if not os.path.exists(walk_csv):
         raise OptimizeError(f"{walk_csv} not found: build first (./run build)")
@@ -128,10 +129,9 @@ def new_state(args):
         base = space.load_tree(params_path)
     except (OSError, yaml.YAMLError) as e:
         raise OptimizeError(f"--params {params_path}: {e}")
-    import subprocess
-    defaults = yaml.safe_load(subprocess.run([walk_csv, "--dump-params"], capture_output=True,
-                                             text=True, check=True).stdout)
-    sp = space.Space(args.motion, space.param_spec_bounds(walk_csv))
+    dump = space.dump_params(walk_csv)
+    defaults = yaml.safe_load(dump)
+    sp = space.Space(args.motion, space.param_spec_bounds(dump))
     start = {k: space.effective(base, defaults, k) for k in sp.keys}
     start.update(table2_top_speeds(args.motion, base))
     optimizer = cmaes.CMA(mean=np.array(sp.encode(start)), sigma=args.sigma,
@@ -167,14 +167,19 @@ def save_state(state, directory):
 # ----------------------------------------------------------------- candidates
 
 
+def base_values(state):
+    """{"section.key": value} of the base file over the engine defaults."""
+    flat = space.flatten(state["defaults"])
+    flat.update(space.flatten(state["base"]))
+    return flat
+
+
 def candidate_tree(state, values):
     return space.with_values(state["base"], {k: round(v, 6) for k, v in values.items()})
 
 
 def candidate_tasks(state, build, number, values):
-    flat_defaults = space.flatten(state["defaults"])
-    flat_defaults.update(space.flatten(state["base"]))
-    cmds = objectives.commands(state["motion"], values, flat_defaults)
+    cmds = objectives.commands(state["motion"], values, base_values(state))
     scen, windows = objectives.scenario_yaml(state["motion"], cmds, state["walk_seconds"],
                                              state["walk_seconds"])
     params_yaml = space.dump_tree(candidate_tree(state, values))
@@ -308,9 +313,7 @@ def run_generation(client, state, build, progress):
     # the samples a function of the checkpoint, so --resume continues bit for bit.
     opt.reseed_rng(1_000_003 + gen)
     units = [opt.ask() for _ in range(opt.population_size)]
-    sp_ranges = state["ranges"]
-    decoded = [{k: float(lo + min(max(u, 0.0), 1.0) * (hi - lo))
-                for k, u, (lo, hi) in zip(state["keys"], x, sp_ranges.values())} for x in units]
+    decoded = [space.decode(state["ranges"], x) for x in units]
     tasks = [t for i, v in enumerate(decoded) for t in candidate_tasks(state, build, i, v)]
     t0 = time.time()
     results = []
@@ -374,9 +377,7 @@ MAX_DERATES = 8
 
 def measure_table2(client, state, build, values, seeds):
     """One parameter set by the Table 2 protocol (22 s walk, 20 s window; 10 turns)."""
-    flat = space.flatten(state["defaults"])
-    flat.update(space.flatten(state["base"]))
-    cmds = objectives.commands(state["motion"], values, flat)
+    cmds = objectives.commands(state["motion"], values, base_values(state))
     params_yaml = space.dump_tree(candidate_tree(state, values))
     tasks = []
     for name in TABLE2_SCENARIO[state["motion"]]:
@@ -437,7 +438,6 @@ def remeasure(client, state, build, directory, seeds, count):
                                  "values": entries[pick]["values"]},
                         "table2": attempts[-1][pick]["table2"]}
     with open(os.path.join(directory, "remeasure.json"), "w") as f:
-        import json
         json.dump({"seeds": list(seeds), "finalists": len(entries), "attempts": attempts,
                    "shipped": state["shipped"]}, f, indent=2)
     save_state(state, directory)

@@ -55,12 +55,16 @@ class SpaceError(Exception):
     pass
 
 
-def param_spec_bounds(walk_csv_exe):
-    """{"section.key": (lo, hi)} from the engine's own ParamSpec (--dump-params)."""
-    out = subprocess.run([walk_csv_exe, "--dump-params"], capture_output=True, text=True,
-                         check=True).stdout
+def dump_params(walk_csv_exe):
+    """The engine's defaults with every ParamSpec as a comment (`--dump-params`)."""
+    return subprocess.run([walk_csv_exe, "--dump-params"], capture_output=True, text=True,
+                          check=True).stdout
+
+
+def param_spec_bounds(dump_text):
+    """{"section.key": (lo, hi)} from the ParamSpec comments of dump_params()."""
     bounds, section = {}, None
-    for line in out.splitlines():
+    for line in dump_text.splitlines():
         if re.match(r"^\w+:\s*$", line):
             section = line.split(":")[0]
             continue
@@ -93,8 +97,7 @@ class Space:
 
     def decode(self, unit):
         """[0, 1]^n -> {key: value}."""
-        return {k: float(lo + min(max(u, 0.0), 1.0) * (hi - lo))
-                for k, u, (lo, hi) in zip(self.keys, unit, self.ranges.values())}
+        return decode(self.ranges, unit)
 
     def encode(self, values):
         """{key: value} (missing keys: the middle) -> [0, 1]^n, clipped."""
@@ -103,6 +106,12 @@ class Space:
             v = values.get(k, (lo + hi) / 2)
             unit.append(min(max((v - lo) / (hi - lo), 0.0), 1.0))
         return unit
+
+
+def decode(ranges, unit):
+    """[0, 1]^n -> {key: value} for the ranges {key: (lo, hi)}, in their order."""
+    return {k: float(lo + min(max(u, 0.0), 1.0) * (hi - lo))
+            for (k, (lo, hi)), u in zip(ranges.items(), unit)}
 
 
 def flatten(tree, prefix=""):

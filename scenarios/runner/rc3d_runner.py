@@ -490,6 +490,31 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                        wall, server or server_cmd, walk_params, vision_ground_truth, plots)
 
 
+def truth_rows_of(samples, agent_rows):
+    """Ground-truth samples [(t, agent dict)] -> rows in scenario time (t_s since
+    PlayOn, from the agent log: t_s = server time - start), up to where the agent's
+    scenario stopped; empty when the scenario never started."""
+    run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
+    if not samples or not run_rows:
+        return []
+    t_start = run_rows[0]["server_time_s"] - run_rows[0]["t_s"]
+    t_last = run_rows[-1]["t_s"]
+    rows = []
+    for t, a in samples:
+        if t - t_start > t_last + 1e-6:
+            continue
+        yaw, roll, pitch = torso_angles(a["q"])
+        rows.append({"t_s": t - t_start, "torso_x_m": a["torso"][0],
+                     "torso_y_m": a["torso"][1], "torso_z_m": a["torso"][2],
+                     "yaw_rad": yaw, "roll_rad": roll, "pitch_rad": pitch,
+                     "com_x_m": a["com"][0], "com_y_m": a["com"][1], "com_z_m": a["com"][2],
+                     "lfoot_x_m": a["lfoot"][0], "lfoot_y_m": a["lfoot"][1],
+                     "lfoot_yaw_rad": a["lfoot"][3], "lfoot_contact": a["lfoot"][4],
+                     "rfoot_x_m": a["rfoot"][0], "rfoot_y_m": a["rfoot"][1],
+                     "rfoot_yaw_rad": a["rfoot"][3], "rfoot_contact": a["rfoot"][4]})
+    return rows
+
+
 def make_report(scn, out_dir, build, samples, scene_samples, agent_rc, wall, server_desc,
                 walk_params, vision_ground_truth, plots):
     """The run's files in out_dir (agent.csv, agent_summary.json) and the ground
@@ -497,25 +522,8 @@ def make_report(scn, out_dir, build, samples, scene_samples, agent_rc, wall, ser
     summary_path = os.path.join(out_dir, "agent_summary.json")
     summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
     agent_rows = read_csv(os.path.join(out_dir, "agent.csv"))
-    # PlayOn in server time, from the agent log (t_s = server time - start).
     run_rows = [r for r in agent_rows if r.get("t_s", 0) > 0]
-    t_start = run_rows[0]["server_time_s"] - run_rows[0]["t_s"] if run_rows else None
-    truth_rows = []
-    if samples and t_start is not None:
-        for t, a in samples:
-            yaw, roll, pitch = torso_angles(a["q"])
-            truth_rows.append({"t_s": t - t_start, "torso_x_m": a["torso"][0],
-                               "torso_y_m": a["torso"][1], "torso_z_m": a["torso"][2],
-                               "yaw_rad": yaw, "roll_rad": roll, "pitch_rad": pitch,
-                               "com_x_m": a["com"][0], "com_y_m": a["com"][1],
-                               "com_z_m": a["com"][2],
-                               "lfoot_x_m": a["lfoot"][0], "lfoot_y_m": a["lfoot"][1],
-                               "lfoot_yaw_rad": a["lfoot"][3], "lfoot_contact": a["lfoot"][4],
-                               "rfoot_x_m": a["rfoot"][0], "rfoot_y_m": a["rfoot"][1],
-                               "rfoot_yaw_rad": a["rfoot"][3], "rfoot_contact": a["rfoot"][4]})
-        # Ground truth stops where the agent's scenario stopped.
-        t_last = run_rows[-1]["t_s"] if run_rows else None
-        truth_rows = [r for r in truth_rows if t_last is None or r["t_s"] <= t_last + 1e-6]
+    truth_rows = truth_rows_of(samples, agent_rows)
     scene_rows = scene_track(scene_samples)
     if scene_rows:
         write_csv(os.path.join(out_dir, "scene_graph.csv"), scene_rows)

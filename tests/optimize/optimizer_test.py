@@ -102,7 +102,8 @@ class Objectives(unittest.TestCase):
 
 class Space(unittest.TestCase):
     def setUp(self):
-        self.bounds = space.param_spec_bounds(os.path.join(BUILD, "walk", "rc3d-walk-csv"))
+        self.bounds = space.param_spec_bounds(
+            space.dump_params(os.path.join(BUILD, "walk", "rc3d-walk-csv")))
 
     def test_every_declared_range_is_inside_its_param_spec(self):
         self.assertIn("planner.step_period_s", self.bounds)

@@ -140,7 +140,6 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   Clock::time_point next_deadline{};
   std::optional<std::pair<Team, int>> selected;
 
-
   // ------------------------------------------------------------------ logging
 
   void log(std::string_view text) {
@@ -386,11 +385,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     auto agent = it->second;
     if (!reason.empty()) log_client(*agent, "agent", reason);
     close_socket(*agent);
-    if (agent->robot) {
-      world.remove_robot(*agent->robot);
-      log("simserver-lite: agent #" + std::to_string(id) + ": robot removed");
-    }
-    if (agent->team != Team::kNone) teams.release(agent->team, agent->unum);
+    if (agent->robot) log("simserver-lite: agent #" + std::to_string(id) + ": robot removed");
+    sim.remove_player(*agent);
     agents.erase(it);
     ++counters.agents_closed;
     if (options.sync_mode && !finished) schedule_sync_cycle();
@@ -556,10 +552,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
   void kill(AgentSession& agent) {
     log("simserver-lite: agent #" + std::to_string(agent.id) + " killed by the trainer");
-    world.remove_robot(*agent.robot);
-    agent.robot.reset();
-    if (agent.team != Team::kNone) teams.release(agent.team, agent.unum);
-    agent.team = Team::kNone;
+    sim.remove_player(agent);
     agent.killed = true;
     agent.next_percept.clear();
   }
@@ -679,7 +672,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     // send() may have dropped a client that does not read.
 
     // 3. Physics (with the BeforeKickOff rule of §6.2 before it), 4. game control.
-    sim.physics_and_referee(players());
+    // (A client dropped by send() is closed later, from the io_context: the list holds.)
+    sim.physics_and_referee(cycle_players);
 
     // 5. EndCycle.
     for (auto& [id, agent] : agents) make_percept(*agent);

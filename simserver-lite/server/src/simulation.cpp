@@ -310,6 +310,7 @@ void Simulation::remove_player(Player& p) {
   if (p.robot) world.remove_robot(*p.robot);
   p.robot.reset();
   if (p.team != Team::kNone) teams.release(p.team, p.unum);
+  p.team = Team::kNone;
 }
 
 }  // namespace rc3d::sim::server

@@ -71,7 +71,8 @@ class Simulation {
   /// The trainer's (kickOff TEAM): the coin for kNone is drawn in every case, as
   /// the server always drew it.
   void kick_off(Team team);
-  /// Frees the player's robot and team slot (connection closed or trainer kill).
+  /// Frees the player's robot and team slot (connection closed or trainer kill);
+  /// the player is team-less afterwards.
   void remove_player(Player& player);
 
   /// `wanted`, or the first of wanted + (1, 0, 0), wanted - (1, 0, 0), wanted +
