@@ -136,32 +136,9 @@ struct Segment {
   Vector3d a, b;
 };
 std::vector<Segment> make_field_lines() {
-  using F = nao::Field;
-  const double L = F::kHalfLength_m;
-  const double W = F::kHalfWidth_m;
-  const double px = L - F::kPenaltyDepth_m;
-  const double py = F::kPenaltyHalfWidth_m;
   std::vector<Segment> lines;
-  auto add = [&lines](double x1, double y1, double x2, double y2) {
-    lines.push_back({{x1, y1, 0}, {x2, y2, 0}});
-  };
-  add(0, -W, 0, W);
-  add(L, -W, L, W);
-  add(-L, -W, -L, W);
-  add(L, W, -L, W);
-  add(L, -W, -L, -W);
-  for (double s : {1.0, -1.0}) {  // right then left penalty area
-    add(s * px, py, s * px, -py);
-    add(s * px, py, s * L, py);
-    add(s * px, -py, s * L, -py);
-  }
-  const double r = F::kCentreCircleRadius_m;
-  const int n = F::kCentreCircleChords;
-  for (int i = 0; i < n; ++i) {
-    const double a1 = 2 * kPi * i / n;
-    const double a2 = 2 * kPi * (i + 1) / n;
-    add(r * std::cos(a1), r * std::sin(a1), r * std::cos(a2), r * std::sin(a2));
-  }
+  for (const nao::FieldLine& l : nao::field_lines())
+    lines.push_back({to_eigen(l.a_m), to_eigen(l.b_m)});
   return lines;
 }
 

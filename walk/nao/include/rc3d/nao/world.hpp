@@ -6,9 +6,10 @@
 //
 // Frame: world/field frame (§1.2): origin at the centre spot on the ground,
 // x towards the right goal, y towards F1L, z up. Units: SI (m, kg, s, N).
-// Standard library only: constexpr values.
+// Standard library only: constexpr values (and the field lines, computed).
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string_view>
 
@@ -116,6 +117,49 @@ inline constexpr std::array<Landmark, 8> kLandmarks{{
     {"F1R", {15, 10, 0}},
     {"F2R", {15, -10, 0}},
 }};
+
+/// A straight field line on the ground (protocol §5.8, "Lines"), world frame, z = 0.
+struct FieldLine {
+  Vec3 a_m;
+  Vec3 b_m;
+};
+inline constexpr int kFieldLineCount = 21;
+
+/// The 21 field lines in the order the captures show them: centre line, goal
+/// lines, side lines, the right then the left penalty area (front line, then the
+/// two lines to the goal line), and the centre circle as 10 chords whose
+/// vertices lie every 36 degrees from the +x axis.
+inline std::array<FieldLine, kFieldLineCount> field_lines() {
+  using F = Field;
+  constexpr double L = F::kHalfLength_m;
+  constexpr double W = F::kHalfWidth_m;
+  constexpr double px = L - F::kPenaltyDepth_m;
+  constexpr double py = F::kPenaltyHalfWidth_m;
+  std::array<FieldLine, kFieldLineCount> lines{};
+  int n = 0;
+  auto add = [&](double x1, double y1, double x2, double y2) {
+    lines[static_cast<std::size_t>(n++)] = {{x1, y1, 0}, {x2, y2, 0}};
+  };
+  add(0, -W, 0, W);
+  add(L, -W, L, W);
+  add(-L, -W, -L, W);
+  add(L, W, -L, W);
+  add(L, -W, -L, -W);
+  for (double s : {1.0, -1.0}) {
+    add(s * px, py, s * px, -py);
+    add(s * px, py, s * L, py);
+    add(s * px, -py, s * L, -py);
+  }
+  constexpr double r = F::kCentreCircleRadius_m;
+  constexpr int chords = F::kCentreCircleChords;
+  constexpr double kTwoPi = 6.283185307179586;
+  for (int i = 0; i < chords; ++i) {
+    const double a1 = kTwoPi * i / chords;
+    const double a2 = kTwoPi * (i + 1) / chords;
+    add(r * std::cos(a1), r * std::sin(a1), r * std::cos(a2), r * std::sin(a2));
+  }
+  return lines;
+}
 
 // ---- Ball (§8.3) ------------------------------------------------------------------
 
