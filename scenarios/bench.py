@@ -94,7 +94,7 @@ def main():
     ap = argparse.ArgumentParser(prog="./run bench", description=__doc__)
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--results", default="results")
-    ap.add_argument("--seeds", default="1-5", help="simserver-lite seeds, e.g. 1-5 or 1,4 "
+    ap.add_argument("--seeds", default=None, help="simserver-lite seeds, e.g. 1-5 or 1,4 "
                     "(default 1-5; each motion runs once per seed, the table shows the median)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None,
                     help="robot type 0-4 (default: the scenarios' type 0, Table 2's robot); "
@@ -106,13 +106,24 @@ def main():
     ap.add_argument("--monitor-port", type=int, default=None)
     ap.add_argument("--only", nargs="*", help="scenario names (default: the whole set)")
     ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default: the tuned sets built into rc3d-agent) or 'paper' (Table 1)")
+    ap.add_argument("--runs", type=int, default=None,
+                    help="with --server: run each motion N times against that one server "
+                    "(default 1; its seed is the server's own, so --seeds does not apply)")
     args = ap.parse_args()
-    try:
-        args.seeds = parse_seeds(args.seeds)
-    except ValueError:
-        ap.error(f"--seeds {args.seeds}: expected N, N-M or a comma list")
     if args.server and args.in_process:
         ap.error("--in-process runs its own simserver-lite: drop --server")
+    if args.server and args.seeds is not None:
+        ap.error("--seeds picks simserver-lite seeds; a running server has its own seed "
+                 "(e.g. REF_SEED): use --runs N to repeat each motion")
+    if args.runs is not None and (not args.server or args.runs < 1):
+        ap.error("--runs N (N >= 1) repeats runs against --server; without it use --seeds")
+    try:
+        # Against a running server the "seeds" are run numbers 1..N.
+        args.seeds = (list(range(1, (args.runs or 1) + 1)) if args.server
+                      else parse_seeds(args.seeds or "1-5"))
+    except ValueError:
+        ap.error(f"--seeds {args.seeds}: expected N, N-M or a comma list")
+    args.repeat_word = "runs" if args.server else "seeds"
     rows, reports, failed = [], {}, 0
     for motion, name, metric, unit, *others in TABLE2:
         if args.only and name not in args.only:
@@ -120,14 +131,14 @@ def main():
         runs = []
         for seed in args.seeds:
             results = args.results if seed == args.seeds[0] else os.path.join(
-                args.results, "bench", "seeds", str(seed))
+                args.results, "bench", args.repeat_word, str(seed))
             try:
                 r = run_one(args, name, seed, results)
             except rc3d_runner.RunnerError as e:
-                print(f"bench: {name} seed {seed}: {e}", file=sys.stderr)
+                print(f"bench: {name} {args.repeat_word[:-1]} {seed}: {e}", file=sys.stderr)
                 failed += 1
                 continue
-            print(f"  seed {seed}:", end="")
+            print(f"  {args.repeat_word[:-1]} {seed}:", end="")
             rc3d_runner.print_report(r)
             runs.append(r)
             if r["agent_exit_code"] != 0:
@@ -178,10 +189,12 @@ def main():
                  f"{next((r.get('position_source') for r in reports.values()), '-')}")
     lines.append("speeds: distance between the recorded positions at 2 s and 22 s after "
                  "PlayOn / 20 s; turn: time for 10 full turns (walk-paper.txt §3)")
-    lines.append(f"median over seeds {args.seeds[0]}-{args.seeds[-1]}" if len(args.seeds) > 1
+    word = args.repeat_word
+    lines.append(f"median over {word} {args.seeds[0]}-{args.seeds[-1]}" if len(args.seeds) > 1
                  and args.seeds == list(range(args.seeds[0], args.seeds[-1] + 1))
-                 else f"median over seeds {args.seeds}")
-    lines.append(f"falls: summed over the seeds; robot type "
+                 else f"median over {word} {args.seeds}")
+    lines.append(f"server: {args.server or 'simserver-lite (fresh, sync mode, per run)'}")
+    lines.append(f"falls: summed over the {word}; robot type "
                  f"{args.robot_type if args.robot_type is not None else 0}; "
                  f"{'in process (rc3d-episode)' if args.in_process else 'agent over TCP'}")
     table = "\n".join(lines)

@@ -138,8 +138,31 @@ def preview_gains(out_dir, gains_csv):
     return path
 
 
-def scenario_plots(out_dir, scn, truth, agent_rows, build):
-    files = [com_path(out_dir, scn, truth), zmp(out_dir, scn, agent_rows),
+def torso_path(out_dir, scn, scene_rows):
+    """The CoM/footprint plot's stand-in where there is no rc3dGT ground truth (a
+    real rcssserver3d): the torso path from the monitor's scene graph."""
+    run = [r for r in scene_rows if r["t_s"] >= 0]
+    if not run:
+        return None
+    fig, ax = plt.subplots(figsize=(7, 6))
+    ax.plot([r["torso_x_m"] for r in run], [r["torso_y_m"] for r in run], "b-", lw=1.2,
+            label="torso (scene graph; this server sends no CoM or foot contacts)")
+    ax.plot(run[0]["torso_x_m"], run[0]["torso_y_m"], "ko", label="start")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m, field)")
+    ax.set_ylabel("y (m, field)")
+    ax.set_title(f"{scn['name']}: torso path (cf. paper Figs. 7, 8)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    path = os.path.join(out_dir, "com_footprints.png")
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def scenario_plots(out_dir, scn, truth, agent_rows, build, scene_rows=()):
+    path_plot = com_path(out_dir, scn, truth) if truth else torso_path(out_dir, scn, scene_rows)
+    files = [path_plot, zmp(out_dir, scn, agent_rows),
              attitude(out_dir, scn, truth, agent_rows)]
     gains = os.path.join(out_dir, "preview_gains.csv")
     files.append(preview_gains(out_dir, gains))

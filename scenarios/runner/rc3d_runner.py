@@ -134,6 +134,7 @@ class Monitor:
         self.lock = threading.Lock()
         self.stop = False
         self.key = None
+        self.gt_keys = set()  # robots (team, unum) in the last rc3dGT message
         # Scene-graph positions: for servers without rc3dGT; None = only while no
         # rc3dGT message has been seen.
         import rc3d_scene
@@ -168,6 +169,8 @@ class Monitor:
                 if msg.startswith("(rc3dGT"):
                     self.gt_messages += 1
                     parsed = parse_gt(msg)
+                    if parsed:
+                        self.gt_keys = set(parsed[1])
                     if parsed and self.key in parsed[1]:
                         with self.lock:
                             self.samples.append((parsed[0], parsed[1][self.key]))
@@ -179,9 +182,21 @@ class Monitor:
                                 self.scene_samples.append(
                                     (self.scene.game_time_s, self.scene.play_mode, *pose))
 
+    def robot_present(self):
+        """Is our robot (self.key) in the scene: the last rc3dGT message, else the
+        last full scene graph."""
+        if self.gt_messages:
+            return self.key in self.gt_keys
+        return self.scene.path is not None
+
     def latest(self):
         with self.lock:
             return self.samples[-1] if self.samples else None
+
+    def latest_scene(self):
+        """Last scene-graph sample (game time, play mode, x, y, z, yaw), or None."""
+        with self.lock:
+            return self.scene_samples[-1] if self.scene_samples else None
 
     def close(self):
         self.stop = True
@@ -189,6 +204,41 @@ class Monitor:
             self.sock.close()
         except OSError:
             pass
+
+
+# Trainer commands that put a long-lived server's game back before a run: the
+# clock stops (BeforeKickOff freezes it, protocol.md §9.2) and restarts from 0, so
+# a server that ran many scenarios never reaches half time or GameOver. Both the
+# stock rcssserver3d (TrainerCommandParser) and simserver-lite accept them.
+RESET_COMMANDS = ("(playMode BeforeKickOff)", "(time 0)")
+ROBOT_GONE_TIMEOUT_S = 30.0
+
+
+def reset_game(monitor, log, timeout_s=ROBOT_GONE_TIMEOUT_S):
+    """Reset the game and wait until no robot with our team side and number is left
+    in the scene (the previous run's agent, until the server drops it)."""
+    monitor.send(*RESET_COMMANDS)
+    waited = wait_robot_gone(monitor, timeout_s)
+    log(f"    game reset: {''.join(RESET_COMMANDS)}; previous robot gone after {waited:.1f} s")
+    return waited
+
+
+def wait_robot_gone(monitor, timeout_s):
+    """Seconds until the scene (rc3dGT, else a full scene graph) shows no robot
+    monitor.key; asks for a full state every second."""
+    t0 = asked = time.time()
+    while True:
+        seen = monitor.gt_messages > 0 or monitor.scene.full_states > 0
+        if seen and not monitor.robot_present():
+            return time.time() - t0
+        if time.time() - t0 > timeout_s:
+            raise RunnerError(f"a robot {monitor.key[0]} {monitor.key[1]} is still on the field "
+                              f"after {timeout_s:g} s: another agent holds that number on "
+                              "this server")
+        if time.time() - asked > 1.0:
+            monitor.send("(reqfullstate)")
+            asked = time.time()
+        time.sleep(0.05)
 
 
 # ----------------------------------------------------------------- agent log
@@ -244,6 +294,41 @@ def at_time(track, t):
 def rms(values):
     values = [v for v in values if v == v]
     return math.sqrt(sum(v * v for v in values) / len(values)) if values else None
+
+
+def wrap_angle(a):
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def localisation_metrics(truth_rows, agent_rows):
+    """How far the agent's own pose (est_*, the one it acts on) and its walk
+    odometry alone (odo_*) were from the truth, per cycle while the scenario ran:
+    RMS and max of the position and heading errors, over all of the run and
+    over the cycles with a walk command. None without ground truth."""
+    by_t = {round(r["t_s"], 2): r for r in agent_rows
+            if r.get("t_s", 0) > 0 and isinstance(r.get("est_x_m"), float)}
+    pairs = [(t, by_t.get(round(t["t_s"], 2))) for t in truth_rows if t["t_s"] > 0]
+    pairs = [(t, a) for t, a in pairs if a is not None]
+    if not pairs:
+        return None
+
+    def errors(prefix, rows):
+        pos = [math.hypot(a[prefix + "x_m"] - t["torso_x_m"], a[prefix + "y_m"] - t["torso_y_m"])
+               for t, a in rows]
+        yaw = [abs(math.degrees(wrap_angle(a[prefix + "yaw_rad"] - t["yaw_rad"])))
+               for t, a in rows]
+        return {"rms_m": round(rms(pos), 4), "max_m": round(max(pos), 4),
+                "rms_deg": round(rms(yaw), 3), "max_deg": round(max(yaw), 3),
+                "samples": len(rows)}
+
+    walking = [(t, a) for t, a in pairs
+               if abs(a["cmd_vx_mps"]) + abs(a["cmd_vy_mps"]) + abs(a["cmd_omega_rps"]) > 0]
+    out = {"estimate": errors("est_", pairs)}
+    if walking:
+        out["estimate_walking"] = errors("est_", walking)
+    if isinstance(pairs[0][1].get("odo_x_m"), float):
+        out["odometry"] = errors("odo_", pairs)
+    return out
 
 
 def compute_metrics(scn, track, truth_rows, agent_rows, summary, source, scene_rows=()):
@@ -366,6 +451,12 @@ def compute_metrics(scn, track, truth_rows, agent_rows, summary, source, scene_r
                                  "speed_mps": round(sp, 4), "max_tilt_deg": round(tilt, 3),
                                  "stable": last[-1]["torso_z_m"] > FALL_TORSO_Z_M and
                                  sp < STAND_SPEED_MPS and tilt < STAND_TILT_DEG}
+    # The agent's own pose against the truth: ground truth, else the scene graph
+    # (its game clock matches the agent's scenario time to a cycle or two).
+    loc = localisation_metrics(truth_rows or list(scene_rows), agent_rows)
+    if loc:
+        loc["truth"] = "ground truth" if truth_rows else "scene graph"
+        m["localisation"] = loc
     if "min_distance_m" in meas:
         m["min_distance_m"] = meas["min_distance_m"]
         m["covered_min_distance"] = m["displacement_m"] >= meas["min_distance_m"]
@@ -415,6 +506,8 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         monitor = Monitor(host, mon_port, track_scene=track_scene)
         monitor.key = ("left", 1)
         monitor.send("(rc3dGroundTruth on)")
+        # Against a running server the reset is said even with --quiet.
+        reset_game(monitor, (lambda text: print(text, flush=True)) if server else log)
         agent_csv = os.path.join(out_dir, "agent.csv")
         summary_path = os.path.join(out_dir, "agent_summary.json")
         for p in (agent_csv, summary_path):
@@ -427,11 +520,15 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                      "--preview-gains", os.path.join(out_dir, "preview_gains.csv")]
         if walk_params:
             agent_cmd += ["--walk-params", walk_params]
+        if vision_ground_truth:
+            agent_cmd += ["--pose-source", "mypos"]
         agent_err = open(os.path.join(out_dir, "agent.log"), "w")
         agent = subprocess.Popen(agent_cmd, stdout=agent_err, stderr=subprocess.STDOUT)
+        t_agent = time.time()
         # Kick off once the agent has beamed: its torso is near the start pose.
         sx, sy = scn["start"]["x_m"], scn["start"]["y_m"]
         beamed_at = None
+        scene_beamed_wall = None
         kicked = False
         deadline = time.time() + 30
         while not kicked:
@@ -446,11 +543,16 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 elif s[0] - beamed_at >= 1.0:  # settle after the beam
                     monitor.send("(kickOff Left)", "(playMode PlayOn)")
                     kicked = True
-            elif server and monitor.gt_messages == 0 and time.time() - wall0 > 3:
-                # A real rcssserver3d: no rc3dGT stream. Kick off after a delay.
-                time.sleep(1.0)
-                monitor.send("(kickOff Left)", "(playMode PlayOn)")
-                kicked = True
+            elif server and monitor.gt_messages == 0 and time.time() - t_agent > 2:
+                # A real rcssserver3d: no rc3dGT stream. Kick off 1 s (wall) after the
+                # scene graph shows the torso at the start pose (after 10 s without).
+                pose = monitor.latest_scene()
+                if pose and math.hypot(pose[2] - sx, pose[3] - sy) < 0.3:
+                    scene_beamed_wall = scene_beamed_wall or time.time()
+                if (scene_beamed_wall and time.time() - scene_beamed_wall >= 1.0) or \
+                        time.time() - t_agent > 10:
+                    monitor.send("(kickOff Left)", "(playMode PlayOn)")
+                    kicked = True
             time.sleep(0.02)
         last_print, last_t = 0.0, -1e9
         timeout = max(120, 20 * scn["duration_s"])
@@ -466,8 +568,9 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 if t - last_t >= 2.0 or time.time() - last_print > 5:
                     last_print, last_t = time.time(), t
                     s = monitor.latest()
-                    pos = f"torso ({s[1]['torso'][0]:6.2f}, {s[1]['torso'][1]:6.2f}, " \
-                          f"{s[1]['torso'][2]:4.2f}) m" if s else "no ground truth"
+                    xyz = s[1]["torso"] if s else (monitor.latest_scene() or [None] * 2)[2:5]
+                    pos = f"torso ({xyz[0]:6.2f}, {xyz[1]:6.2f}, {xyz[2]:4.2f}) m" if xyz \
+                        else "no ground truth"
                     cmd = (f"cmd ({row['cmd_vx_mps']:.2f}, {row['cmd_vy_mps']:.2f}) m/s "
                            f"{math.degrees(row['cmd_omega_rps']):.0f} deg/s") if row else ""
                     print(f"    t {t:5.1f}/{scn['duration_s']:g} s  {pos}  {cmd}", flush=True)
@@ -477,6 +580,12 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
     finally:
         if agent and agent.poll() is None:
             agent.kill()
+        if monitor and server:
+            try:  # stop a long-lived server's clock until the next run resets it
+                monitor.send("(playMode BeforeKickOff)")
+                time.sleep(0.1)
+            except OSError:
+                pass
         if monitor:
             monitor.close()
         if server_proc:
@@ -561,7 +670,9 @@ def make_report(scn, out_dir, build, samples, scene_samples, agent_rc, wall, ser
         "malformed_messages": summary.get("malformed_messages"),
         "server": server_desc,
         "agent_position_source": ("vision ground truth (mypos/myorien in See)"
-                                  if vision_ground_truth else "walk odometry from the beam pose"),
+                                  if vision_ground_truth else
+                                  "the agent's localiser (walk odometry and gyro heading "
+                                  "corrected by landmarks and field lines in See)"),
         "wall_time_s": round(wall, 2),
         **metrics,
     }
@@ -571,7 +682,8 @@ def make_report(scn, out_dir, build, samples, scene_samples, agent_rc, wall, ser
     if plots:
         try:
             import rc3d_plots
-            report["plots"] = rc3d_plots.scenario_plots(out_dir, scn, truth_rows, agent_rows, build)
+            report["plots"] = rc3d_plots.scenario_plots(out_dir, scn, truth_rows, agent_rows, build,
+                                                        scene_rows=scene_rows)
             with open(os.path.join(out_dir, "report.json"), "w") as f:
                 json.dump(report, f, indent=2)
         except Exception as e:  # plots are a by-product; report why they are missing

@@ -95,6 +95,7 @@ class SceneTracker:
         self.game_time_s = None
         self.play_mode = None
         self.errors = 0
+        self.full_states = 0  # (RSG 0 1) messages seen: a fresh tree each
 
     def feed(self, msg):
         try:
@@ -114,6 +115,7 @@ class SceneTracker:
         if kind[:1] == ["RSG"]:
             self.root = _build(["nd", ""] + tree)
             self.path = self._find(self.root, [])
+            self.full_states += 1
         elif kind[:1] == ["RDS"] and self.root is not None:
             if not _update(self.root, ["nd"] + tree):
                 self.errors += 1

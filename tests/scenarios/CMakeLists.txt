@@ -25,3 +25,19 @@ endforeach()
 add_test(NAME scenario_runner_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/runner_test.py)
 set_tests_properties(scenario_runner_test PROPERTIES LABELS unit TIMEOUT 60)
+
+# Runs against a long-lived server (the runner's game reset), and against the
+# stock rcssserver3d named by RC3D_RCSSSERVER3D (label real-server; exit 77 =
+# skipped with a message when it is not set). server_runs_test.py --help.
+set(RC3D_SERVER_RUNS ${CMAKE_CURRENT_SOURCE_DIR}/server_runs_test.py)
+add_test(NAME scenario_reset_unit COMMAND /usr/bin/python3 ${RC3D_SERVER_RUNS} ${CMAKE_BINARY_DIR} reset_unit)
+set_tests_properties(scenario_reset_unit PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME scenario_long_lived_lite
+         COMMAND /usr/bin/python3 ${RC3D_SERVER_RUNS} ${CMAKE_BINARY_DIR} long_lived_lite)
+set_tests_properties(scenario_long_lived_lite PROPERTIES LABELS scenario TIMEOUT 300)
+foreach(case real_forward_turn real_long_lived)
+  add_test(NAME scenario_${case}
+           COMMAND /usr/bin/python3 ${RC3D_SERVER_RUNS} ${CMAKE_BINARY_DIR} ${case})
+  set_tests_properties(scenario_${case} PROPERTIES LABELS real-server TIMEOUT 600
+                       SKIP_RETURN_CODE 77)
+endforeach()
