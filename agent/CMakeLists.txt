@@ -29,8 +29,14 @@ add_library(rc3d_agent
   src/fall_detector.cpp
   src/world_model.cpp
   src/behaviour.cpp
+  src/camera.cpp
+  src/localizer.cpp
+  src/head_scan.cpp
   src/make_motion.cpp
   src/walk_motion.cpp
+  src/keyframe_motion.cpp
+  src/get_up_keyframes.cpp
+  src/motion_selector.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/tuned_walk_params.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_walk_sets.cpp
   src/think_time.cpp

@@ -55,6 +55,11 @@ std::string usage_text() {
          "  --connect-timeout-ms N  (default 3000)\n"
          "  --read-timeout-ms N  no percept for this long = dead server (default 5000)\n"
          "  --kickoff-timeout-s S   give up waiting for kick-off (default 120, 0 = never)\n"
+         "  --pose-source vision|odometry|mypos\n"
+         "                       own position: the localiser (default; odometry corrected\n"
+         "                       by landmarks and field lines in See), walk odometry from\n"
+         "                       the beam only, or the server's mypos/myorien ground truth\n"
+         "  --no-head-scan       keep the head still (default: pan it while walking)\n"
          "  --quiet              no progress lines\n"
          "  --help               this text\n"
          "Exit codes: 0 scenario ran to its end, 1 server unreachable/closed/timed out,\n"
@@ -72,6 +77,10 @@ std::variant<Options, std::string, HelpRequested> parse_options(int argc, const 
     }
     if (arg == "--quiet") {
       o.quiet = true;
+      continue;
+    }
+    if (arg == "--no-head-scan") {
+      o.head_scan = false;
       continue;
     }
     if (i + 1 >= argc) return "option " + arg + " needs a value (see --help)";
@@ -106,6 +115,15 @@ std::variant<Options, std::string, HelpRequested> parse_options(int argc, const 
       o.summary_path = value;
     } else if (arg == "--preview-gains") {
       o.preview_gains_path = value;
+    } else if (arg == "--pose-source") {
+      if (value == "vision")
+        o.pose_source = PoseSource::kVision;
+      else if (value == "odometry")
+        o.pose_source = PoseSource::kOdometry;
+      else if (value == "mypos")
+        o.pose_source = PoseSource::kMyPos;
+      else
+        return "--pose-source " + value + ": expected vision, odometry or mypos";
     } else if (arg == "--walk-params") {
       o.walk_params_path = value;
     } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {

@@ -12,7 +12,11 @@
 #include <variant>
 
 #include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/camera.hpp"
+#include "rc3d/agent/head_scan.hpp"
+#include "rc3d/agent/localizer.hpp"
 #include "rc3d/agent/motion.hpp"
+#include "rc3d/agent/motion_selector.hpp"
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/parser/effectors.hpp"
 #include "rc3d/parser/framing.hpp"
@@ -30,6 +34,7 @@ constexpr double kMaxDtS = 0.5;         // larger gaps: treat as one cycle (filt
 constexpr double kInitWaitS = 3.0;      // percept time to wait for unum/team after init
 constexpr double kVisionFreshS = 0.25;  // vision pose older than this is not used
 constexpr int kMaxReportedParseErrors = 5;
+constexpr double kMaxSightingRangeM = 40.0;  // farther points are not used for localising
 
 bool beam_allowed(PlayMode m) {
   return m == PlayMode::kBeforeKickOff || m == PlayMode::kGoalLeft || m == PlayMode::kGoalRight;
@@ -59,17 +64,27 @@ class CycleLog {
             "gyro_y_radps,gyro_z_radps,acc_x_mps2,acc_y_mps2,acc_z_mps2,cmd_vx_mps,cmd_vy_mps,"
             "cmd_omega_rps,contact_left,contact_right,fall_state,est_x_m,est_y_m,est_yaw_rad,"
             "com_x_m,com_y_m,zmp_ref_x_m,zmp_ref_y_m,zmp_x_m,zmp_y_m,left_foot_x_m,"
-            "left_foot_y_m,right_foot_x_m,right_foot_y_m,support,think_ms\n";
+            "left_foot_y_m,right_foot_x_m,right_foot_y_m,support,think_ms,odo_x_m,odo_y_m,"
+            "odo_yaw_rad,loc_x_m,loc_y_m,loc_yaw_rad,loc_sigma_xy_m,loc_landmarks,"
+            "loc_line_points,head_yaw_rad,motion\n";
     return true;
   }
   bool is_open() const { return out_.is_open(); }
-  void row(const WorldState& w, double t_s, const scenario::WalkCommand& cmd, const Pose2& est,
-           const MotionDebug& d, double think_ms) {
+  /// Where the agent thinks it is: the pose it uses, its walk odometry and the localiser.
+  struct Poses {
+    Pose2 used, odometry;
+    const Localizer::Output* localizer;
+  };
+  void row(const WorldState& w, double t_s, const scenario::WalkCommand& cmd, const Poses& p,
+           const MotionDebug& d, double think_ms, ActiveMotion active) {
+    const Pose2& est = p.used;
+    const Localizer::Output& loc = *p.localizer;
     char buf[1024];
     const int n = std::snprintf(
         buf, sizeof buf,
         "%.3f,%.3f,%s,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%d,%d,%d,"
-        "%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.4f\n",
+        "%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.4f,%.4f,%.4f,%.4f,"
+        "%.4f,%.4f,%.4f,%.4f,%d,%d,%.4f,%s\n",
         w.server_time_s, t_s, std::string(parser::to_string(w.game.play_mode)).c_str(),
         w.trunk.roll_rad, w.trunk.pitch_rad, w.trunk.yaw_rad, w.trunk.tilt_rad, w.gyro_radps.x(),
         w.gyro_radps.y(), w.gyro_radps.z(), w.acc_mps2.x(), w.acc_mps2.y(), w.acc_mps2.z(),
@@ -77,7 +92,11 @@ class CycleLog {
         w.foot(parser::FootSensor::kRightFoot).in_contact, static_cast<int>(w.fall.state), est.x_m,
         est.y_m, est.yaw_rad, d.com_m.x(), d.com_m.y(), d.zmp_ref_m.x(), d.zmp_ref_m.y(),
         d.zmp_model_m.x(), d.zmp_model_m.y(), d.left_foot_m.x(), d.left_foot_m.y(),
-        d.right_foot_m.x(), d.right_foot_m.y(), d.support, think_ms);
+        d.right_foot_m.x(), d.right_foot_m.y(), d.support, think_ms, p.odometry.x_m,
+        p.odometry.y_m, p.odometry.yaw_rad, loc.pose.x_m, loc.pose.y_m, loc.pose.yaw_rad,
+        std::sqrt(std::max(0.0, 0.5 * (loc.covariance(0, 0) + loc.covariance(1, 1)))),
+        loc.landmarks_used, loc.line_points_used, w.joint(nao::JointId::kHeadYaw),
+        std::string(to_string(active)).c_str());
     if (n > 0) out_.write(buf, std::min<int>(n, static_cast<int>(sizeof buf) - 1));
   }
 
@@ -111,8 +130,14 @@ struct AgentCycle::Impl {
   double last_progress_s = -1e9;
   bool beamed = false, warned_no_beam = false;
   Pose2 start_pose;
-  Pose2 estimate;
+  Pose2 estimate;       ///< the pose the behaviour uses (Options::pose_source)
+  Pose2 odometry_pose;  ///< walk odometry from the beam pose
+  nao::RobotModel model;  ///< for the camera's pose (head forward kinematics)
+  Localizer localizer;
+  HeadScan head;
+  std::optional<Sightings> sightings;  ///< from the last See, until the localiser took it
   scenario::WalkCommand command;
+  std::optional<scenario::FallDirection> fall_request;  ///< a scenario `fall` entry started
   MotionOutput motion_out;
 
   void fail(int code, std::string why) {
@@ -156,7 +181,12 @@ struct AgentCycle::Impl {
         if (d > 0.0 && d <= kMaxDtS) dt = d;
       }
       if (perception.time_s) last_time_s = *perception.time_s;
-      world.update(perception, dt);
+      const WorldState& w = world.update(perception, dt);
+      if (perception.has_vision && w.trunk.initialised)
+        sightings = sightings_of(perception.vision,
+                                 camera_pose(model, w.joint_angle_rad, w.trunk.q_world_torso),
+                                 kMaxSightingRangeM,
+                                 w.game.side.value_or(parser::TeamSide::kLeft));
     }
     return percepts > 0;
   }
@@ -190,6 +220,7 @@ struct AgentCycle::Impl {
           (void)writer.beam(start_pose.x_m, start_pose.y_m, start_pose.yaw_rad);
           beamed = true;
           world.on_beam(start_pose.yaw_rad);
+          localizer.reset(start_pose);
         }
         if (play_started(w.game)) {
           if (!beamed && !warned_no_beam) {
@@ -220,15 +251,20 @@ struct AgentCycle::Impl {
   /// The scenario's walk command of this cycle (zero outside kRunning).
   void run_behaviour(const WorldState& w) {
     command = {};
+    fall_request.reset();
     if (phase != Phase::kRunning) return;
     const double now_s = w.server_time_s;
     const double t_s = now_s - start_time_s;
     summary.scenario_time_s = t_s;
     std::optional<Pose2> pose = estimate;
-    if (w.vision_pose && now_s - w.vision_pose_time_s < kVisionFreshS) pose = w.vision_pose;
+    if (o.pose_source == PoseSource::kMyPos)
+      pose = w.vision_pose && now_s - w.vision_pose_time_s < kVisionFreshS
+                 ? w.vision_pose
+                 : std::optional<Pose2>{};
     const auto b =
         behaviour.update({t_s, pose, w.fall.state == FallDetector::State::kFallen}, kCycleS);
     command = b.command;
+    fall_request = b.fall_request;
     if (w.fall.fell_now) err << "rc3d-agent: FALL detected at t = " << t_s << " s\n";
     if (b.finished) {
       summary.completed = t_s >= scenario.duration_s;
@@ -246,21 +282,50 @@ struct AgentCycle::Impl {
 
   /// Motion, odometry and the hinge commands of this cycle.
   void run_motion(const WorldState& w) {
-    motion_out = motion->update({command, &w}, kCycleS);
-    if (motion_out.odometry) estimate = compose(start_pose, *motion_out.odometry);
+    motion_out = motion->update({command, &w, fall_request}, kCycleS);
+    if (motion_out.odometry) odometry_pose = compose(start_pose, *motion_out.odometry);
     if (!motion_out.odometry && phase == Phase::kRunning) {
       // Dead reckoning from the command and the IMU heading.
-      estimate.yaw_rad = w.trunk.yaw_rad;
-      const double c = std::cos(estimate.yaw_rad), s = std::sin(estimate.yaw_rad);
-      estimate.x_m += (c * command.vx_mps - s * command.vy_mps) * kCycleS;
-      estimate.y_m += (s * command.vx_mps + c * command.vy_mps) * kCycleS;
+      odometry_pose.yaw_rad = w.trunk.yaw_rad;
+      const double c = std::cos(odometry_pose.yaw_rad), s = std::sin(odometry_pose.yaw_rad);
+      odometry_pose.x_m += (c * command.vx_mps - s * command.vy_mps) * kCycleS;
+      odometry_pose.y_m += (s * command.vx_mps + c * command.vy_mps) * kCycleS;
     }
+    if (phase == Phase::kRunning && o.head_scan && motion_out.active == ActiveMotion::kWalk)
+      scan_head(w);
+    localise(w);
     const int joints = nao::joint_count(type);
     for (int j = 0; j < joints; ++j) {
       const double v =
           phase == Phase::kDone ? 0.0 : motion_out.velocity_radps[static_cast<std::size_t>(j)];
       (void)writer.hinge(nao::joint_at(j), v);
     }
+  }
+
+  /// The neck pans while walking, so that landmarks stay in view.
+  void scan_head(const WorldState& w) {
+    const HeadScan::Output h = head.update({summary.scenario_time_s, w.joint(nao::JointId::kHeadYaw),
+                                            w.joint(nao::JointId::kHeadPitch)});
+    motion_out.velocity_radps[static_cast<std::size_t>(nao::index(nao::JointId::kHeadYaw))] =
+        h.yaw_velocity_radps;
+    motion_out.velocity_radps[static_cast<std::size_t>(nao::index(nao::JointId::kHeadPitch))] =
+        h.pitch_velocity_radps;
+  }
+
+  /// Odometry, gyro heading and this cycle's sightings into the localiser; the
+  /// pose the behaviour uses next cycle.
+  void localise(const WorldState& w) {
+    Localizer::Input in;
+    in.odometry = motion_out.odometry;
+    if (w.trunk.initialised) in.imu_yaw_rad = w.trunk.yaw_rad;
+    in.walking = phase == Phase::kRunning && motion_out.active == ActiveMotion::kWalk;
+    in.fell_now = w.fall.fell_now;
+    in.upright = w.fall.state == FallDetector::State::kUpright &&
+                 motion_out.active == ActiveMotion::kWalk;
+    if (sightings) in.sightings = &*sightings;
+    localizer.update(in, kCycleS);
+    sightings.reset();
+    estimate = o.pose_source == PoseSource::kVision ? localizer.output().pose : odometry_pose;
   }
 
   std::string on_bytes(std::string_view bytes, Clock::time_point arrived) {
@@ -277,7 +342,8 @@ struct AgentCycle::Impl {
     const double think_ms = std::chrono::duration<double, std::milli>(Clock::now() - arrived).count();
     think.add(think_ms);
     if (log.is_open() && phase != Phase::kWaitBody)
-      log.row(w, t_s, command, estimate, motion_out.debug, think_ms);
+      log.row(w, t_s, command, {estimate, odometry_pose, &localizer.output()}, motion_out.debug,
+              think_ms, motion_out.active);
     if (phase == Phase::kDone) finish();
     return take_reply();
   }
@@ -303,9 +369,12 @@ AgentCycle::AgentCycle(const Options& o, std::ostream& err) {
   a.type = o.robot_type >= 0 ? *nao::robot_type_from_int(o.robot_type) : a.scenario.robot_type;
   a.summary.robot_type = static_cast<int>(a.type);
   a.start_pose = a.behaviour.start_pose();
-  a.estimate = a.start_pose;
+  a.estimate = a.odometry_pose = a.start_pose;
+  a.model = nao::make_robot_model(a.type);
+  a.localizer.reset(a.start_pose);
   std::string motion_error;
   a.motion = make_motion(a.type, o.walk_params_path, motion_error);
+  if (a.motion) a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type);
   if (!a.motion) {
     a.fail(kExitUsage, motion_error);
     return;

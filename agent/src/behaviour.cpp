@@ -16,7 +16,9 @@ ScenarioBehaviour::ScenarioBehaviour(const scenario::Scenario& scenario, const P
 
 void ScenarioBehaviour::reset() {
   arrived_ = false;
+  home_.reset();
   fell_at_s_.reset();
+  last_entry_ = nullptr;
 }
 
 Pose2 ScenarioBehaviour::start_pose() const {
@@ -24,7 +26,7 @@ Pose2 ScenarioBehaviour::start_pose() const {
 }
 
 scenario::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
-  const Pose2 goal = start_pose();
+  const Pose2 goal = home();
   const double ex_w = goal.x_m - pose.x_m;
   const double ey_w = goal.y_m - pose.y_m;
   const double dist = std::hypot(ex_w, ey_w);
@@ -35,23 +37,32 @@ scenario::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
   const double ex = c * ex_w + s * ey_w;
   const double ey = -s * ex_w + c * ey_w;
+  // Straight at the goal, with a speed proportional to the distance (within limits).
   scenario::WalkCommand cmd;
-  const double v = params_.goto_max_speed_mps;
-  cmd.vx_mps = std::clamp(params_.goto_gain_per_s * ex, -v, v);
-  cmd.vy_mps = std::clamp(params_.goto_gain_per_s * ey, -v, v);
+  const double speed = std::clamp(params_.goto_gain_per_s * dist, params_.goto_min_speed_mps,
+                                  params_.goto_max_speed_mps);
+  cmd.vx_mps = speed * ex / dist;
+  cmd.vy_mps = speed * ey / dist;
+  const double heading_error = wrap(goal.yaw_rad - pose.yaw_rad);
   const double w = params_.goto_max_turn_rps;
-  cmd.omega_rps =
-      std::clamp(params_.goto_heading_gain_per_s * wrap(goal.yaw_rad - pose.yaw_rad), -w, w);
+  if (std::abs(heading_error) > params_.goto_heading_deadband_rad)
+    cmd.omega_rps = std::clamp(params_.goto_heading_gain_per_s * heading_error, -w, w);
   return cmd;
 }
 
 ScenarioBehaviour::Output ScenarioBehaviour::update(const Input& in, double /*dt_s*/) {
   Output out;
+  if (!home_ && in.pose && in.t_s < params_.home_capture_s) home_ = in.pose;
   out.entry = scenario::entry_at(scenario_, in.t_s);
-  if (in.fallen && !fell_at_s_) fell_at_s_ = in.t_s;
+  const bool entry_started = out.entry != last_entry_;
+  last_entry_ = out.entry;
+  const bool stop_on_fall = scenario_.on_fall == scenario::OnFall::kStop;
+  if (stop_on_fall && in.fallen && !fell_at_s_) fell_at_s_ = in.t_s;
   out.finished = in.t_s >= scenario_.duration_s ||
                  (fell_at_s_ && in.t_s - *fell_at_s_ >= params_.stop_after_fall_s);
   if (in.fallen || fell_at_s_ || out.finished || out.entry == nullptr) return out;  // stand
+  if (entry_started && out.entry->action == scenario::Action::kFall)
+    out.fall_request = out.entry->fall_direction;
   if (out.entry->action == scenario::Action::kGoToStart) {
     if (in.pose) out.command = go_to_start(*in.pose);
     out.arrived = arrived_;

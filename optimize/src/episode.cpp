@@ -20,6 +20,21 @@ namespace {
 namespace server = sim::server;
 using Clock = std::chrono::steady_clock;
 
+/// The scenario's pushes due by `t_s` since PlayOn, each once, as the runner sends
+/// (rc3dPush ...) over the monitor port: an impulse on the torso; a robot-frame
+/// direction turns with the torso's heading at that moment.
+void apply_due_pushes(const scenario::Scenario& s, double t_s, std::size_t& next,
+                      server::Simulation& sim, const server::Player& player) {
+  while (next < s.pushes.size() && s.pushes[next].t_s <= t_s + 1e-9) {
+    const scenario::Push& p = s.pushes[next++];
+    if (!player.robot) continue;
+    const double heading = p.robot_frame ? sim.world.ground_truth(*player.robot).yaw_rad : 0.0;
+    const double a = heading + p.dir_rad;
+    sim.world.push_robot(*player.robot,
+                         Eigen::Vector3d(std::cos(a), std::sin(a), 0.0) * p.impulse_ns);
+  }
+}
+
 /// The runner's kick-off rule (scenarios/runner/rc3d_runner.py): once the torso has
 /// been within this distance of the start point for this long, kick off.
 constexpr double kAtStartRadius_m = 0.3;
@@ -68,6 +83,8 @@ agent::Options agent_options(const EpisodeOptions& o) {
   a.sync = true;
   a.walk_params_path = o.walk_params;
   a.quiet = o.quiet;
+  a.pose_source = o.pose_source;
+  a.head_scan = o.head_scan;
   if (!o.out_dir.empty()) {
     a.log_path = o.out_dir + "/agent.csv";
     a.summary_path = o.out_dir + "/agent_summary.json";
@@ -120,6 +137,7 @@ EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
   std::optional<double> at_start_since_s;
   const auto wall0 = Clock::now();
   std::uint64_t cycle = 0;
+  std::size_t next_push = 0;
   while (!agent.finished() && cycle < o.max_cycles) {
     ++cycle;
     // 1. StartCycle: the agent's commands, then the trainer's on monitor cycles.
@@ -129,6 +147,9 @@ EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
       sim.game.set_play_mode(parser::PlayMode::kPlayOn);
       result.kickoff_cycle = cycle;
     }
+    if (cycle % 2 == 0 && result.kickoff_cycle)
+      apply_due_pushes(agent.scenario(), 0.02 * static_cast<double>(cycle - *result.kickoff_cycle),
+                       next_push, sim, player);
     sim.deliver_says(players);
     // 2. SenseAgent: the percept made at the end of the previous cycle; the reply
     //    runs at the next StartCycle.

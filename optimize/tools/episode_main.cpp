@@ -24,6 +24,8 @@ constexpr std::string_view kUsage =
     "  --out DIR             write ground_truth.txt, server_log.csv, agent.csv,\n"
     "                        agent_summary.json, preview_gains.csv into DIR\n"
     "  --progress            the agent's progress lines on stderr\n"
+    "  --pose-source vision|odometry  as rc3d-agent --pose-source (default vision)\n"
+    "  --no-head-scan        as rc3d-agent: keep the head still\n"
     "Exit codes: as rc3d-agent (0 the scenario ran to its end, 2 bad options or files).\n";
 
 bool to_u64(std::string_view s, std::uint64_t& out) {
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       std::cout << kUsage;
       return 0;
+    }
+    if (arg == "--no-head-scan") {
+      o.head_scan = false;
+      continue;
     }
     if (arg == "--progress") {
       o.quiet = false;
@@ -88,6 +94,13 @@ int main(int argc, char** argv) {
       o.max_cycles = n;
     } else if (arg == "--out") {
       o.out_dir = value;
+    } else if (arg == "--pose-source") {
+      if (value == "vision")
+        o.pose_source = rc3d::agent::PoseSource::kVision;
+      else if (value == "odometry")
+        o.pose_source = rc3d::agent::PoseSource::kOdometry;
+      else
+        return bad("vision or odometry (simserver-lite sends no mypos in process)");
     } else {
       std::cerr << "rc3d-episode: unknown option " << arg << "\n" << kUsage;
       return 2;

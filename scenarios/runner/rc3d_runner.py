@@ -300,14 +300,37 @@ def wrap_angle(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def localisation_metrics(truth_rows, agent_rows):
+def cycle_of(t_s):
+    """A time as a whole number of 20 ms cycles (both clocks tick in cycles)."""
+    return int(round(t_s / 0.02))
+
+
+def clock_shift_s(truth_rows, agent_rows, shifts=(-0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06)):
+    """The scene graph's game clock and the agent's scenario time can differ by a
+    cycle or two. The shift that best lines up the agent's gyro heading (yaw_rad,
+    independent of its pose estimate) with the truth's heading changes."""
+    by_t = {cycle_of(r["t_s"]): r for r in agent_rows if r.get("t_s", 0) > 0}
+
+    def spread(shift):
+        d = [wrap_angle(by_t[k]["yaw_rad"] - t["yaw_rad"]) for t in truth_rows
+             if (k := cycle_of(t["t_s"] + shift)) in by_t and t["t_s"] > 0]
+        if len(d) < 10:
+            return float("inf")
+        mean = math.atan2(sum(math.sin(x) for x in d), sum(math.cos(x) for x in d))
+        return sum(wrap_angle(x - mean) ** 2 for x in d) / len(d)
+
+    return min(shifts, key=spread)
+
+
+def localisation_metrics(truth_rows, agent_rows, shift_s=0.0):
     """How far the agent's own pose (est_*, the one it acts on) and its walk
     odometry alone (odo_*) were from the truth, per cycle while the scenario ran:
     RMS and max of the position and heading errors, over all of the run and
-    over the cycles with a walk command. None without ground truth."""
-    by_t = {round(r["t_s"], 2): r for r in agent_rows
+    over the cycles with a walk command. The truth row at t pairs with the agent
+    row at t + shift_s. None without ground truth."""
+    by_t = {cycle_of(r["t_s"]): r for r in agent_rows
             if r.get("t_s", 0) > 0 and isinstance(r.get("est_x_m"), float)}
-    pairs = [(t, by_t.get(round(t["t_s"], 2))) for t in truth_rows if t["t_s"] > 0]
+    pairs = [(t, by_t.get(cycle_of(t["t_s"] + shift_s))) for t in truth_rows if t["t_s"] > 0]
     pairs = [(t, a) for t, a in pairs if a is not None]
     if not pairs:
         return None
@@ -321,8 +344,10 @@ def localisation_metrics(truth_rows, agent_rows):
                 "rms_deg": round(rms(yaw), 3), "max_deg": round(max(yaw), 3),
                 "samples": len(rows)}
 
+    # Walking: a walk command, the agent upright (fall_state 0) and the torso up.
     walking = [(t, a) for t, a in pairs
-               if abs(a["cmd_vx_mps"]) + abs(a["cmd_vy_mps"]) + abs(a["cmd_omega_rps"]) > 0]
+               if abs(a["cmd_vx_mps"]) + abs(a["cmd_vy_mps"]) + abs(a["cmd_omega_rps"]) > 0
+               and a.get("fall_state", 0) == 0 and t.get("torso_z_m", 1.0) > FALL_TORSO_Z_M]
     out = {"estimate": errors("est_", pairs)}
     if walking:
         out["estimate_walking"] = errors("est_", walking)
@@ -453,9 +478,12 @@ def compute_metrics(scn, track, truth_rows, agent_rows, summary, source, scene_r
                                  sp < STAND_SPEED_MPS and tilt < STAND_TILT_DEG}
     # The agent's own pose against the truth: ground truth, else the scene graph
     # (its game clock matches the agent's scenario time to a cycle or two).
-    loc = localisation_metrics(truth_rows or list(scene_rows), agent_rows)
+    shift = 0.0 if truth_rows else clock_shift_s(list(scene_rows), agent_rows)
+    loc = localisation_metrics(truth_rows or list(scene_rows), agent_rows, shift)
     if loc:
-        loc["truth"] = "ground truth" if truth_rows else "scene graph"
+        loc["truth"] = ("ground truth" if truth_rows else
+                        f"scene graph, its clock shifted by {shift:+.2f} s to the agent's "
+                        "(the shift that best lines up the gyro heading)")
         m["localisation"] = loc
     if "min_distance_m" in meas:
         m["min_distance_m"] = meas["min_distance_m"]

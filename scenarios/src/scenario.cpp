@@ -88,8 +88,26 @@ std::string text(const YAML::Node& node, const std::string& key) {
   return node.Scalar();
 }
 
+/// `direction: front | back` of a fall entry (required).
+FallDirection parse_fall_direction(const YAML::Node& entry) {
+  const YAML::Node d = entry["direction"];
+  if (!d) fail(entry, "action 'fall' needs 'direction' (front or back)");
+  const std::string name = text(d, "direction");
+  if (name == "front") return FallDirection::kFront;
+  if (name == "back") return FallDirection::kBack;
+  fail(d, "unknown fall direction '" + name + "' (allowed: front, back)");
+}
+
+OnFall parse_on_fall(const YAML::Node& node) {
+  const std::string name = text(node, "on_fall");
+  if (name == "get_up") return OnFall::kGetUp;
+  if (name == "stop") return OnFall::kStop;
+  fail(node, "unknown on_fall '" + name + "' (allowed: get_up, stop)");
+}
+
 TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
-  check_keys(node, "a timeline entry", {"t_s", "vx_mps", "vy_mps", "omega_dps", "action"});
+  check_keys(node, "a timeline entry",
+             {"t_s", "vx_mps", "vy_mps", "omega_dps", "action", "direction"});
   TimelineEntry entry;
   entry.line = line_of(node);
   entry.t_s = required_number(node, "t_s", 0.0, duration_s, "a timeline entry");
@@ -101,17 +119,50 @@ TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
       entry.action = Action::kWalk;
     } else if (name == "go_to_start") {
       entry.action = Action::kGoToStart;
+    } else if (name == "fall") {
+      entry.action = Action::kFall;
+      entry.fall_direction = parse_fall_direction(node);
     } else {
-      fail(action, "unknown action '" + name + "' (allowed: walk, stop, go_to_start)");
+      fail(action, "unknown action '" + name + "' (allowed: walk, stop, go_to_start, fall)");
     }
-    if (name != "walk" && (node["vx_mps"] || node["vy_mps"] || node["omega_dps"]))
+    if (name != "walk" && name != "fall" && (node["vx_mps"] || node["vy_mps"] || node["omega_dps"]))
       fail(node, "action '" + name + "' takes no vx_mps/vy_mps/omega_dps");
   }
+  if (entry.action != Action::kFall && node["direction"])
+    fail(node["direction"], "'direction' belongs to action 'fall' only");
   entry.command.vx_mps = optional_number(node, "vx_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
   entry.command.vy_mps = optional_number(node, "vy_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
   entry.command.omega_rps =
       optional_number(node, "omega_dps", 0.0, -kMaxTurnDps, kMaxTurnDps) * kDegToRad;
   return entry;
+}
+
+constexpr double kMaxPushImpulseNs = 100.0;  // far above a NAO's limit: catches unit mistakes
+
+bool is_push(const YAML::Node& node) {
+  return node.IsMap() && node["action"] && node["action"].IsScalar() &&
+         node["action"].Scalar() == "push";
+}
+
+/// `{t_s, action: push, push: {dir_deg, impulse_ns, frame: robot|world}}`.
+Push parse_push(const YAML::Node& node, double duration_s) {
+  check_keys(node, "a push entry", {"t_s", "action", "push"});
+  Push p;
+  p.line = line_of(node);
+  p.t_s = required_number(node, "t_s", 0.0, duration_s, "a push entry");
+  const YAML::Node push = node["push"];
+  if (!push) fail(node, "action 'push' needs 'push: {dir_deg, impulse_ns}'");
+  check_keys(push, "push", {"dir_deg", "impulse_ns", "frame"});
+  p.dir_rad = required_number(push, "dir_deg", -360.0, 360.0, "push") * kDegToRad;
+  p.impulse_ns = required_number(push, "impulse_ns", 0.0, kMaxPushImpulseNs, "push");
+  if (p.impulse_ns <= 0.0) fail(push["impulse_ns"], "'impulse_ns' must be positive");
+  if (const YAML::Node frame = push["frame"]) {
+    const std::string name = text(frame, "frame");
+    if (name != "robot" && name != "world")
+      fail(frame, "unknown push frame '" + name + "' (allowed: robot, world)");
+    p.robot_frame = name == "robot";
+  }
+  return p;
 }
 
 Measure parse_measure(const YAML::Node& node, double duration_s) {
@@ -151,7 +202,8 @@ Measure parse_measure(const YAML::Node& node, double duration_s) {
 Scenario parse_root(const YAML::Node& root, const std::string& file) {
   if (!root || root.IsNull()) throw Invalid{1, "empty scenario file"};
   check_keys(root, "the scenario",
-             {"name", "description", "robot_type", "start", "duration_s", "timeline", "measure"});
+             {"name", "description", "robot_type", "start", "duration_s", "timeline", "measure",
+              "on_fall"});
   Scenario s;
   s.source_path = file;
   s.name = root["name"] ? text(root["name"], "name") : std::filesystem::path(file).stem().string();
@@ -174,12 +226,21 @@ Scenario parse_root(const YAML::Node& root, const std::string& file) {
   if (!timeline.IsSequence() || timeline.size() == 0)
     fail(timeline, "'timeline' must be a non-empty list of entries");
   for (const auto& node : timeline) {
+    if (is_push(node)) {
+      Push push = parse_push(node, s.duration_s);
+      if (!s.pushes.empty() && push.t_s <= s.pushes.back().t_s)
+        fail(node, "push times must increase (t_s after the previous push's)");
+      s.pushes.push_back(push);
+      continue;
+    }
     TimelineEntry entry = parse_entry(node, s.duration_s);
     if (!s.timeline.empty() && entry.t_s <= s.timeline.back().t_s)
       fail(node, "timeline times must increase (t_s after the previous entry's)");
     s.timeline.push_back(entry);
   }
+  if (s.timeline.empty()) fail(timeline, "'timeline' needs an entry that is not a push");
   if (const YAML::Node measure = root["measure"]) s.measure = parse_measure(measure, s.duration_s);
+  if (const YAML::Node on_fall = root["on_fall"]) s.on_fall = parse_on_fall(on_fall);
   return s;
 }
 
@@ -276,14 +337,29 @@ std::string to_json(const Scenario& s) {
   os << ", \"robot_type\": " << static_cast<int>(s.robot_type)
      << ", \"duration_s\": " << s.duration_s << ", \"start\": {\"x_m\": " << s.start.x_m
      << ", \"y_m\": " << s.start.y_m << ", \"rot_rad\": " << s.start.rot_rad
-     << ", \"rot_deg\": " << s.start.rot_rad / kDegToRad << "}, \"timeline\": [";
+     << ", \"rot_deg\": " << s.start.rot_rad / kDegToRad << "}, \"on_fall\": \""
+     << (s.on_fall == OnFall::kStop ? "stop" : "get_up") << "\", \"timeline\": [";
   for (std::size_t i = 0; i < s.timeline.size(); ++i) {
     const auto& e = s.timeline[i];
     os << (i ? ", " : "") << "{\"t_s\": " << e.t_s << ", \"action\": \""
-       << (e.action == Action::kGoToStart ? "go_to_start" : "walk")
-       << "\", \"vx_mps\": " << e.command.vx_mps << ", \"vy_mps\": " << e.command.vy_mps
+       << (e.action == Action::kGoToStart ? "go_to_start"
+           : e.action == Action::kFall    ? "fall"
+                                          : "walk")
+       << "\", ";
+    if (e.action == Action::kFall)
+      os << "\"direction\": \"" << (e.fall_direction == FallDirection::kBack ? "back" : "front")
+         << "\", ";
+    os << "\"vx_mps\": " << e.command.vx_mps << ", \"vy_mps\": " << e.command.vy_mps
        << ", \"omega_rps\": " << e.command.omega_rps
        << ", \"omega_dps\": " << e.command.omega_rps / kDegToRad << "}";
+  }
+  os << "], \"pushes\": [";
+  for (std::size_t i = 0; i < s.pushes.size(); ++i) {
+    const auto& p = s.pushes[i];
+    os << (i ? ", " : "") << "{\"t_s\": " << p.t_s << ", \"dir_rad\": " << p.dir_rad
+       << ", \"dir_deg\": " << p.dir_rad / kDegToRad << ", \"impulse_ns\": " << p.impulse_ns
+       << ", \"frame\": \"" << (p.robot_frame ? "robot" : "world") << "\", \"line\": " << p.line
+       << "}";
   }
   os << "], \"measure\": {";
   const Measure& m = s.measure;

@@ -3,6 +3,10 @@ rc3d_add_gtest(agent_world_model_test
   SOURCES orientation_filter_test.cpp world_model_test.cpp
   LIBS rc3d_agent
   LABELS unit)
+rc3d_add_gtest(agent_localizer_test
+  SOURCES camera_test.cpp localizer_test.cpp
+  LIBS rc3d_agent
+  LABELS unit)
 rc3d_add_gtest(agent_tcp_client_test
   SOURCES tcp_client_test.cpp
   LIBS rc3d_agent Boost::boost Threads::Threads

@@ -178,14 +178,66 @@ TEST(Behaviour, GoToStartWalksTowardsTheStartInTheRobotFrame) {
   EXPECT_EQ(out.command, scenario::WalkCommand{});
 }
 
-TEST(Behaviour, AFallStopsTheWalkAndEndsTheScenario) {
-  const scenario::Scenario s = make_scenario();
+TEST(Behaviour, GoToStartReturnsToWhereTheRobotReallyStarted) {
+  const scenario::Scenario s = make_scenario();  // start (-5, 1)
+  ScenarioBehaviour b(s);
+  // The beam put it 4 cm off the scenario's start: that is home.
+  b.update({0.0, Pose2{-5.03, 1.03, 0.0}, false}, 0.02);
+  EXPECT_NEAR(b.home().x_m, -5.03, 1e-12);
+  EXPECT_TRUE(b.update({6.0, Pose2{-5.02, 1.03, 0.0}, false}, 0.02).arrived);
+  // At the scenario's own start it is 6 cm from home, behind it to the left; facing
+  // +x: it walks left and back, at no less than the slowest approach speed.
+  ScenarioBehaviour c(s);
+  c.update({0.0, Pose2{-5.04, 1.04, 0.0}, false}, 0.02);
+  const auto out = c.update({6.0, Pose2{-5.0, 1.0, 0.0}, false}, 0.02);
+  EXPECT_FALSE(out.arrived);
+  EXPECT_LT(out.command.vx_mps, 0);
+  EXPECT_GT(out.command.vy_mps, 0);
+  EXPECT_NEAR(std::hypot(out.command.vx_mps, out.command.vy_mps),
+              ScenarioBehaviour::Params{}.goto_min_speed_mps, 1e-12);
+  // A heading error inside the dead band is not turned away.
+  EXPECT_EQ(out.command.omega_rps, 0.0);
+  EXPECT_NE(c.update({6.0, Pose2{-5.0, 1.0, 0.2}, false}, 0.02).command.omega_rps, 0.0);
+}
+
+TEST(Behaviour, WithOnFallStopAFallStopsTheWalkAndEndsTheScenario) {
+  scenario::Scenario s = make_scenario();
+  s.on_fall = scenario::OnFall::kStop;
   ScenarioBehaviour b(s);
   EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, scenario::WalkCommand{});
   // Even when upright again, it stays stopped and ends 1 s after the fall.
   EXPECT_EQ(b.update({2.5, std::nullopt, false}, 0.02).command, scenario::WalkCommand{});
   EXPECT_FALSE(b.update({2.9, std::nullopt, false}, 0.02).finished);
   EXPECT_TRUE(b.update({3.0, std::nullopt, false}, 0.02).finished);
+}
+
+TEST(Behaviour, ByDefaultAFallOnlyPausesTheTimeline) {
+  const scenario::Scenario s = make_scenario();
+  ASSERT_EQ(s.on_fall, scenario::OnFall::kGetUp);
+  ScenarioBehaviour b(s);
+  EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, scenario::WalkCommand{});
+  EXPECT_FALSE(b.update({4.0, std::nullopt, true}, 0.02).finished);
+  // Upright again: the current entry's command, and the run goes on to its duration.
+  const auto out = b.update({4.5, std::nullopt, false}, 0.02);
+  EXPECT_DOUBLE_EQ(out.command.vx_mps, 0.5);
+  EXPECT_FALSE(out.finished);
+  EXPECT_TRUE(b.update({10.0, std::nullopt, false}, 0.02).finished);
+}
+
+TEST(Behaviour, AFallEntryRequestsOneFallWhenItStarts) {
+  scenario::Scenario s = make_scenario();
+  s.timeline[1].action = scenario::Action::kFall;
+  s.timeline[1].fall_direction = scenario::FallDirection::kBack;
+  ScenarioBehaviour b(s);
+  EXPECT_FALSE(b.update({0.5, std::nullopt, false}, 0.02).fall_request);
+  const auto first = b.update({1.0, std::nullopt, false}, 0.02);
+  ASSERT_TRUE(first.fall_request);
+  EXPECT_EQ(*first.fall_request, scenario::FallDirection::kBack);
+  EXPECT_FALSE(b.update({1.02, std::nullopt, false}, 0.02).fall_request);  // once only
+  EXPECT_FALSE(b.update({1.5, std::nullopt, true}, 0.02).fall_request);
+  b.reset();
+  EXPECT_FALSE(b.update({0.5, std::nullopt, false}, 0.02).fall_request);
+  EXPECT_TRUE(b.update({1.1, std::nullopt, false}, 0.02).fall_request);
 }
 
 TEST(ThinkTime, NearestRankPercentiles) {

@@ -59,22 +59,29 @@ def stop_stands(build):
 
 
 def return_to_start(build):
-    """go_to_start closes the loop on the agent's own position: with the server's vision
-    ground truth (mypos/myorien, --ground-truth-in-see) it must end within 0.15 m: it
-    stops on arriving within 0.04 m, and the steps the walk has already committed then
-    carry the robot on by up to about 0.07 m with the tuned parameters (0.093-0.11 m
-    measured over 11 runs). (On
-    the walk's odometry alone the error is the odometry's; the bench reports it for
-    paper-scenario-1.)"""
+    """go_to_start closes the loop on the agent's own position, from its localiser
+    alone (no ground truth in See): it must end within 0.15 m of where it started,
+    and the localiser must have known where it was while walking (RMS <= 0.10 m and
+    <= 3 deg against ground truth, the issue's bar). It stops on arriving within
+    0.04 m; the steps the walk has already committed then carry it on by a few
+    centimetres (0.04-0.08 m measured for paper-scenario-1, seeds 1-6)."""
     out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
     r = rc3d_runner.run_scenario(os.path.join(FILES, "out-and-back.yaml"), build, out,
-                                 quiet=True, plots=False, vision_ground_truth=True)
-    print({k: r.get(k) for k in ("completed", "falls", "distance_m", "final_position_error_m")})
+                                 quiet=True, plots=False)
+    loc = (r.get("localisation") or {}).get("estimate_walking") or {}
+    odo = (r.get("localisation") or {}).get("odometry") or {}
+    print({k: r.get(k) for k in ("completed", "falls", "distance_m", "final_position_error_m",
+                                 "agent_position_source")}, loc, odo)
     check(r["agent_exit_code"] == 0 and r["completed"], "the agent ran the scenario to its end")
+    check("localiser" in r["agent_position_source"], "the agent used its own localiser")
     check(r["falls"] == 0, f"no fall (falls = {r['falls']})")
     check(r["distance_m"] > 1.5, f"it walked out and back ({r['distance_m']} m path)")
     check(r["final_position_error_m"] <= 0.15,
           f"back within 0.15 m of the start ({r['final_position_error_m']} m)")
+    check(loc.get("samples", 0) > 100 and loc["rms_m"] <= 0.10 and loc["rms_deg"] <= 3.0,
+          f"localisation while walking: {loc.get('rms_m')} m, {loc.get('rms_deg')} deg RMS")
+    check(odo.get("max_m", 0) > loc.get("max_m", 1),
+          f"the localiser beat its own odometry (max {loc.get('max_m')} vs {odo.get('max_m')} m)")
 
 
 def scene_graph(build):

@@ -81,6 +81,45 @@ class Metrics(unittest.TestCase):
         self.assertFalse(m["stand_at_end"]["stable"])
 
 
+class Localisation(unittest.TestCase):
+    """The agent's pose (est_*) and odometry (odo_*) against the truth, per cycle."""
+
+    @staticmethod
+    def agent_rows(track, est_offset_m, odo_offset_m, shift_cycles=0):
+        # Agent row k describes the truth at cycle k - shift_cycles.
+        rows = []
+        for i, (t, x, y, yaw) in enumerate(track):
+            rows.append({"t_s": t + shift_cycles * 0.02, "yaw_rad": yaw,
+                         "est_x_m": x + est_offset_m, "est_y_m": y, "est_yaw_rad": yaw,
+                         "odo_x_m": x, "odo_y_m": y + odo_offset_m, "odo_yaw_rad": yaw + 0.1,
+                         "cmd_vx_mps": 0.5 if t >= 1 else 0.0, "cmd_vy_mps": 0.0,
+                         "cmd_omega_rps": 0.0})
+        return rows
+
+    def test_errors_of_the_estimate_and_the_odometry(self):
+        track = [(i * 0.02, -5.0 + 0.01 * i, 0.0, 0.002 * i) for i in range(1, 500)]
+        loc = rc3d_runner.localisation_metrics(truth(track), self.agent_rows(track, 0.03, 0.4))
+        self.assertAlmostEqual(loc["estimate"]["rms_m"], 0.03, places=4)
+        self.assertAlmostEqual(loc["estimate"]["rms_deg"], 0.0, places=6)
+        self.assertAlmostEqual(loc["odometry"]["max_m"], 0.4, places=4)
+        self.assertAlmostEqual(loc["odometry"]["rms_deg"], math.degrees(0.1), places=3)
+        # While walking: only the cycles with a command (t >= 1 s).
+        self.assertEqual(loc["estimate_walking"]["samples"], len([t for t in track if t[0] >= 1]))
+        self.assertIsNone(rc3d_runner.localisation_metrics([], self.agent_rows(track, 0, 0)))
+
+    def test_clock_shift_lines_up_the_gyro_heading(self):
+        # Turning at 3 rad/s: the agent's clock runs two cycles ahead of the truth's.
+        track = [(i * 0.02, 0.0, 0.0, math.remainder(0.06 * i, 2 * math.pi))
+                 for i in range(1, 400)]
+        rows = self.agent_rows(track, 0.0, 0.0, shift_cycles=2)
+        shift = rc3d_runner.clock_shift_s(truth(track), rows)
+        self.assertAlmostEqual(shift, 0.04)
+        aligned = rc3d_runner.localisation_metrics(truth(track), rows, shift)
+        unaligned = rc3d_runner.localisation_metrics(truth(track), rows)
+        self.assertLess(aligned["estimate"]["rms_deg"], 1e-6)
+        self.assertAlmostEqual(unaligned["estimate"]["rms_deg"], math.degrees(0.12), places=3)
+
+
 class GroundTruthStream(unittest.TestCase):
     def test_parse_and_angles(self):
         c, s = math.cos(math.radians(-45)), math.sin(math.radians(-45))  # yaw -90 about z

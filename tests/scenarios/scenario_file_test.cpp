@@ -169,5 +169,68 @@ TEST(ScenarioFile, PaperScenarioOneIsThePapers) {
   EXPECT_EQ(s.measure.return_to_start_max_error_m, 0.3);
 }
 
+TEST(ScenarioFile, PushesAreKeptApartFromTheTimeline) {
+  const LoadResult r = parse_scenario(R"(duration_s: 10
+timeline:
+  - {t_s: 0, action: stop}
+  - {t_s: 1, vx_mps: 0.3}
+  - {t_s: 4, action: push, push: {dir_deg: 90, impulse_ns: 3.5}}
+  - {t_s: 6, action: push, push: {dir_deg: -180, impulse_ns: 2, frame: world}}
+)",
+                                      "push.yaml");
+  const Scenario& s = ok(r);
+  ASSERT_EQ(s.timeline.size(), 2u);
+  ASSERT_EQ(s.pushes.size(), 2u);
+  // The agent keeps walking with the entry before the push.
+  ASSERT_NE(entry_at(s, 5.0), nullptr);
+  EXPECT_DOUBLE_EQ(entry_at(s, 5.0)->command.vx_mps, 0.3);
+  EXPECT_DOUBLE_EQ(s.pushes[0].t_s, 4.0);
+  EXPECT_NEAR(s.pushes[0].dir_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.pushes[0].impulse_ns, 3.5);
+  EXPECT_TRUE(s.pushes[0].robot_frame);
+  EXPECT_EQ(s.pushes[0].line, 5);
+  EXPECT_FALSE(s.pushes[1].robot_frame);
+  const std::string json = to_json(s);
+  EXPECT_NE(json.find("\"pushes\": [{\"t_s\": 4, \"dir_rad\": "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"impulse_ns\": 2, \"frame\": \"world\""), std::string::npos) << json;
+  EXPECT_NE(to_json(ok(parse_scenario(kGood, "good.yaml"))).find("\"pushes\": []"),
+            std::string::npos);
+}
+
+TEST(ScenarioFile, BadPushesGiveLineAndReason) {
+  const std::string head = "duration_s: 10\ntimeline:\n  - {t_s: 0}\n";
+  const BadCase cases[] = {
+      {"  - {t_s: 1, action: push}\n", 4, "needs 'push:"},
+      {"  - {t_s: 1, action: push, push: {impulse_ns: 2}}\n", 4, "missing 'dir_deg'"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0}}\n", 4, "missing 'impulse_ns'"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0, impulse_ns: -1}}\n", 4,
+       "'impulse_ns' = -1 is outside"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0, impulse_ns: 0}}\n", 4, "must be positive"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0, impulse_ns: 500}}\n", 4, "outside"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 400, impulse_ns: 1}}\n", 4,
+       "'dir_deg' = 400 is outside"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0, impulse_ns: 1, frame: torso}}\n", 4,
+       "unknown push frame 'torso'"},
+      {"  - {t_s: 1, action: push, push: {dir_deg: 0, impulse_ns: 1, force_n: 3}}\n", 4,
+       "unknown key 'force_n'"},
+      {"  - {t_s: 1, action: push, vx_mps: 0.2, push: {dir_deg: 0, impulse_ns: 1}}\n", 4,
+       "unknown key 'vx_mps' in a push entry"},
+      {"  - {t_s: 12, action: push, push: {dir_deg: 0, impulse_ns: 1}}\n", 4,
+       "'t_s' = 12 is outside"},
+      {"  - {t_s: 2, action: push, push: {dir_deg: 0, impulse_ns: 1}}\n"
+       "  - {t_s: 2, action: push, push: {dir_deg: 0, impulse_ns: 1}}\n",
+       5, "push times must increase"},
+  };
+  for (const auto& c : cases) {
+    const ScenarioError e = bad(head + c.text);
+    EXPECT_EQ(e.line, c.line) << e.message() << "\nfor:\n" << c.text;
+    EXPECT_NE(e.reason.find(c.reason_part), std::string::npos) << e.message();
+  }
+  const ScenarioError only =
+      bad("duration_s: 10\ntimeline:\n  - {t_s: 1, action: push, push: {dir_deg: 0, "
+          "impulse_ns: 1}}\n");
+  EXPECT_NE(only.reason.find("not a push"), std::string::npos) << only.message();
+}
+
 }  // namespace
 }  // namespace rc3d::scenario

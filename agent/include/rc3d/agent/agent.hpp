@@ -12,6 +12,13 @@
 
 namespace rc3d::agent {
 
+/// Where the agent's own position comes from (go_to_start, the log's est_*).
+enum class PoseSource {
+  kVision,    ///< the localiser: odometry and gyro corrected by landmarks and lines (default)
+  kOdometry,  ///< the walk's odometry from the beam pose only
+  kMyPos,     ///< the server's `mypos`/`myorien` ground truth in See (when it sends it)
+};
+
 struct Options {
   std::string host = "127.0.0.1";
   int port = 3100;
@@ -29,6 +36,8 @@ struct Options {
   /// How long to wait in BeforeKickOff for a kick-off (0 = forever).
   double kickoff_timeout_s = 120.0;
   bool quiet = false;  ///< no progress lines
+  PoseSource pose_source = PoseSource::kVision;
+  bool head_scan = true;  ///< pan the head while walking (HeadScan); false = look ahead
 };
 
 /// Exit codes of rc3d-agent.

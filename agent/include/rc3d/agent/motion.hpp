@@ -20,7 +20,20 @@ namespace rc3d::agent {
 struct MotionInput {
   scenario::WalkCommand command;  ///< robot frame, SI
   const WorldState* world = nullptr;
+  /// Tip over this way now (a scenario `fall` entry starting); only MotionSelector acts on it.
+  std::optional<scenario::FallDirection> fall_request;
 };
+
+/// Which motion drove the joints this cycle (MotionSelector; anything else walks).
+enum class ActiveMotion {
+  kWalk,        ///< the walk engine: the head joints are not needed by it
+  kFall,        ///< tipping over on purpose
+  kLying,       ///< down: relaxing into the lying pose, waiting to be still
+  kGetUpFront,  ///< getting up from lying face down
+  kGetUpBack,   ///< getting up from lying face up
+  kRollOver,    ///< rolling from a side onto the back
+};
+std::string_view to_string(ActiveMotion motion);
 
 /// Debug signals for the cycle log (NaN when the motion does not provide them).
 /// Positions in the motion's own odometry frame (ground plane, x forward at start).
@@ -40,6 +53,7 @@ struct MotionOutput {
   /// Displacement of the robot since reset, from the motion's own odometry, in
   /// its start frame (x forward at start, y left), m and rad; nullopt if unknown.
   std::optional<Pose2> odometry;
+  ActiveMotion active = ActiveMotion::kWalk;
 };
 
 class Motion {

@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 
+#include "rc3d/agent/agent.hpp"
+
 namespace rc3d::optimize {
 
 struct EpisodeOptions {
@@ -30,6 +32,8 @@ struct EpisodeOptions {
   std::string out_dir;     ///< when set: ground_truth.txt (rc3dGT lines), agent.csv,
                            ///< agent_summary.json, server_log.csv, preview_gains.csv
   bool quiet = true;       ///< agent progress lines off
+  agent::PoseSource pose_source = agent::PoseSource::kVision;  ///< rc3d-agent --pose-source
+  bool head_scan = true;                                       ///< rc3d-agent --no-head-scan
 };
 
 struct EpisodeResult {

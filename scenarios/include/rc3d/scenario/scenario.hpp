@@ -27,6 +27,16 @@ struct WalkCommand {
 enum class Action {
   kWalk,       ///< walk with `command` (all zero = stand in double support)
   kGoToStart,  ///< walk back to the start pose with the own position estimate, then stop
+  kFall,       ///< fall over on purpose (fall_direction), get up, then walk with `command`
+};
+
+/// Which way an induced fall (Action::kFall) tips the robot.
+enum class FallDirection { kFront, kBack };
+
+/// What the agent does after a fall (Scenario::on_fall).
+enum class OnFall {
+  kGetUp,  ///< get up and carry on with the timeline (the default)
+  kStop,   ///< end the run shortly after the fall (the Table 2 runs: no figure from a fall)
 };
 
 /// One timeline entry; it holds until the next entry's time.
@@ -35,6 +45,18 @@ struct TimelineEntry {
   Action action = Action::kWalk;
   WalkCommand command;
   int line = 0;  ///< 1-based line in the file (for messages)
+  FallDirection fall_direction = FallDirection::kFront;  ///< Action::kFall only
+};
+
+/// A push the runner (not the agent) gives the robot: timeline entry
+/// `{t_s: 5, action: push, push: {dir_deg: 90, impulse_ns: 3.0, frame: robot}}`.
+/// The agent keeps the previous entry's command; pushes are not timeline entries.
+struct Push {
+  double t_s = 0.0;         ///< time since PlayOn, s
+  double dir_rad = 0.0;     ///< direction the push moves the torso, CCW from the frame's +x
+  double impulse_ns = 0.0;  ///< impulse on the torso centre, N·s (> 0)
+  bool robot_frame = true;  ///< dir in the robot frame (0 = forward, 90 = left) or the field's
+  int line = 0;             ///< 1-based line in the file
 };
 
 /// Beam pose in the own team frame (protocol.md §6.2).
@@ -68,6 +90,8 @@ struct Scenario {
   double duration_s = 0.0;  ///< run time after PlayOn, s
   std::vector<TimelineEntry> timeline;
   Measure measure;
+  std::vector<Push> pushes;  ///< `action: push` entries, in time order
+  OnFall on_fall = OnFall::kGetUp;  ///< `on_fall: get_up | stop`
 };
 
 /// A validation error: `file:line: reason`.

@@ -1,0 +1,153 @@
+#include "rc3d/agent/motion_selector.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "rc3d/agent/get_up_keyframes.hpp"
+
+namespace rc3d::agent {
+namespace {
+
+/// `odo` (a frame that started at `base`) seen from the frame `base` lives in.
+Pose2 compose(const Pose2& base, const Pose2& odo) {
+  const double c = std::cos(base.yaw_rad), s = std::sin(base.yaw_rad);
+  return {base.x_m + c * odo.x_m - s * odo.y_m, base.y_m + s * odo.x_m + c * odo.y_m,
+          std::remainder(base.yaw_rad + odo.yaw_rad, 2.0 * std::numbers::pi)};
+}
+
+}  // namespace
+
+std::string_view to_string(ActiveMotion motion) {
+  switch (motion) {
+    case ActiveMotion::kWalk: return "walk";
+    case ActiveMotion::kFall: return "fall";
+    case ActiveMotion::kLying: return "lying";
+    case ActiveMotion::kGetUpFront: return "get_up_front";
+    case ActiveMotion::kGetUpBack: return "get_up_back";
+    case ActiveMotion::kRollOver: return "roll_over";
+  }
+  return "?";
+}
+
+MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
+                               const Params& params)
+    : walk_(std::move(walk)),
+      params_(params),
+      fall_front_("fall front", fall_front_keyframes(type), type),
+      fall_back_("fall back", fall_back_keyframes(type), type),
+      lying_("lying", lying_keyframes(type), type),
+      get_up_front_("get up from the front", get_up_front_keyframes(type), type),
+      get_up_back_("get up from the back", get_up_back_keyframes(type), type),
+      roll_over_("roll over", roll_over_keyframes(type), type) {}
+
+std::string MotionSelector::name() const {
+  return walk_->name() + "; get up from the front and back (keyframes)";
+}
+
+void MotionSelector::reset() {
+  walk_->reset();
+  state_ = ActiveMotion::kWalk;
+  in_state_s_ = tilted_s_ = 0.0;
+  get_ups_ = failed_get_ups_ = 0;
+  odometry_base_ = odometry_ = Pose2{};
+}
+
+KeyframeMotion& MotionSelector::keyframes(ActiveMotion m) {
+  switch (m) {
+    case ActiveMotion::kGetUpFront: return get_up_front_;
+    case ActiveMotion::kGetUpBack: return get_up_back_;
+    case ActiveMotion::kRollOver: return roll_over_;
+    case ActiveMotion::kLying: return lying_;
+    case ActiveMotion::kFall:
+      return fall_direction_ == scenario::FallDirection::kBack ? fall_back_ : fall_front_;
+    case ActiveMotion::kWalk: break;
+  }
+  return lying_;  // never asked for the walk
+}
+
+void MotionSelector::enter(ActiveMotion next) {
+  if (next == ActiveMotion::kWalk) {
+    walk_->reset();
+    odometry_base_ = odometry_;
+  }
+  if (next == ActiveMotion::kLying) acc_sum_.setZero();
+  if (next != ActiveMotion::kWalk) keyframes(next).reset();
+  state_ = next;
+  in_state_s_ = tilted_s_ = 0.0;
+}
+
+Eigen::Vector3d MotionSelector::up_torso() const {
+  const double n = acc_sum_.norm();
+  return n > 1e-9 ? Eigen::Vector3d(acc_sum_ / n) : Eigen::Vector3d(0, 0, 1);
+}
+
+MotionOutput MotionSelector::walk_cycle(const MotionInput& in, double dt_s) {
+  MotionOutput out = walk_->update(in, dt_s);
+  if (out.odometry) odometry_ = compose(odometry_base_, *out.odometry);
+  return out;
+}
+
+MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
+  if (in.world == nullptr || !(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 1.0)) {
+    MotionOutput out;
+    out.active = state_;
+    return out;
+  }
+  const WorldState& w = *in.world;
+  in_state_s_ += dt_s;
+  switch (state_) {
+    case ActiveMotion::kWalk:
+      tilted_s_ = w.trunk.tilt_rad > params_.fell_tilt_rad ? tilted_s_ + dt_s : 0.0;
+      if (in.fall_request) {
+        fall_direction_ = *in.fall_request;
+        enter(ActiveMotion::kFall);
+      } else if (w.fall.fell_now || tilted_s_ >= params_.fell_confirm_s) {
+        enter(ActiveMotion::kLying);
+      }
+      break;
+    case ActiveMotion::kFall:
+      if (w.fall.state == FallDetector::State::kFallen || in_state_s_ >= params_.fall_timeout_s)
+        enter(ActiveMotion::kLying);
+      break;
+    case ActiveMotion::kLying: {
+      if (w.acc_mps2.allFinite()) acc_sum_ += w.acc_mps2;
+      const bool still = w.gyro_radps.norm() < params_.still_gyro_radps;
+      if (!((in_state_s_ >= params_.settle_min_s && still) || in_state_s_ >= params_.settle_max_s))
+        break;
+      const Eigen::Vector3d up = up_torso();
+      if (up.z() > params_.upright_cos) {
+        enter(ActiveMotion::kWalk);  // not down after all
+      } else if (up.y() < -params_.side_down_cos) {
+        enter(ActiveMotion::kGetUpFront);  // forward axis down: face down
+      } else if (up.y() > params_.side_down_cos) {
+        enter(ActiveMotion::kGetUpBack);
+      } else {
+        enter(ActiveMotion::kRollOver);
+      }
+      break;
+    }
+    case ActiveMotion::kGetUpFront:
+    case ActiveMotion::kGetUpBack:
+      if (keyframes(state_).finished()) {
+        const double cos_tilt = std::cos(w.trunk.tilt_rad);
+        const bool upright = cos_tilt > params_.upright_cos;
+        ++(upright ? get_ups_ : failed_get_ups_);
+        enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
+      }
+      break;
+    case ActiveMotion::kRollOver:
+      if (roll_over_.finished()) enter(ActiveMotion::kLying);
+      break;
+  }
+  MotionOutput out;
+  if (state_ == ActiveMotion::kWalk) {
+    out = walk_cycle(in, dt_s);
+  } else {
+    out = keyframes(state_).update(in, dt_s);
+    out.odometry = odometry_;
+  }
+  out.active = state_;
+  return out;
+}
+
+}  // namespace rc3d::agent
