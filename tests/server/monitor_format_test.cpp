@@ -151,6 +151,23 @@ TEST(Trainer, BadCommandsAreDroppedWithAReasonAndTheRestKept) {
   EXPECT_EQ(broken.errors.size(), 1u);
 }
 
+TEST(Trainer, PushNeedsAPlayerAndAFiniteBoundedImpulse) {
+  const auto msg = parse_trainer_message(
+      "(rc3dPush (team Left) (unum 3) (impulse 1.5 -2 0))(rc3dPush (unum 3) (impulse 1 0 0))"
+      "(rc3dPush (team Left) (unum 3))(rc3dPush (team Left) (unum 3) (impulse 1 0))"
+      "(rc3dPush (team Left) (unum 3) (impulse nan 0 0))(rc3dPush (team Left) (unum 3) (impulse "
+      "200 0 0))(rc3dPush (team Up) (unum 3) (impulse 1 0 0))");
+  ASSERT_EQ(msg.commands.size(), 1u);
+  const auto& push = std::get<trainer::Push>(msg.commands[0]);
+  EXPECT_EQ(*push.player.team, Team::kLeft);
+  EXPECT_EQ(*push.player.unum, 3);
+  EXPECT_EQ(push.impulse_world_ns, Eigen::Vector3d(1.5, -2, 0));
+  ASSERT_EQ(msg.errors.size(), 6u);
+  EXPECT_NE(msg.errors[0].find("needs (team"), std::string::npos) << msg.errors[0];
+  EXPECT_NE(msg.errors[2].find("bad (impulse"), std::string::npos) << msg.errors[2];
+  EXPECT_NE(msg.errors[4].find("above 100"), std::string::npos) << msg.errors[4];
+}
+
 TEST(GroundTruthMessage, FormatAsDocumented) {
   GroundTruthEntry e;
   e.team = Team::kLeft;

@@ -550,6 +550,39 @@ TEST(ServerMonitor, AgentMoveBallPosAndGroundTruthAgreeWithTheWorld) {
   EXPECT_NEAR(with_vision.vision.ball_pos_m->y, gt->ball[1], 0.02);
 }
 
+TEST(ServerMonitor, PushMovesTheNamedRobotTheWayOfTheImpulse) {
+  ServerThread server(sync_options());
+  ASSERT_TRUE(server.ok());
+  Monitor monitor(server.monitor_port());
+  Agent agent(server.agent_port());
+  ASSERT_TRUE(agent.start());
+  run_cycles(agent, 6, "(init (unum 1)(teamname G))");
+  monitor.client.send("(agent (unum 1) (team Left) (move -3 2 0.4 -90))(rc3dGroundTruth on)");
+  run_cycles(agent, 40);  // settle after the move
+  const auto torso_xy = [&]() -> std::optional<Eigen::Vector2d> {
+    monitor.drain();
+    for (auto it = monitor.received.rbegin(); it != monitor.received.rend(); ++it)
+      if (const auto gt = parse_gt(*it); gt && gt->agents.size() == 1)
+        return Eigen::Vector2d(gt->agents[0].x, gt->agents[0].y);
+    return std::nullopt;
+  };
+  const auto before = torso_xy();
+  ASSERT_TRUE(before);
+  // Not our player: logged, nothing moves; then 6 N*s along world -y.
+  monitor.client.send("(rc3dPush (team Right) (unum 1) (impulse 0 -6 0))");
+  run_cycles(agent, 10);
+  const auto unmoved = torso_xy();
+  ASSERT_TRUE(unmoved);
+  EXPECT_LT((*unmoved - *before).norm(), 0.01) << "a push on a missing player moved ours";
+  monitor.client.send("(rc3dPush (team Left) (unum 1) (impulse 0 -6 0))");
+  run_cycles(agent, 10);
+  const auto after = torso_xy();
+  ASSERT_TRUE(after);
+  const Eigen::Vector2d d = *after - *unmoved;
+  EXPECT_LT(d.y(), -0.05) << "the torso did not move along -y: " << d.transpose();
+  EXPECT_LT(std::abs(d.x()), std::abs(d.y()) / 2) << d.transpose();
+}
+
 TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
   ServerThread server(sync_options());  // noise off: exact beam targets
   ASSERT_TRUE(server.ok());

@@ -393,6 +393,33 @@ std::string to_text(std::string_view v) {
   return std::string(v);
 }
 
+/// Bound on a push: far above what knocks a NAO over (about 5 N·s), catches unit mistakes.
+constexpr double kMaxPushImpulse_ns = 100.0;
+
+/// (rc3dPush (team T) (unum N) (impulse x y z)): both player fields required.
+std::string parse_push(const SexpTree& tree, const std::vector<Index>& kids,
+                       const std::string& where, std::optional<TrainerCommand>& out) {
+  trainer::Push push;
+  bool have_impulse = false;
+  for (std::size_t i = 1; i < kids.size(); ++i) {
+    if (tree.head(kids[i]) == "impulse") {
+      const auto v = numbers_of(tree, kids[i], 3);
+      if (!v) return where + "bad (impulse x y z)";
+      push.impulse_world_ns = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+      have_impulse = true;
+    } else if (auto err = read_player(tree, kids[i], push.player); !err.empty()) {
+      return where + err;
+    }
+  }
+  if (!push.player.complete() || !have_impulse)
+    return where + "needs (team Left|Right), (unum N) and (impulse x y z)";
+  if (push.impulse_world_ns.norm() > kMaxPushImpulse_ns)
+    return where + "impulse above " + std::to_string(static_cast<int>(kMaxPushImpulse_ns)) +
+           " N*s";
+  out = push;
+  return {};
+}
+
 /// One command; returns an error text or fills `out`.
 std::string parse_command(const SexpTree& tree, Index cmd, std::optional<TrainerCommand>& out) {
   if (tree.node(cmd).kind != SexpNode::Kind::kList) return "top-level atom";
@@ -496,6 +523,8 @@ std::string parse_command(const SexpTree& tree, Index cmd, std::optional<Trainer
     out = trainer::GetAck{};
   } else if (name == "init") {
     out = trainer::Ignored{"init"};
+  } else if (name == "rc3dPush") {
+    return parse_push(tree, kids, where, out);
   } else if (name == "rc3dGroundTruth") {
     const auto arg = atom_arg(tree, cmd);
     if (arg && *arg == "on") {

@@ -525,6 +525,13 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
           } else if constexpr (std::is_same_v<T, trainer::KillSim>) {
             log("simserver-lite: killsim from monitor " + monitor.peer);
             post_shutdown();
+          } else if constexpr (std::is_same_v<T, trainer::Push>) {
+            AgentSession* agent = find_player(*c.player.team, *c.player.unum);
+            if (!agent) {
+              log_client(monitor, "monitor", "rc3dPush: no such player");
+              return;
+            }
+            world.push_robot(*agent->robot, c.impulse_world_ns);
           } else if constexpr (std::is_same_v<T, trainer::GroundTruthStream>) {
             monitor.ground_truth = c.mode == trainer::GroundTruthStream::Mode::kOn;
             monitor.ground_truth_once = c.mode == trainer::GroundTruthStream::Mode::kOnce;

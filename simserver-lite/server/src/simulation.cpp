@@ -104,7 +104,8 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
   // free_spot), so later ones are put beside it.
   const auto place = result.team == Team::kNone ? free_spot(*p.robot, result.place.p_world_m)
                                                 : result.place.p_world_m;
-  world.place_robot(*p.robot, place.x(), place.y(), place.z(), result.place.heading_rad);
+  world.place_robot(*p.robot, place.x(), place.y(), place.z(), result.place.heading_rad,
+                    PlacementTiming::kBeforeAccelerometerSample, BodyWake::kKeep);
 }
 
 Eigen::Vector3d Simulation::free_spot(RobotId self, const Eigen::Vector3d& wanted) const {
@@ -140,7 +141,7 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
   }
   const auto& at = result.place->p_world_m;
   world.place_robot(*p.robot, at.x(), at.y(), at.z(), result.place->heading_rad,
-                    PlacementTiming::kAfterAccelerometerSample);
+                    PlacementTiming::kAfterAccelerometerSample, BodyWake::kKeep);
 }
 
 void Simulation::execute(Player& p, const Complaint& complain, parser::command::Hinge& hinge) {
@@ -240,7 +241,8 @@ void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
     const auto t = world.ground_truth(*p->robot);
     const double x = p->team == Team::kRight ? RefereeRules::kFreeKickMoveDist_m
                                              : -RefereeRules::kFreeKickMoveDist_m;
-    world.translate_robot(*p->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z());
+    world.translate_robot(*p->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z(),
+                          BodyWake::kKeep);
   }
 }
 

@@ -897,7 +897,7 @@ bool World::set_robot_identity(RobotId id, std::string team, int unum, TeamSide 
 }
 
 bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
-                        PlacementTiming timing) {
+                        PlacementTiming timing, BodyWake wake) {
   Robot* r = impl_->find(id);
   if (r == nullptr || !all_finite({x_m, y_m, z_m, yaw_rad})) return false;
   if (timing == PlacementTiming::kAfterAccelerometerSample && !r->acc_sampled_early) {
@@ -919,12 +919,12 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
     set_rotation(b, R);
     dBodySetLinearVel(b, 0, 0, 0);
     dBodySetAngularVel(b, 0, 0, 0);
-    dBodyEnable(b);
+    if (wake == BodyWake::kWake) dBodyEnable(b);
   }
   return true;
 }
 
-bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m) {
+bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m, BodyWake wake) {
   Robot* r = impl_->find(id);
   if (r == nullptr || !all_finite({x_m, y_m, z_m})) return false;
   const Vector3d delta =
@@ -935,8 +935,21 @@ bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m) {
     dBodySetPosition(b, p.x(), p.y(), p.z());
     dBodySetLinearVel(b, 0, 0, 0);
     dBodySetAngularVel(b, 0, 0, 0);
-    dBodyEnable(b);
+    if (wake == BodyWake::kWake) dBodyEnable(b);
   }
+  return true;
+}
+
+bool World::push_robot(RobotId id, const Eigen::Vector3d& impulse_world_ns) {
+  Robot* r = impl_->find(id);
+  if (r == nullptr || !impulse_world_ns.allFinite()) return false;
+  dBodyID torso = r->body(BodyId::kTorso);
+  dMass mass;
+  dBodyGetMass(torso, &mass);
+  const Vector3d v = to_eigen(dBodyGetLinearVel(torso)) + impulse_world_ns / mass.mass;
+  dBodySetLinearVel(torso, v.x(), v.y(), v.z());
+  for (dBodyID b : r->bodies)
+    if (b != nullptr) dBodyEnable(b);
   return true;
 }
 
@@ -946,13 +959,16 @@ JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v
   if (!std::isfinite(v_radps)) return JointCommandResult::kNotFinite;
   const nao::JointSpec& spec = r->model.joint(joint);
   dJointID j = r->joint(joint);
+  // SimSpark's HingeEffector wakes body 1 on any non-zero command, limit or not,
+  // and only if it is disabled (dBodyEnable also restarts ODE's idle count).
+  dBodyID child = r->body(spec.child);
+  if (v_radps != 0.0 && !dBodyIsEnabled(child)) dBodyEnable(child);
   // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees.
   const double angle_deg = dJointGetHingeAngle(j) * kRadToDeg;
   if (!(angle_deg > spec.names.min_deg && angle_deg < spec.names.max_deg))
     return JointCommandResult::kIgnoredAtLimit;
   const double v = std::clamp(v_radps, -spec.max_speed_radps, spec.max_speed_radps);
   dJointSetHingeParam(j, dParamVel, v);
-  if (v != 0.0) dBodyEnable(r->body(spec.child));
   return v == v_radps ? JointCommandResult::kApplied : JointCommandResult::kClamped;
 }
 

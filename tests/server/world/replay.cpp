@@ -60,13 +60,14 @@ Replay run_replay(const std::string& name, nao::RobotType type, int init_index,
                 side = TeamSide::kLeft;  // the only (so the first) team
                 world.set_robot_identity(id, cmd.team, cmd.unum == 0 ? 1 : cmd.unum, side);
                 world.place_robot(id, P::kInitX_m, P::kInitFirstY_m - init_index * P::kInitStepY_m,
-                                  P::kAgentRadius_m, world_yaw_for_side(side));
+                                  P::kAgentRadius_m, world_yaw_for_side(side),
+                                  PlacementTiming::kBeforeAccelerometerSample, BodyWake::kKeep);
               } else if constexpr (std::is_same_v<T, parser::command::Beam>) {
                 // The real server adds beam noise; the physics does not depend on it.
                 const BeamPose target = beam_override.value_or(BeamPose{
                     cmd.x_m, cmd.y_m, world_yaw_from_beam(cmd.rot_rad * 180.0 / M_PI, side)});
                 world.place_robot(id, target.x_m, target.y_m, P::kAgentRadius_m, target.yaw_rad,
-                                  PlacementTiming::kAfterAccelerometerSample);
+                                  PlacementTiming::kAfterAccelerometerSample, BodyWake::kKeep);
               } else if constexpr (std::is_same_v<T, parser::command::Hinge>) {
                 world.set_joint_velocity(id, cmd.joint, cmd.velocity_radps);
               }

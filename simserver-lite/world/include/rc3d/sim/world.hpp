@@ -165,6 +165,17 @@ enum class PlacementTiming : std::uint8_t {
   kAfterAccelerometerSample,
 };
 
+/// Whether a teleport wakes (dBodyEnable) the robot's bodies. The real server's
+/// init, beam and BeforeKickOff clearing (SoccerBase::MoveAgent /
+/// MoveAndRotateAgent) set positions and zero velocities without waking, so ODE's
+/// auto-disable (nao-model.md: on, ODE defaults) keeps counting idle steps: an
+/// agent that beams every cycle is frozen for one step in ten (simserver-lite/
+/// FIDELITY.md, beam_repeat). The trainer's commands wake the bodies.
+enum class BodyWake : std::uint8_t {
+  kWake,  ///< trainer move/pos, repos, push
+  kKeep,  ///< init, beam, BeforeKickOff clearing: the bodies stay as ODE has them
+};
+
 /// Heading in this header's convention from a beam `rot` (degrees, 0 = facing the
 /// opponent goal, CCW, protocol.md §6.2) of a robot of `side` (the right team's
 /// frame is rotated by 180°). Beam x/y of the right team must be negated by the
@@ -223,24 +234,35 @@ class World {
   /// init / beam / trainer move (nao-model.md §5.3, protocol §6.2): put the torso
   /// centre at world (x, y, z) m, upright, heading `yaw_rad` (convention above);
   /// every other body keeps its pose relative to the torso (joint angles kept);
-  /// every velocity (linear and angular, every body) set to zero; bodies woken.
-  /// The accelerometer is not reset; `timing` selects how the teleport shows in
-  /// ACC as in the real server: kBeforeAccelerometerSample for init and the
-  /// trainer's move, kAfterAccelerometerSample for beam. False (and nothing
-  /// done) if there is no such robot or a coordinate is not finite.
+  /// every velocity (linear and angular, every body) set to zero; bodies woken
+  /// if `wake` (see BodyWake). The accelerometer is not reset; `timing` selects
+  /// how the teleport shows in ACC as in the real server: kBeforeAccelerometerSample
+  /// for init and the trainer's move, kAfterAccelerometerSample for beam. False
+  /// (and nothing done) if there is no such robot or a coordinate is not finite.
   bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
-                   PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample);
+                   PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample,
+                   BodyWake wake = BodyWake::kWake);
   /// Trainer `(agent ... (pos x y z))`: translate the whole robot so the torso
   /// centre is at world (x, y, z); orientation and joint pose kept, velocities
-  /// zeroed (the next ACC shows the spike, as kBeforeAccelerometerSample). False
-  /// (and nothing done) if no robot or a coordinate is not finite.
-  bool translate_robot(RobotId id, double x_m, double y_m, double z_m);
+  /// zeroed (the next ACC shows the spike, as kBeforeAccelerometerSample), bodies
+  /// woken if `wake`. False (and nothing done) if no robot or a coordinate is not
+  /// finite.
+  bool translate_robot(RobotId id, double x_m, double y_m, double z_m,
+                       BodyWake wake = BodyWake::kWake);
+  /// A push (simserver-lite's trainer extension `rc3dPush`, scenario action `push`):
+  /// an impulse of `impulse_world_ns` N·s on the torso centre, world frame. The
+  /// torso's linear velocity changes at once by impulse / torso mass; the next
+  /// step's joint constraints share the momentum with the rest of the body (as
+  /// an impulse at the torso would). Bodies woken. False (and nothing done) if no
+  /// robot or a component is not finite.
+  bool push_robot(RobotId id, const Eigen::Vector3d& impulse_world_ns);
 
   /// Hinge effector (protocol §6.1): clamp abs(v) to the joint's max speed; write
   /// it to the motor (dParamVel) only if the current angle is strictly inside
   /// (min, max) of the joint; otherwise keep the previous velocity. A non-zero
-  /// written value wakes the joint's child body. The value persists until the
-  /// next successful call.
+  /// `v_radps` wakes the joint's child body (ODE body 1) if it is disabled,
+  /// whether or not the value was written (SimSpark's HingeEffector). The value
+  /// persists until the next successful call.
   JointCommandResult set_joint_velocity(RobotId id, nao::JointId joint, double v_radps);
   /// Current angle of a joint (ODE hinge angle), rad. 0 for a joint the type lacks.
   double joint_angle(RobotId id, nao::JointId joint) const;

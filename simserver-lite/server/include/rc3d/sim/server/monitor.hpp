@@ -152,6 +152,12 @@ struct GetAck {};
 struct GroundTruthStream {
   enum class Mode { kOn, kOff, kOnce } mode;
 };
+/// Ours: (rc3dPush (team Left|Right) (unum N) (impulse x y z)), N·s, world frame,
+/// on the torso centre (World::push_robot).
+struct Push {
+  PlayerRef player;
+  Eigen::Vector3d impulse_world_ns = Eigen::Vector3d::Zero();
+};
 /// Known but deliberately ignored: RoboViz's (init).
 struct Ignored {
   std::string name;
@@ -162,7 +168,7 @@ using TrainerCommand =
     std::variant<trainer::SetPlayMode, trainer::KickOff, trainer::DropBall, trainer::Ball,
                  trainer::Agent, trainer::Select, trainer::Kill, trainer::Repos, trainer::Time,
                  trainer::Score, trainer::ReqFullState, trainer::KillSim, trainer::GetAck,
-                 trainer::GroundTruthStream, trainer::Ignored>;
+                 trainer::GroundTruthStream, trainer::Push, trainer::Ignored>;
 
 /// Result of reading one monitor message: valid commands in order, and one reason
 /// per command that was dropped (unknown, malformed, out of range).
