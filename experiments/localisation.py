@@ -23,25 +23,14 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
+from rc3d_runner import parse_seeds  # noqa: E402
 SCENARIOS = ["paper-scenario-1", "table2-forward", "table2-backward", "table2-side",
              "table2-diagonal", "table2-turn"]
 
 
 class ExperimentError(Exception):
     pass
-
-
-def parse_seeds(text):
-    """'1-5' or '1,3,7' -> [1, 2, 3, 4, 5] / [1, 3, 7]."""
-    seeds = []
-    for part in text.split(","):
-        lo, _, hi = part.partition("-")
-        if not lo.strip().isdigit() or (hi and not hi.strip().isdigit()):
-            raise argparse.ArgumentTypeError(f"seeds {text!r}: expected e.g. 1-5 or 1,3,7")
-        seeds += list(range(int(lo), int(hi) + 1)) if hi else [int(lo)]
-    if not seeds:
-        raise argparse.ArgumentTypeError(f"no seeds in {text!r}")
-    return seeds
 
 
 def run_record(report):

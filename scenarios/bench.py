@@ -29,15 +29,7 @@ def cell(v, digits=2):
     return "-" if v is None else f"{v:.{digits}f}"
 
 
-def parse_seeds(text):
-    """'1-5' or '1,3,7' -> [1, 2, 3, 4, 5] / [1, 3, 7]."""
-    seeds = []
-    for part in text.split(","):
-        lo, _, hi = part.partition("-")
-        seeds += list(range(int(lo), int(hi) + 1)) if hi else [int(lo)]
-    if not seeds or min(seeds) < 0:
-        raise ValueError(text)
-    return seeds
+parse_seeds = rc3d_runner.parse_seeds
 
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -121,8 +113,8 @@ def main():
         # Against a running server the "seeds" are run numbers 1..N.
         args.seeds = (list(range(1, (args.runs or 1) + 1)) if args.server
                       else parse_seeds(args.seeds or "1-5"))
-    except ValueError:
-        ap.error(f"--seeds {args.seeds}: expected N, N-M or a comma list")
+    except argparse.ArgumentTypeError as e:
+        ap.error(f"--seeds: {e}")
     args.repeat_word = "runs" if args.server else "seeds"
     rows, reports, failed = [], {}, 0
     for motion, name, metric, unit, *others in TABLE2:

@@ -4,6 +4,7 @@ Used by ./run scenario NAME and ./run bench. Standard library + matplotlib
 (Debian's python3-matplotlib, run with /usr/bin/python3).
 """
 
+import argparse
 import json
 import math
 import os
@@ -23,6 +24,19 @@ STAND_SPEED_MPS = 0.05
 
 class RunnerError(Exception):
     """A run that cannot go on, with the reason for the user."""
+
+
+def parse_seeds(text):
+    """'1-5' or '1,3,7' -> [1, 2, 3, 4, 5] / [1, 3, 7] (an argparse type: a bad text
+    raises ArgumentTypeError naming it)."""
+    seeds = []
+    for part in str(text).split(","):
+        lo, dash, hi = (x.strip() for x in part.partition("-"))
+        if not lo.isdigit() or (dash and not hi.isdigit()) or (hi and int(hi) < int(lo)):
+            raise argparse.ArgumentTypeError(
+                f"seeds {text!r}: expected N, N-M or a comma list of them (N >= 0)")
+        seeds += list(range(int(lo), int(hi) + 1)) if dash else [int(lo)]
+    return seeds
 
 
 # ----------------------------------------------------------------- processes
