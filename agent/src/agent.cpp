@@ -66,78 +66,93 @@ std::string usage_text() {
          "            2 bad flags or scenario file, 3 protocol failure.\n";
 }
 
+namespace {
+
+/// An option without a value: true (and `o` set) if `arg` is one.
+bool set_flag(const std::string& arg, Options& o) {
+  if (arg == "--sync") {
+    o.sync = true;
+  } else if (arg == "--quiet") {
+    o.quiet = true;
+  } else if (arg == "--no-head-scan") {
+    o.head_scan = false;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string set_int(const std::string& arg, const std::string& value, int lo, int hi, int& dst) {
+  int n = 0;
+  if (!parse_int(value, n) || n < lo || n > hi)
+    return arg + " " + value + ": expected a whole number in " + std::to_string(lo) + "-" +
+           std::to_string(hi);
+  dst = n;
+  return {};
+}
+
+std::string set_pose_source(const std::string& value, PoseSource& dst) {
+  if (value == "vision")
+    dst = PoseSource::kVision;
+  else if (value == "odometry")
+    dst = PoseSource::kOdometry;
+  else if (value == "mypos")
+    dst = PoseSource::kMyPos;
+  else
+    return "--pose-source " + value + ": expected vision, odometry or mypos";
+  return {};
+}
+
+/// An option with a value: the error text, empty if `o` took it.
+std::string set_valued(const std::string& arg, const std::string& value, Options& o) {
+  if (arg == "--host") {
+    o.host = value;
+  } else if (arg == "--port") {
+    return set_int(arg, value, 1, 65535, o.port);
+  } else if (arg == "--team") {
+    if (!parser::validate_team_name(value)) return "--team '" + value + "': not a valid team name";
+    o.team = value;
+  } else if (arg == "--unum") {
+    return set_int(arg, value, 0, 11, o.unum);
+  } else if (arg == "--type") {
+    return set_int(arg, value, 0, nao::kRobotTypeCount - 1, o.robot_type);
+  } else if (arg == "--scenario") {
+    o.scenario = value;
+  } else if (arg == "--log") {
+    o.log_path = value;
+  } else if (arg == "--summary") {
+    o.summary_path = value;
+  } else if (arg == "--preview-gains") {
+    o.preview_gains_path = value;
+  } else if (arg == "--pose-source") {
+    return set_pose_source(value, o.pose_source);
+  } else if (arg == "--walk-params") {
+    o.walk_params_path = value;
+  } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
+    int ms = 0;
+    if (auto err = set_int(arg, value, 1, 600000, ms); !err.empty()) return err;
+    (arg == "--connect-timeout-ms" ? o.connect_timeout : o.read_timeout) =
+        std::chrono::milliseconds(ms);
+  } else if (arg == "--kickoff-timeout-s") {
+    double d = 0.0;
+    if (!parse_double(value, d) || d < 0) return arg + " " + value + ": expected seconds >= 0";
+    o.kickoff_timeout_s = d;
+  } else {
+    return "unknown option " + arg + " (see --help)";
+  }
+  return {};
+}
+
+}  // namespace
+
 std::variant<Options, std::string, HelpRequested> parse_options(int argc, const char* const* argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") return HelpRequested{};
-    if (arg == "--sync") {
-      o.sync = true;
-      continue;
-    }
-    if (arg == "--quiet") {
-      o.quiet = true;
-      continue;
-    }
-    if (arg == "--no-head-scan") {
-      o.head_scan = false;
-      continue;
-    }
+    if (set_flag(arg, o)) continue;
     if (i + 1 >= argc) return "option " + arg + " needs a value (see --help)";
-    const std::string value = argv[++i];
-    int n = 0;
-    double d = 0.0;
-    const auto need_int = [&](int lo, int hi, int& dst) -> std::string {
-      if (!parse_int(value, n) || n < lo || n > hi)
-        return arg + " " + value + ": expected a whole number in " + std::to_string(lo) + "-" +
-               std::to_string(hi);
-      dst = n;
-      return {};
-    };
-    std::string err;
-    if (arg == "--host") {
-      o.host = value;
-    } else if (arg == "--port") {
-      err = need_int(1, 65535, o.port);
-    } else if (arg == "--team") {
-      if (!parser::validate_team_name(value))
-        return "--team '" + value + "': not a valid team name";
-      o.team = value;
-    } else if (arg == "--unum") {
-      err = need_int(0, 11, o.unum);
-    } else if (arg == "--type") {
-      err = need_int(0, nao::kRobotTypeCount - 1, o.robot_type);
-    } else if (arg == "--scenario") {
-      o.scenario = value;
-    } else if (arg == "--log") {
-      o.log_path = value;
-    } else if (arg == "--summary") {
-      o.summary_path = value;
-    } else if (arg == "--preview-gains") {
-      o.preview_gains_path = value;
-    } else if (arg == "--pose-source") {
-      if (value == "vision")
-        o.pose_source = PoseSource::kVision;
-      else if (value == "odometry")
-        o.pose_source = PoseSource::kOdometry;
-      else if (value == "mypos")
-        o.pose_source = PoseSource::kMyPos;
-      else
-        return "--pose-source " + value + ": expected vision, odometry or mypos";
-    } else if (arg == "--walk-params") {
-      o.walk_params_path = value;
-    } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
-      int ms = 0;
-      err = need_int(1, 600000, ms);
-      (arg == "--connect-timeout-ms" ? o.connect_timeout : o.read_timeout) =
-          std::chrono::milliseconds(ms);
-    } else if (arg == "--kickoff-timeout-s") {
-      if (!parse_double(value, d) || d < 0) return arg + " " + value + ": expected seconds >= 0";
-      o.kickoff_timeout_s = d;
-    } else {
-      return "unknown option " + arg + " (see --help)";
-    }
-    if (!err.empty()) return err;
+    if (auto err = set_valued(arg, argv[++i], o); !err.empty()) return err;
   }
   return o;
 }
