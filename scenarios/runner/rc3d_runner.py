@@ -319,15 +319,45 @@ def cycle_of(t_s):
     return int(round(t_s / 0.02))
 
 
-def clock_shift_s(truth_rows, agent_rows, shifts=(-0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06)):
+POSE_KEYS = ("est_x_m", "est_y_m", "est_yaw_rad", "odo_x_m", "odo_y_m", "odo_yaw_rad", "yaw_rad")
+
+
+def agent_at(by_cycle, t_s):
+    """The agent's row at time t_s, from rows keyed by cycle_of: a row of its own at a
+    whole cycle; between two cycles the pose keys (POSE_KEYS, headings along the
+    short way) linearly interpolated, the rest from the earlier row. None outside."""
+    x = t_s / 0.02
+    k = math.floor(x + 1e-6)
+    frac = x - k
+    a = by_cycle.get(k)
+    if a is None or frac < 1e-6:
+        return a
+    b = by_cycle.get(k + 1)
+    if b is None:
+        return None
+    row = dict(a)
+    for key in POSE_KEYS:
+        va, vb = a.get(key), b.get(key)
+        if isinstance(va, float) and isinstance(vb, float):
+            d = wrap_angle(vb - va) if key.endswith("yaw_rad") else vb - va
+            row[key] = va + frac * d
+    return row
+
+
+CLOCK_SHIFTS_S = tuple(k * 0.005 for k in range(-12, 13))  # +-0.06 s in quarter cycles
+
+
+def clock_shift_s(truth_rows, agent_rows, shifts=CLOCK_SHIFTS_S):
     """The scene graph's game clock and the agent's scenario time can differ by a
-    cycle or two. The shift that best lines up the agent's gyro heading (yaw_rad,
-    independent of its pose estimate) with the truth's heading changes."""
+    cycle or two, and not by whole cycles (the stock server's scene graph after a
+    game reset lagged by about half a cycle: 3 deg of a 170 deg/s turn). The shift
+    that best lines up the agent's gyro heading (yaw_rad, independent of its pose
+    estimate, interpolated between cycles) with the truth's heading changes."""
     by_t = {cycle_of(r["t_s"]): r for r in agent_rows if r.get("t_s", 0) > 0}
 
     def spread(shift):
-        d = [wrap_angle(by_t[k]["yaw_rad"] - t["yaw_rad"]) for t in truth_rows
-             if (k := cycle_of(t["t_s"] + shift)) in by_t and t["t_s"] > 0]
+        d = [wrap_angle(a["yaw_rad"] - t["yaw_rad"]) for t in truth_rows
+             if t["t_s"] > 0 and (a := agent_at(by_t, t["t_s"] + shift)) is not None]
         if len(d) < 10:
             return float("inf")
         mean = math.atan2(sum(math.sin(x) for x in d), sum(math.cos(x) for x in d))
@@ -344,7 +374,7 @@ def localisation_metrics(truth_rows, agent_rows, shift_s=0.0):
     row at t + shift_s. None without ground truth."""
     by_t = {cycle_of(r["t_s"]): r for r in agent_rows
             if r.get("t_s", 0) > 0 and isinstance(r.get("est_x_m"), float)}
-    pairs = [(t, by_t.get(cycle_of(t["t_s"] + shift_s))) for t in truth_rows if t["t_s"] > 0]
+    pairs = [(t, agent_at(by_t, t["t_s"] + shift_s)) for t in truth_rows if t["t_s"] > 0]
     pairs = [(t, a) for t, a in pairs if a is not None]
     if not pairs:
         return None
@@ -496,7 +526,7 @@ def compute_metrics(scn, track, truth_rows, agent_rows, summary, source, scene_r
     loc = localisation_metrics(truth_rows or list(scene_rows), agent_rows, shift)
     if loc:
         loc["truth"] = ("ground truth" if truth_rows else
-                        f"scene graph, its clock shifted by {shift:+.2f} s to the agent's "
+                        f"scene graph, its clock shifted by {shift:+.3f} s to the agent's "
                         "(the shift that best lines up the gyro heading)")
         m["localisation"] = loc
     if "min_distance_m" in meas:

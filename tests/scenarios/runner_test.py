@@ -119,6 +119,34 @@ class Localisation(unittest.TestCase):
         self.assertLess(aligned["estimate"]["rms_deg"], 1e-6)
         self.assertAlmostEqual(unaligned["estimate"]["rms_deg"], math.degrees(0.12), places=3)
 
+    def test_a_half_cycle_offset_is_found_and_interpolated(self):
+        # The truth comes every other cycle and shows the robot 0.03 s later than its
+        # label; the gyro heading has its own zero. Snapping to whole cycles would
+        # leave up to 0.4 deg of this turn (up to 0.8 rad/s).
+        def heading(t):
+            return 1.6 * math.sin(0.5 * t)
+        rows = [{"t_s": i * 0.02, "yaw_rad": heading(i * 0.02) + 0.7, "est_x_m": 0.0,
+                 "est_y_m": 0.0, "est_yaw_rad": heading(i * 0.02), "cmd_vx_mps": 0.0,
+                 "cmd_vy_mps": 0.0, "cmd_omega_rps": 0.8} for i in range(1, 1000)]
+        truth_rows = [{"t_s": k * 0.04, "torso_x_m": 0.0, "torso_y_m": 0.0,
+                       "yaw_rad": heading(k * 0.04 + 0.03)} for k in range(1, 490)]
+        shift = rc3d_runner.clock_shift_s(truth_rows, rows)
+        self.assertAlmostEqual(shift, 0.03)
+        loc = rc3d_runner.localisation_metrics(truth_rows, rows, shift)
+        self.assertLess(loc["estimate"]["max_deg"], 0.01)
+        snapped = rc3d_runner.localisation_metrics(truth_rows, rows, 0.04)
+        self.assertGreater(snapped["estimate"]["max_deg"], 0.4)
+
+    def test_agent_at_interpolates_the_pose_the_short_way(self):
+        by = {10: {"t_s": 0.2, "est_x_m": 1.0, "est_yaw_rad": 3.1, "fall_state": 0},
+              11: {"t_s": 0.22, "est_x_m": 2.0, "est_yaw_rad": -3.1, "fall_state": 2}}
+        mid = rc3d_runner.agent_at(by, 0.21)
+        self.assertAlmostEqual(mid["est_x_m"], 1.5)
+        self.assertAlmostEqual(abs(mid["est_yaw_rad"]), math.pi, places=6)
+        self.assertEqual(mid["fall_state"], 0)
+        self.assertIs(rc3d_runner.agent_at(by, 0.2), by[10])
+        self.assertIsNone(rc3d_runner.agent_at(by, 0.23))
+
 
 class GroundTruthStream(unittest.TestCase):
     def test_parse_and_angles(self):
