@@ -29,3 +29,13 @@ rc3d_add_gtest(sim_server_ball_contacts_test
   SOURCES world_ball_contacts_test.cpp
   LIBS rc3d_sim_world
   LABELS sim)
+# Issue 10: the executable against the stock rcssserver3d 0.7.3 recordings
+# (tests/data/rcssserver3d-0.7.3), quantity by quantity.
+rc3d_add_gtest(sim_server_stock_replay_test
+  SOURCES stock_replay_test.cpp
+  LIBS rc3d_sim_server
+  LABELS protocol)
+target_compile_definitions(sim_server_stock_replay_test PRIVATE
+  SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>"
+  RC3D_STOCK_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rcssserver3d-0.7.3")
+add_dependencies(sim_server_stock_replay_test simserver-lite)

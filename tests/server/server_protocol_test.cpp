@@ -80,7 +80,8 @@ void check_well_behaved(std::string_view scene, int expected_joints, bool expect
     }
     last_time = p.time_s;
     EXPECT_EQ(p.joint_count(), expected_joints) << "message " << k;
-    EXPECT_EQ(p.has_vision, (k - 1) % 3 == 0) << "See every third percept, message " << k;
+    // As the stock 0.7.3 (tests/data/rcssserver3d-0.7.3): See in messages 2, 5, 8, ...
+    EXPECT_EQ(p.has_vision, k % 3 == 2) << "See every third percept, message " << k;
     if (p.game_state->unum) {
       ++identity_messages;
       EXPECT_EQ(*p.game_state->unum, 1);
@@ -178,25 +179,49 @@ TEST(ServerProtocol, TakenNumberIsRejectedAndARetryWithZeroWorks) {
 
 // ---------------------------------------------------------------- latency
 
-TEST(ServerProtocol, HingeCommandAfterMessageKShowsInMessageKPlus2) {
+/// hj1 (degrees) of messages 1..count when the agent sends init after message 1
+/// and `(he1 1.0)` after message `k` only (the motor keeps its velocity).
+std::vector<double> head_yaw_after_one_command(int k, int count) {
   ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  constexpr int kK = 20;
   std::vector<double> hj1;
-  for (int k = 1; k <= kK + 4; ++k) {
+  if (!server.ok()) return hj1;
+  Agent agent(server.agent_port());
+  if (!agent.start()) return hj1;
+  for (int m = 1; m <= count; ++m) {
     const auto msg = agent.next();
-    ASSERT_FALSE(msg.empty());
+    if (msg.empty()) return hj1;
     const auto p = parse(msg);
-    ASSERT_TRUE(p.joint(JointId::kHeadYaw));
+    if (!p.joint(JointId::kHeadYaw)) return hj1;
     hj1.push_back(rad2deg(*p.joint(JointId::kHeadYaw)));
-    agent.reply(k == 1 ? "(init (unum 1)(teamname L))" : k == kK ? "(he1 1.0)" : "");
+    agent.reply(m == 1 ? "(init (unum 1)(teamname L))" : m == k ? "(he1 1.0)" : "");
   }
+  return hj1;
+}
+
+TEST(ServerProtocol, HingeCommandAfterMessageKShowsInMessageKPlus2) {
+  // By message 30 the robot, standing still since its init, is asleep (ODE
+  // auto-disable); the command wakes the head's body and so the robot (as
+  // SimSpark's HingeEffector: body->Enable() if it is disabled).
+  constexpr int kK = 30;
+  const auto hj1 = head_yaw_after_one_command(kK, kK + 4);
+  ASSERT_EQ(hj1.size(), static_cast<std::size_t>(kK + 4));
   // hj1[i] is message i+1.
   EXPECT_NEAR(hj1[kK], hj1[kK - 1], 0.02) << "message k+1 is not affected yet";
   EXPECT_GT(hj1[kK + 1] - hj1[kK], 0.8) << "message k+2 moved by about 1 rad/s * 0.02 s";
   EXPECT_NEAR(hj1[kK + 2] - hj1[kK + 1], rad2deg(0.02), 0.2);
+}
+
+TEST(ServerProtocol, HingeCommandInTheStepTheRobotFallsAsleepIsLost) {
+  // The robot's bodies have been idle for 10 steps exactly in the step that the
+  // reply to message 20 drives: the head's body is still enabled when the command
+  // arrives, so it is not woken (SimSpark's HingeEffector enables only a disabled
+  // body), and ODE's dInternalHandleAutoDisabling, at the start of that very
+  // dWorldStep, disables every body of the robot: no island is stepped, and the
+  // motor velocity set on the joint never acts. Nothing wakes the robot again.
+  constexpr int kK = 20;
+  const auto hj1 = head_yaw_after_one_command(kK, kK + 10);
+  ASSERT_EQ(hj1.size(), static_cast<std::size_t>(kK + 10));
+  for (int i = kK; i < kK + 10; ++i) EXPECT_EQ(hj1[i], hj1[kK - 1]) << "message " << i + 1;
 }
 
 // ---------------------------------------------------------------- determinism

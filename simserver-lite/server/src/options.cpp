@@ -94,6 +94,12 @@ ParsedOptions parse_command_line(const std::vector<std::string_view>& args) {
       } else {
         return fail(bad + " (2|3)");
       }
+    } else if (flag == "--first-see") {
+      if (value == "1" || value == "2" || value == "3") {
+        opt.first_see_message = value[0] - '0';
+      } else {
+        return fail(bad + " (1|2|3)");
+      }
     } else if (flag == "--sync-timeout") {
       if (!parse_nonneg_double(value, opt.sync_timeout_s)) return fail(bad + " (seconds >= 0)");
     } else {
@@ -123,6 +129,8 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
   --ground-truth-in-see   add (mypos)(myorien)(ballpos) to See, as the real server can
   --decimals 2|3          decimals of the numbers in agent percepts (default 2 as the
                           release server; 3 as the build of the reference captures)
+  --first-see 1|2|3       message of an agent's first See, then every 3rd (default 2
+                          as the stock server; 1 as the build of the reference captures)
   --help                  this text
 
 Once both ports are bound it prints one line on stdout:

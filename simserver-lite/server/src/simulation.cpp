@@ -16,7 +16,8 @@ Simulation::Simulation(const ServerOptions& options)
     : world(WorldParams{options.noise, options.seed, options.ground_truth_in_see}),
       rng(options.seed ^ 0x5eedULL),
       noise_(options.noise),
-      percept_decimals_(options.percept_decimals) {}
+      percept_decimals_(options.percept_decimals),
+      first_see_message_(options.first_see_message) {}
 
 // ------------------------------------------------------------------ StartCycle
 
@@ -293,7 +294,8 @@ std::string Simulation::make_percept(Player& p) {
   for (auto& h : p.hear) h.game_time_s = game.game_time_s();
   perception.hear = std::move(p.hear);
   p.hear.clear();
-  const bool vision = p.percepts_made % 3 == 0;
+  // percepts_made is 0 for message 1 (see ServerOptions::first_see_message).
+  const bool vision = p.percepts_made % 3 == static_cast<std::uint64_t>(first_see_message_ - 1);
   world.perceive(*p.robot, vision, perception);
   std::string text;
   parser::write_perception(perception, text, percept_decimals_);

@@ -8,6 +8,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <deque>
@@ -47,21 +48,85 @@ Matrix3d rotation_of(dBodyID body) {
   return m;
 }
 
-void set_rotation(dBodyID body, const Matrix3d& m) {
-  dMatrix3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
-    r[i * 4 + 3] = 0;
+/// SimSpark's SoccerBase::MoveAndRotateAgent (init and beam), with its arithmetic:
+/// salt's single-precision Vector3f / Matrix. Every body pose is read into floats,
+/// turned by mat = Rz(angle) · R_torso⁻¹ about the torso and written back, so a
+/// placement rounds every body position (≈ 5e-7 m at x = −5 m) and rotation to
+/// float: the joints of a robot beamed every cycle see that rounding every cycle
+/// (which stock recording beam_repeat shows, e.g. when a joint at its stop starts a
+/// step just inside or just outside it). The products and sums are in salt's order
+/// (Matrix::operator*, Matrix::Rotate) so that the rounding is the same.
+class SinglePrecisionMove {
+ public:
+  using M3 = std::array<std::array<float, 3>, 3>;
+  using V3 = std::array<float, 3>;
+
+  SinglePrecisionMove(dBodyID torso, const Vector3d& p_new_m, double angle_deg) {
+    agent_pos_ = position(torso);
+    pos_ = {static_cast<float>(p_new_m.x()), static_cast<float>(p_new_m.y()),
+            static_cast<float>(p_new_m.z())};
+    M3 body_r = rotation(torso);  // InvertRotationMatrix: the transpose
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) std::swap(body_r[i][j], body_r[j][i]);
+    // Matrix::RotationZ(gDegToRad(angle)): a float angle, float(cos), float(sin).
+    const float a = static_cast<float>(static_cast<float>(angle_deg) * (M_PI / 180.0));
+    const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
+    const M3 rz{{{c, -s, 0.0f}, {s, c, 0.0f}, {0.0f, 0.0f, 1.0f}}};
+    mat_ = multiply(rz, body_r);
   }
-  dBodySetRotation(body, r);
+
+  void apply(dBodyID b) const {
+    const V3 p = position(b);
+    const V3 d{p[0] - agent_pos_[0], p[1] - agent_pos_[1], p[2] - agent_pos_[2]};
+    V3 turned{};
+    for (int i = 0; i < 3; ++i) turned[i] = d[0] * mat_[i][0] + d[1] * mat_[i][1] + d[2] * mat_[i][2];
+    dBodySetPosition(b, pos_[0] + turned[0], pos_[1] + turned[1], pos_[2] + turned[2]);
+    const M3 R = multiply(mat_, rotation(b));
+    dMatrix3 ode;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) ode[i * 4 + j] = R[i][j];
+      ode[i * 4 + 3] = 0;
+    }
+    dBodySetRotation(b, ode);
+  }
+
+ private:
+  static V3 position(dBodyID b) {
+    const dReal* p = dBodyGetPosition(b);
+    return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+  }
+  static M3 rotation(dBodyID b) {
+    const dReal* r = dBodyGetRotation(b);
+    M3 m{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = static_cast<float>(r[i * 4 + j]);
+    return m;
+  }
+  /// salt::Matrix::operator*: r(i,j) = Σ_k a(i,k)·b(k,j), k = 0..3 (the 4th term is
+  /// +0 for rotations and changes nothing).
+  static M3 multiply(const M3& a, const M3& b) {
+    M3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    return r;
+  }
+
+  V3 agent_pos_{};
+  V3 pos_{};
+  M3 mat_{};
+};
+
+/// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
+/// velocities at the time it runs.
+void add_drag(dBodyID b, double k_lin, double k_ang) {
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
+  dBodyAddTorque(b, -k_ang * w[0], -k_ang * w[1], -k_ang * w[2]);
 }
 
 bool all_finite(std::initializer_list<double> values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
-}
-
-Matrix3d rot_z(double angle_rad) {
-  return Eigen::AngleAxisd(angle_rad, Vector3d::UnitZ()).toRotationMatrix();
 }
 
 /// ODE contact parameters of a mixed pair surface.
@@ -355,6 +420,7 @@ struct Robot {
   Vector3d v_prev_torso = Vector3d::Zero();
   Vector3d acc_torso = Vector3d::Zero();
   bool acc_sampled_early = false;  ///< a beam already took this cycle's sample
+  bool torso_drag_early = false;   ///< a placement already applied this cycle's torso drag
   std::array<FrpState, parser::kFootSensorCount> frp{};
 
   Vector3d calibration_m = Vector3d::Zero();
@@ -629,17 +695,15 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
 
 void World::Impl::pre_physics() {
   // Drag (nao-model.md §5.5) on every body, asleep or not, as SimSpark's
-  // DragController does.
-  auto drag = [](dBodyID b, double k_lin, double k_ang) {
-    const dReal* v = dBodyGetLinearVel(b);
-    const dReal* w = dBodyGetAngularVel(b);
-    dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
-    dBodyAddTorque(b, -k_ang * w[0], -k_ang * w[1], -k_ang * w[2]);
-  };
-  for (auto& r : robots)
-    for (dBodyID b : r->bodies)
-      if (b != nullptr) drag(b, nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
-  drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
+  // DragController does (the torso's maybe already, see place_robot).
+  for (auto& r : robots) {
+    for (dBodyID b : r->bodies) {
+      if (b == nullptr || (b == r->body(BodyId::kTorso) && r->torso_drag_early)) continue;
+      add_drag(b, nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
+    }
+    r->torso_drag_early = false;
+  }
+  add_drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
 
   // Accelerometer (protocol.md §5.5): a = R⁻¹((v_now − v_prev)/dt − g), sampled now.
   for (auto& r : robots) {
@@ -904,19 +968,25 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
     impl_->sample_accelerometer(*r);  // the sample of the next step(), taken before the beam
     r->acc_sampled_early = true;
   }
-  dBodyID torso = r->body(BodyId::kTorso);
-  const Vector3d p_old = to_eigen(dBodyGetPosition(torso));
-  const Matrix3d R_old = rotation_of(torso);
-  const Vector3d p_new(x_m, y_m, z_m);
-  // Torso forward (+y) along the heading: R_world_torso = Rz(yaw − π/2).
-  const Matrix3d R_new = rot_z(yaw_rad - kPi / 2);
-  const Matrix3d R_delta = R_new * R_old.transpose();
+  // SimSpark updates the scene graph in node order before each step: the torso's
+  // RigidBody (with its DragController) comes before StaticMeshInitEffector,
+  // Accelerometer and BeamEffector inside the AgentAspect of nao.rsg /
+  // nao_hetero.rsg; every other body follows the AgentAspect. So the torso's drag
+  // of the next step is taken from its velocity before an init or beam zeroes it,
+  // the other bodies' drag from the zeroed velocities (stock recording beam_repeat:
+  // the torso's yaw rate after each beam, ~1 % of it).
+  if (!r->torso_drag_early) {
+    add_drag(r->body(BodyId::kTorso), nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
+    r->torso_drag_early = true;
+  }
+  // Torso forward (+y) along the heading: R_world_torso = Rz(yaw − π/2), the
+  // "angle" of SimSpark (beam or init angle + GameStateAspect::RequestInitOrientation,
+  // −90° for the left team).
+  const double angle_deg = std::remainder(yaw_rad * kRadToDeg - 90.0, 360.0);
+  const SinglePrecisionMove move(r->body(BodyId::kTorso), Vector3d(x_m, y_m, z_m), angle_deg);
   for (dBodyID b : r->bodies) {
     if (b == nullptr) continue;
-    const Vector3d p = p_new + R_delta * (to_eigen(dBodyGetPosition(b)) - p_old);
-    const Matrix3d R = R_delta * rotation_of(b);
-    dBodySetPosition(b, p.x(), p.y(), p.z());
-    set_rotation(b, R);
+    move.apply(b);
     dBodySetLinearVel(b, 0, 0, 0);
     dBodySetAngularVel(b, 0, 0, 0);
     if (wake == BodyWake::kWake) dBodyEnable(b);

@@ -333,13 +333,15 @@ TEST(WorldPlacement, YawConventionAndJointPoseKept) {
 
   world.place_robot(id, 3, 4, 0.4, 0.0);
   gt = world.ground_truth(id);
-  EXPECT_NEAR(gt.torso.p_world_m.x(), 3, 1e-9);
-  EXPECT_NEAR(gt.torso.p_world_m.y(), 4, 1e-9);
-  EXPECT_NEAR(gt.torso.p_world_m.z(), 0.4, 1e-9);
-  EXPECT_NEAR(gt.yaw_rad, 0.0, 1e-9);
+  // Placements compute in float as SimSpark's MoveAndRotateAgent: ~1e-7 relative.
+  constexpr double kFloat = 1e-6;
+  EXPECT_NEAR(gt.torso.p_world_m.x(), 3, kFloat);
+  EXPECT_NEAR(gt.torso.p_world_m.y(), 4, kFloat);
+  EXPECT_NEAR(gt.torso.p_world_m.z(), 0.4, kFloat);
+  EXPECT_NEAR(gt.yaw_rad, 0.0, kFloat);
   // Facing +x: the torso's forward axis (+y) is world +x, its right (+x) world -y.
-  EXPECT_NEAR(gt.torso.R_world_body(0, 1), 1.0, 1e-9);
-  EXPECT_NEAR(gt.torso.R_world_body(1, 0), -1.0, 1e-9);
+  EXPECT_NEAR(gt.torso.R_world_body(0, 1), 1.0, kFloat);
+  EXPECT_NEAR(gt.torso.R_world_body(1, 0), -1.0, kFloat);
   EXPECT_NEAR(gt.v_torso_world_mps.norm(), 0.0, 1e-12);
   EXPECT_NEAR(world.joint_angle(id, JointId::kLShoulderPitch), shoulder, 1e-6);
   // The right foot is on the robot's right: world -y when facing +x.
@@ -354,7 +356,7 @@ TEST(WorldPlacement, YawConventionAndJointPoseKept) {
   world.translate_robot(id, -1, -2, 0.5);
   gt = world.ground_truth(id);
   EXPECT_NEAR(gt.torso.p_world_m.x(), -1, 1e-9);
-  EXPECT_NEAR(gt.yaw_rad, 0.0, 1e-9);
+  EXPECT_NEAR(gt.yaw_rad, 0.0, kFloat);
 }
 
 TEST(WorldPlacement, InitShowsTheAccelerometerSpikeBeamDoesNot) {
@@ -553,14 +555,16 @@ TEST(WorldVision, GroundTruthInSeeIsInTheTeamFrame) {
   parser::Perception p;
   world.perceive(left, true, p);
   ASSERT_TRUE(p.vision.my_pos_m && p.vision.my_orien_rad && p.vision.ball_pos_m);
-  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);
-  EXPECT_NEAR(p.vision.my_pos_m->z, 0.54, 1e-9);
-  EXPECT_NEAR(*p.vision.my_orien_rad, 0.0, 1e-9);
+  // Placements compute in float as SimSpark's MoveAndRotateAgent: ~1e-7 relative.
+  constexpr double kFloat = 1e-6;
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, kFloat);
+  EXPECT_NEAR(p.vision.my_pos_m->z, 0.54, kFloat);
+  EXPECT_NEAR(*p.vision.my_orien_rad, 0.0, kFloat);
   EXPECT_NEAR(p.vision.ball_pos_m->y, 2, 1e-9);
   world.perceive(right, true, p);
-  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);  // own frame: x and y negated
-  EXPECT_NEAR(p.vision.my_pos_m->y, -1, 1e-9);
-  EXPECT_NEAR(std::abs(*p.vision.my_orien_rad), 0.0, 1e-9);  // faces the opponent goal
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, kFloat);  // own frame: x and y negated
+  EXPECT_NEAR(p.vision.my_pos_m->y, -1, kFloat);
+  EXPECT_NEAR(std::abs(*p.vision.my_orien_rad), 0.0, kFloat);  // faces the opponent goal
   EXPECT_NEAR(p.vision.ball_pos_m->x, -1, 1e-9);
   // Off by default (the real NAO model disables it).
   World plain(WorldParams{});

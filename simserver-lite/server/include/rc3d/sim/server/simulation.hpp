@@ -46,7 +46,7 @@ using Complaint = std::function<void(std::string_view reason)>;
 
 class Simulation {
  public:
-  /// Uses options.noise, seed, ground_truth_in_see and percept_decimals.
+  /// Uses options.noise, seed, ground_truth_in_see, percept_decimals and first_see_message.
   explicit Simulation(const ServerOptions& options);
 
   World world;
@@ -101,6 +101,7 @@ class Simulation {
 
   bool noise_;
   int percept_decimals_;
+  int first_see_message_;
   std::vector<SayEvent> says_;
 };
 

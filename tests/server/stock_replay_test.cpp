@@ -1,0 +1,400 @@
+// Issue 10: the simserver-lite EXECUTABLE against the stock rcssserver3d 0.7.3.
+// Every recording of tests/data/rcssserver3d-0.7.3/ (see its README.md) is replayed
+// over TCP: start simserver-lite as the stock server ran (--sync, 2 decimals,
+// --ground-truth-in-see; vision noise off: the recordings have noise on, so See is
+// compared by presence and by the noise-free mypos/myorien only), connect a monitor,
+// send the recorded first frame (scene), then line k of NAME.sent.txt after message
+// k, and the trainer frames of NAME.mon.txt on the monitor port after message k.
+// Every message is parsed and compared with the recording quantity by quantity;
+// the test prints, per quantity, the largest difference (and where) and the first
+// message that differs by more than the print resolution, and asserts the bounds
+// the replays meet today (simserver-lite/FIDELITY.md tables them). Tight bounds:
+// a regression fails them.
+#include <gtest/gtest.h>
+
+#include "process_harness.hpp"
+#include "server_harness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace rc3d::sim::server::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+/// The stock server prints 2 decimals: one unit of the last digit, plus what the
+/// degree <-> radian round trip of the parser adds.
+constexpr double kPrintResolution = 0.01 + 1e-6;
+/// Two printed numbers are the same number.
+constexpr double kSamePrint = 1e-6;
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// A stock recording (data README: line k of NAME.txt is message k, line k of
+/// NAME.sent.txt / NAME.mon.txt what the agent / trainer sent after it).
+struct Recording {
+  std::string name;
+  std::string first;
+  std::vector<std::string> sent;
+  std::vector<std::string> monitor;
+  std::vector<parser::Perception> real;
+};
+
+Recording load(const std::string& name) {
+  const std::string base = std::string(RC3D_STOCK_DATA_DIR) + "/" + name;
+  Recording r;
+  r.name = name;
+  const auto first = read_lines(base + ".first.txt");
+  if (!first.empty()) r.first = first.front();
+  r.sent = read_lines(base + ".sent.txt");
+  r.monitor = read_lines(base + ".mon.txt");
+  for (const auto& m : read_lines(base + ".txt")) {
+    parser::Perception p;
+    if (!parser::parse_perception(m, p)) p.clear();
+    r.real.push_back(std::move(p));
+  }
+  return r;
+}
+
+/// One compared quantity over a whole recording, in wire units.
+struct Quantity {
+  std::string name;
+  double max = 0;             ///< largest |difference|
+  std::size_t max_at = 0;     ///< message of it (1-based), 0 = none
+  std::size_t first_any = 0;  ///< first message with any difference
+  std::size_t first_over = 0; ///< first message beyond the print resolution
+  int messages_over = 0;      ///< messages beyond the print resolution
+  double tolerance = kPrintResolution;
+
+  void add(std::size_t message, double diff) {
+    if (!std::isfinite(diff)) diff = 1e9;
+    if (diff > kSamePrint && first_any == 0) first_any = message;
+    if (diff > tolerance) {
+      if (first_over == 0) first_over = message;
+      ++messages_over;
+    }
+    if (diff > max) {
+      max = diff;
+      max_at = message;
+    }
+  }
+};
+
+/// Messages where one stream has something the other has not, or a label differs.
+struct Mismatches {
+  std::string name;
+  int count = 0;
+  std::size_t first = 0;
+  void add(std::size_t message, bool differs) {
+    if (!differs) return;
+    ++count;
+    if (first == 0) first = message;
+  }
+};
+
+/// The ODE auto-disable freeze (data README): GYR exactly 0 and every joint as in
+/// the message before.
+bool frozen(const parser::Perception& now, const parser::Perception& before) {
+  if (!now.gyro_radps || now.gyro_radps->x != 0 || now.gyro_radps->y != 0 ||
+      now.gyro_radps->z != 0)
+    return false;
+  for (std::size_t j = 0; j < now.joint_angle_rad.size(); ++j)
+    if (now.joint_angle_rad[j] != before.joint_angle_rad[j]) return false;
+  return true;
+}
+
+struct Comparison {
+  std::size_t messages = 0;
+  Quantity time_step{"time step [s]"};
+  Quantity gyr{"GYR [deg/s]"};
+  Quantity acc{"ACC [m/s^2]"};
+  Quantity hj{"HJ [deg]", 0, 0, 0, 0, 0, 0.1};  // done-when bar: 0.1 deg
+  Quantity frp_f{"FRP f [% of |f|, |f| >= 5 N]", 0, 0, 0, 0, 0, 2.0};  // bar: 2 %
+  Quantity frp_c{"FRP c [m]"};
+  Quantity mypos{"mypos [m]"};
+  Quantity myorien{"myorien [deg]"};
+  Mismatches play_mode{"GS pm"};
+  Mismatches game_time{"GS t"};
+  Mismatches unum_team{"GS unum/team"};
+  Mismatches frp_presence{"FRP presence"};
+  Mismatches see_presence{"See presence"};
+  Mismatches freeze{"auto-disable freeze"};
+  std::vector<std::size_t> real_frozen, ours_frozen;
+};
+
+void compare_vec(Quantity& q, std::size_t k, const parser::Vec3& a, const parser::Vec3& b,
+                 double scale = 1.0) {
+  q.add(k, std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}) * scale);
+}
+
+void compare_frp(Comparison& c, std::size_t k, const parser::Perception& ours,
+                 const parser::Perception& real) {
+  for (int s = 0; s < parser::kFootSensorCount; ++s) {
+    const auto sensor = static_cast<parser::FootSensor>(s);
+    const auto& a = ours.frp(sensor);
+    const auto& b = real.frp(sensor);
+    c.frp_presence.add(k, a.has_value() != b.has_value());
+    if (!a || !b) continue;
+    compare_vec(c.frp_c, k, a->point_m, b->point_m);
+    const double fx = a->force_n.x - b->force_n.x, fy = a->force_n.y - b->force_n.y,
+                 fz = a->force_n.z - b->force_n.z;
+    const double norm =
+        std::sqrt(b->force_n.x * b->force_n.x + b->force_n.y * b->force_n.y +
+                  b->force_n.z * b->force_n.z);
+    // Light touches (a foot landing or lifting) are compared against 5 N.
+    c.frp_f.add(k, 100.0 * std::sqrt(fx * fx + fy * fy + fz * fz) / std::max(norm, 5.0));
+  }
+}
+
+void compare_message(Comparison& c, std::size_t k, const parser::Perception& ours,
+                     const parser::Perception& real, const parser::Perception* ours_before,
+                     const parser::Perception* real_before) {
+  ++c.messages;
+  if (ours_before && real_before && ours.time_s && real.time_s && ours_before->time_s &&
+      real_before->time_s)
+    c.time_step.add(k, std::abs((*ours.time_s - *ours_before->time_s) -
+                                (*real.time_s - *real_before->time_s)));
+  const bool gs = ours.game_state && real.game_state;
+  c.play_mode.add(k, !gs || ours.game_state->play_mode_name() != real.game_state->play_mode_name());
+  c.game_time.add(k, !gs || std::abs(ours.game_state->game_time_s - real.game_state->game_time_s) >
+                                kSamePrint);
+  c.unum_team.add(k, !gs || ours.game_state->unum != real.game_state->unum ||
+                         ours.game_state->team != real.game_state->team);
+  if (ours.gyro_radps && real.gyro_radps)
+    compare_vec(c.gyr, k, *ours.gyro_radps, *real.gyro_radps, kRadToDeg);
+  if (ours.acc_mps2 && real.acc_mps2) compare_vec(c.acc, k, *ours.acc_mps2, *real.acc_mps2);
+  double hj = 0;
+  for (std::size_t j = 0; j < ours.joint_angle_rad.size(); ++j) {
+    const auto& a = ours.joint_angle_rad[j];
+    const auto& b = real.joint_angle_rad[j];
+    if (a.has_value() != b.has_value()) hj = 1e9;
+    if (a && b) hj = std::max(hj, std::abs(*a - *b) * kRadToDeg);
+  }
+  c.hj.add(k, hj);
+  compare_frp(c, k, ours, real);
+  c.see_presence.add(k, ours.has_vision != real.has_vision);
+  if (ours.has_vision && real.has_vision && ours.vision.my_pos_m && real.vision.my_pos_m)
+    compare_vec(c.mypos, k, *ours.vision.my_pos_m, *real.vision.my_pos_m);
+  if (ours.has_vision && real.has_vision && ours.vision.my_orien_rad && real.vision.my_orien_rad)
+    c.myorien.add(k, std::abs(std::remainder(*ours.vision.my_orien_rad - *real.vision.my_orien_rad,
+                                             2 * std::numbers::pi)) *
+                         kRadToDeg);
+  if (ours_before && real_before) {
+    const bool a = frozen(ours, *ours_before), b = frozen(real, *real_before);
+    if (a) c.ours_frozen.push_back(k);
+    if (b) c.real_frozen.push_back(k);
+    c.freeze.add(k, a != b);
+  }
+}
+
+Comparison compare_streams(const std::vector<parser::Perception>& ours,
+                           const std::vector<parser::Perception>& real, std::size_t from,
+                           std::size_t to) {
+  Comparison c;
+  for (std::size_t i = from - 1; i < to && i < ours.size() && i < real.size(); ++i)
+    compare_message(c, i + 1, ours[i], real[i], i > 0 ? &ours[i - 1] : nullptr,
+                    i > 0 ? &real[i - 1] : nullptr);
+  return c;
+}
+
+std::string list(const std::vector<std::size_t>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < 20; ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  if (v.size() > 20) s += ",...(" + std::to_string(v.size()) + ")";
+  return s.empty() ? "none" : s;
+}
+
+void print(const std::string& what, const Comparison& c) {
+  std::printf("[stock] %s: %zu messages\n", what.c_str(), c.messages);
+  for (const Quantity* q : {&c.time_step, &c.gyr, &c.acc, &c.hj, &c.frp_f, &c.frp_c, &c.mypos,
+                            &c.myorien})
+    std::printf(
+        "[stock]   %-30s max %9.4f (message %zu); first difference in message %zu; first beyond "
+        "%.2f in message %zu (%d messages beyond)\n",
+        q->name.c_str(), q->max, q->max_at, q->first_any, q->tolerance, q->first_over,
+        q->messages_over);
+  for (const Mismatches* m : {&c.play_mode, &c.game_time, &c.unum_team, &c.frp_presence,
+                              &c.see_presence, &c.freeze})
+    std::printf("[stock]   %-30s %d messages differ, the first is message %zu\n", m->name.c_str(),
+                m->count, m->first);
+  std::printf("[stock]   frozen messages: stock %s; ours %s\n", list(c.real_frozen).c_str(),
+              list(c.ours_frozen).c_str());
+}
+
+/// simserver-lite run as the stock server was for the recordings.
+class StockLikeServer {
+ public:
+  StockLikeServer()
+      : process_({"--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
+                  "--ground-truth-in-see"}) {
+    ports_ = ports_of(process_.line());
+  }
+  ~StockLikeServer() {
+    process_.signal(SIGTERM);
+    (void)process_.wait(5s);
+  }
+  bool ok() const { return ports_.has_value(); }
+  std::uint16_t agent_port() const { return static_cast<std::uint16_t>(ports_->first); }
+  std::uint16_t monitor_port() const { return static_cast<std::uint16_t>(ports_->second); }
+
+ private:
+  Process process_;
+  std::optional<std::pair<int, int>> ports_;
+};
+
+/// Reads every monitor frame already there (the server drops a monitor that does
+/// not read).
+void drain(Client& monitor) {
+  while (monitor.receive(1ms)) {
+  }
+}
+
+/// Replays `r` into `server`: our parsed messages, or `error`.
+std::vector<parser::Perception> replay(const StockLikeServer& server, const Recording& r,
+                                       std::string& error) {
+  std::vector<parser::Perception> ours;
+  // RC3D_STOCK_DUMP_DIR=dir: our messages go to dir/NAME.txt (to diff by hand).
+  std::ofstream dump;
+  if (const char* dir = std::getenv("RC3D_STOCK_DUMP_DIR")) dump.open(std::string(dir) + "/" + r.name + ".txt");
+  Client monitor(server.monitor_port());
+  Client agent(server.agent_port());
+  if (!monitor.connected() || !agent.connected() || !agent.send(r.first)) {
+    error = "cannot connect / send the first frame";
+    return ours;
+  }
+  for (std::size_t k = 1; k <= r.real.size(); ++k) {
+    const auto m = agent.receive(20s);  // generous: a loaded 2-core machine
+    if (!m) {
+      error = "no message " + std::to_string(k) + " within 20 s";
+      return ours;
+    }
+    parser::Perception p;
+    if (auto st = parser::parse_perception(*m, p); !st) {
+      error = "message " + std::to_string(k) + " does not parse: " + st.error().reason;
+      return ours;
+    }
+    ours.push_back(std::move(p));
+    if (dump) dump << *m << '\n';
+    drain(monitor);
+    if (k <= r.monitor.size() && !r.monitor[k - 1].empty()) {
+      if (!monitor.send(r.monitor[k - 1])) {
+        error = "monitor send failed after message " + std::to_string(k);
+        return ours;
+      }
+      // The trainer frame must be read before the agent's reply lets the cycle run.
+      std::this_thread::sleep_for(50ms);
+    }
+    if (!agent.send(r.sent[k - 1])) {
+      error = "send failed after message " + std::to_string(k);
+      return ours;
+    }
+  }
+  return ours;
+}
+
+/// What a replay must meet (measured; FIDELITY.md). A quantity's bound is on its
+/// largest difference; `from`/`to` select the messages (1-based, inclusive).
+struct Bounds {
+  std::size_t from = 1, to = 0;  ///< 0 = up to the end
+  double gyr = 0, acc = 0, hj = 0, frp_f = 0, frp_c = 0, mypos = 0, myorien = 0;
+  int play_mode = 0, frp_presence = 0, see_presence = 0, freeze = 0;
+};
+
+void expect_within(const std::string& what, const Comparison& c, const Bounds& b) {
+  EXPECT_LE(c.time_step.max, kSamePrint) << what;
+  EXPECT_LE(c.gyr.max, b.gyr) << what << ": GYR, message " << c.gyr.max_at;
+  EXPECT_LE(c.acc.max, b.acc) << what << ": ACC, message " << c.acc.max_at;
+  EXPECT_LE(c.hj.max, b.hj) << what << ": HJ, message " << c.hj.max_at;
+  EXPECT_LE(c.frp_f.max, b.frp_f) << what << ": FRP f, message " << c.frp_f.max_at;
+  EXPECT_LE(c.frp_c.max, b.frp_c) << what << ": FRP c, message " << c.frp_c.max_at;
+  EXPECT_LE(c.mypos.max, b.mypos) << what << ": mypos, message " << c.mypos.max_at;
+  EXPECT_LE(c.myorien.max, b.myorien) << what << ": myorien, message " << c.myorien.max_at;
+  EXPECT_LE(c.play_mode.count, b.play_mode) << what << ": pm, first " << c.play_mode.first;
+  EXPECT_EQ(c.unum_team.count, 0) << what << ": unum/team, first " << c.unum_team.first;
+  EXPECT_LE(c.frp_presence.count, b.frp_presence) << what << ": FRP, first " << c.frp_presence.first;
+  EXPECT_LE(c.see_presence.count, b.see_presence) << what << ": See, first " << c.see_presence.first;
+  EXPECT_LE(c.freeze.count, b.freeze) << what << ": freeze, first " << c.freeze.first;
+}
+
+void run(const std::string& name, const std::vector<Bounds>& bounds) {
+  const Recording r = load(name);
+  ASSERT_FALSE(r.real.empty()) << "missing recording " << name;
+  ASSERT_FALSE(r.first.empty()) << name << ".first.txt";
+  ASSERT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
+  for (std::size_t i = 0; i < r.real.size(); ++i)
+    ASSERT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
+  StockLikeServer server;
+  ASSERT_TRUE(server.ok()) << "no ports line from simserver-lite";
+  std::string error;
+  const auto ours = replay(server, r, error);
+  ASSERT_TRUE(error.empty()) << name << ": " << error;
+  ASSERT_EQ(ours.size(), r.real.size());
+  for (const Bounds& b : bounds) {
+    const std::size_t to = b.to == 0 ? r.real.size() : b.to;
+    const std::string what =
+        name + " (messages " + std::to_string(b.from) + "-" + std::to_string(to) + ")";
+    const auto c = compare_streams(ours, r.real, b.from, to);
+    print(what, c);
+    expect_within(what, c, b);
+  }
+}
+
+// The bounds below are what the replays meet today (FIDELITY.md): one unit of the
+// last printed digit where the streams agree, the measured largest difference
+// where they do not. kDigit: the print resolution; kSame: identical prints.
+constexpr double kDigit = kPrintResolution;
+constexpr double kSame = kSamePrint;
+
+/// Agrees to the print: every GYR/ACC number within one last digit, joints and
+/// positions too, FRP within `frp_pct` %, the same predicates, play modes and
+/// freezes in every message.
+Bounds within_print(std::size_t from, std::size_t to, double frp_pct) {
+  return Bounds{.from = from, .to = to, .gyr = kDigit, .acc = kDigit, .hj = kDigit,
+                .frp_f = frp_pct, .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit};
+}
+
+TEST(StockReplay, BeamRepeat) {
+  // Beams every cycle until message 153; ODE auto-disable freezes the robot in
+  // messages 3, 12, 22, ..., 152 in both (gyro exactly 0, joints unchanged).
+  // Messages 1-132 agree to the print (one GYR number off by a digit, message 44).
+  // From 133 on raj1 rests on its 120° stop with the motor pushing: after the
+  // freeze of message 132 the stock server's joint starts step 133 just inside the
+  // stop and overshoots by 1.15° (one step at 1 rad/s), ours in message 135; after
+  // the freeze of 142 the stock again, ours not: the angle's side of the stop is
+  // decided by the float rounding of the beam at the 1e-7 level.
+  run("beam_repeat",
+      {within_print(1, 132, kSame),
+       Bounds{.gyr = 6.71, .acc = 0.991, .hj = 1.151, .frp_f = 0.06, .frp_c = kDigit,
+              .mypos = kDigit, .myorien = 0.121}});
+}
+TEST(StockReplay, BeamWalk) { run("beam_walk", {within_print(1, 0, 0.03)}); }
+TEST(StockReplay, Turn) {
+  // Agrees to the print until message 350; then the turn's foot contacts part
+  // (first GYR beyond a digit in message 351, first FRP presence difference in
+  // 430) and the two robots walk apart (myorien 22° at the end).
+  run("turn", {within_print(1, 350, 0.05),
+               Bounds{.gyr = 104.2, .acc = 20.01, .hj = 6.55, .frp_f = 415.4, .frp_c = 0.161,
+                      .mypos = 0.141, .myorien = 22.19, .frp_presence = 28}});
+}
+TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame)}); }
+TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }
+TEST(StockReplay, Type4Fall) { run("type4_fall", {within_print(1, 0, 0.21)}); }
+
+}  // namespace
+}  // namespace rc3d::sim::server::test
