@@ -372,25 +372,27 @@ Bounds within_print(std::size_t from, std::size_t to, double frp_pct) {
 TEST(StockReplay, BeamRepeat) {
   // Beams every cycle until message 153; ODE auto-disable freezes the robot in
   // messages 3, 12, 22, ..., 152 in both (gyro exactly 0, joints unchanged).
-  // Messages 1-132 agree to the print (one GYR number off by a digit, message 44).
-  // From 133 on raj1 rests on its 120° stop with the motor pushing: after the
-  // freeze of message 132 the stock server's joint starts step 133 just inside the
-  // stop and overshoots by 1.15° (one step at 1 rad/s), ours in message 135; after
-  // the freeze of 142 the stock again, ours not: the angle's side of the stop is
-  // decided by the float rounding of the beam at the 1e-7 level.
+  // Messages 1-142 agree to the print (one GYR number off by a digit, message 44),
+  // including raj1's overshoot of its 120° stop in message 133: the arm rests on
+  // the stop with the motor pushing, and after the freeze of message 132 the joint
+  // starts step 133 just inside the stop, so the motor turns it 1.15° past (one
+  // step at 1 rad/s) before the stop pulls it back. After the freeze of 142 the
+  // stock server overshoots in 143, ours in 144: which side of the stop the angle
+  // is on is decided at the 1e-7 level by the float rounding of the beams.
   run("beam_repeat",
-      {within_print(1, 132, kSame),
-       Bounds{.gyr = 6.71, .acc = 0.991, .hj = 1.151, .frp_f = 0.06, .frp_c = kDigit,
+      {within_print(1, 142, kSame),
+       Bounds{.gyr = 10.43, .acc = 1.431, .hj = 1.151, .frp_f = kSame, .frp_c = kDigit,
               .mypos = kDigit, .myorien = 0.121}});
 }
 TEST(StockReplay, BeamWalk) { run("beam_walk", {within_print(1, 0, 0.03)}); }
 TEST(StockReplay, Turn) {
-  // Agrees to the print until message 350; then the turn's foot contacts part
-  // (first GYR beyond a digit in message 351, first FRP presence difference in
-  // 430) and the two robots walk apart (myorien 22° at the end).
-  run("turn", {within_print(1, 350, 0.05),
-               Bounds{.gyr = 104.2, .acc = 20.01, .hj = 6.55, .frp_f = 415.4, .frp_c = 0.161,
-                      .mypos = 0.141, .myorien = 22.19, .frp_presence = 28}});
+  // Agrees to the print until message 355 (the first difference of a last digit:
+  // FRP in 286, GYR in 306); then the shaky turn in place amplifies it (first GYR
+  // beyond a digit in 356, first joint beyond 0.1° in 454, first FRP presence
+  // difference in 498) and the two robots turn apart (myorien 13° at most).
+  run("turn", {within_print(1, 355, 0.05),
+               Bounds{.gyr = 132.05, .acc = 18.70, .hj = 5.30, .frp_f = 515.7, .frp_c = 0.161,
+                      .mypos = 0.091, .myorien = 13.35, .frp_presence = 17}});
 }
 TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame)}); }
 TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }

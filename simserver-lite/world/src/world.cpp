@@ -119,10 +119,26 @@ class SinglePrecisionMove {
 /// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
 /// velocities at the time it runs.
 void add_drag(dBodyID b, double k_lin, double k_ang) {
+  // In float, as DragController: Vector3f(velocity) · float(k) · −1.
+  auto drag = [](const dReal* v, double k, int i) {
+    return -1.0f * (static_cast<float>(v[i]) * static_cast<float>(k));
+  };
   const dReal* v = dBodyGetLinearVel(b);
   const dReal* w = dBodyGetAngularVel(b);
-  dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
-  dBodyAddTorque(b, -k_ang * w[0], -k_ang * w[1], -k_ang * w[2]);
+  dBodyAddForce(b, drag(v, k_lin, 0), drag(v, k_lin, 1), drag(v, k_lin, 2));
+  dBodyAddTorque(b, drag(w, k_ang, 0), drag(w, k_ang, 1), drag(w, k_ang, 2));
+}
+
+/// A number as SimSpark hands it to ODE: its physics interface (World, RigidBody,
+/// Joint, ContactJointHandler, effectors) takes float, so every parameter and
+/// command reaches ODE rounded to single precision.
+double as_float(double x) {
+  return static_cast<float>(x);
+}
+
+/// salt's gDegToRad<float>: float(float(deg) · (π/180)).
+double deg_to_rad_float(double deg) {
+  return static_cast<float>(static_cast<float>(deg) * (M_PI / 180.0));
 }
 
 bool all_finite(std::initializer_list<double> values) {
@@ -133,24 +149,24 @@ bool all_finite(std::initializer_list<double> values) {
 dSurfaceParameters to_ode(const nao::SurfaceSpec& m) {
   dSurfaceParameters s{};
   s.mode = 0;
-  s.mu = std::isinf(m.mu) ? dInfinity : m.mu;
+  s.mu = std::isinf(m.mu) ? dInfinity : as_float(m.mu);
   if (m.bounce) {
     s.mode |= dContactBounce;
-    s.bounce = m.bounce_value;
-    s.bounce_vel = m.bounce_min_vel_mps;
+    s.bounce = as_float(m.bounce_value);
+    s.bounce_vel = as_float(m.bounce_min_vel_mps);
   }
   if (m.soft_erp) {
     s.mode |= dContactSoftERP;
-    s.soft_erp = m.soft_erp_value;
+    s.soft_erp = as_float(m.soft_erp_value);
   }
   if (m.soft_cfm) {
     s.mode |= dContactSoftCFM;
-    s.soft_cfm = m.soft_cfm_value;
+    s.soft_cfm = as_float(m.soft_cfm_value);
   }
   if (m.slip) {
     s.mode |= dContactSlip1 | dContactSlip2;
-    s.slip1 = m.slip_value;
-    s.slip2 = m.slip_value;
+    s.slip1 = as_float(m.slip_value);
+    s.slip2 = as_float(m.slip_value);
   }
   return s;
 }
@@ -501,9 +517,9 @@ World::Impl::Impl(WorldParams p) : params(p) {
   dInitODE2(0);
   dAllocateODEDataForThread(dAllocateMaskAll);
   world = dWorldCreate();
-  dWorldSetGravity(world, 0, 0, nao::WorldSettings::kGravityZ_mps2);
-  dWorldSetCFM(world, nao::WorldSettings::kCfm);
-  dWorldSetContactSurfaceLayer(world, nao::WorldSettings::kContactSurfaceLayer_m);
+  dWorldSetGravity(world, 0, 0, as_float(nao::WorldSettings::kGravityZ_mps2));
+  dWorldSetCFM(world, as_float(nao::WorldSettings::kCfm));
+  dWorldSetContactSurfaceLayer(world, as_float(nao::WorldSettings::kContactSurfaceLayer_m));
   dWorldSetAutoDisableFlag(world, nao::WorldSettings::kAutoDisable ? 1 : 0);
   space = dSimpleSpaceCreate(nullptr);
   dSpaceSetCleanup(space, 0);
@@ -576,16 +592,18 @@ void World::Impl::build_robot(Robot& r) {
     dGeomID g = nullptr;
     switch (spec.shape) {
       case nao::Shape::kBox:
-        dMassSetBoxTotal(&mass, spec.mass_kg, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+        dMassSetBoxTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()),
+                         as_float(spec.size_m.y()), as_float(spec.size_m.z()));
         if (spec.has_collider)
           g = dCreateBox(r.space, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
         break;
       case nao::Shape::kSphere:
-        dMassSetSphereTotal(&mass, spec.mass_kg, spec.size_m.x());
+        dMassSetSphereTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()));
         if (spec.has_collider) g = dCreateSphere(r.space, spec.size_m.x());
         break;
       case nao::Shape::kCapsule:
-        dMassSetCapsuleTotal(&mass, spec.mass_kg, 3, spec.size_m.x(), spec.size_m.y());
+        dMassSetCapsuleTotal(&mass, as_float(spec.mass_kg), 3, as_float(spec.size_m.x()),
+                             as_float(spec.size_m.y()));
         if (spec.has_collider) g = dCreateCapsule(r.space, spec.size_m.x(), spec.size_m.y());
         break;
     }
@@ -610,15 +628,16 @@ void World::Impl::build_robot(Robot& r) {
     const Vector3d a = origin + spec.anchor_torso_m;
     dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
     dJointSetHingeAxis(j, spec.axis_torso.x(), spec.axis_torso.y(), spec.axis_torso.z());
-    dJointSetHingeParam(j, dParamLoStop, spec.min_rad);
-    dJointSetHingeParam(j, dParamHiStop, spec.max_rad);
+    // hingejoint.rsg: setLowStopDeg / setHighStopDeg and the motor parameters, in float.
+    dJointSetHingeParam(j, dParamLoStop, deg_to_rad_float(spec.names.min_deg));
+    dJointSetHingeParam(j, dParamHiStop, deg_to_rad_float(spec.names.max_deg));
     using H = nao::HingeMotor;
-    dJointSetHingeParam(j, dParamFMax, H::kMaxTorque_Nm);
-    dJointSetHingeParam(j, dParamCFM, H::kCfm);
-    dJointSetHingeParam(j, dParamStopCFM, H::kStopCfm);
-    dJointSetHingeParam(j, dParamStopERP, H::kStopErp);
-    dJointSetHingeParam(j, dParamFudgeFactor, H::kFudgeFactor);
-    dJointSetHingeParam(j, dParamBounce, H::kBounce);
+    dJointSetHingeParam(j, dParamFMax, as_float(H::kMaxTorque_Nm));
+    dJointSetHingeParam(j, dParamCFM, as_float(H::kCfm));
+    dJointSetHingeParam(j, dParamStopCFM, as_float(H::kStopCfm));
+    dJointSetHingeParam(j, dParamStopERP, as_float(H::kStopErp));
+    dJointSetHingeParam(j, dParamFudgeFactor, as_float(H::kFudgeFactor));
+    dJointSetHingeParam(j, dParamBounce, as_float(H::kBounce));
     dJointSetHingeParam(j, dParamVel, 0.0);
     r.joints[static_cast<std::size_t>(nao::index(id))] = j;
   }
@@ -1033,13 +1052,19 @@ JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v
   // and only if it is disabled (dBodyEnable also restarts ODE's idle count).
   dBodyID child = r->body(spec.child);
   if (v_radps != 0.0 && !dBodyIsEnabled(child)) dBodyEnable(child);
-  // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees.
-  const double angle_deg = dJointGetHingeAngle(j) * kRadToDeg;
-  if (!(angle_deg > spec.names.min_deg && angle_deg < spec.names.max_deg))
-    return JointCommandResult::kIgnoredAtLimit;
-  const double v = std::clamp(v_radps, -spec.max_speed_radps, spec.max_speed_radps);
+  // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees,
+  // as HingeEffector: the float angle (HingeJoint::GetAngle) against the float stops
+  // converted back in double.
+  const float angle_deg = static_cast<float>(dJointGetHingeAngle(j) * kRadToDeg);
+  const double lo_deg = dJointGetHingeParam(j, dParamLoStop) * 180.0 / M_PI;
+  const double hi_deg = dJointGetHingeParam(j, dParamHiStop) * 180.0 / M_PI;
+  if (!(angle_deg < hi_deg && angle_deg > lo_deg)) return JointCommandResult::kIgnoredAtLimit;
+  // The command and the clamp in float (HingeAction's velocity, setJointMaxSpeed1).
+  const float commanded = static_cast<float>(v_radps);
+  const float max_speed = static_cast<float>(spec.max_speed_radps);
+  const float v = std::clamp(commanded, -max_speed, max_speed);
   dJointSetHingeParam(j, dParamVel, v);
-  return v == v_radps ? JointCommandResult::kApplied : JointCommandResult::kClamped;
+  return v == commanded ? JointCommandResult::kApplied : JointCommandResult::kClamped;
 }
 
 double World::joint_angle(RobotId id, JointId joint) const {

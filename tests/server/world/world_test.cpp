@@ -262,11 +262,13 @@ TEST(WorldJoints, VelocityIsClampedToTheJointsMaxSpeed) {
   const RobotId t0 = world.add_robot(nao::RobotType::kType0);
   const RobotId t2 = world.add_robot(nao::RobotType::kType2);
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 10.0), JointCommandResult::kClamped);
+  // Commands and limits reach ODE in float, as through SimSpark's interface.
+  auto f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   nao::HingeMotor::kMaxSpeed_radps);
+                   f(nao::HingeMotor::kMaxSpeed_radps));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, -10.0), JointCommandResult::kClamped);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   -nao::HingeMotor::kMaxSpeed_radps);
+                   -f(nao::HingeMotor::kMaxSpeed_radps));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 1.5), JointCommandResult::kApplied);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw), 1.5);
   // Type 2 ankles: pitch faster, roll slower (nao-model.md §4).
@@ -274,7 +276,7 @@ TEST(WorldJoints, VelocityIsClampedToTheJointsMaxSpeed) {
   EXPECT_EQ(world.set_joint_velocity(t2, JointId::kLAnklePitch, 8.0), JointCommandResult::kApplied);
   EXPECT_EQ(world.set_joint_velocity(t2, JointId::kLAnkleRoll, 4.0), JointCommandResult::kClamped);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t2, JointId::kLAnkleRoll),
-                   m2.joint(JointId::kLAnkleRoll).max_speed_radps);
+                   f(m2.joint(JointId::kLAnkleRoll).max_speed_radps));
   // No toes on type 0.
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kLToePitch, 1.0),
             JointCommandResult::kNoSuchJoint);
