@@ -595,16 +595,18 @@ void World::Impl::build_robot(Robot& r) {
         dMassSetBoxTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()),
                          as_float(spec.size_m.y()), as_float(spec.size_m.z()));
         if (spec.has_collider)
-          g = dCreateBox(r.space, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+          g = dCreateBox(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()),
+                         as_float(spec.size_m.z()));
         break;
       case nao::Shape::kSphere:
         dMassSetSphereTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()));
-        if (spec.has_collider) g = dCreateSphere(r.space, spec.size_m.x());
+        if (spec.has_collider) g = dCreateSphere(r.space, as_float(spec.size_m.x()));
         break;
       case nao::Shape::kCapsule:
         dMassSetCapsuleTotal(&mass, as_float(spec.mass_kg), 3, as_float(spec.size_m.x()),
                              as_float(spec.size_m.y()));
-        if (spec.has_collider) g = dCreateCapsule(r.space, spec.size_m.x(), spec.size_m.y());
+        if (spec.has_collider)
+          g = dCreateCapsule(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()));
         break;
     }
     dBodySetMass(b, &mass);
