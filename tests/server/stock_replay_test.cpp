@@ -271,7 +271,8 @@ std::vector<parser::Perception> replay(const StockLikeServer& server, const Reco
   std::vector<parser::Perception> ours;
   // RC3D_STOCK_DUMP_DIR=dir: our messages go to dir/NAME.txt (to diff by hand).
   std::ofstream dump;
-  if (const char* dir = std::getenv("RC3D_STOCK_DUMP_DIR")) dump.open(std::string(dir) + "/" + r.name + ".txt");
+  if (const char* dir = std::getenv("RC3D_STOCK_DUMP_DIR"))
+    dump.open(std::string(dir) + "/" + r.name + ".txt");
   Client monitor(server.monitor_port());
   Client agent(server.agent_port());
   if (!monitor.connected() || !agent.connected() || !agent.send(r.first)) {
@@ -327,8 +328,10 @@ void expect_within(const std::string& what, const Comparison& c, const Bounds& b
   EXPECT_LE(c.myorien.max, b.myorien) << what << ": myorien, message " << c.myorien.max_at;
   EXPECT_LE(c.play_mode.count, b.play_mode) << what << ": pm, first " << c.play_mode.first;
   EXPECT_EQ(c.unum_team.count, 0) << what << ": unum/team, first " << c.unum_team.first;
-  EXPECT_LE(c.frp_presence.count, b.frp_presence) << what << ": FRP, first " << c.frp_presence.first;
-  EXPECT_LE(c.see_presence.count, b.see_presence) << what << ": See, first " << c.see_presence.first;
+  EXPECT_LE(c.frp_presence.count, b.frp_presence)
+      << what << ": FRP, first " << c.frp_presence.first;
+  EXPECT_LE(c.see_presence.count, b.see_presence)
+      << what << ": See, first " << c.see_presence.first;
   EXPECT_LE(c.freeze.count, b.freeze) << what << ": freeze, first " << c.freeze.first;
 }
 

@@ -79,7 +79,8 @@ class SinglePrecisionMove {
     const V3 p = position(b);
     const V3 d{p[0] - agent_pos_[0], p[1] - agent_pos_[1], p[2] - agent_pos_[2]};
     V3 turned{};
-    for (int i = 0; i < 3; ++i) turned[i] = d[0] * mat_[i][0] + d[1] * mat_[i][1] + d[2] * mat_[i][2];
+    for (int i = 0; i < 3; ++i)
+      turned[i] = d[0] * mat_[i][0] + d[1] * mat_[i][1] + d[2] * mat_[i][2];
     dBodySetPosition(b, pos_[0] + turned[0], pos_[1] + turned[1], pos_[2] + turned[2]);
     const M3 R = multiply(mat_, rotation(b));
     dMatrix3 ode;
@@ -107,7 +108,8 @@ class SinglePrecisionMove {
   static M3 multiply(const M3& a, const M3& b) {
     M3 r{};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+      for (int j = 0; j < 3; ++j)
+        r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
     return r;
   }
 
