@@ -189,13 +189,12 @@ Capture load(const std::string& name, const std::string& scene) {
   return c;
 }
 
-/// The executable in sync mode, noise off, printing 3 decimals and with the first
-/// See in message 1 like the captures (the SPL-fork build; the stock 0.7.3 differs).
+/// The executable in sync mode, noise off, printing 3 decimals like the captures.
 class ServerProcess {
  public:
   ServerProcess()
       : process_({"--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
-                  "--decimals", "3", "--first-see", "1"}) {
+                  "--decimals", "3"}) {
     ports_ = ports_of(process_.line());
   }
   ~ServerProcess() {

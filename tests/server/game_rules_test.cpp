@@ -297,12 +297,12 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_FALSE(parsed.options->sync_mode);
   EXPECT_TRUE(parsed.options->noise);
   EXPECT_EQ(parsed.options->percept_decimals, 2) << "the release server prints 2 decimals";
-  EXPECT_EQ(parsed.options->first_see_message, 2) << "the stock server's first See";
+  EXPECT_EQ(parsed.options->first_see_message, 1) << "the stock server's first See";
 
   parsed = parse_command_line({"--agent-port", "0", "--monitor-port=41235", "--sync", "--noise",
                                "off", "--seed", "42", "--duration", "2.5", "--log", "gt.csv",
                                "--ground-truth-in-see", "--bind", "0.0.0.0", "--sync-timeout", "3",
-                               "--decimals", "3", "--first-see", "1"});
+                               "--decimals", "3", "--first-see", "2"});
   ASSERT_TRUE(parsed.options) << parsed.error;
   const auto& o = *parsed.options;
   EXPECT_EQ(o.agent_port, 0);
@@ -317,7 +317,7 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_EQ(o.bind_address, "0.0.0.0");
   EXPECT_DOUBLE_EQ(o.sync_timeout_s, 3.0);
   EXPECT_EQ(o.percept_decimals, 3);
-  EXPECT_EQ(o.first_see_message, 1);
+  EXPECT_EQ(o.first_see_message, 2);
 
   EXPECT_TRUE(parse_command_line({"--help"}).options->help);
   for (const auto& bad : std::vector<std::vector<std::string_view>>{{"--agent-port", "70000"},

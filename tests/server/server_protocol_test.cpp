@@ -80,8 +80,8 @@ void check_well_behaved(std::string_view scene, int expected_joints, bool expect
     }
     last_time = p.time_s;
     EXPECT_EQ(p.joint_count(), expected_joints) << "message " << k;
-    // As the stock 0.7.3 (tests/data/rcssserver3d-0.7.3): See in messages 2, 5, 8, ...
-    EXPECT_EQ(p.has_vision, k % 3 == 2) << "See every third percept, message " << k;
+    // As the stock 0.7.3 for an agent that connects normally: See in 1, 4, 7, ...
+    EXPECT_EQ(p.has_vision, (k - 1) % 3 == 0) << "See every third percept, message " << k;
     if (p.game_state->unum) {
       ++identity_messages;
       EXPECT_EQ(*p.game_state->unum, 1);

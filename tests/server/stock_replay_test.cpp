@@ -1,7 +1,8 @@
 // Issue 10: the simserver-lite EXECUTABLE against the stock rcssserver3d 0.7.3.
 // Every recording of tests/data/rcssserver3d-0.7.3/ (see its README.md) is replayed
 // over TCP: start simserver-lite as the stock server ran (--sync, 2 decimals,
-// --ground-truth-in-see; vision noise off: the recordings have noise on, so See is
+// --ground-truth-in-see, --first-see 2 as record.py's staller start-up; vision noise
+// off: the recordings have noise on, so See is
 // compared by presence and by the noise-free mypos/myorien only), connect a monitor,
 // send the recorded first frame (scene), then line k of NAME.sent.txt after message
 // k, and the trainer frames of NAME.mon.txt on the monitor port after message k.
@@ -237,12 +238,14 @@ void print(const std::string& what, const Comparison& c) {
               list(c.ours_frozen).c_str());
 }
 
-/// simserver-lite run as the stock server was for the recordings.
+/// simserver-lite run as the stock server was for the recordings: the staller
+/// start-up of record.py (data README) put the first See in message 2, an agent
+/// connecting directly gets it in message 1.
 class StockLikeServer {
  public:
-  StockLikeServer()
+  explicit StockLikeServer(int first_see)
       : process_({"--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
-                  "--ground-truth-in-see"}) {
+                  "--ground-truth-in-see", "--first-see", std::to_string(first_see)}) {
     ports_ = ports_of(process_.line());
   }
   ~StockLikeServer() {
@@ -335,14 +338,14 @@ void expect_within(const std::string& what, const Comparison& c, const Bounds& b
   EXPECT_LE(c.freeze.count, b.freeze) << what << ": freeze, first " << c.freeze.first;
 }
 
-void run(const std::string& name, const std::vector<Bounds>& bounds) {
+void run(const std::string& name, const std::vector<Bounds>& bounds, int first_see = 2) {
   const Recording r = load(name);
   ASSERT_FALSE(r.real.empty()) << "missing recording " << name;
   ASSERT_FALSE(r.first.empty()) << name << ".first.txt";
   ASSERT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
   for (std::size_t i = 0; i < r.real.size(); ++i)
     ASSERT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
-  StockLikeServer server;
+  StockLikeServer server(first_see);
   ASSERT_TRUE(server.ok()) << "no ports line from simserver-lite";
   std::string error;
   const auto ours = replay(server, r, error);
@@ -396,6 +399,18 @@ TEST(StockReplay, Turn) {
   run("turn", {within_print(1, 355, 0.05),
                Bounds{.gyr = 132.05, .acc = 18.70, .hj = 5.30, .frp_f = 515.7, .frp_c = 0.161,
                       .mypos = 0.091, .myorien = 13.35, .frp_presence = 17}});
+}
+TEST(StockReplay, LostCommand) {
+  // Recorded directly (no staller: See in 1, 4, 7, ...): init after message 1,
+  // (he1 1.0) after message 20 only. The command lands in the step in which the
+  // idle robot falls asleep and is lost in both servers (hj1 stays 0); every
+  // message identical apart from the time stamp and the See contents.
+  run("lost_command", {within_print(1, 0, kSame)}, 1);
+  const Recording r = load("lost_command");
+  ASSERT_EQ(r.real.size(), 25u);
+  for (std::size_t i = 20; i < r.real.size(); ++i)
+    EXPECT_EQ(r.real[i].joint(nao::JointId::kHeadYaw), r.real[19].joint(nao::JointId::kHeadYaw))
+        << "the stock server's head moved in message " << i + 1;
 }
 TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame)}); }
 TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }

@@ -129,8 +129,9 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
   --ground-truth-in-see   add (mypos)(myorien)(ballpos) to See, as the real server can
   --decimals 2|3          decimals of the numbers in agent percepts (default 2 as the
                           release server; 3 as the build of the reference captures)
-  --first-see 1|2|3       message of an agent's first See, then every 3rd (default 2
-                          as the stock server; 1 as the build of the reference captures)
+  --first-see 1|2|3       message of an agent's first See, then every 3rd (default 1 as
+                          the stock server for an agent that connects normally; 2 as
+                          the staller start-up of the tests/data/rcssserver3d-0.7.3 recordings)
   --help                  this text
 
 Once both ports are bound it prints one line on stdout:

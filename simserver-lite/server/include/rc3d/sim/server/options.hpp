@@ -26,12 +26,14 @@ struct ServerOptions {
   /// Decimals of every number in the agent percepts: 2 as the release rcssserver3d,
   /// 3 as the build that made tests/data/rcssserver3d's captures.
   int percept_decimals = 2;
-  /// The message (1-based) of an agent's first See; then every 3rd. 2 as the stock
-  /// rcssserver3d 0.7.3 (tests/data/rcssserver3d-0.7.3: AgentAspect::QueryPerceptors
-  /// counts the scene cycle's empty percept as perceptor cycle 1, so message 1 is
-  /// cycle 2 and the vision perceptor, interval 3, fires in cycles 3, 6, ...);
-  /// 1 as the SPL-fork build of tests/data/rcssserver3d.
-  int first_see_message = 2;
+  /// The message (1-based) of an agent's first See; then every 3rd. The stock
+  /// rcssserver3d 0.7.3 counts perceptor cycles from the cycle that reads the scene
+  /// (AgentAspect::QueryPerceptors; the vision perceptor has interval 3): an agent
+  /// that connects to it normally gets See in messages 1, 4, 7, ... (measured, and so
+  /// the captures of tests/data/rcssserver3d); the recordings of
+  /// tests/data/rcssserver3d-0.7.3 were made with record.py's "staller" start-up,
+  /// which puts one more empty percept cycle before message 1: See in 2, 5, 8, ...
+  int first_see_message = 1;
   /// Sync mode only: disconnect an agent that has not sent (syn) for this many wall
   /// seconds; 0 = wait forever (the real server's behaviour), logging once a second.
   double sync_timeout_s = 0.0;
