@@ -136,6 +136,7 @@ struct Comparison {
   Mismatches frp_presence{"FRP presence"};
   Mismatches see_presence{"See presence"};
   Mismatches freeze{"auto-disable freeze"};
+  Mismatches gyr_zero_sign{"GYR sign of a printed 0.00"};
   std::vector<std::size_t> real_frozen, ours_frozen;
 };
 
@@ -177,8 +178,17 @@ void compare_message(Comparison& c, std::size_t k, const parser::Perception& our
                                 kSamePrint);
   c.unum_team.add(k, !gs || ours.game_state->unum != real.game_state->unum ||
                          ours.game_state->team != real.game_state->team);
-  if (ours.gyro_radps && real.gyro_radps)
+  if (ours.gyro_radps && real.gyro_radps) {
     compare_vec(c.gyr, k, *ours.gyro_radps, *real.gyro_radps, kRadToDeg);
+    // "-0.00" vs "0.00" (a frozen robot's gyro is exactly +0 in the stock server).
+    const auto& a = *ours.gyro_radps;
+    const auto& b = *real.gyro_radps;
+    auto sign_differs = [](double x, double y) {
+      return x == 0 && y == 0 && std::signbit(x) != std::signbit(y);
+    };
+    c.gyr_zero_sign.add(k, sign_differs(a.x, b.x) || sign_differs(a.y, b.y) ||
+                               sign_differs(a.z, b.z));
+  }
   if (ours.acc_mps2 && real.acc_mps2) compare_vec(c.acc, k, *ours.acc_mps2, *real.acc_mps2);
   double hj = 0;
   for (std::size_t j = 0; j < ours.joint_angle_rad.size(); ++j) {
@@ -231,7 +241,7 @@ void print(const std::string& what, const Comparison& c) {
         q->name.c_str(), q->max, q->max_at, q->first_any, q->tolerance, q->first_over,
         q->messages_over);
   for (const Mismatches* m : {&c.play_mode, &c.game_time, &c.unum_team, &c.frp_presence,
-                              &c.see_presence, &c.freeze})
+                              &c.see_presence, &c.freeze, &c.gyr_zero_sign})
     std::printf("[stock]   %-30s %d messages differ, the first is message %zu\n", m->name.c_str(),
                 m->count, m->first);
   std::printf("[stock]   frozen messages: stock %s; ours %s\n", list(c.real_frozen).c_str(),
@@ -318,6 +328,9 @@ struct Bounds {
   std::size_t from = 1, to = 0;  ///< 0 = up to the end
   double gyr = 0, acc = 0, hj = 0, frp_f = 0, frp_c = 0, mypos = 0, myorien = 0;
   int play_mode = 0, frp_presence = 0, see_presence = 0, freeze = 0;
+  /// Messages with a GYR number printed "-0.00" in one stream, "0.00" in the other:
+  /// mostly the sign of a number below 0.005 (noise), so only bounded where tight.
+  int gyr_zero_sign = 1000;
 };
 
 void expect_within(const std::string& what, const Comparison& c, const Bounds& b) {
@@ -336,6 +349,8 @@ void expect_within(const std::string& what, const Comparison& c, const Bounds& b
   EXPECT_LE(c.see_presence.count, b.see_presence)
       << what << ": See, first " << c.see_presence.first;
   EXPECT_LE(c.freeze.count, b.freeze) << what << ": freeze, first " << c.freeze.first;
+  EXPECT_LE(c.gyr_zero_sign.count, b.gyr_zero_sign)
+      << what << ": GYR -0.00 / 0.00, first " << c.gyr_zero_sign.first;
 }
 
 void run(const std::string& name, const std::vector<Bounds>& bounds, int first_see = 2) {
@@ -370,9 +385,10 @@ constexpr double kSame = kSamePrint;
 /// Agrees to the print: every GYR/ACC number within one last digit, joints and
 /// positions too, FRP within `frp_pct` %, the same predicates, play modes and
 /// freezes in every message.
-Bounds within_print(std::size_t from, std::size_t to, double frp_pct) {
+Bounds within_print(std::size_t from, std::size_t to, double frp_pct, int gyr_zero_sign = 1000) {
   return Bounds{.from = from, .to = to, .gyr = kDigit, .acc = kDigit, .hj = kDigit,
-                .frp_f = frp_pct, .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit};
+                .frp_f = frp_pct, .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
+                .gyr_zero_sign = gyr_zero_sign};
 }
 
 TEST(StockReplay, BeamRepeat) {
@@ -386,7 +402,9 @@ TEST(StockReplay, BeamRepeat) {
   // stock server overshoots in 143, ours in 144: which side of the stop the angle
   // is on is decided at the 1e-7 level by the float rounding of the beams.
   run("beam_repeat",
-      {within_print(1, 142, kSame),
+      // The frozen messages' gyro prints "0.00 0.00 0.00" in both (message 1: the
+      // sign of the free-fall step's tiny y rate differs).
+      {within_print(1, 142, kSame, 1),
        Bounds{.gyr = 10.43, .acc = 1.431, .hj = 1.151, .frp_f = kSame, .frp_c = kDigit,
               .mypos = kDigit, .myorien = 0.121}});
 }
@@ -405,14 +423,14 @@ TEST(StockReplay, LostCommand) {
   // (he1 1.0) after message 20 only. The command lands in the step in which the
   // idle robot falls asleep and is lost in both servers (hj1 stays 0); every
   // message identical apart from the time stamp and the See contents.
-  run("lost_command", {within_print(1, 0, kSame)}, 1);
+  run("lost_command", {within_print(1, 0, kSame, 1)}, 1);
   const Recording r = load("lost_command");
   ASSERT_EQ(r.real.size(), 25u);
   for (std::size_t i = 20; i < r.real.size(); ++i)
     EXPECT_EQ(r.real[i].joint(nao::JointId::kHeadYaw), r.real[19].joint(nao::JointId::kHeadYaw))
         << "the stock server's head moved in message " << i + 1;
 }
-TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame)}); }
+TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame, 1)}); }
 TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }
 TEST(StockReplay, Type4Fall) { run("type4_fall", {within_print(1, 0, 0.21)}); }
 

@@ -118,6 +118,27 @@ class SinglePrecisionMove {
   M3 mat_{};
 };
 
+/// SimSpark's GyroRatePerceptor in its float arithmetic: invRot = the torso's salt
+/// Matrix with InvertRotationMatrix (transpose; the translation −Rotate(0), from ODE's
+/// zero padding), rate = invRot · ω (salt's Matrix · Vector3f adds the translation).
+/// It matters for the sign of zero: a frozen robot's ω = +0 prints "0.00" there.
+parser::Vec3 gyro_rate_radps(dBodyID torso) {
+  const dReal* R = dBodyGetRotation(torso);
+  const dReal* w = dBodyGetAngularVel(torso);
+  float inv[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv[i][j] = static_cast<float>(R[j * 4 + i]);
+  const float pad[3] = {static_cast<float>(R[3]), static_cast<float>(R[7]),
+                        static_cast<float>(R[11])};
+  float rate[3];
+  for (int i = 0; i < 3; ++i) {
+    const float t = -(pad[0] * inv[i][0] + pad[1] * inv[i][1] + pad[2] * inv[i][2]);
+    rate[i] = static_cast<float>(w[0]) * inv[i][0] + static_cast<float>(w[1]) * inv[i][1] +
+              static_cast<float>(w[2]) * inv[i][2] + t;
+  }
+  return parser::Vec3{rate[0], rate[1], rate[2]};
+}
+
 /// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
 /// velocities at the time it runs.
 void add_drag(dBodyID b, double k_lin, double k_ang) {
@@ -1173,8 +1194,7 @@ std::uint64_t World::step_count() const {
 void World::perceive(RobotId id, bool vision_cycle, parser::Perception& out) {
   Robot& r = impl_->get(id);
   dBodyID torso = r.body(BodyId::kTorso);
-  const Matrix3d R_torso_world = rotation_of(torso).transpose();
-  out.gyro_radps = to_parser(R_torso_world * to_eigen(dBodyGetAngularVel(torso)));
+  out.gyro_radps = gyro_rate_radps(torso);
   out.acc_mps2 = to_parser(r.acc_torso);
   for (int i = 0; i < nao::kJointCount; ++i) {
     const JointId j = nao::joint_at(i);
