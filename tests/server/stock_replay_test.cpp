@@ -21,9 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <numbers>
-#include <set>
 #include <string>
 #include <thread>
 #include <vector>
