@@ -8,6 +8,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <deque>
@@ -47,45 +48,148 @@ Matrix3d rotation_of(dBodyID body) {
   return m;
 }
 
-void set_rotation(dBodyID body, const Matrix3d& m) {
-  dMatrix3 r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
-    r[i * 4 + 3] = 0;
+/// SimSpark's SoccerBase::MoveAndRotateAgent (init and beam), with its arithmetic:
+/// salt's single-precision Vector3f / Matrix. Every body pose is read into floats,
+/// turned by mat = Rz(angle) · R_torso⁻¹ about the torso and written back, so a
+/// placement rounds every body position (≈ 5e-7 m at x = −5 m) and rotation to
+/// float: the joints of a robot beamed every cycle see that rounding every cycle
+/// (which stock recording beam_repeat shows, e.g. when a joint at its stop starts a
+/// step just inside or just outside it). The products and sums are in salt's order
+/// (Matrix::operator*, Matrix::Rotate) so that the rounding is the same.
+class SinglePrecisionMove {
+ public:
+  using M3 = std::array<std::array<float, 3>, 3>;
+  using V3 = std::array<float, 3>;
+
+  SinglePrecisionMove(dBodyID torso, const Vector3d& p_new_m, double angle_deg) {
+    agent_pos_ = position(torso);
+    pos_ = {static_cast<float>(p_new_m.x()), static_cast<float>(p_new_m.y()),
+            static_cast<float>(p_new_m.z())};
+    M3 body_r = rotation(torso);  // InvertRotationMatrix: the transpose
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) std::swap(body_r[i][j], body_r[j][i]);
+    // Matrix::RotationZ(gDegToRad(angle)): a float angle, float(cos), float(sin).
+    const float a = static_cast<float>(static_cast<float>(angle_deg) * (M_PI / 180.0));
+    const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
+    const M3 rz{{{c, -s, 0.0f}, {s, c, 0.0f}, {0.0f, 0.0f, 1.0f}}};
+    mat_ = multiply(rz, body_r);
   }
-  dBodySetRotation(body, r);
+
+  void apply(dBodyID b) const {
+    const V3 p = position(b);
+    const V3 d{p[0] - agent_pos_[0], p[1] - agent_pos_[1], p[2] - agent_pos_[2]};
+    V3 turned{};
+    for (int i = 0; i < 3; ++i)
+      turned[i] = d[0] * mat_[i][0] + d[1] * mat_[i][1] + d[2] * mat_[i][2];
+    dBodySetPosition(b, pos_[0] + turned[0], pos_[1] + turned[1], pos_[2] + turned[2]);
+    const M3 R = multiply(mat_, rotation(b));
+    dMatrix3 ode;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) ode[i * 4 + j] = R[i][j];
+      ode[i * 4 + 3] = 0;
+    }
+    dBodySetRotation(b, ode);
+  }
+
+ private:
+  static V3 position(dBodyID b) {
+    const dReal* p = dBodyGetPosition(b);
+    return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+  }
+  static M3 rotation(dBodyID b) {
+    const dReal* r = dBodyGetRotation(b);
+    M3 m{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = static_cast<float>(r[i * 4 + j]);
+    return m;
+  }
+  /// salt::Matrix::operator*: r(i,j) = Σ_k a(i,k)·b(k,j), k = 0..3 (the 4th term is
+  /// +0 for rotations and changes nothing).
+  static M3 multiply(const M3& a, const M3& b) {
+    M3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    return r;
+  }
+
+  V3 agent_pos_{};
+  V3 pos_{};
+  M3 mat_{};
+};
+
+/// SimSpark's GyroRatePerceptor in its float arithmetic: invRot = the torso's salt
+/// Matrix with InvertRotationMatrix (transpose; the translation −Rotate(0), from ODE's
+/// zero padding), rate = invRot · ω (salt's Matrix · Vector3f adds the translation).
+/// It matters for the sign of zero: a frozen robot's ω = +0 prints "0.00" there.
+parser::Vec3 gyro_rate_radps(dBodyID torso) {
+  const dReal* R = dBodyGetRotation(torso);
+  const dReal* w = dBodyGetAngularVel(torso);
+  float inv[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) inv[i][j] = static_cast<float>(R[j * 4 + i]);
+  const float pad[3] = {static_cast<float>(R[3]), static_cast<float>(R[7]),
+                        static_cast<float>(R[11])};
+  float rate[3];
+  for (int i = 0; i < 3; ++i) {
+    const float t = -(pad[0] * inv[i][0] + pad[1] * inv[i][1] + pad[2] * inv[i][2]);
+    rate[i] = static_cast<float>(w[0]) * inv[i][0] + static_cast<float>(w[1]) * inv[i][1] +
+              static_cast<float>(w[2]) * inv[i][2] + t;
+  }
+  return parser::Vec3{rate[0], rate[1], rate[2]};
+}
+
+/// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
+/// velocities at the time it runs.
+void add_drag(dBodyID b, double k_lin, double k_ang) {
+  // In float, as DragController: Vector3f(velocity) · float(k) · −1.
+  auto drag = [](const dReal* v, double k, int i) {
+    return -1.0f * (static_cast<float>(v[i]) * static_cast<float>(k));
+  };
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  dBodyAddForce(b, drag(v, k_lin, 0), drag(v, k_lin, 1), drag(v, k_lin, 2));
+  dBodyAddTorque(b, drag(w, k_ang, 0), drag(w, k_ang, 1), drag(w, k_ang, 2));
+}
+
+/// A number as SimSpark hands it to ODE: its physics interface (World, RigidBody,
+/// Joint, ContactJointHandler, effectors) takes float, so every parameter and
+/// command reaches ODE rounded to single precision.
+double as_float(double x) {
+  return static_cast<float>(x);
+}
+
+/// salt's gDegToRad<float>: float(float(deg) · (π/180)).
+double deg_to_rad_float(double deg) {
+  return static_cast<float>(static_cast<float>(deg) * (M_PI / 180.0));
 }
 
 bool all_finite(std::initializer_list<double> values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
-Matrix3d rot_z(double angle_rad) {
-  return Eigen::AngleAxisd(angle_rad, Vector3d::UnitZ()).toRotationMatrix();
-}
-
 /// ODE contact parameters of a mixed pair surface.
 dSurfaceParameters to_ode(const nao::SurfaceSpec& m) {
   dSurfaceParameters s{};
   s.mode = 0;
-  s.mu = std::isinf(m.mu) ? dInfinity : m.mu;
+  s.mu = std::isinf(m.mu) ? dInfinity : as_float(m.mu);
   if (m.bounce) {
     s.mode |= dContactBounce;
-    s.bounce = m.bounce_value;
-    s.bounce_vel = m.bounce_min_vel_mps;
+    s.bounce = as_float(m.bounce_value);
+    s.bounce_vel = as_float(m.bounce_min_vel_mps);
   }
   if (m.soft_erp) {
     s.mode |= dContactSoftERP;
-    s.soft_erp = m.soft_erp_value;
+    s.soft_erp = as_float(m.soft_erp_value);
   }
   if (m.soft_cfm) {
     s.mode |= dContactSoftCFM;
-    s.soft_cfm = m.soft_cfm_value;
+    s.soft_cfm = as_float(m.soft_cfm_value);
   }
   if (m.slip) {
     s.mode |= dContactSlip1 | dContactSlip2;
-    s.slip1 = m.slip_value;
-    s.slip2 = m.slip_value;
+    s.slip1 = as_float(m.slip_value);
+    s.slip2 = as_float(m.slip_value);
   }
   return s;
 }
@@ -355,6 +459,7 @@ struct Robot {
   Vector3d v_prev_torso = Vector3d::Zero();
   Vector3d acc_torso = Vector3d::Zero();
   bool acc_sampled_early = false;  ///< a beam already took this cycle's sample
+  bool torso_drag_early = false;   ///< a placement already applied this cycle's torso drag
   std::array<FrpState, parser::kFootSensorCount> frp{};
 
   Vector3d calibration_m = Vector3d::Zero();
@@ -435,9 +540,9 @@ World::Impl::Impl(WorldParams p) : params(p) {
   dInitODE2(0);
   dAllocateODEDataForThread(dAllocateMaskAll);
   world = dWorldCreate();
-  dWorldSetGravity(world, 0, 0, nao::WorldSettings::kGravityZ_mps2);
-  dWorldSetCFM(world, nao::WorldSettings::kCfm);
-  dWorldSetContactSurfaceLayer(world, nao::WorldSettings::kContactSurfaceLayer_m);
+  dWorldSetGravity(world, 0, 0, as_float(nao::WorldSettings::kGravityZ_mps2));
+  dWorldSetCFM(world, as_float(nao::WorldSettings::kCfm));
+  dWorldSetContactSurfaceLayer(world, as_float(nao::WorldSettings::kContactSurfaceLayer_m));
   dWorldSetAutoDisableFlag(world, nao::WorldSettings::kAutoDisable ? 1 : 0);
   space = dSimpleSpaceCreate(nullptr);
   dSpaceSetCleanup(space, 0);
@@ -510,17 +615,21 @@ void World::Impl::build_robot(Robot& r) {
     dGeomID g = nullptr;
     switch (spec.shape) {
       case nao::Shape::kBox:
-        dMassSetBoxTotal(&mass, spec.mass_kg, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+        dMassSetBoxTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()),
+                         as_float(spec.size_m.y()), as_float(spec.size_m.z()));
         if (spec.has_collider)
-          g = dCreateBox(r.space, spec.size_m.x(), spec.size_m.y(), spec.size_m.z());
+          g = dCreateBox(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()),
+                         as_float(spec.size_m.z()));
         break;
       case nao::Shape::kSphere:
-        dMassSetSphereTotal(&mass, spec.mass_kg, spec.size_m.x());
-        if (spec.has_collider) g = dCreateSphere(r.space, spec.size_m.x());
+        dMassSetSphereTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()));
+        if (spec.has_collider) g = dCreateSphere(r.space, as_float(spec.size_m.x()));
         break;
       case nao::Shape::kCapsule:
-        dMassSetCapsuleTotal(&mass, spec.mass_kg, 3, spec.size_m.x(), spec.size_m.y());
-        if (spec.has_collider) g = dCreateCapsule(r.space, spec.size_m.x(), spec.size_m.y());
+        dMassSetCapsuleTotal(&mass, as_float(spec.mass_kg), 3, as_float(spec.size_m.x()),
+                             as_float(spec.size_m.y()));
+        if (spec.has_collider)
+          g = dCreateCapsule(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()));
         break;
     }
     dBodySetMass(b, &mass);
@@ -544,15 +653,16 @@ void World::Impl::build_robot(Robot& r) {
     const Vector3d a = origin + spec.anchor_torso_m;
     dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
     dJointSetHingeAxis(j, spec.axis_torso.x(), spec.axis_torso.y(), spec.axis_torso.z());
-    dJointSetHingeParam(j, dParamLoStop, spec.min_rad);
-    dJointSetHingeParam(j, dParamHiStop, spec.max_rad);
+    // hingejoint.rsg: setLowStopDeg / setHighStopDeg and the motor parameters, in float.
+    dJointSetHingeParam(j, dParamLoStop, deg_to_rad_float(spec.names.min_deg));
+    dJointSetHingeParam(j, dParamHiStop, deg_to_rad_float(spec.names.max_deg));
     using H = nao::HingeMotor;
-    dJointSetHingeParam(j, dParamFMax, H::kMaxTorque_Nm);
-    dJointSetHingeParam(j, dParamCFM, H::kCfm);
-    dJointSetHingeParam(j, dParamStopCFM, H::kStopCfm);
-    dJointSetHingeParam(j, dParamStopERP, H::kStopErp);
-    dJointSetHingeParam(j, dParamFudgeFactor, H::kFudgeFactor);
-    dJointSetHingeParam(j, dParamBounce, H::kBounce);
+    dJointSetHingeParam(j, dParamFMax, as_float(H::kMaxTorque_Nm));
+    dJointSetHingeParam(j, dParamCFM, as_float(H::kCfm));
+    dJointSetHingeParam(j, dParamStopCFM, as_float(H::kStopCfm));
+    dJointSetHingeParam(j, dParamStopERP, as_float(H::kStopErp));
+    dJointSetHingeParam(j, dParamFudgeFactor, as_float(H::kFudgeFactor));
+    dJointSetHingeParam(j, dParamBounce, as_float(H::kBounce));
     dJointSetHingeParam(j, dParamVel, 0.0);
     r.joints[static_cast<std::size_t>(nao::index(id))] = j;
   }
@@ -629,17 +739,15 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
 
 void World::Impl::pre_physics() {
   // Drag (nao-model.md §5.5) on every body, asleep or not, as SimSpark's
-  // DragController does.
-  auto drag = [](dBodyID b, double k_lin, double k_ang) {
-    const dReal* v = dBodyGetLinearVel(b);
-    const dReal* w = dBodyGetAngularVel(b);
-    dBodyAddForce(b, -k_lin * v[0], -k_lin * v[1], -k_lin * v[2]);
-    dBodyAddTorque(b, -k_ang * w[0], -k_ang * w[1], -k_ang * w[2]);
-  };
-  for (auto& r : robots)
-    for (dBodyID b : r->bodies)
-      if (b != nullptr) drag(b, nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
-  drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
+  // DragController does (the torso's maybe already, see place_robot).
+  for (auto& r : robots) {
+    for (dBodyID b : r->bodies) {
+      if (b == nullptr || (b == r->body(BodyId::kTorso) && r->torso_drag_early)) continue;
+      add_drag(b, nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
+    }
+    r->torso_drag_early = false;
+  }
+  add_drag(ball_body, nao::kBallLinearDrag_Nspm, nao::kBallAngularDrag_Nmsprad);
 
   // Accelerometer (protocol.md §5.5): a = R⁻¹((v_now − v_prev)/dt − g), sampled now.
   for (auto& r : robots) {
@@ -904,19 +1012,25 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
     impl_->sample_accelerometer(*r);  // the sample of the next step(), taken before the beam
     r->acc_sampled_early = true;
   }
-  dBodyID torso = r->body(BodyId::kTorso);
-  const Vector3d p_old = to_eigen(dBodyGetPosition(torso));
-  const Matrix3d R_old = rotation_of(torso);
-  const Vector3d p_new(x_m, y_m, z_m);
-  // Torso forward (+y) along the heading: R_world_torso = Rz(yaw − π/2).
-  const Matrix3d R_new = rot_z(yaw_rad - kPi / 2);
-  const Matrix3d R_delta = R_new * R_old.transpose();
+  // SimSpark updates the scene graph in node order before each step: the torso's
+  // RigidBody (with its DragController) comes before StaticMeshInitEffector,
+  // Accelerometer and BeamEffector inside the AgentAspect of nao.rsg /
+  // nao_hetero.rsg; every other body follows the AgentAspect. So the torso's drag
+  // of the next step is taken from its velocity before an init or beam zeroes it,
+  // the other bodies' drag from the zeroed velocities (stock recording beam_repeat:
+  // the torso's yaw rate after each beam, ~1 % of it).
+  if (!r->torso_drag_early) {
+    add_drag(r->body(BodyId::kTorso), nao::kLinearDrag_Nspm, nao::kAngularDrag_Nmsprad);
+    r->torso_drag_early = true;
+  }
+  // Torso forward (+y) along the heading: R_world_torso = Rz(yaw − π/2), the
+  // "angle" of SimSpark (beam or init angle + GameStateAspect::RequestInitOrientation,
+  // −90° for the left team).
+  const double angle_deg = std::remainder(yaw_rad * kRadToDeg - 90.0, 360.0);
+  const SinglePrecisionMove move(r->body(BodyId::kTorso), Vector3d(x_m, y_m, z_m), angle_deg);
   for (dBodyID b : r->bodies) {
     if (b == nullptr) continue;
-    const Vector3d p = p_new + R_delta * (to_eigen(dBodyGetPosition(b)) - p_old);
-    const Matrix3d R = R_delta * rotation_of(b);
-    dBodySetPosition(b, p.x(), p.y(), p.z());
-    set_rotation(b, R);
+    move.apply(b);
     dBodySetLinearVel(b, 0, 0, 0);
     dBodySetAngularVel(b, 0, 0, 0);
     if (wake == BodyWake::kWake) dBodyEnable(b);
@@ -963,13 +1077,19 @@ JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v
   // and only if it is disabled (dBodyEnable also restarts ODE's idle count).
   dBodyID child = r->body(spec.child);
   if (v_radps != 0.0 && !dBodyIsEnabled(child)) dBodyEnable(child);
-  // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees.
-  const double angle_deg = dJointGetHingeAngle(j) * kRadToDeg;
-  if (!(angle_deg > spec.names.min_deg && angle_deg < spec.names.max_deg))
-    return JointCommandResult::kIgnoredAtLimit;
-  const double v = std::clamp(v_radps, -spec.max_speed_radps, spec.max_speed_radps);
+  // 0.7.3 limit rule (protocol.md §6.1): only strictly inside (min, max), in degrees,
+  // as HingeEffector: the float angle (HingeJoint::GetAngle) against the float stops
+  // converted back in double.
+  const float angle_deg = static_cast<float>(dJointGetHingeAngle(j) * kRadToDeg);
+  const double lo_deg = dJointGetHingeParam(j, dParamLoStop) * 180.0 / M_PI;
+  const double hi_deg = dJointGetHingeParam(j, dParamHiStop) * 180.0 / M_PI;
+  if (!(angle_deg < hi_deg && angle_deg > lo_deg)) return JointCommandResult::kIgnoredAtLimit;
+  // The command and the clamp in float (HingeAction's velocity, setJointMaxSpeed1).
+  const float commanded = static_cast<float>(v_radps);
+  const float max_speed = static_cast<float>(spec.max_speed_radps);
+  const float v = std::clamp(commanded, -max_speed, max_speed);
   dJointSetHingeParam(j, dParamVel, v);
-  return v == v_radps ? JointCommandResult::kApplied : JointCommandResult::kClamped;
+  return v == commanded ? JointCommandResult::kApplied : JointCommandResult::kClamped;
 }
 
 double World::joint_angle(RobotId id, JointId joint) const {
@@ -1074,8 +1194,7 @@ std::uint64_t World::step_count() const {
 void World::perceive(RobotId id, bool vision_cycle, parser::Perception& out) {
   Robot& r = impl_->get(id);
   dBodyID torso = r.body(BodyId::kTorso);
-  const Matrix3d R_torso_world = rotation_of(torso).transpose();
-  out.gyro_radps = to_parser(R_torso_world * to_eigen(dBodyGetAngularVel(torso)));
+  out.gyro_radps = gyro_rate_radps(torso);
   out.acc_mps2 = to_parser(r.acc_torso);
   for (int i = 0; i < nao::kJointCount; ++i) {
     const JointId j = nao::joint_at(i);

@@ -262,11 +262,13 @@ TEST(WorldJoints, VelocityIsClampedToTheJointsMaxSpeed) {
   const RobotId t0 = world.add_robot(nao::RobotType::kType0);
   const RobotId t2 = world.add_robot(nao::RobotType::kType2);
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 10.0), JointCommandResult::kClamped);
+  // Commands and limits reach ODE in float, as through SimSpark's interface.
+  auto f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   nao::HingeMotor::kMaxSpeed_radps);
+                   f(nao::HingeMotor::kMaxSpeed_radps));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, -10.0), JointCommandResult::kClamped);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   -nao::HingeMotor::kMaxSpeed_radps);
+                   -f(nao::HingeMotor::kMaxSpeed_radps));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 1.5), JointCommandResult::kApplied);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw), 1.5);
   // Type 2 ankles: pitch faster, roll slower (nao-model.md §4).
@@ -274,7 +276,7 @@ TEST(WorldJoints, VelocityIsClampedToTheJointsMaxSpeed) {
   EXPECT_EQ(world.set_joint_velocity(t2, JointId::kLAnklePitch, 8.0), JointCommandResult::kApplied);
   EXPECT_EQ(world.set_joint_velocity(t2, JointId::kLAnkleRoll, 4.0), JointCommandResult::kClamped);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t2, JointId::kLAnkleRoll),
-                   m2.joint(JointId::kLAnkleRoll).max_speed_radps);
+                   f(m2.joint(JointId::kLAnkleRoll).max_speed_radps));
   // No toes on type 0.
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kLToePitch, 1.0),
             JointCommandResult::kNoSuchJoint);
@@ -333,13 +335,15 @@ TEST(WorldPlacement, YawConventionAndJointPoseKept) {
 
   world.place_robot(id, 3, 4, 0.4, 0.0);
   gt = world.ground_truth(id);
-  EXPECT_NEAR(gt.torso.p_world_m.x(), 3, 1e-9);
-  EXPECT_NEAR(gt.torso.p_world_m.y(), 4, 1e-9);
-  EXPECT_NEAR(gt.torso.p_world_m.z(), 0.4, 1e-9);
-  EXPECT_NEAR(gt.yaw_rad, 0.0, 1e-9);
+  // Placements compute in float as SimSpark's MoveAndRotateAgent: ~1e-7 relative.
+  constexpr double kFloat = 1e-6;
+  EXPECT_NEAR(gt.torso.p_world_m.x(), 3, kFloat);
+  EXPECT_NEAR(gt.torso.p_world_m.y(), 4, kFloat);
+  EXPECT_NEAR(gt.torso.p_world_m.z(), 0.4, kFloat);
+  EXPECT_NEAR(gt.yaw_rad, 0.0, kFloat);
   // Facing +x: the torso's forward axis (+y) is world +x, its right (+x) world -y.
-  EXPECT_NEAR(gt.torso.R_world_body(0, 1), 1.0, 1e-9);
-  EXPECT_NEAR(gt.torso.R_world_body(1, 0), -1.0, 1e-9);
+  EXPECT_NEAR(gt.torso.R_world_body(0, 1), 1.0, kFloat);
+  EXPECT_NEAR(gt.torso.R_world_body(1, 0), -1.0, kFloat);
   EXPECT_NEAR(gt.v_torso_world_mps.norm(), 0.0, 1e-12);
   EXPECT_NEAR(world.joint_angle(id, JointId::kLShoulderPitch), shoulder, 1e-6);
   // The right foot is on the robot's right: world -y when facing +x.
@@ -354,7 +358,7 @@ TEST(WorldPlacement, YawConventionAndJointPoseKept) {
   world.translate_robot(id, -1, -2, 0.5);
   gt = world.ground_truth(id);
   EXPECT_NEAR(gt.torso.p_world_m.x(), -1, 1e-9);
-  EXPECT_NEAR(gt.yaw_rad, 0.0, 1e-9);
+  EXPECT_NEAR(gt.yaw_rad, 0.0, kFloat);
 }
 
 TEST(WorldPlacement, InitShowsTheAccelerometerSpikeBeamDoesNot) {
@@ -553,14 +557,16 @@ TEST(WorldVision, GroundTruthInSeeIsInTheTeamFrame) {
   parser::Perception p;
   world.perceive(left, true, p);
   ASSERT_TRUE(p.vision.my_pos_m && p.vision.my_orien_rad && p.vision.ball_pos_m);
-  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);
-  EXPECT_NEAR(p.vision.my_pos_m->z, 0.54, 1e-9);
-  EXPECT_NEAR(*p.vision.my_orien_rad, 0.0, 1e-9);
+  // Placements compute in float as SimSpark's MoveAndRotateAgent: ~1e-7 relative.
+  constexpr double kFloat = 1e-6;
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, kFloat);
+  EXPECT_NEAR(p.vision.my_pos_m->z, 0.54, kFloat);
+  EXPECT_NEAR(*p.vision.my_orien_rad, 0.0, kFloat);
   EXPECT_NEAR(p.vision.ball_pos_m->y, 2, 1e-9);
   world.perceive(right, true, p);
-  EXPECT_NEAR(p.vision.my_pos_m->x, -4, 1e-9);  // own frame: x and y negated
-  EXPECT_NEAR(p.vision.my_pos_m->y, -1, 1e-9);
-  EXPECT_NEAR(std::abs(*p.vision.my_orien_rad), 0.0, 1e-9);  // faces the opponent goal
+  EXPECT_NEAR(p.vision.my_pos_m->x, -4, kFloat);  // own frame: x and y negated
+  EXPECT_NEAR(p.vision.my_pos_m->y, -1, kFloat);
+  EXPECT_NEAR(std::abs(*p.vision.my_orien_rad), 0.0, kFloat);  // faces the opponent goal
   EXPECT_NEAR(p.vision.ball_pos_m->x, -1, 1e-9);
   // Off by default (the real NAO model disables it).
   World plain(WorldParams{});
