@@ -3,9 +3,7 @@
 // with the mirror sign of nao-model.md §3.1 (roll and yaw joints flip).
 #include "rc3d/agent/get_up_keyframes.hpp"
 
-#include <cstdlib>
 #include <numbers>
-#include <string>
 
 namespace rc3d::agent {
 namespace {
@@ -62,31 +60,33 @@ struct Pose {
     frame.hold_until_still_max_s = max_s;
     return *this;
   }
-  Pose& balanced() {
-    frame.balance = true;
-    return *this;
-  }
   Pose& head(double pitch_deg) { return one(JointId::kHeadYaw, 0).one(JointId::kHeadPitch, pitch_deg); }
 };
 
-/// The stand the get-ups end in: near the walk's start posture (it blends from here).
+/// The walk's stand, crouched (torso about 0.33 m up, feet flat, trunk upright:
+/// hip + knee + ankle = 0): the walk engine blends from here without a jump.
 Pose stand(double duration_s) {
-  return std::move(Pose(duration_s).legs(25, -50, 25).arms(-90, 8).head(0).balanced());
+  return std::move(Pose(duration_s).legs(40, -80, 40).arms(-90, 8).head(0).hold(1.0));
+}
+
+/// From the V-shaped squat both get-ups reach (hip yaw-pitch -90 deg, knees
+/// folded, hands on the ground) to the stand. Each step keeps the hips above the
+/// ankles with flat feet: shank forward by the ankle angle, thigh back by
+/// -(knee + ankle), so 0.10 sin(ankle) ~ 0.12 sin(-(knee + ankle)); the trunk leans
+/// forward by hip + knee + ankle and keeps the centre of mass over the feet. Rising
+/// in one move from the V tipped the robot over its heels or toes in about one
+/// get-up in three (simserver-lite, seeds 1-6).
+void rise(KeyframeSequence& s) {
+  // Deep squat on flat feet, legs closed, trunk 40 deg forward; still before rising.
+  s.push_back(Pose(1.0).arms(0, 10).legs(95, -130, 75).hold(1.0).frame);
+  s.push_back(Pose(0.8).legs(60, -100, 55).frame);  // half way up, trunk 15 deg forward
+  s.push_back(stand(0.6).frame);
 }
 
 KeyframeSequence sequence(std::initializer_list<Pose> poses) {
   KeyframeSequence s;
   for (const auto& p : poses) s.push_back(p.frame);
   return s;
-}
-
-double P(const char* key, double fallback) {
-  const char* env = std::getenv("RC3D_GU");
-  if (!env) return fallback;
-  std::string text = std::string(",") + env;
-  const std::string k = std::string(",") + key + "=";
-  const auto at = text.find(k);
-  return at == std::string::npos ? fallback : std::atof(text.c_str() + at + k.size());
 }
 
 }  // namespace
@@ -106,27 +106,27 @@ KeyframeSequence lying_keyframes(nao::RobotType /*type*/) {
 
 KeyframeSequence get_up_front_keyframes(nao::RobotType /*type*/) {
   using J = JointId;
-  return sequence({
+  KeyframeSequence s = sequence({
       // Knees and ankles folded under the hips, hands under the shoulders.
-      Pose(P("f1d", 0.6)).arms(0, 10).legs(100, -130, 75).head(0),
+      Pose(0.6).arms(0, 10).legs(100, -130, 75).head(0),
       // Hip yaw-pitch opens the thighs into a V: the torso rises between them.
-      Pose(P("f2d", 0.4)).arms(P("f2a", -20), 10).both(J::kLHipYawPitch, -90).hold(P("f2h", 0)),
-      Pose(P("f3d", 0.6)).arms(P("f3a", -35), 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, P("f3k", 0)).hold(P("f3h", 0)),
-      Pose(P("f4d", 0.8)).arms(P("f4a", 0), 10).legs(P("f4h", 40), P("f4n", -60), P("f4k", 35)).hold(P("f4w", 0)),
-      stand(P("f5d", 0.6)),
+      Pose(0.4).arms(-20, 10).both(J::kLHipYawPitch, -90),
+      Pose(0.6).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
   });
+  rise(s);
+  return s;
 }
 
 KeyframeSequence get_up_back_keyframes(nao::RobotType /*type*/) {
   using J = JointId;
-  return sequence({
-      Pose(0.4).arms(90).legs(90, 0, 0).head(0),     // arms above the head, legs up
+  KeyframeSequence s = sequence({
+      Pose(0.4).arms(90).legs(90, 0, 0).head(0),  // arms above the head, legs up
       Pose(0.4).arms(0).legs(100, -130, 75).both(J::kLHipYawPitch, -90),  // tuck, fold forward
-      Pose(0.5).arms(40),
-      Pose(0.6).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0),
-      Pose(0.8).arms(0, 10).legs(40, -60, 35),
-      stand(0.6),
+      Pose(0.5).arms(40),  // the arms push the torso up over the folded legs
+      Pose(0.6).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
   });
+  rise(s);
+  return s;
 }
 
 KeyframeSequence roll_over_keyframes(nao::RobotType /*type*/) {

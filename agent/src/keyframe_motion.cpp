@@ -46,18 +46,6 @@ nao::JointAngles KeyframeMotion::targets_at(double t_s) const {
   return q;
 }
 
-double KeyframeMotion::balance_rad(const WorldState& w, const nao::JointAngles& q) const {
-  if (index_ >= keyframes_.size() || !keyframes_[index_].balance || !w.trunk.initialised) return 0.0;
-  const auto at = [&](nao::JointId j) { return q[static_cast<std::size_t>(nao::index(j))]; };
-  const double lean_rad = at(nao::JointId::kLHipPitch) + at(nao::JointId::kLKneePitch) +
-                          at(nao::JointId::kLAnklePitch);
-  const double error_rad = w.trunk.pitch_rad - lean_rad;
-  const double rate_radps = -w.gyro_radps.x();  // +x gyro = pitching backward
-  // Leaning too far forward: extend the hips, the trunk (half the mass, high up) goes back.
-  const double c = -(params_.balance_gain * error_rad + params_.balance_damping_s * rate_radps);
-  return std::clamp(c, -params_.balance_max_rad, params_.balance_max_rad);
-}
-
 void KeyframeMotion::advance_clock(const WorldState& w, double dt_s) {
   double end_s = 0.0;
   for (std::size_t i = 0; i <= index_ && i < keyframes_.size(); ++i) end_s += keyframes_[i].duration_s;
@@ -90,9 +78,6 @@ MotionOutput KeyframeMotion::update(const MotionInput& in, double dt_s) {
   const double ahead_s = (params_.joint_control.latency_cycles + 1) * dt_s;
   walk::JointController::Input ci;
   ci.target_rad = targets_at(clock_s_ + ahead_s);
-  const double hip_rad = balance_rad(w, ci.target_rad);
-  ci.target_rad[static_cast<std::size_t>(nao::index(nao::JointId::kLHipPitch))] += hip_rad;
-  ci.target_rad[static_cast<std::size_t>(nao::index(nao::JointId::kRHipPitch))] += hip_rad;
   ci.measured_rad = w.joint_angle_rad;
   ci.measured_valid = true;
   const auto co = control_.update(ci, dt_s);

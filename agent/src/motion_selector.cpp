@@ -73,7 +73,7 @@ void MotionSelector::enter(ActiveMotion next) {
   if (next == ActiveMotion::kLying) acc_sum_.setZero();
   if (next != ActiveMotion::kWalk) keyframes(next).reset();
   state_ = next;
-  in_state_s_ = tilted_s_ = 0.0;
+  in_state_s_ = tilted_s_ = stand_s_ = 0.0;
 }
 
 Eigen::Vector3d MotionSelector::up_torso() const {
@@ -127,14 +127,17 @@ MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
       break;
     }
     case ActiveMotion::kGetUpFront:
-    case ActiveMotion::kGetUpBack:
-      if (keyframes(state_).finished()) {
-        const double cos_tilt = std::cos(w.trunk.tilt_rad);
-        const bool upright = cos_tilt > params_.upright_cos;
-        ++(upright ? get_ups_ : failed_get_ups_);
-        enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
-      }
+    case ActiveMotion::kGetUpBack: {
+      if (!keyframes(state_).finished()) break;
+      stand_s_ += dt_s;
+      const bool upright = std::cos(w.trunk.tilt_rad) > params_.upright_cos;
+      const bool settled = w.trunk.tilt_rad < params_.stand_tilt_rad &&
+                           w.gyro_radps.norm() < params_.still_gyro_radps;
+      if (upright && !settled && stand_s_ < params_.stand_wait_max_s) break;  // hold the stand
+      ++(upright ? get_ups_ : failed_get_ups_);
+      enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
       break;
+    }
     case ActiveMotion::kRollOver:
       if (roll_over_.finished()) enter(ActiveMotion::kLying);
       break;

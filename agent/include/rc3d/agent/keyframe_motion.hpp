@@ -22,12 +22,9 @@ struct JointTarget {
 
 /// Targets reached at the end of `duration_s`; joints not listed keep the target
 /// they had (or, before any keyframe names them, the angle measured at the start).
-/// `balance`: standing on flat feet, the hips correct the trunk pitch towards the
-/// lean the leg targets give (hip + knee + ankle pitch, nao-model.md §3.1 signs).
 struct Keyframe {
   double duration_s = 0.2;
   std::vector<JointTarget> targets;
-  bool balance = false;
   /// > 0: at the end, hold the pose until |gyro| < Params::still_gyro_radps, at most this long, s.
   double hold_until_still_max_s = 0.0;
 };
@@ -39,9 +36,6 @@ class KeyframeMotion final : public Motion {
   struct Params {
     walk::JointControlParams joint_control{0.5, 0.02, 1.0, 1};  ///< gain, margin, speed share, latency
     double min_duration_s = 0.02;  ///< shorter keyframes are stretched to this
-    double balance_gain = 0.3;       ///< hip pitch per rad of trunk pitch error, rad/rad
-    double balance_damping_s = 0.03; ///< hip pitch per rad/s of trunk pitch rate, s
-    double balance_max_rad = 0.35;   ///< correction limit, rad
     double still_gyro_radps = 0.5;   ///< "still" for Keyframe::hold_until_still_max_s
   };
 
@@ -65,11 +59,10 @@ class KeyframeMotion final : public Motion {
   double duration_s() const;
 
  private:
+  /// Targets at `t_s` along the keyframes (the last ones after the end), rad.
   nao::JointAngles targets_at(double t_s) const;
   /// Moves clock_s_ (and index_) on by dt_s unless a keyframe end holds.
   void advance_clock(const WorldState& w, double dt_s);
-  /// Hip pitch correction of a `balance` keyframe (0 otherwise), rad.
-  double balance_rad(const WorldState& w, const nao::JointAngles& targets) const;
 
   std::string name_;
   KeyframeSequence keyframes_;

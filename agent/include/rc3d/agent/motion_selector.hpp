@@ -22,6 +22,10 @@ class MotionSelector final : public Motion {
     double still_gyro_radps = 0.6;     ///< "lying still": |gyro| below this
     double side_down_cos = 0.7;        ///< a torso axis this close to vertical says which side is down
     double upright_cos = 0.9;          ///< got up: torso z axis within 25.8 deg of vertical
+    /// At the end of a get-up, walk once the tilt is below this and |gyro| below
+    /// still_gyro_radps (a walk started while the robot still swayed fell), ...
+    double stand_tilt_rad = 0.17;
+    double stand_wait_max_s = 1.5;     ///< ... or after this long in the stand if upright
     double fell_tilt_rad = 1.0;        ///< while walking: fallen when the tilt stays above ...
     double fell_confirm_s = 0.3;       ///< ... for this long (besides the fall detector's edge)
     double fall_timeout_s = 2.5;       ///< an induced fall that tips nothing over ends after this
@@ -57,6 +61,7 @@ class MotionSelector final : public Motion {
   scenario::FallDirection fall_direction_ = scenario::FallDirection::kFront;  ///< in kFall
   ActiveMotion state_ = ActiveMotion::kWalk;
   double in_state_s_ = 0.0;
+  double stand_s_ = 0.0;  ///< in the final stand of a get-up
   double tilted_s_ = 0.0;
   Eigen::Vector3d acc_sum_ = Eigen::Vector3d::Zero();
   int get_ups_ = 0, failed_get_ups_ = 0;
