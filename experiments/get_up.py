@@ -1,18 +1,24 @@
 #!/usr/bin/python3
 """./run experiment get-up: induced falls to the front and back, got up from.
 
-Runs scenarios/files/get-up-{front,back}.yaml (six `fall` entries each, walking
-at 0.2 m/s in between) in process (rc3d-episode) on several seeds and measures
-every fall from the agent's log and the server's ground truth:
+Runs scenarios/files/get-up-{front,back}.yaml (six `fall` entries each, 10 s
+apart, walking at 0.2 m/s in between) in process (rc3d-episode) on several seeds
+and measures every induced fall from the agent's log and the server's ground
+truth:
 
-- fallen: the agent's fall detector reports the fall (fall_state 2);
+- fallen: the agent's fall detector reports the fall (fall_state turns 2) after
+  the `fall` entry starts;
+- standing: the ground-truth torso is up (above STAND_Z_M, tilt below
+  STAND_TILT_DEG) again, the first time after fallen;
 - walking: the agent's motion is the walk again (log column `motion`);
-- success: walking again before the next fall entry, and the ground-truth torso
-  upright (above STAND_Z_M, tilt below STAND_TILT_DEG) for the whole second after;
-- time to walking: fallen -> walking, s.
+- success: walking again before the next `fall` entry, and the ground-truth
+  torso up for the whole CHECK_S after that;
+- times fallen -> standing and fallen -> walking, s, and the get-up itself (the
+  first get-up keyframe to walking), s, the figure UT Austin Villa's get-up
+  times compare with.
 
-Writes results/get-up/ (or --results DIR): get_up.json (every fall) and table.md.
-Standard library only.
+Prints one line per fall, writes results/get-up/ (or --results DIR): get_up.json
+(every fall) and table.md. Standard library only.
 """
 import argparse
 import csv
@@ -49,18 +55,64 @@ def tilt_deg(row):
 
 
 def read_episode(out_dir):
-    agent = list(csv.DictReader(open(os.path.join(out_dir, "agent.csv"))))
-    truth = {}
-    for r in csv.DictReader(open(os.path.join(out_dir, "server_log.csv"))):
-        truth[round(float(r["time_s"]), 2)] = (float(r["torso_z"]), tilt_deg(r))
+    """Agent log rows (t_s > 0) with the ground truth of the same cycle: (torso z, tilt)."""
+    with open(os.path.join(out_dir, "server_log.csv")) as f:
+        truth = {round(float(r["time_s"]), 2): (float(r["torso_z"]), tilt_deg(r))
+                 for r in csv.DictReader(f)}
     rows = []
-    for r in agent:
-        t = float(r["t_s"])
-        if t <= 0:
-            continue
-        gt = truth.get(round(float(r["server_time_s"]), 2))
-        rows.append({"t_s": t, "fall_state": int(r["fall_state"]), "motion": r["motion"], "gt": gt})
+    with open(os.path.join(out_dir, "agent.csv")) as f:
+        for r in csv.DictReader(f):
+            t = float(r["t_s"])
+            if t > 0:
+                rows.append({"t_s": t, "fall_state": int(r["fall_state"]), "motion": r["motion"],
+                             "gt": truth.get(round(float(r["server_time_s"]), 2))})
     return rows
+
+
+def is_up(row):
+    return row["gt"] is not None and row["gt"][0] >= STAND_Z_M and row["gt"][1] <= STAND_TILT_DEG
+
+
+def measure_fall(window):
+    """The record of one `fall` entry from the rows until the next one."""
+    rec = {"fallen_s": None, "standing_s": None, "walking_s": None, "time_to_standing_s": None,
+           "time_to_walking_s": None, "get_up_s": None, "get_up_attempts": 0,
+           "fell_again": False, "success": False, "reason": ""}
+    if not window or window[0]["fall_state"] == 2:
+        rec["reason"] = "already down when the fall entry started"
+        return rec
+    fallen = next((r for r in window if r["fall_state"] == 2), None)
+    if fallen is None:
+        rec["reason"] = "the robot did not fall"
+        return rec
+    rec["fallen_s"] = fallen["t_s"]
+    after = [r for r in window if r["t_s"] >= fallen["t_s"]]
+    prev, first_get_up = None, None
+    for r in after:
+        if r["motion"].startswith("get_up") and r["motion"] != prev:
+            rec["get_up_attempts"] += 1
+            first_get_up = first_get_up or r
+        prev = r["motion"]
+    standing = next((r for r in after if is_up(r)), None)
+    if standing is not None:
+        rec["standing_s"] = standing["t_s"]
+        rec["time_to_standing_s"] = round(standing["t_s"] - fallen["t_s"], 3)
+    walking = next((r for r in after if r["motion"] == "walk"), None)
+    if walking is None:
+        rec["reason"] = "not walking again before the next fall entry"
+        return rec
+    rec["walking_s"] = walking["t_s"]
+    rec["time_to_walking_s"] = round(walking["t_s"] - fallen["t_s"], 3)
+    if first_get_up is not None:
+        rec["get_up_s"] = round(walking["t_s"] - first_get_up["t_s"], 3)
+    walked = [r for r in after if r["t_s"] >= walking["t_s"]]
+    rec["fell_again"] = any(not is_up(r) for r in walked)
+    check = [r for r in walked if r["t_s"] <= walking["t_s"] + CHECK_S]
+    if len(check) < int(CHECK_S / 0.02) - 1 or not all(is_up(r) for r in check):
+        rec["reason"] = "walking but not up (ground truth) for the second after"
+    else:
+        rec["success"] = True
+    return rec
 
 
 def measure_falls(rows, fall_times_s):
@@ -68,34 +120,8 @@ def measure_falls(rows, fall_times_s):
     records = []
     for i, t_req in enumerate(fall_times_s):
         t_next = fall_times_s[i + 1] if i + 1 < len(fall_times_s) else math.inf
-        window = [r for r in rows if t_req <= r["t_s"] < t_next]
-        rec = {"fall_at_s": t_req, "fallen_s": None, "walking_s": None, "time_to_walking_s": None,
-               "get_up_attempts": 0, "success": False, "reason": ""}
-        fallen = next((r for r in window if r["fall_state"] == 2), None)
-        if fallen is None:
-            rec["reason"] = "the robot did not fall"
-            records.append(rec)
-            continue
-        rec["fallen_s"] = fallen["t_s"]
-        prev = None
-        for r in window:
-            if r["motion"].startswith("get_up") and r["motion"] != prev:
-                rec["get_up_attempts"] += 1
-            prev = r["motion"]
-        walking = next((r for r in window if r["t_s"] > fallen["t_s"] and r["motion"] == "walk"),
-                       None)
-        if walking is None:
-            rec["reason"] = "not walking again before the next fall entry"
-            records.append(rec)
-            continue
-        rec["walking_s"] = walking["t_s"]
-        rec["time_to_walking_s"] = round(walking["t_s"] - fallen["t_s"], 3)
-        after = [r for r in window if walking["t_s"] <= r["t_s"] <= walking["t_s"] + CHECK_S]
-        bad = [r for r in after if r["gt"] is None or r["gt"][0] < STAND_Z_M or r["gt"][1] > STAND_TILT_DEG]
-        if bad or not after:
-            rec["reason"] = "walking but not upright (ground truth) in the second after"
-        else:
-            rec["success"] = True
+        rec = measure_fall([r for r in rows if t_req <= r["t_s"] < t_next])
+        rec["fall_at_s"] = t_req
         records.append(rec)
     return records
 
@@ -128,39 +154,60 @@ def run(args):
             for rec in measure_falls(read_episode(out), times):
                 rec["seed"] = seed
                 falls.append(rec)
-            ok = sum(r["success"] for r in falls)
-            print(f"  {direction} seed {seed}: {ok}/{len(falls)} got up so far", flush=True)
+                print(describe(direction, rec), flush=True)
         report["directions"][direction] = summarise(falls)
         report["directions"][direction]["falls"] = falls
     write(args.results, report)
 
 
+def describe(direction, rec):
+    def t(key):
+        return f"{rec[key]:.2f} s" if rec[key] is not None else "-"
+    what = "got up" if rec["success"] else "FAILED: " + rec["reason"]
+    return (f"  {direction:5s} seed {rec['seed']:2d} fall at {rec['fall_at_s']:4.0f} s: {what}; "
+            f"fallen -> standing {t('time_to_standing_s')}, -> walking {t('time_to_walking_s')}, "
+            f"get-up {t('get_up_s')}, attempts {rec['get_up_attempts']}"
+            + (", fell again later" if rec["fell_again"] else ""))
+
+
+def median_max(values):
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return None
+    return {"median": round(statistics.median(values), 3), "min": values[0], "max": values[-1]}
+
+
 def summarise(falls):
     ok = [r for r in falls if r["success"]]
-    times = sorted(r["time_to_walking_s"] for r in ok)
-    s = {"induced": len(falls), "fell": sum(r["fallen_s"] is not None for r in falls),
-         "got_up": len(ok),
-         "success_rate": round(len(ok) / len(falls), 4) if falls else None,
-         "attempts_max": max((r["get_up_attempts"] for r in falls), default=0)}
-    if times:
-        s["time_to_walking_s"] = {"median": round(statistics.median(times), 3), "min": times[0],
-                                  "max": times[-1]}
-    return s
+    return {"induced": len(falls), "fell": sum(r["fallen_s"] is not None for r in falls),
+            "got_up": len(ok),
+            "success_rate": round(len(ok) / len(falls), 4) if falls else None,
+            "first_attempt": sum(r["success"] and r["get_up_attempts"] == 1 for r in falls),
+            "attempts_max": max((r["get_up_attempts"] for r in falls), default=0),
+            "fell_again": sum(r["fell_again"] for r in ok),
+            "time_to_standing_s": median_max(r["time_to_standing_s"] for r in ok),
+            "time_to_walking_s": median_max(r["time_to_walking_s"] for r in ok),
+            "get_up_s": median_max(r["get_up_s"] for r in ok)}
 
 
 def write(results, report):
     with open(os.path.join(results, "get_up.json"), "w") as f:
         json.dump(report, f, indent=1)
+    seeds = report["seeds"]
     lines = [f"Robot type {report['robot_type'] if report['robot_type'] is not None else 0}, "
-             f"seeds {report['seeds'][0]}-{report['seeds'][-1]}, in process (rc3d-episode)", "",
-             "| from | induced falls | fell | got up and walking | success | median time fallen -> walking | range | most attempts |",
-             "|---|---|---|---|---|---|---|---|"]
+             f"seeds {seeds[0]}-{seeds[-1]} ({len(seeds)} seeds x 6 falls), in process (rc3d-episode)", "",
+             "| from | got up and walking | first attempt | fallen -> standing, median (max) | "
+             "fallen -> walking, median (max) | get-up motion to walking, median (max) | "
+             "fell again later |",
+             "|---|---|---|---|---|---|---|"]
+
+    def span(t):
+        return f"{t['median']:.2f} s ({t['max']:.2f} s)" if t else "-"
+
     for d, s in report["directions"].items():
-        t = s.get("time_to_walking_s")
-        lines.append(f"| {d} | {s['induced']} | {s['fell']} | {s['got_up']} | "
-                     f"{100 * (s['success_rate'] or 0):.1f} % | "
-                     f"{t['median'] if t else '-'} s | {t['min'] if t else '-'}-{t['max'] if t else '-'} s | "
-                     f"{s['attempts_max']} |")
+        lines.append(f"| {d} | {s['got_up']}/{s['induced']} ({100 * (s['success_rate'] or 0):.1f} %) | "
+                     f"{s['first_attempt']}/{s['induced']} | {span(s['time_to_standing_s'])} | "
+                     f"{span(s['time_to_walking_s'])} | {span(s['get_up_s'])} | {s['fell_again']} |")
     text = "\n".join(lines) + "\n"
     with open(os.path.join(results, "table.md"), "w") as f:
         f.write(text)

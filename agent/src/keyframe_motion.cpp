@@ -30,10 +30,11 @@ double KeyframeMotion::duration_s() const {
   return sum;
 }
 
-nao::JointAngles KeyframeMotion::targets_at(double t_s) const {
-  nao::JointAngles q = start_rad_;
+nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
+                                  const nao::JointAngles& start_rad, double t_s) {
+  nao::JointAngles q = start_rad;
   double begin_s = 0.0;
-  for (const auto& k : keyframes_) {
+  for (const auto& k : keyframes) {
     const double s = std::clamp((t_s - begin_s) / k.duration_s, 0.0, 1.0);
     const double ramp = 0.5 - 0.5 * std::cos(std::numbers::pi * s);
     for (const auto& jt : k.targets) {
@@ -77,7 +78,7 @@ MotionOutput KeyframeMotion::update(const MotionInput& in, double dt_s) {
   // The command acts (latency + 1) cycles after the measurement.
   const double ahead_s = (params_.joint_control.latency_cycles + 1) * dt_s;
   walk::JointController::Input ci;
-  ci.target_rad = targets_at(clock_s_ + ahead_s);
+  ci.target_rad = keyframe_targets(keyframes_, start_rad_, clock_s_ + ahead_s);
   ci.measured_rad = w.joint_angle_rad;
   ci.measured_valid = true;
   const auto co = control_.update(ci, dt_s);

@@ -11,3 +11,7 @@ rc3d_add_gtest(agent_tcp_client_test
   SOURCES tcp_client_test.cpp
   LIBS rc3d_agent Boost::boost Threads::Threads
   LABELS protocol)
+rc3d_add_gtest(agent_get_up_test
+  SOURCES get_up_test.cpp
+  LIBS rc3d_agent
+  LABELS unit)

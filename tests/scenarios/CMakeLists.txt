@@ -3,6 +3,11 @@ rc3d_add_gtest(scenario_file_test
   SOURCES scenario_file_test.cpp
   LIBS rc3d_scenario
   LABELS unit)
+# Falls front and back, each followed by the get-up and walking (in process, ~1 s).
+rc3d_add_gtest(get_up_episode_test
+  SOURCES get_up_episode_test.cpp
+  LIBS rc3d_episode
+  LABELS scenario)
 
 # End to end over real sockets: rc3d-agent against simserver-lite (or a fake
 # server), driven by integration_test.py under /usr/bin/python3 (the tests and

@@ -31,6 +31,14 @@ struct Keyframe {
 
 using KeyframeSequence = std::vector<Keyframe>;
 
+/// Joint targets `t_s` seconds into `keyframes` started from `start_rad` (rad):
+/// within keyframe k a listed joint moves from the target keyframe k-1 left it at
+/// to its own along q(s) = q0 + (q1 - q0) (1 - cos(pi s)) / 2, s = time into k /
+/// duration (zero velocity at both ends); unlisted joints hold. Before 0 the
+/// start, after the end the last targets. Durations must be > 0.
+nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
+                                  const nao::JointAngles& start_rad, double t_s);
+
 class KeyframeMotion final : public Motion {
  public:
   struct Params {
@@ -59,8 +67,6 @@ class KeyframeMotion final : public Motion {
   double duration_s() const;
 
  private:
-  /// Targets at `t_s` along the keyframes (the last ones after the end), rad.
-  nao::JointAngles targets_at(double t_s) const;
   /// Moves clock_s_ (and index_) on by dt_s unless a keyframe end holds.
   void advance_clock(const WorldState& w, double dt_s);
 

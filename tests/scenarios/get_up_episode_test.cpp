@@ -1,0 +1,128 @@
+// Scenario level, in process (simserver-lite's cycle and the agent, rc3d_episode):
+// a `fall` to the front and one to the back are each followed by getting up and
+// walking again, judged by the server's ground truth.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rc3d/optimize/episode.hpp"
+
+namespace {
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+Table read_csv(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  Table rows;
+  std::string line;
+  std::vector<std::string> header;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  if (std::getline(f, line)) header = split(line);
+  while (std::getline(f, line)) {
+    const auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+double num(const std::map<std::string, std::string>& row, const std::string& key) {
+  const auto it = row.find(key);
+  return it == row.end() ? NAN : std::stod(it->second);
+}
+
+struct Cycle {
+  double t_s;
+  std::string motion;
+  double torso_x_m, torso_z_m, tilt_rad;
+};
+
+/// The agent's log joined with the ground truth of the same server time.
+std::vector<Cycle> run(const std::filesystem::path& out) {
+  rc3d::optimize::EpisodeOptions o;
+  o.scenario = std::string(RC3D_SOURCE_DIR) + "/tests/scenarios/files/fall-front-back.yaml";
+  o.seed = 3;
+  o.out_dir = out.string();
+  std::ostringstream err;
+  const auto result = rc3d::optimize::run_episode(o, err);
+  EXPECT_TRUE(result.completed) << result.error << err.str();
+  std::map<long, std::map<std::string, std::string>> truth;
+  for (auto& r : read_csv(out / "server_log.csv"))
+    truth[std::lround(num(r, "time_s") * 100)] = r;
+  std::vector<Cycle> cycles;
+  for (const auto& a : read_csv(out / "agent.csv")) {
+    const auto gt = truth.find(std::lround(num(a, "server_time_s") * 100));
+    if (num(a, "t_s") <= 0 || gt == truth.end()) continue;
+    const auto& g = gt->second;
+    const double qx = num(g, "torso_qx"), qy = num(g, "torso_qy");
+    cycles.push_back({num(a, "t_s"), a.at("motion"), num(g, "torso_x"), num(g, "torso_z"),
+                      std::acos(std::clamp(1 - 2 * (qx * qx + qy * qy), -1.0, 1.0))});
+  }
+  return cycles;
+}
+
+/// Motions in the order they drove the robot between t0 and t1 (repeats collapsed).
+std::vector<std::string> motions(const std::vector<Cycle>& cs, double t0, double t1) {
+  std::vector<std::string> seq;
+  for (const auto& c : cs)
+    if (c.t_s >= t0 && c.t_s < t1 && (seq.empty() || seq.back() != c.motion)) seq.push_back(c.motion);
+  return seq;
+}
+
+/// The ground-truth torso was up (z > 0.28 m, tilt < 25 deg) over [t0, t1), and it
+/// moved forward by at least min_dx_m.
+void expect_walking_upright(const std::vector<Cycle>& cs, double t0, double t1, double min_dx_m) {
+  double x0 = NAN, x1 = NAN;
+  int n = 0;
+  for (const auto& c : cs) {
+    if (c.t_s < t0 || c.t_s >= t1) continue;
+    ++n;
+    EXPECT_EQ(c.motion, "walk") << "t " << c.t_s;
+    EXPECT_GT(c.torso_z_m, 0.28) << "t " << c.t_s;
+    EXPECT_LT(c.tilt_rad, 25.0 * std::numbers::pi / 180) << "t " << c.t_s;
+    if (std::isnan(x0)) x0 = c.torso_x_m;
+    x1 = c.torso_x_m;
+  }
+  EXPECT_GT(n, static_cast<int>((t1 - t0) / 0.02) - 5);
+  EXPECT_GT(x1 - x0, min_dx_m);
+}
+
+TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
+  const auto out = std::filesystem::temp_directory_path() / "rc3d_get_up_episode_test";
+  std::filesystem::remove_all(out);
+  const std::vector<Cycle> cs = run(out);
+  ASSERT_FALSE(cs.empty());
+  const std::vector<std::string> front = {"walk", "fall", "lying", "get_up_front", "walk"};
+  const std::vector<std::string> back = {"walk", "fall", "lying", "get_up_back", "walk"};
+  EXPECT_EQ(motions(cs, 1.0, 11.0), front);
+  EXPECT_EQ(motions(cs, 10.0, 20.0), back);
+  // Down in between: the falls were real (ground truth), not just a motion name.
+  const auto lowest_m = [&](double t0, double t1) {
+    double z = INFINITY;
+    for (const auto& c : cs)
+      if (c.t_s >= t0 && c.t_s < t1) z = std::min(z, c.torso_z_m);
+    return z;
+  };
+  EXPECT_LT(lowest_m(2.0, 11.0), 0.12);
+  EXPECT_LT(lowest_m(11.0, 20.0), 0.12);
+  // Walking upright at the commanded 0.2 m/s before each next event (>= 0.1 m in 2 s).
+  expect_walking_upright(cs, 9.0, 11.0, 0.1);
+  expect_walking_upright(cs, 18.0, 20.0, 0.1);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
