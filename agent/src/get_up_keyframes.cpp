@@ -79,9 +79,12 @@ Pose stand(double duration_s) {
 /// get-up in three (simserver-lite, seeds 1-6). Durations: the shortest that got
 /// up at the first attempt in 48 of 48 falls each way (seeds 1-8); the squat and
 /// the half-way pose 20-30 % faster fell in one get-up in three.
-void rise(KeyframeSequence& s) {
+void rise(KeyframeSequence& s, nao::RobotType type) {
   // Deep squat on flat feet, legs closed, trunk 40 deg forward; still before rising.
-  s.push_back(Pose(0.85).arms(0, 10).legs(95, -130, 75).hold(1.0).frame);
+  // Type 4 (toes) tipped forward here onto its hands with the arms forward (got
+  // up from 0 of 60 falls, seeds 1-5); arms 30 deg down: 110 of 120 (seeds 1-10).
+  const double arms_deg = type == nao::RobotType::kType4 ? -30 : 0;
+  s.push_back(Pose(0.85).arms(arms_deg, 10).legs(95, -130, 75).hold(1.0).frame);
   s.push_back(Pose(0.56).legs(60, -100, 55).frame);  // half way up, trunk 15 deg forward
   s.push_back(stand(0.3).frame);
 }
@@ -107,7 +110,7 @@ KeyframeSequence lying_keyframes(nao::RobotType /*type*/) {
   return sequence({Pose(0.4).legs(0, 0, 0).arms(-90).head(0)});
 }
 
-KeyframeSequence get_up_front_keyframes(nao::RobotType /*type*/) {
+KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
   using J = JointId;
   KeyframeSequence s = sequence({
       // Knees and ankles folded under the hips, hands under the shoulders.
@@ -116,11 +119,11 @@ KeyframeSequence get_up_front_keyframes(nao::RobotType /*type*/) {
       Pose(0.28).arms(-20, 10).both(J::kLHipYawPitch, -90),
       Pose(0.42).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
   });
-  rise(s);
+  rise(s, type);
   return s;
 }
 
-KeyframeSequence get_up_back_keyframes(nao::RobotType /*type*/) {
+KeyframeSequence get_up_back_keyframes(nao::RobotType type) {
   using J = JointId;
   KeyframeSequence s = sequence({
       Pose(0.28).arms(90).legs(90, 0, 0).head(0),  // arms above the head, legs up
@@ -128,7 +131,7 @@ KeyframeSequence get_up_back_keyframes(nao::RobotType /*type*/) {
       Pose(0.35).arms(40),  // the arms push the torso up over the folded legs
       Pose(0.42).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
   });
-  rise(s);
+  rise(s, type);
   return s;
 }
 

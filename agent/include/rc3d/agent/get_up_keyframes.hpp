@@ -2,7 +2,8 @@
 // The keyframes of the fall motions for the NAO of nao-model.md (joint signs of
 // §3.1; angles in radians): tipping over on purpose, the lying pose, getting up
 // from the front and from the back, rolling off a side. Tuned in simserver-lite
-// for robot type 0 (README "Getting up" gives what was measured).
+// for robot type 0, type 4's squat apart (README "Getting up" gives what was
+// measured for each type; types 1 and 3 do not get up with these).
 
 #include "rc3d/agent/keyframe_motion.hpp"
 
