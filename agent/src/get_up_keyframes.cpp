@@ -18,7 +18,8 @@ struct Twin {
 };
 Twin twin(JointId left) {
   const int i = nao::index(left);
-  const bool arm = i >= nao::index(JointId::kLShoulderPitch) && i <= nao::index(JointId::kLElbowRoll);
+  const bool arm =
+      i >= nao::index(JointId::kLShoulderPitch) && i <= nao::index(JointId::kLElbowRoll);
   const JointId right = nao::joint_at(arm ? i + 4 : i + 6);
   const bool flips = left == JointId::kLShoulderRoll || left == JointId::kLElbowYaw ||
                      left == JointId::kLElbowRoll || left == JointId::kLHipRoll ||
@@ -61,7 +62,9 @@ struct Pose {
     frame.hold_until_still_max_s = max_s;
     return *this;
   }
-  Pose& head(double pitch_deg) { return one(JointId::kHeadYaw, 0).one(JointId::kHeadPitch, pitch_deg); }
+  Pose& head(double pitch_deg) {
+    return one(JointId::kHeadYaw, 0).one(JointId::kHeadPitch, pitch_deg);
+  }
 };
 
 /// The walk's stand, crouched (torso about 0.33 m up, feet flat, trunk upright:

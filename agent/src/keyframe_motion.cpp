@@ -49,7 +49,8 @@ nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
 
 void KeyframeMotion::advance_clock(const WorldState& w, double dt_s) {
   double end_s = 0.0;
-  for (std::size_t i = 0; i <= index_ && i < keyframes_.size(); ++i) end_s += keyframes_[i].duration_s;
+  for (std::size_t i = 0; i <= index_ && i < keyframes_.size(); ++i)
+    end_s += keyframes_[i].duration_s;
   const bool at_end = index_ < keyframes_.size() && clock_s_ + dt_s >= end_s - 1e-9;
   const double hold_max_s = at_end ? keyframes_[index_].hold_until_still_max_s : 0.0;
   if (held_s_ < hold_max_s && w.gyro_radps.norm() > params_.still_gyro_radps) {
@@ -82,8 +83,10 @@ MotionOutput KeyframeMotion::update(const MotionInput& in, double dt_s) {
   ci.measured_rad = w.joint_angle_rad;
   ci.measured_valid = true;
   const auto co = control_.update(ci, dt_s);
-  for (int j = 0; j < model_.joint_count; ++j)
-    out.velocity_radps[static_cast<std::size_t>(j)] = co.velocity_radps[static_cast<std::size_t>(j)];
+  for (int j = 0; j < model_.joint_count; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    out.velocity_radps[i] = co.velocity_radps[i];
+  }
   return out;
 }
 

@@ -28,7 +28,9 @@ TEST(KeyframeTargets, HalfCosineRampsFromKeyframeToKeyframe) {
   nao::JointAngles start{};
   start[at(JointId::kLKneePitch)] = -0.2;
   start[at(JointId::kHeadYaw)] = 0.3;
-  const auto knee = [&](double t) { return keyframe_targets(frames, start, t)[at(JointId::kLKneePitch)]; };
+  const auto knee = [&](double t) {
+    return keyframe_targets(frames, start, t)[at(JointId::kLKneePitch)];
+  };
   EXPECT_DOUBLE_EQ(knee(-1.0), -0.2);
   EXPECT_DOUBLE_EQ(knee(0.0), -0.2);
   EXPECT_NEAR(knee(0.1), -0.2 + (-0.8) * (0.5 - 0.5 * std::cos(kPi / 4)), 1e-12);

@@ -79,7 +79,8 @@ std::vector<Cycle> run(const std::filesystem::path& out) {
 std::vector<std::string> motions(const std::vector<Cycle>& cs, double t0, double t1) {
   std::vector<std::string> seq;
   for (const auto& c : cs)
-    if (c.t_s >= t0 && c.t_s < t1 && (seq.empty() || seq.back() != c.motion)) seq.push_back(c.motion);
+    if (c.t_s >= t0 && c.t_s < t1 && (seq.empty() || seq.back() != c.motion))
+      seq.push_back(c.motion);
   return seq;
 }
 

@@ -42,7 +42,8 @@ nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
 class KeyframeMotion final : public Motion {
  public:
   struct Params {
-    walk::JointControlParams joint_control{0.5, 0.02, 1.0, 1};  ///< gain, margin, speed share, latency
+    /// Gain, margin, speed share, latency cycles (walk/joint_controller.hpp).
+    walk::JointControlParams joint_control{0.5, 0.02, 1.0, 1};
     double min_duration_s = 0.02;  ///< shorter keyframes are stretched to this
     double still_gyro_radps = 0.5;   ///< "still" for Keyframe::hold_until_still_max_s
   };

@@ -20,7 +20,8 @@ class MotionSelector final : public Motion {
     double settle_min_s = 0.4;         ///< lie at least this long before choosing a get-up
     double settle_max_s = 3.0;         ///< ... and choose anyway after this long
     double still_gyro_radps = 0.6;     ///< "lying still": |gyro| below this
-    double side_down_cos = 0.7;        ///< a torso axis this close to vertical says which side is down
+    /// A torso axis this close to vertical (cosine) says which side is down.
+    double side_down_cos = 0.7;
     double upright_cos = 0.9;          ///< got up: torso z axis within 25.8 deg of vertical
     /// At the end of a get-up, walk once the tilt is below this and |gyro| below
     /// still_gyro_radps (a walk started while the robot still swayed fell), ...
