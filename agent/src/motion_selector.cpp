@@ -87,14 +87,36 @@ MotionOutput MotionSelector::walk_cycle(const MotionInput& in, double dt_s) {
   return out;
 }
 
-MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
-  if (in.world == nullptr || !(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 1.0)) {
-    MotionOutput out;
-    out.active = state_;
-    return out;
+void MotionSelector::lying_cycle(const WorldState& w) {
+  if (w.acc_mps2.allFinite()) acc_sum_ += w.acc_mps2;
+  const bool still = w.gyro_radps.norm() < params_.still_gyro_radps;
+  if (!((in_state_s_ >= params_.settle_min_s && still) || in_state_s_ >= params_.settle_max_s))
+    return;
+  const Eigen::Vector3d up = up_torso();
+  if (up.z() > params_.upright_cos) {
+    enter(ActiveMotion::kWalk);  // not down after all
+  } else if (up.y() < -params_.side_down_cos) {
+    enter(ActiveMotion::kGetUpFront);  // forward axis down: face down
+  } else if (up.y() > params_.side_down_cos) {
+    enter(ActiveMotion::kGetUpBack);
+  } else {
+    enter(ActiveMotion::kRollOver);
   }
+}
+
+void MotionSelector::get_up_cycle(const WorldState& w, double dt_s) {
+  if (!keyframes(state_).finished()) return;
+  stand_s_ += dt_s;
+  const bool upright = std::cos(w.trunk.tilt_rad) > params_.upright_cos;
+  const bool settled = w.trunk.tilt_rad < params_.stand_tilt_rad &&
+                       w.gyro_radps.norm() < params_.still_gyro_radps;
+  if (upright && !settled && stand_s_ < params_.stand_wait_max_s) return;  // hold the stand
+  ++(upright ? get_ups_ : failed_get_ups_);
+  enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
+}
+
+void MotionSelector::transition(const MotionInput& in, double dt_s) {
   const WorldState& w = *in.world;
-  in_state_s_ += dt_s;
   switch (state_) {
     case ActiveMotion::kWalk:
       tilted_s_ = w.trunk.tilt_rad > params_.fell_tilt_rad ? tilted_s_ + dt_s : 0.0;
@@ -109,40 +131,27 @@ MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
       if (w.fall.state == FallDetector::State::kFallen || in_state_s_ >= params_.fall_timeout_s)
         enter(ActiveMotion::kLying);
       break;
-    case ActiveMotion::kLying: {
-      if (w.acc_mps2.allFinite()) acc_sum_ += w.acc_mps2;
-      const bool still = w.gyro_radps.norm() < params_.still_gyro_radps;
-      if (!((in_state_s_ >= params_.settle_min_s && still) || in_state_s_ >= params_.settle_max_s))
-        break;
-      const Eigen::Vector3d up = up_torso();
-      if (up.z() > params_.upright_cos) {
-        enter(ActiveMotion::kWalk);  // not down after all
-      } else if (up.y() < -params_.side_down_cos) {
-        enter(ActiveMotion::kGetUpFront);  // forward axis down: face down
-      } else if (up.y() > params_.side_down_cos) {
-        enter(ActiveMotion::kGetUpBack);
-      } else {
-        enter(ActiveMotion::kRollOver);
-      }
+    case ActiveMotion::kLying:
+      lying_cycle(w);
       break;
-    }
     case ActiveMotion::kGetUpFront:
-    case ActiveMotion::kGetUpBack: {
-      if (!keyframes(state_).finished()) break;
-      stand_s_ += dt_s;
-      const bool upright = std::cos(w.trunk.tilt_rad) > params_.upright_cos;
-      const bool settled = w.trunk.tilt_rad < params_.stand_tilt_rad &&
-                           w.gyro_radps.norm() < params_.still_gyro_radps;
-      if (upright && !settled && stand_s_ < params_.stand_wait_max_s) break;  // hold the stand
-      ++(upright ? get_ups_ : failed_get_ups_);
-      enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
+    case ActiveMotion::kGetUpBack:
+      get_up_cycle(w, dt_s);
       break;
-    }
     case ActiveMotion::kRollOver:
       if (roll_over_.finished()) enter(ActiveMotion::kLying);
       break;
   }
+}
+
+MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
   MotionOutput out;
+  if (in.world == nullptr || !(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 1.0)) {
+    out.active = state_;
+    return out;
+  }
+  in_state_s_ += dt_s;
+  transition(in, dt_s);
   if (state_ == ActiveMotion::kWalk) {
     out = walk_cycle(in, dt_s);
   } else {

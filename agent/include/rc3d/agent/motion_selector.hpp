@@ -55,6 +55,12 @@ class MotionSelector final : public Motion {
   /// Mean accelerometer direction over the lying period (torso frame, unit).
   Eigen::Vector3d up_torso() const;
   MotionOutput walk_cycle(const MotionInput& in, double dt_s);
+  /// The state change of this cycle, if any (before the active motion runs).
+  void transition(const MotionInput& in, double dt_s);
+  /// Lying: once still, pick the get-up from the mean accelerometer direction.
+  void lying_cycle(const WorldState& w);
+  /// After the get-up keyframes: walk once settled, or lie down again.
+  void get_up_cycle(const WorldState& w, double dt_s);
 
   std::unique_ptr<Motion> walk_;
   Params params_;
