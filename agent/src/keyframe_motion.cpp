@@ -30,10 +30,11 @@ double KeyframeMotion::duration_s() const {
   return sum;
 }
 
-nao::JointAngles KeyframeMotion::targets_at(double t_s) const {
-  nao::JointAngles q = start_rad_;
+nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
+                                  const nao::JointAngles& start_rad, double t_s) {
+  nao::JointAngles q = start_rad;
   double begin_s = 0.0;
-  for (const auto& k : keyframes_) {
+  for (const auto& k : keyframes) {
     const double s = std::clamp((t_s - begin_s) / k.duration_s, 0.0, 1.0);
     const double ramp = 0.5 - 0.5 * std::cos(std::numbers::pi * s);
     for (const auto& jt : k.targets) {
@@ -46,21 +47,10 @@ nao::JointAngles KeyframeMotion::targets_at(double t_s) const {
   return q;
 }
 
-double KeyframeMotion::balance_rad(const WorldState& w, const nao::JointAngles& q) const {
-  if (index_ >= keyframes_.size() || !keyframes_[index_].balance || !w.trunk.initialised) return 0.0;
-  const auto at = [&](nao::JointId j) { return q[static_cast<std::size_t>(nao::index(j))]; };
-  const double lean_rad = at(nao::JointId::kLHipPitch) + at(nao::JointId::kLKneePitch) +
-                          at(nao::JointId::kLAnklePitch);
-  const double error_rad = w.trunk.pitch_rad - lean_rad;
-  const double rate_radps = -w.gyro_radps.x();  // +x gyro = pitching backward
-  // Leaning too far forward: extend the hips, the trunk (half the mass, high up) goes back.
-  const double c = -(params_.balance_gain * error_rad + params_.balance_damping_s * rate_radps);
-  return std::clamp(c, -params_.balance_max_rad, params_.balance_max_rad);
-}
-
 void KeyframeMotion::advance_clock(const WorldState& w, double dt_s) {
   double end_s = 0.0;
-  for (std::size_t i = 0; i <= index_ && i < keyframes_.size(); ++i) end_s += keyframes_[i].duration_s;
+  for (std::size_t i = 0; i <= index_ && i < keyframes_.size(); ++i)
+    end_s += keyframes_[i].duration_s;
   const bool at_end = index_ < keyframes_.size() && clock_s_ + dt_s >= end_s - 1e-9;
   const double hold_max_s = at_end ? keyframes_[index_].hold_until_still_max_s : 0.0;
   if (held_s_ < hold_max_s && w.gyro_radps.norm() > params_.still_gyro_radps) {
@@ -89,15 +79,14 @@ MotionOutput KeyframeMotion::update(const MotionInput& in, double dt_s) {
   // The command acts (latency + 1) cycles after the measurement.
   const double ahead_s = (params_.joint_control.latency_cycles + 1) * dt_s;
   walk::JointController::Input ci;
-  ci.target_rad = targets_at(clock_s_ + ahead_s);
-  const double hip_rad = balance_rad(w, ci.target_rad);
-  ci.target_rad[static_cast<std::size_t>(nao::index(nao::JointId::kLHipPitch))] += hip_rad;
-  ci.target_rad[static_cast<std::size_t>(nao::index(nao::JointId::kRHipPitch))] += hip_rad;
+  ci.target_rad = keyframe_targets(keyframes_, start_rad_, clock_s_ + ahead_s);
   ci.measured_rad = w.joint_angle_rad;
   ci.measured_valid = true;
   const auto co = control_.update(ci, dt_s);
-  for (int j = 0; j < model_.joint_count; ++j)
-    out.velocity_radps[static_cast<std::size_t>(j)] = co.velocity_radps[static_cast<std::size_t>(j)];
+  for (int j = 0; j < model_.joint_count; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    out.velocity_radps[i] = co.velocity_radps[i];
+  }
   return out;
 }
 

@@ -22,26 +22,29 @@ struct JointTarget {
 
 /// Targets reached at the end of `duration_s`; joints not listed keep the target
 /// they had (or, before any keyframe names them, the angle measured at the start).
-/// `balance`: standing on flat feet, the hips correct the trunk pitch towards the
-/// lean the leg targets give (hip + knee + ankle pitch, nao-model.md §3.1 signs).
 struct Keyframe {
   double duration_s = 0.2;
   std::vector<JointTarget> targets;
-  bool balance = false;
   /// > 0: at the end, hold the pose until |gyro| < Params::still_gyro_radps, at most this long, s.
   double hold_until_still_max_s = 0.0;
 };
 
 using KeyframeSequence = std::vector<Keyframe>;
 
+/// Joint targets `t_s` seconds into `keyframes` started from `start_rad` (rad):
+/// within keyframe k a listed joint moves from the target keyframe k-1 left it at
+/// to its own along q(s) = q0 + (q1 - q0) (1 - cos(pi s)) / 2, s = time into k /
+/// duration (zero velocity at both ends); unlisted joints hold. Before 0 the
+/// start, after the end the last targets. Durations must be > 0.
+nao::JointAngles keyframe_targets(const KeyframeSequence& keyframes,
+                                  const nao::JointAngles& start_rad, double t_s);
+
 class KeyframeMotion final : public Motion {
  public:
   struct Params {
-    walk::JointControlParams joint_control{0.5, 0.02, 1.0, 1};  ///< gain, margin, speed share, latency
+    /// Gain, margin, speed share, latency cycles (walk/joint_controller.hpp).
+    walk::JointControlParams joint_control{0.5, 0.02, 1.0, 1};
     double min_duration_s = 0.02;  ///< shorter keyframes are stretched to this
-    double balance_gain = 0.3;       ///< hip pitch per rad of trunk pitch error, rad/rad
-    double balance_damping_s = 0.03; ///< hip pitch per rad/s of trunk pitch rate, s
-    double balance_max_rad = 0.35;   ///< correction limit, rad
     double still_gyro_radps = 0.5;   ///< "still" for Keyframe::hold_until_still_max_s
   };
 
@@ -65,11 +68,8 @@ class KeyframeMotion final : public Motion {
   double duration_s() const;
 
  private:
-  nao::JointAngles targets_at(double t_s) const;
   /// Moves clock_s_ (and index_) on by dt_s unless a keyframe end holds.
   void advance_clock(const WorldState& w, double dt_s);
-  /// Hip pitch correction of a `balance` keyframe (0 otherwise), rad.
-  double balance_rad(const WorldState& w, const nao::JointAngles& targets) const;
 
   std::string name_;
   KeyframeSequence keyframes_;

@@ -20,8 +20,13 @@ class MotionSelector final : public Motion {
     double settle_min_s = 0.4;         ///< lie at least this long before choosing a get-up
     double settle_max_s = 3.0;         ///< ... and choose anyway after this long
     double still_gyro_radps = 0.6;     ///< "lying still": |gyro| below this
-    double side_down_cos = 0.7;        ///< a torso axis this close to vertical says which side is down
+    /// A torso axis this close to vertical (cosine) says which side is down.
+    double side_down_cos = 0.7;
     double upright_cos = 0.9;          ///< got up: torso z axis within 25.8 deg of vertical
+    /// At the end of a get-up, walk once the tilt is below this and |gyro| below
+    /// still_gyro_radps (a walk started while the robot still swayed fell), ...
+    double stand_tilt_rad = 0.17;
+    double stand_wait_max_s = 1.5;     ///< ... or after this long in the stand if upright
     double fell_tilt_rad = 1.0;        ///< while walking: fallen when the tilt stays above ...
     double fell_confirm_s = 0.3;       ///< ... for this long (besides the fall detector's edge)
     double fall_timeout_s = 2.5;       ///< an induced fall that tips nothing over ends after this
@@ -50,6 +55,12 @@ class MotionSelector final : public Motion {
   /// Mean accelerometer direction over the lying period (torso frame, unit).
   Eigen::Vector3d up_torso() const;
   MotionOutput walk_cycle(const MotionInput& in, double dt_s);
+  /// The state change of this cycle, if any (before the active motion runs).
+  void transition(const MotionInput& in, double dt_s);
+  /// Lying: once still, pick the get-up from the mean accelerometer direction.
+  void lying_cycle(const WorldState& w);
+  /// After the get-up keyframes: walk once settled, or lie down again.
+  void get_up_cycle(const WorldState& w, double dt_s);
 
   std::unique_ptr<Motion> walk_;
   Params params_;
@@ -57,6 +68,7 @@ class MotionSelector final : public Motion {
   scenario::FallDirection fall_direction_ = scenario::FallDirection::kFront;  ///< in kFall
   ActiveMotion state_ = ActiveMotion::kWalk;
   double in_state_s_ = 0.0;
+  double stand_s_ = 0.0;  ///< in the final stand of a get-up
   double tilted_s_ = 0.0;
   Eigen::Vector3d acc_sum_ = Eigen::Vector3d::Zero();
   int get_ups_ = 0, failed_get_ups_ = 0;
