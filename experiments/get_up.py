@@ -30,22 +30,11 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
+from rc3d_runner import parse_seeds  # noqa: E402
 STAND_Z_M = 0.28  # walk stance: torso about 0.33 m up; a squat or kneel is below 0.25
 STAND_TILT_DEG = 25.0
 CHECK_S = 1.0
-
-
-def parse_seeds(text):
-    seeds = []
-    for part in text.split(","):
-        if "-" in part:
-            a, b = part.split("-")
-            seeds.extend(range(int(a), int(b) + 1))
-        elif part:
-            seeds.append(int(part))
-    if not seeds:
-        raise argparse.ArgumentTypeError("no seeds in " + repr(text))
-    return seeds
 
 
 def tilt_deg(row):
