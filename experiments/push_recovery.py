@@ -10,7 +10,17 @@ seed: bisection on the impulse (N*s, on the torso centre, simserver-lite's
 rc3dPush) for the largest push after which the robot does not fall (ground
 truth torso z < 0.25 m before the episode ends). Every episode runs in process
 (rc3d-episode, the socket path's cycle without sockets). Writes
-results/push-recovery/: table.md, results.csv, results.json, push_recovery.png.
+results/push-recovery/ (or --results DIR): table.md, results.csv, results.json,
+push_recovery.png.
+
+Is "the largest push survived" a threshold? Not quite: a fall depends on the push
+and on where in its gait the robot is, so survival need not be monotone in the
+impulse. The bisection assumes it is; --check N then runs N impulses spread
+below the bisection's answer, and every row reports the lowest impulse that made
+the robot fall among all it tried (lowest_fell_ns) beside the largest survived
+below the bisection's boundary (survived_ns). Walking, seed N pushes at a later
+phase of the gait cycle than seed N-1 (seeds 1-10 cover one cycle),
+so the seeds sample the gait phase as well as the noise.
 """
 
 import argparse
@@ -31,8 +41,12 @@ import rc3d_runner  # noqa: E402
 DIRECTIONS = {"front": 0.0, "back": 180.0, "left": 90.0, "right": -90.0}
 MODES = {"stand": 0.0, "walk": 0.3}  # forward command, m/s
 PUSH_AT_S = {"stand": 2.0, "walk": 3.0}  # standing still / 2.5 s into the walk
+GAIT_CYCLE_S = 0.34  # two steps of 0.17 s (the base set walks 0.3 m/s)
+PHASES_PER_CYCLE = 10
 AFTER_PUSH_S = 3.0  # a fall shows within this (the torso is down in < 1.5 s)
 BALANCE_KEYS = ("kp_pitch", "ki_pitch", "kd_pitch", "kp_roll", "ki_roll", "kd_roll")
+# walk/config/walk-defaults.yaml's balance gains, for a set that leaves one out.
+DEFAULT_GAINS = {"kp_pitch": 0.5, "kp_roll": 0.5}
 TYPE0_SETS = os.path.join(ROOT, "walk", "config", "type0")
 BASE_SET = os.path.join(ROOT, "walk", "config", "simserver-lite.yaml")
 
@@ -62,10 +76,30 @@ def choice_list(text, allowed, what):
 # ----------------------------------------------------------------- walk sets
 
 
-def write_walk_sets(folder, balance_on):
-    """The type-0 per-motion sets and the base set as a --walk-params folder; with
-    balance off every active-balance gain of every set is 0 (the agent blends the
-    sets while walking, so each of them must have it off)."""
+GAIN_MAX = 2.0  # the P gains' range (ActiveBalanceParams::fields)
+
+
+def balance_scale(label):
+    """'on' -> 1, 'off' -> 0, 'xK' -> K: the factor on every balance gain."""
+    if label == "on":
+        return 1.0
+    if label == "off":
+        return 0.0
+    if label.startswith("x"):
+        try:
+            k = float(label[1:])
+        except ValueError:
+            k = -1.0
+        if k > 0:
+            return k
+    raise ExperimentError(f"balance '{label}': expected on, off or xK (K > 0, gains x K)")
+
+
+def write_walk_sets(folder, scale):
+    """The type-0 per-motion sets and the base set as a --walk-params folder with
+    every active-balance gain times `scale` (True = 1, False = 0: off), capped at
+    GAIN_MAX; the agent blends the sets while walking, so each of them gets it."""
+    scale = float(scale)
     os.makedirs(folder, exist_ok=True)
     sources = {name: os.path.join(TYPE0_SETS, name) for name in os.listdir(TYPE0_SETS)
                if name.endswith(".yaml")}
@@ -73,9 +107,11 @@ def write_walk_sets(folder, balance_on):
     for name, path in sources.items():
         with open(path) as f:
             params = yaml.safe_load(f) or {}
-        if not balance_on:
-            params.setdefault("balance", {})
-            params["balance"].update({k: 0.0 for k in BALANCE_KEYS})
+        if scale != 1.0:
+            bal = params.setdefault("balance", {})
+            for k in BALANCE_KEYS:
+                v = bal.get(k, DEFAULT_GAINS.get(k, 0.0)) * scale
+                bal[k] = min(v, GAIN_MAX) if k.startswith("kp") else v
         with open(os.path.join(folder, name), "w") as f:
             yaml.safe_dump(params, f, sort_keys=False)
     return folder
@@ -84,8 +120,17 @@ def write_walk_sets(folder, balance_on):
 # ----------------------------------------------------------------- one episode
 
 
-def scenario_text(mode, direction, impulse_ns):
-    t_push = PUSH_AT_S[mode]
+def push_time_s(mode, seed):
+    """When the push comes: standing at a fixed time; walking, seed N a further
+    1/PHASES_PER_CYCLE of the gait cycle on from seed N-1."""
+    if MODES[mode] == 0:
+        return PUSH_AT_S[mode]
+    k = (seed - 1) % PHASES_PER_CYCLE
+    return round(PUSH_AT_S[mode] + k * GAIT_CYCLE_S / PHASES_PER_CYCLE, 3)
+
+
+def scenario_text(mode, direction, impulse_ns, seed=1):
+    t_push = push_time_s(mode, seed)
     lines = ["description: push-recovery episode",
              "start: {x_m: -5.0, y_m: 0.0, rot_deg: 0}",
              f"duration_s: {t_push + AFTER_PUSH_S:g}",
@@ -104,7 +149,7 @@ def episode_falls(build, work, walk_params, mode, direction, impulse_ns, seed):
     tag = f"{mode}-{direction}-{os.path.basename(walk_params)}-s{seed}-{impulse_ns:.4f}"
     path = os.path.join(work, tag + ".yaml")
     with open(path, "w") as f:
-        f.write(scenario_text(mode, direction, impulse_ns))
+        f.write(scenario_text(mode, direction, impulse_ns, seed))
     out = os.path.join(work, "runs", tag)
     r = rc3d_runner.run_episode(path, build, out, seed=seed, walk_params=walk_params,
                                 plots=False, quiet=True)
@@ -114,93 +159,187 @@ def episode_falls(build, work, walk_params, mode, direction, impulse_ns, seed):
     return r["falls_ground_truth"] > 0
 
 
-def bisect_condition(job):
-    """Largest impulse survived for one (direction, mode, balance, seed)."""
-    build, work, walk_params, mode, direction, seed, max_ns, tol_ns = job
+def bisect_threshold(falls, max_ns, tol_ns, check=0):
+    """Largest impulse survived by bisection on [0, max_ns] to tol_ns, falls(j) ->
+    bool. Then `check` impulses spread evenly below the answer test the
+    assumption that a smaller push is survived too. Returns survived_ns (largest
+    survived below the boundary; None if it fell without a push), fell_ns (the
+    boundary's falling end; None if max_ns was survived), lowest_fell_ns (lowest
+    impulse tried that fell), monotone (no fall below a survived impulse among
+    those tried) and tried {impulse: fell}."""
     tried = {}
 
-    def falls(j):
-        tried[round(j, 4)] = episode_falls(build, work, walk_params, mode, direction, j, seed)
-        return tried[round(j, 4)]
+    def run(j):
+        j = round(j, 4)
+        if j not in tried:
+            tried[j] = bool(falls(j))
+        return tried[j]
 
+    out = {"tried": tried}
+    if run(0.0):
+        out.update(survived_ns=None, fell_ns=0.0, note="fell without a push")
+    elif not run(max_ns):
+        out.update(survived_ns=max_ns, fell_ns=None,
+                   note=f"survived the largest push tried ({max_ns:g} N*s)")
+    else:
+        lo, hi = 0.0, max_ns
+        while hi - lo > tol_ns + 1e-9:
+            mid = 0.5 * (lo + hi)
+            if run(mid):
+                hi = mid
+            else:
+                lo = mid
+        out.update(survived_ns=round(lo, 4), fell_ns=round(hi, 4))
+        for k in range(1, check + 1):
+            run(lo * k / (check + 1))
+    fell = sorted(j for j, f in tried.items() if f)
+    survived = [j for j, f in tried.items() if not f]
+    out["lowest_fell_ns"] = fell[0] if fell else None
+    out["monotone"] = not (fell and survived and fell[0] < max(survived))
+    return out
+
+
+def bisect_condition(job):
+    """Largest impulse survived for one (direction, mode, balance, seed)."""
+    build, work, walk_params, mode, direction, seed, max_ns, tol_ns, check = job
     row = {"direction": direction, "mode": mode, "seed": seed,
-           "balance": "on" if walk_params.endswith("on") else "off"}
-    if falls(0.0):
-        return {**row, "survived_ns": None, "fell_ns": 0.0, "tried": tried,
-                "note": "fell without a push"}
-    if not falls(max_ns):
-        return {**row, "survived_ns": max_ns, "fell_ns": None, "tried": tried,
-                "note": f"survived the largest push tried ({max_ns:g} N*s)"}
-    lo, hi = 0.0, max_ns
-    while hi - lo > tol_ns:
-        mid = 0.5 * (lo + hi)
-        if falls(mid):
-            hi = mid
-        else:
-            lo = mid
-    return {**row, "survived_ns": round(lo, 4), "fell_ns": round(hi, 4), "tried": tried}
+           "balance": os.path.basename(walk_params)[len("walk-"):],
+           "push_t_s": push_time_s(mode, seed)}
+    r = bisect_threshold(
+        lambda j: episode_falls(build, work, walk_params, mode, direction, j, seed),
+        max_ns, tol_ns, check)
+    return {**row, **r}
 
 
 # ----------------------------------------------------------------- outputs
 
 
 def summarise(rows):
-    """Per (direction, mode, balance): median/min/max over the seeds."""
+    """Per (direction, mode, balance): median/min/max over the seeds of the
+    largest push survived and of the lowest push that felled the robot."""
     groups = {}
     for r in rows:
         groups.setdefault((r["direction"], r["mode"], r["balance"]), []).append(r)
     table = []
     for (direction, mode, balance), rs in groups.items():
+        rs = sorted(rs, key=lambda r: r["seed"])
         vals = [r["survived_ns"] for r in rs if r["survived_ns"] is not None]
+        fells = [r["lowest_fell_ns"] for r in rs if r.get("lowest_fell_ns") is not None]
         table.append({"direction": direction, "mode": mode, "balance": balance,
                       "seeds": [r["seed"] for r in rs],
                       "survived_ns_per_seed": [r["survived_ns"] for r in rs],
+                      "lowest_fell_ns_per_seed": [r.get("lowest_fell_ns") for r in rs],
                       "median_ns": round(statistics.median(vals), 3) if vals else None,
                       "min_ns": min(vals) if vals else None,
                       "max_ns": max(vals) if vals else None,
+                      "lowest_fell_median_ns": (round(statistics.median(fells), 3)
+                                                if fells else None),
+                      "non_monotone_seeds": [r["seed"] for r in rs
+                                             if not r.get("monotone", True)],
+                      "fell_unpushed_seeds": [r["seed"] for r in rs
+                                              if r["survived_ns"] is None],
                       "capped": any(r["fell_ns"] is None for r in rs)})
     return table
+
+
+def paired(rows, direction, mode):
+    """Balance on vs off on the same seeds (same noise, same push time): (seeds
+    where on survived more, where less, where equal within the resolution,
+    median of the per-seed differences on - off)."""
+    by = {(r["balance"], r["seed"]): r for r in rows
+          if r["direction"] == direction and r["mode"] == mode}
+    diffs = []
+    for (balance, seed), r in by.items():
+        off = by.get(("off", seed))
+        if balance != "on" or off is None:
+            continue
+        if r["survived_ns"] is None or off["survived_ns"] is None:
+            continue
+        diffs.append(r["survived_ns"] - off["survived_ns"])
+    if not diffs:
+        return None
+    eps = 1e-6
+    return {"more": sum(d > eps for d in diffs), "less": sum(d < -eps for d in diffs),
+            "equal": sum(abs(d) <= eps for d in diffs),
+            "median_diff_ns": round(statistics.median(diffs), 3)}
 
 
 def cell(v):
     return "-" if v is None else f"{v:.2f}"
 
 
-def markdown(table, args):
-    lines = ["| direction | mode | balance ON: median (min-max) N·s | balance OFF: median "
-             "(min-max) N·s | ON - OFF |", "|---|---|---|---|---|"]
+def markdown(table, rows, args):
+    lines = ["| direction | mode | balance ON: survived, median (min-max) N·s | ON: lowest "
+             "fall | balance OFF: survived, median (min-max) N·s | OFF: lowest fall | "
+             "ON - OFF, median of seeds | seeds ON more / less / same |",
+             "|---|---|---|---|---|---|---|---|"]
     by = {(t["direction"], t["mode"], t["balance"]): t for t in table}
+    notes = []
     for direction in args.directions:
         for mode in args.modes:
-            cells, med = [], {}
+            cells = []
             for balance in ("on", "off"):
                 t = by.get((direction, mode, balance))
                 if t is None:
-                    cells.append("not run")
+                    cells += ["not run", "-"]
                     continue
-                med[balance] = t["median_ns"]
                 cap = " (≥ cap)" if t["capped"] else ""
-                cells.append(f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-{cell(t['max_ns'])})"
-                             f"{cap}")
-            diff = (f"{med['on'] - med['off']:+.2f}" if med.get("on") is not None and
-                    med.get("off") is not None else "-")
+                cells.append(f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
+                             f"{cell(t['max_ns'])}){cap}")
+                cells.append(cell(t["lowest_fell_median_ns"]))
+            p = paired(rows, direction, mode)
+            diff = f"{p['median_diff_ns']:+.2f}" if p else "-"
+            counts = f"{p['more']} / {p['less']} / {p['equal']}" if p else "-"
             walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
-            lines.append(f"| {direction} | {walk} | {cells[0]} | {cells[1]} | {diff} |")
+            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} | {diff} | {counts} |")
     lines.append("")
     lines.append(f"Largest impulse on the torso centre (N·s) after which the robot did not "
-                 f"fall, bisection to {args.tolerance:g} N·s in [0, {args.max_impulse:g}], "
-                 f"seeds {args.seeds_text}; push at {PUSH_AT_S['stand']:g} s (stand) / "
-                 f"{PUSH_AT_S['walk']:g} s (walk), watched for {AFTER_PUSH_S:g} s.")
+                 f"fall, bisection to {args.tolerance:g} N·s in [0, {args.max_impulse:g}] "
+                 f"plus {args.check} checks below, seeds {args.seeds_text}; \"lowest fall\": "
+                 f"median over the seeds of the smallest impulse tried that felled it. Push "
+                 f"at {PUSH_AT_S['stand']:g} s standing; walking at {PUSH_AT_S['walk']:g} s "
+                 f"+ (seed-1 mod {PHASES_PER_CYCLE}) x {GAIT_CYCLE_S / PHASES_PER_CYCLE:g} s "
+                 f"(the gait phase); watched for {AFTER_PUSH_S:g} s after.")
+    others = [b for b in args.balance if b not in ("on", "off")]
+    if others:
+        lines += ["", "Balance gains scaled (xK: every gain of every set times K, P gains "
+                  "capped at 2): largest push survived, median (min-max) N·s; lowest fall", "",
+                  "| direction | mode | " + " | ".join(others) + " |",
+                  "|---|---|" + "---|" * len(others)]
+        for direction in args.directions:
+            for mode in args.modes:
+                cells = []
+                for b in others:
+                    t = by.get((direction, mode, b))
+                    cells.append("not run" if t is None else
+                                 f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
+                                 f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}")
+                walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
+                lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+    for t in table:
+        what = f"{t['direction']} {t['mode']} balance {t['balance']}"
+        if t["non_monotone_seeds"]:
+            notes.append(f"{what}: a fall below a survived push on seed(s) "
+                         f"{', '.join(map(str, t['non_monotone_seeds']))}")
+        if t["fell_unpushed_seeds"]:
+            notes.append(f"{what}: fell without a push on seed(s) "
+                         f"{', '.join(map(str, t['fell_unpushed_seeds']))}")
+    if notes:
+        lines.append("")
+        lines += [f"- {n}" for n in notes]
     return "\n".join(lines) + "\n"
 
 
 def write_csv(path, rows):
     with open(path, "w") as f:
-        f.write("direction,mode,balance,seed,survived_ns,fell_ns,episodes\n")
+        f.write("direction,mode,balance,seed,push_t_s,survived_ns,fell_ns,lowest_fell_ns,"
+                "monotone,episodes\n")
+        blank = lambda v: "" if v is None else v  # noqa: E731
         for r in rows:
             f.write(f"{r['direction']},{r['mode']},{r['balance']},{r['seed']},"
-                    f"{'' if r['survived_ns'] is None else r['survived_ns']},"
-                    f"{'' if r['fell_ns'] is None else r['fell_ns']},{len(r['tried'])}\n")
+                    f"{r.get('push_t_s', '')},{blank(r['survived_ns'])},{blank(r['fell_ns'])},"
+                    f"{blank(r.get('lowest_fell_ns'))},{int(r.get('monotone', True))},"
+                    f"{len(r['tried'])}\n")
 
 
 def plot(path, table, args):
@@ -211,25 +350,40 @@ def plot(path, table, args):
                              squeeze=False)
     by = {(t["direction"], t["mode"], t["balance"]): t for t in table}
     for ax, mode in zip(axes[0], args.modes):
+        n = len(args.balance)
+        width = 0.8 / n
         for k, balance in enumerate(args.balance):
             xs, ys, lo, hi = [], [], [], []
             for i, direction in enumerate(args.directions):
                 t = by.get((direction, mode, balance))
                 if not t or t["median_ns"] is None:
                     continue
-                xs.append(i + (k - 0.5) * 0.38 if len(args.balance) > 1 else i)
+                xs.append(i + (k - (n - 1) / 2) * width)
                 ys.append(t["median_ns"])
                 lo.append(max(0.0, t["median_ns"] - t["min_ns"]))
                 hi.append(max(0.0, t["max_ns"] - t["median_ns"]))
-            ax.bar(xs, ys, 0.36, yerr=[lo, hi], capsize=3,
-                   label=f"active balance {balance.upper()}")
+            bars = ax.bar(xs, ys, width * 0.95, yerr=[lo, hi], capsize=3,
+                          label=f"active balance {balance.upper()}: largest survived")
+            fx, fy = [], []
+            for x, direction in zip(xs, [d for d in args.directions
+                                         if by.get((d, mode, balance)) and
+                                         by[(d, mode, balance)]["median_ns"] is not None]):
+                t = by[(direction, mode, balance)]
+                per_seed = [float("nan") if v is None else v for v in t["survived_ns_per_seed"]]
+                ax.plot([x] * len(per_seed), per_seed, ".", color="k", ms=3)
+                if t["lowest_fell_median_ns"] is not None:
+                    fx.append(x)
+                    fy.append(t["lowest_fell_median_ns"])
+            ax.plot(fx, fy, "v", color=bars.patches[0].get_facecolor() if bars.patches else None,
+                    mec="k", ms=6, label=f"{balance.upper()}: lowest fall (median)")
         ax.set_xticks(range(len(args.directions)))
         ax.set_xticklabels(args.directions)
         ax.set_ylabel("largest push survived (N·s)")
         ax.set_title("standing" if mode == "stand" else f"walking {MODES[mode]:g} m/s")
         ax.grid(True, axis="y", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("Push recovery (median over seeds, bars min-max)")
+    fig.suptitle("Push recovery: impulse on the torso (median over seeds, bars min-max, "
+                 "dots per seed)")
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
 
@@ -241,13 +395,19 @@ def parse_args(argv):
     ap = argparse.ArgumentParser(prog="./run experiment push-recovery", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build/release")
-    ap.add_argument("--results", default="results")
-    ap.add_argument("--seeds", default="1-3", help="simserver-lite seeds (default 1-3)")
+    ap.add_argument("--results", default=os.path.join(ROOT, "results", "push-recovery"),
+                    help="output folder (default results/push-recovery)")
+    ap.add_argument("--seeds", default="1-10", help="simserver-lite seeds (default 1-10)")
     ap.add_argument("--directions", default="front,back,left,right")
     ap.add_argument("--modes", default="stand,walk", help="stand, walk (0.3 m/s forward)")
-    ap.add_argument("--balance", default="on,off", help="active balance on, off or both")
+    ap.add_argument("--balance", default="on,off",
+                    help="active balance settings, a comma list of on (the tuned gains), off "
+                    "(all 0) and xK (the tuned gains times K, P gains capped at 2); "
+                    "default on,off")
     ap.add_argument("--max-impulse", type=float, default=8.0, help="N*s, bisection top")
-    ap.add_argument("--tolerance", type=float, default=0.25, help="N*s, bisection resolution")
+    ap.add_argument("--tolerance", type=float, default=0.05, help="N*s, bisection resolution (default 0.05)")
+    ap.add_argument("--check", type=int, default=5,
+                    help="impulses tried below each bisection's answer (default 5)")
     ap.add_argument("--jobs", type=int, default=2, help="episodes in parallel (default 2)")
     args = ap.parse_args(argv)
     try:
@@ -258,11 +418,17 @@ def parse_args(argv):
     try:
         args.directions = choice_list(args.directions, DIRECTIONS, "directions")
         args.modes = choice_list(args.modes, MODES, "modes")
-        args.balance = choice_list(args.balance, ("on", "off"), "balance")
+        args.balance = [x.strip() for x in args.balance.split(",") if x.strip()]
+        for b in args.balance:
+            balance_scale(b)
+        if not args.balance or len(set(args.balance)) != len(args.balance):
+            raise ExperimentError("--balance: expected a comma list of on, off, xK, each once")
     except ExperimentError as e:
         ap.error(str(e))
     if not 0 < args.tolerance < args.max_impulse <= 100:
         ap.error("need 0 < --tolerance < --max-impulse <= 100 (N*s)")
+    if args.check < 0:
+        ap.error("--check must be 0 or more")
     if args.jobs < 1:
         ap.error("--jobs must be at least 1")
     return args
@@ -271,13 +437,14 @@ def parse_args(argv):
 def main(argv=None):
     args = parse_args(argv)
     rc3d_runner.tool(args.build, "optimize", "rc3d-episode")  # a clear error if not built
-    out_dir = os.path.join(args.results, "push-recovery")
+    out_dir = args.results
     os.makedirs(out_dir, exist_ok=True)
     work = tempfile.mkdtemp(prefix="rc3d-push-recovery-")
     try:
-        sets = {b: write_walk_sets(os.path.join(work, f"walk-{b}"), b == "on")
+        sets = {b: write_walk_sets(os.path.join(work, f"walk-{b}"), balance_scale(b))
                 for b in args.balance}
-        jobs = [(args.build, work, sets[b], m, d, s, args.max_impulse, args.tolerance)
+        jobs = [(args.build, work, sets[b], m, d, s, args.max_impulse, args.tolerance,
+                 args.check)
                 for d in args.directions for m in args.modes for b in args.balance
                 for s in args.seeds]
         print(f"push-recovery: {len(jobs)} bisections on {args.jobs} processes", flush=True)
@@ -286,6 +453,7 @@ def main(argv=None):
             for r in pool.map(bisect_condition, jobs):
                 print(f"  {r['direction']:>5} {r['mode']:>5} balance {r['balance']:>3} seed "
                       f"{r['seed']}: survived {r['survived_ns']} N*s, fell at {r['fell_ns']} "
+                      f"(lowest fall {r['lowest_fell_ns']}) "
                       f"({len(r['tried'])} episodes)", flush=True)
                 rows.append(r)
     except (rc3d_runner.RunnerError, ExperimentError) as e:
@@ -294,13 +462,15 @@ def main(argv=None):
     finally:
         shutil.rmtree(work, ignore_errors=True)
     table = summarise(rows)
-    md = markdown(table, args)
+    md = markdown(table, rows, args)
     with open(os.path.join(out_dir, "table.md"), "w") as f:
         f.write(md)
     write_csv(os.path.join(out_dir, "results.csv"), rows)
     with open(os.path.join(out_dir, "results.json"), "w") as f:
         json.dump({"directions_deg_robot_frame": DIRECTIONS, "modes_vx_mps": MODES,
-                   "push_at_s": PUSH_AT_S, "after_push_s": AFTER_PUSH_S,
+                   "push_at_s": PUSH_AT_S, "gait_cycle_s": GAIT_CYCLE_S,
+                   "phases_per_cycle": PHASES_PER_CYCLE, "after_push_s": AFTER_PUSH_S,
+                   "check": args.check, "command": " ".join(sys.argv),
                    "max_impulse_ns": args.max_impulse, "tolerance_ns": args.tolerance,
                    "seeds": args.seeds, "summary": table, "runs": rows}, f, indent=1,
                   default=str)

@@ -119,6 +119,88 @@ def torso_angles(q):
     return yaw, roll, pitch
 
 
+# ----------------------------------------------------------------- pushes
+
+BALL_MASS_KG = 0.026  # SimSpark's soccer ball (BallMass of the monitor header)
+BALL_RADIUS_M = 0.042
+# Where the thrown ball's centre starts, from the torso centre: 1 cm into the
+# robot on the side the push comes from. Front and back that is the torso box
+# (0.10 x 0.10 x 0.18 m); at the sides the hanging arms stick out to about
+# 0.138 m (measured: a ball at 0.19 m crosses the robot without a contact).
+BALL_START_FRONT_M = 0.05 + BALL_RADIUS_M - 0.01
+BALL_START_SIDE_M = 0.17
+# Momentum the ball hands the robot per unit of its own: (1 + restitution) for a
+# ball that bounces off a much heavier body; the ball-NAO contact's bounce is 0.8.
+BALL_TRANSFER = 1.8
+BALL_RESET_AFTER_S = 0.1  # the thrown ball is put back on the centre spot after this
+
+
+def push_impulse(push, yaw_rad):
+    """World-frame impulse (x, y) N*s of a scenario push: its direction turns with
+    the torso's heading (World convention, 0 = facing +x) in the robot frame."""
+    a = push["dir_rad"] + (yaw_rad if push.get("frame", "robot") == "robot" else 0.0)
+    return push["impulse_ns"] * math.cos(a), push["impulse_ns"] * math.sin(a)
+
+
+def push_commands(push, pose, method, team="Left", unum=1):
+    """Monitor commands that give the robot at pose (x, y, z, yaw) the scenario's push.
+
+    method "rc3dPush": simserver-lite's extension, the impulse on the torso centre.
+    method "ball": any server's trainer command (ball (pos ..) (vel ..)): the ball
+    put against the robot on the side the push comes from, moving at the speed
+    whose momentum, times BALL_TRANSFER, is the impulse. It is placed 1 cm into the
+    torso box (the arm at the sides) because a ball this fast crosses the robot in
+    one 20 ms step: only a contact that exists at the step's collision check stops
+    it. Measured on simserver-lite at 1.5 N*s standing: the whole-body momentum
+    one cycle after the hit is 95 % (front) and 94 % (left) of rc3dPush's."""
+    ix, iy = push_impulse(push, pose[3])
+    if method == "rc3dPush":
+        return [f"(rc3dPush (team {team}) (unum {unum}) (impulse {ix:.6f} {iy:.6f} 0))"]
+    if method != "ball":
+        raise ValueError(method)
+    j = math.hypot(ix, iy)
+    ux, uy = ix / j, iy / j
+    side = abs(math.sin(math.atan2(iy, ix) - pose[3]))  # 0 front/back, 1 at a side
+    d = BALL_START_FRONT_M + (BALL_START_SIDE_M - BALL_START_FRONT_M) * side
+    speed = j / (BALL_TRANSFER * BALL_MASS_KG)
+    return [f"(ball (pos {pose[0] - ux * d:.4f} {pose[1] - uy * d:.4f} {pose[2]:.4f}) "
+            f"(vel {ux * speed:.4f} {uy * speed:.4f} 0))"]
+
+
+BALL_RESET = "(ball (pos 0 0 0.042) (vel 0 0 0))"
+
+
+class PushSender:
+    """Sends a scenario's pushes (rc3d-scenario json "pushes") when their time has
+    come. Fed from the monitor's reader thread with the scenario time (s since
+    PlayOn) and the torso pose of each sample, so it lags the server by the reader's
+    reaction only (about a cycle in sync mode); rc3d-episode applies them exactly."""
+
+    def __init__(self, pushes, method, send):
+        self.pending = sorted(pushes, key=lambda p: p["t_s"])
+        self.method = method
+        self.send = send
+        self.sent = []  # (scenario time sent, push, commands)
+        self.ball_reset_at = None
+
+    def feed(self, t_s, pose):
+        out = []
+        while self.pending and self.pending[0]["t_s"] <= t_s + 1e-9:
+            push = self.pending.pop(0)
+            cmds = push_commands(push, pose, self.method)
+            self.sent.append((round(t_s, 3), push, cmds))
+            out += cmds
+            if self.method == "ball":
+                self.ball_reset_at = t_s + BALL_RESET_AFTER_S
+        if self.ball_reset_at is not None and t_s >= self.ball_reset_at and \
+                not (self.pending and self.pending[0]["t_s"] <= t_s):
+            out.append(BALL_RESET)
+            self.ball_reset_at = None
+        if out:
+            self.send(*out)
+        return out
+
+
 class Monitor:
     """Trainer commands out, rc3dGT ground truth in (a reader thread)."""
 
@@ -132,6 +214,7 @@ class Monitor:
         self.messages = 0
         self.gt_messages = 0
         self.lock = threading.Lock()
+        self.send_lock = threading.Lock()
         self.stop = False
         self.key = None
         self.gt_keys = set()  # robots (team, unum) in the last rc3dGT message
@@ -141,11 +224,16 @@ class Monitor:
         self.scene = rc3d_scene.SceneTracker("left", 1)
         self.track_scene = track_scene
         self.scene_samples = []  # (game time, play mode, x, y, z, yaw)
+        self.pushes = None  # a PushSender, fed with every sample once kicked off
+        self.kicked_off = False  # set by the runner once it sent the kick-off
+        self.gt_t0 = None  # rc3dGT time of the first sample after the kick-off
         self.thread = threading.Thread(target=self._read, daemon=True)
         self.thread.start()
 
     def send(self, *commands):
-        self.sock.sendall(b"".join(frame(c) for c in commands))
+        # The reader thread sends pushes while the runner may send too.
+        with self.send_lock:
+            self.sock.sendall(b"".join(frame(c) for c in commands))
 
     def _read(self):
         buf = b""
@@ -174,6 +262,7 @@ class Monitor:
                     if parsed and self.key in parsed[1]:
                         with self.lock:
                             self.samples.append((parsed[0], parsed[1][self.key]))
+                        self._feed_pushes_gt(parsed[0], parsed[1][self.key])
                 elif self.track_scene or (self.track_scene is None and self.gt_messages == 0):
                     if self.scene.feed(msg):
                         pose = self.scene.torso()
@@ -181,6 +270,21 @@ class Monitor:
                             with self.lock:
                                 self.scene_samples.append(
                                     (self.scene.game_time_s, self.scene.play_mode, *pose))
+                            if self.gt_messages == 0:
+                                self._feed_pushes_scene(pose)
+
+    def _feed_pushes_gt(self, t, a):
+        if self.pushes is None or not self.kicked_off:
+            return
+        if self.gt_t0 is None:
+            self.gt_t0 = t
+        self.pushes.feed(t - self.gt_t0, (*a["torso"], torso_angles(a["q"])[0]))
+
+    def _feed_pushes_scene(self, pose):
+        # The game clock is 0 at the kick-off (the runner reset it), frozen before.
+        if self.pushes is None or not self.kicked_off or self.scene.play_mode != PLAY_ON:
+            return
+        self.pushes.feed(self.scene.game_time_s, pose)
 
     def robot_present(self):
         """Is our robot (self.key) in the scene: the last rc3dGT message, else the
@@ -507,7 +611,10 @@ def command_text(scn):
 
 def run_scenario(name, build, results_root, server=None, monitor_port=None, quiet=False,
                  seed=1, plots=True, vision_ground_truth=False, track_scene=None,
-                 walk_params=None, robot_type=None):
+                 walk_params=None, robot_type=None, push_method=None):
+    """push_method: how the scenario's pushes reach the robot, "rc3dPush"
+    (simserver-lite's impulse) or "ball" (a ball thrown with the trainer's (ball
+    ..)); None = rc3dPush if the server sends rc3dGT, else ball."""
     scn = load_scenario(build, name)
     if robot_type is not None:
         scn["robot_type"] = robot_type
@@ -534,6 +641,18 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         monitor = Monitor(host, mon_port, track_scene=track_scene)
         monitor.key = ("left", 1)
         monitor.send("(rc3dGroundTruth on)")
+        pushes = None
+        if scn.get("pushes"):
+            # simserver-lite (it sends rc3dGT) takes rc3dPush, any other server a ball.
+            method = push_method or ("rc3dPush" if not server else None)
+            if method is None:
+                t_wait = time.time()
+                while monitor.messages == 0 and time.time() - t_wait < 5:
+                    time.sleep(0.02)
+                time.sleep(0.1)
+                method = "rc3dPush" if monitor.gt_messages else "ball"
+            pushes = monitor.pushes = PushSender(scn["pushes"], method, monitor.send)
+            log(f"    {len(scn['pushes'])} push(es) by {method}")
         # Against a running server the reset is said even with --quiet.
         reset_game(monitor, (lambda text: print(text, flush=True)) if server else log)
         agent_csv = os.path.join(out_dir, "agent.csv")
@@ -570,7 +689,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                     beamed_at = s[0]
                 elif s[0] - beamed_at >= 1.0:  # settle after the beam
                     monitor.send("(kickOff Left)", "(playMode PlayOn)")
-                    kicked = True
+                    kicked = monitor.kicked_off = True
             elif server and monitor.gt_messages == 0 and time.time() - t_agent > 2:
                 # A real rcssserver3d: no rc3dGT stream. Kick off 1 s (wall) after the
                 # scene graph shows the torso at the start pose (after 10 s without).
@@ -580,7 +699,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 if (scene_beamed_wall and time.time() - scene_beamed_wall >= 1.0) or \
                         time.time() - t_agent > 10:
                     monitor.send("(kickOff Left)", "(playMode PlayOn)")
-                    kicked = True
+                    kicked = monitor.kicked_off = True
             time.sleep(0.02)
         last_print, last_t = 0.0, -1e9
         timeout = max(120, 20 * scn["duration_s"])
@@ -623,8 +742,15 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
             except subprocess.TimeoutExpired:
                 server_proc.kill()
     wall = time.time() - wall0
-    return make_report(scn, out_dir, build, monitor.samples, monitor.scene_samples, agent_rc,
-                       wall, server or server_cmd, walk_params, vision_ground_truth, plots)
+    report = make_report(scn, out_dir, build, monitor.samples, monitor.scene_samples, agent_rc,
+                         wall, server or server_cmd, walk_params, vision_ground_truth, plots)
+    if pushes is not None:
+        report["pushes_sent"] = [{"t_s": t, "planned_t_s": p["t_s"], "commands": c}
+                                 for t, p, c in pushes.sent]
+        report["pushes_not_sent"] = pushes.pending
+        with open(os.path.join(out_dir, "report.json"), "w") as f:
+            json.dump(report, f, indent=2)
+    return report
 
 
 def truth_rows_of(samples, agent_rows):

@@ -27,6 +27,11 @@ def main():
     ap.add_argument("--in-process", action="store_true",
                     help="run simserver-lite's cycle and the agent in one process "
                     "(rc3d-episode, no sockets, same trajectory for the same seed)")
+    ap.add_argument("--push-method", choices=("rc3dPush", "ball"),
+                    help="how the scenario's pushes reach the robot over sockets: rc3dPush "
+                    "(simserver-lite's impulse on the torso) or ball (a ball thrown with the "
+                    "trainer command, any server); default rc3dPush if the server sends "
+                    "rc3dGT, else ball")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args()
     failed = 0
@@ -44,7 +49,8 @@ def main():
                                              monitor_port=args.monitor_port, quiet=args.quiet,
                                              seed=args.seed, plots=not args.no_plots,
                                              vision_ground_truth=args.vision_ground_truth,
-                                             walk_params=args.walk_params)
+                                             walk_params=args.walk_params,
+                                             push_method=args.push_method)
         except rc3d_runner.RunnerError as e:
             print(f"run scenario: {e}", file=sys.stderr)
             failed += 1

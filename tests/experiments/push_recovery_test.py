@@ -1,0 +1,306 @@
+#!/usr/bin/python3
+"""Tests of ./run experiment push-recovery (experiments/push_recovery.py).
+
+    push_recovery_test.py unit           the pure pieces: bisection, its
+                                         monotonicity check, table and CSV
+    push_recovery_test.py BUILD episode  in process: a large push fells the
+                                         standing robot, a small one does not
+    push_recovery_test.py BUILD sockets  the same through simserver-lite's
+                                         sockets: rc3dPush and a thrown ball
+"""
+
+import math
+import os
+import sys
+import tempfile
+import types
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "experiments"))
+sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
+import push_recovery as pr  # noqa: E402
+import rc3d_runner  # noqa: E402
+
+BUILD = None
+
+
+def threshold(at):
+    calls = []
+
+    def falls(j):
+        calls.append(j)
+        return j >= at
+    return falls, calls
+
+
+class Bisection(unittest.TestCase):
+    def test_finds_a_threshold_within_the_tolerance(self):
+        falls, calls = threshold(2.7)
+        r = pr.bisect_threshold(falls, 8.0, 0.25)
+        self.assertLess(r["survived_ns"], 2.7)
+        self.assertGreaterEqual(r["fell_ns"], 2.7)
+        self.assertLessEqual(r["fell_ns"] - r["survived_ns"], 0.25 + 1e-9)
+        self.assertEqual(r["lowest_fell_ns"], r["fell_ns"])
+        self.assertTrue(r["monotone"])
+        self.assertEqual(len(calls), len(set(calls)), "an impulse was run twice")
+        self.assertEqual(len(calls), 2 + 5)  # 0, 8, then 8 -> 0.25 in five halvings
+
+    def test_the_check_finds_a_fall_below_a_survived_push(self):
+        # Falls from 3 N*s up, and also in a window 0.8-1.2 the bisection steps over
+        # (it tries 0, 8, 4, 2, 3, 2.5, 2.75); the checks at 2.75 k/6 land in it.
+        window = lambda j: j >= 3.0 or 0.8 <= j <= 1.2  # noqa: E731
+        self.assertTrue(pr.bisect_threshold(window, 8.0, 0.25)["monotone"])  # unseen
+        r = pr.bisect_threshold(window, 8.0, 0.25, check=5)
+        self.assertEqual((r["survived_ns"], r["fell_ns"]), (2.75, 3.0))
+        self.assertFalse(r["monotone"])
+        self.assertTrue(0.8 <= r["lowest_fell_ns"] <= 1.2, r["lowest_fell_ns"])
+
+    def test_the_check_runs_below_the_answer_only(self):
+        falls, calls = threshold(2.7)
+        r = pr.bisect_threshold(falls, 8.0, 0.25, check=3)
+        self.assertEqual(len(calls), 2 + 5 + 3)
+        self.assertTrue(all(j <= r["survived_ns"] for j in calls[7:]))
+        self.assertTrue(r["monotone"])
+
+    def test_falling_unpushed_and_surviving_everything(self):
+        r = pr.bisect_threshold(lambda j: True, 8.0, 0.25, check=3)
+        self.assertIsNone(r["survived_ns"])
+        self.assertEqual(r["lowest_fell_ns"], 0.0)
+        self.assertEqual(len(r["tried"]), 1)
+        r = pr.bisect_threshold(lambda j: False, 8.0, 0.25)
+        self.assertEqual(r["survived_ns"], 8.0)
+        self.assertIsNone(r["fell_ns"])
+        self.assertIsNone(r["lowest_fell_ns"])
+
+
+def row(direction, mode, balance, seed, survived, fell=None, lowest=None, monotone=True):
+    return {"direction": direction, "mode": mode, "balance": balance, "seed": seed,
+            "push_t_s": 2.0, "survived_ns": survived,
+            "fell_ns": fell if fell is not None else (None if survived is None else survived + 0.25),
+            "lowest_fell_ns": lowest if lowest is not None else (
+                None if survived is None else survived + 0.25),
+            "monotone": monotone, "tried": {0.0: False}}
+
+
+class Tables(unittest.TestCase):
+    def rows(self):
+        return [row("front", "stand", "on", 1, 3.0), row("front", "stand", "on", 2, 3.5),
+                row("front", "stand", "on", 3, 2.5, lowest=1.0, monotone=False),
+                row("front", "stand", "off", 1, 2.0), row("front", "stand", "off", 2, 3.5),
+                row("front", "stand", "off", 3, 2.0)]
+
+    def args(self):
+        return types.SimpleNamespace(directions=["front"], modes=["stand"], balance=["on", "off"],
+                                     tolerance=0.25, max_impulse=8.0, check=3,
+                                     seeds_text="1-3")
+
+    def test_summary_per_condition(self):
+        t = {(x["balance"]): x for x in pr.summarise(self.rows())}
+        self.assertEqual(t["on"]["median_ns"], 3.0)
+        self.assertEqual((t["on"]["min_ns"], t["on"]["max_ns"]), (2.5, 3.5))
+        self.assertEqual(t["on"]["non_monotone_seeds"], [3])
+        self.assertEqual(t["on"]["lowest_fell_median_ns"], 3.25)
+        self.assertEqual(t["off"]["median_ns"], 2.0)
+        self.assertFalse(t["off"]["capped"])
+
+    def test_paired_by_seed(self):
+        p = pr.paired(self.rows(), "front", "stand")
+        self.assertEqual((p["more"], p["less"], p["equal"]), (2, 0, 1))
+        self.assertEqual(p["median_diff_ns"], 0.5)
+        self.assertIsNone(pr.paired(self.rows(), "back", "stand"))
+
+    def test_markdown_row_and_notes(self):
+        rows = self.rows()
+        md = pr.markdown(pr.summarise(rows), rows, self.args())
+        line = [x for x in md.splitlines() if x.startswith("| front")][0]
+        self.assertIn("| 3.00 (2.50-3.50) | 3.25 | 2.00 (2.00-3.50) | 2.25 | +0.50 | 2 / 0 / 1 |",
+                      line)
+        self.assertIn("a fall below a survived push on seed(s) 3", md)
+
+    def test_csv_and_plot_are_written(self):
+        rows = self.rows() + [row("front", "stand", "off", 4, None)]
+        with tempfile.TemporaryDirectory() as d:
+            pr.write_csv(os.path.join(d, "r.csv"), rows)
+            lines = open(os.path.join(d, "r.csv")).read().splitlines()
+            self.assertEqual(len(lines), 1 + len(rows))
+            self.assertEqual(lines[-1], "front,stand,off,4,2.0,,,,1,1")
+            pr.plot(os.path.join(d, "p.png"), pr.summarise(rows), self.args())
+            self.assertGreater(os.path.getsize(os.path.join(d, "p.png")), 1000)
+
+
+class Pieces(unittest.TestCase):
+    def test_push_time_samples_the_gait_cycle(self):
+        self.assertEqual(pr.push_time_s("stand", 4), pr.PUSH_AT_S["stand"])
+        times = [pr.push_time_s("walk", s) for s in range(1, pr.PHASES_PER_CYCLE + 2)]
+        steps = [b - a for a, b in zip(times, times[1:pr.PHASES_PER_CYCLE])]
+        for d in steps:
+            self.assertAlmostEqual(d, pr.GAIT_CYCLE_S / pr.PHASES_PER_CYCLE, places=3)
+        self.assertEqual(times[0], times[pr.PHASES_PER_CYCLE])  # the next cycle repeats
+
+    def test_balance_off_zeroes_every_gain_of_every_set(self):
+        import yaml
+        with tempfile.TemporaryDirectory() as d:
+            folder = pr.write_walk_sets(os.path.join(d, "walk-off"), False)
+            names = sorted(os.listdir(folder))
+            self.assertIn("base.yaml", names)
+            self.assertGreaterEqual(len(names), 5)
+            for n in names:
+                bal = yaml.safe_load(open(os.path.join(folder, n)))["balance"]
+                for k in pr.BALANCE_KEYS:
+                    self.assertEqual(bal[k], 0.0, f"{n} {k}")
+            folder = pr.write_walk_sets(os.path.join(d, "walk-on"), True)
+            on = yaml.safe_load(open(os.path.join(folder, "forward.yaml")))["balance"]
+            self.assertGreater(on["kp_pitch"], 0.0)
+
+    def test_scaled_gains_and_their_labels(self):
+        import yaml
+        self.assertEqual([pr.balance_scale(b) for b in ("on", "off", "x2.5")], [1.0, 0.0, 2.5])
+        for bad in ("x0", "x-1", "xx", "half", ""):
+            with self.assertRaises(pr.ExperimentError):
+                pr.balance_scale(bad)
+        with tempfile.TemporaryDirectory() as d:
+            on = yaml.safe_load(open(os.path.join(pr.write_walk_sets(
+                os.path.join(d, "walk-on"), 1.0), "side.yaml")))["balance"]
+            x5 = yaml.safe_load(open(os.path.join(pr.write_walk_sets(
+                os.path.join(d, "walk-x5"), 5.0), "side.yaml")))["balance"]
+        self.assertAlmostEqual(x5["kp_pitch"], 5 * on["kp_pitch"])
+        self.assertEqual(x5["kp_roll"], pr.GAIN_MAX)  # 5 x 0.507 capped at the range
+
+    def test_scaled_gains_get_their_own_table(self):
+        rows = Tables.rows(self) + [row("front", "stand", "x2", 1, 1.5)]
+        args = Tables.args(self)
+        args.balance = ["on", "off", "x2"]
+        md = pr.markdown(pr.summarise(rows), rows, args)
+        self.assertIn("| direction | mode | x2 |", md)
+        self.assertIn("| front | stand | 1.50 (1.50-1.50); 1.75 |", md)
+
+    def test_scenario_has_the_push_at_its_time(self):
+        text = pr.scenario_text("walk", "left", 1.5, seed=2)
+        self.assertIn("vx_mps: 0.3", text)
+        self.assertIn(f"t_s: {pr.push_time_s('walk', 2):g}, action: push", text)
+        self.assertIn("dir_deg: 90", text)
+        self.assertNotIn("action: push", pr.scenario_text("stand", "front", 0.0))
+
+    def test_push_commands_rc3dpush_and_ball(self):
+        push = {"t_s": 1.0, "dir_rad": math.pi / 2, "impulse_ns": 2.0, "frame": "robot"}
+        # Facing +y (yaw 90 deg): "left" of the robot is -x in the world.
+        (cmd,) = rc3d_runner.push_commands(push, (1.0, 2.0, 0.35, math.pi / 2), "rc3dPush")
+        vals = [float(v) for v in cmd.split("(impulse ")[1].rstrip(")").split()]
+        self.assertTrue(cmd.startswith("(rc3dPush (team Left) (unum 1) (impulse "))
+        self.assertAlmostEqual(vals[0], -2.0, places=5)
+        self.assertAlmostEqual(vals[1], 0.0, places=5)
+        (ball,) = rc3d_runner.push_commands(push, (1.0, 2.0, 0.35, math.pi / 2), "ball")
+        pos = [float(v) for v in ball.split("(pos ")[1].split(")")[0].split()]
+        vel = [float(v) for v in ball.split("(vel ")[1].split(")")[0].split()]
+        self.assertGreater(pos[0], 1.0)  # comes from the robot's right (+x) side
+        self.assertAlmostEqual(pos[2], 0.35)
+        self.assertLess(vel[0], 0.0)
+        self.assertAlmostEqual(abs(vel[0]) * rc3d_runner.BALL_MASS_KG * rc3d_runner.BALL_TRANSFER,
+                               2.0, places=3)
+        world = dict(push, frame="world")
+        (cmd,) = rc3d_runner.push_commands(world, (1.0, 2.0, 0.35, math.pi / 2), "rc3dPush")
+        self.assertIn("(impulse 0.000000 2.000000 0)", cmd)
+
+    def test_sender_sends_each_push_once_at_its_time_and_resets_a_thrown_ball(self):
+        sent = []
+        pushes = [{"t_s": 2.0, "dir_rad": 0.0, "impulse_ns": 1.0, "frame": "robot"}]
+        s = rc3d_runner.PushSender(pushes, "ball", lambda *c: sent.extend(c))
+        for k in range(200):
+            s.feed(k * 0.02, (0.0, 0.0, 0.35, 0.0))
+        self.assertEqual(len(sent), 2)
+        self.assertTrue(sent[0].startswith("(ball (pos -0.0820 0.0000 0.3500) (vel "))
+        self.assertEqual(sent[1], rc3d_runner.BALL_RESET)
+        self.assertEqual(s.sent[0][0], 2.0)
+        sent.clear()
+        s = rc3d_runner.PushSender(pushes, "rc3dPush", lambda *c: sent.extend(c))
+        for k in range(200):
+            s.feed(k * 0.02, (0.0, 0.0, 0.35, 0.0))
+        self.assertEqual(len(sent), 1)
+
+
+# ----------------------------------------------------------------- with a build
+
+
+STAND_PUSH = """description: a push test
+start: {{x_m: -5.0, y_m: 0.0, rot_deg: 0}}
+duration_s: 5
+timeline:
+  - {{t_s: 0, action: stop}}
+  - {{t_s: 1.5, action: push, push: {{dir_deg: {dir:g}, impulse_ns: {j:g}}}}}
+"""
+
+
+class Episode(unittest.TestCase):
+    """In process (rc3d-episode): the push arrives and it matters how hard it is."""
+
+    def test_a_large_push_fells_the_robot_and_a_small_one_does_not(self):
+        with tempfile.TemporaryDirectory() as work:
+            sets = pr.write_walk_sets(os.path.join(work, "walk-on"), True)
+            small = pr.episode_falls(BUILD, work, sets, "stand", "front", 0.3, 1)
+            large = pr.episode_falls(BUILD, work, sets, "stand", "front", 8.0, 1)
+        self.assertFalse(small, "a 0.3 N*s push felled the standing robot")
+        self.assertTrue(large, "an 8 N*s push did not fell the standing robot")
+
+
+class Sockets(unittest.TestCase):
+    """Through simserver-lite's sockets: the runner sends the push by rc3dPush
+    (the monitor extension) and, as on any server, by a thrown ball."""
+
+    def run_push(self, work, j, method, direction=0.0, peak_speed=False):
+        name = f"push-{method}-{j:g}-{direction:g}"
+        path = os.path.join(work, name + ".yaml")
+        with open(path, "w") as f:
+            f.write(STAND_PUSH.format(dir=direction, j=j))
+        r = rc3d_runner.run_scenario(path, BUILD, work, quiet=True, plots=False,
+                                     push_method=method)
+        self.assertEqual(len(r["pushes_sent"]), 1, r.get("pushes_not_sent"))
+        self.assertLess(abs(r["pushes_sent"][0]["t_s"] - 1.5), 0.2)
+        if not peak_speed:
+            return r["falls_ground_truth"] > 0
+        # Peak whole-body CoM speed over the cycles around the push.
+        rows = rc3d_runner.read_csv(os.path.join(work, name, "ground_truth.csv"))
+        rows = [x for x in rows if 1.3 <= x["t_s"] <= 1.8]
+        return max(math.hypot(b["com_x_m"] - a["com_x_m"], b["com_y_m"] - a["com_y_m"]) /
+                   (b["t_s"] - a["t_s"]) for a, b in zip(rows, rows[1:]))
+
+    def test_rc3dpush(self):
+        with tempfile.TemporaryDirectory() as work:
+            self.assertFalse(self.run_push(work, 0.3, "rc3dPush"))
+            self.assertTrue(self.run_push(work, 8.0, "rc3dPush"))
+
+    def test_thrown_ball(self):
+        with tempfile.TemporaryDirectory() as work:
+            self.assertFalse(self.run_push(work, 0.3, "ball"))
+            self.assertTrue(self.run_push(work, 8.0, "ball"))
+
+    def test_a_thrown_ball_hands_on_about_the_impulse(self):
+        # 1.5 N*s from behind and from the right (the ball hits an arm): the CoM
+        # speed it gives is within 10 % of rc3dPush's (measured 94-95 %).
+        with tempfile.TemporaryDirectory() as work:
+            for direction in (0.0, 90.0):
+                push = self.run_push(work, 1.5, "rc3dPush", direction, peak_speed=True)
+                ball = self.run_push(work, 1.5, "ball", direction, peak_speed=True)
+                self.assertGreater(push, 0.15, "rc3dPush did not move the CoM")
+                self.assertAlmostEqual(ball / push, 1.0, delta=0.1, msg=f"dir {direction}")
+
+
+def main():
+    global BUILD
+    argv = sys.argv[1:]
+    if argv == ["unit"]:
+        suites = [Bisection, Tables, Pieces]
+    elif len(argv) == 2 and argv[1] in ("episode", "sockets"):
+        BUILD = argv[0]
+        suites = [Episode] if argv[1] == "episode" else [Sockets]
+    else:
+        print(__doc__, file=sys.stderr)
+        return 2
+    loader = unittest.TestLoader()
+    suite = unittest.TestSuite(loader.loadTestsFromTestCase(s) for s in suites)
+    return 0 if unittest.TextTestRunner(verbosity=2).run(suite).wasSuccessful() else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
