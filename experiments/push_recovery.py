@@ -11,7 +11,10 @@ rc3dPush) for the largest push after which the robot does not fall (ground
 truth torso z < 0.25 m before the episode ends). Every episode runs in process
 (rc3d-episode, the socket path's cycle without sockets). Writes
 results/push-recovery/ (or --results DIR): table.md, results.csv, results.json,
-push_recovery.png.
+push_recovery.png, push_recovery_phase.png (walking: survived against the gait
+phase). `--replot [DIR [MORE...]]` rebuilds the table and plots from
+DIR/results.json, adding the runs of each MORE/results.json (e.g. a --balance
+x2.5,x5 run beside the on/off one), without running an episode.
 
 Is "the largest push survived" a threshold? Not quite: a fall depends on the push
 and on where in its gait the robot is, so survival need not be monotone in the
@@ -26,6 +29,7 @@ so the seeds sample the gait phase as well as the noise.
 import argparse
 import concurrent.futures
 import json
+import math
 import os
 import shutil
 import statistics
@@ -41,6 +45,8 @@ import rc3d_runner  # noqa: E402
 DIRECTIONS = {"front": 0.0, "back": 180.0, "left": 90.0, "right": -90.0}
 MODES = {"stand": 0.0, "walk": 0.3}  # forward command, m/s
 PUSH_AT_S = {"stand": 2.0, "walk": 3.0}  # standing still / 2.5 s into the walk
+TILT_WINDOW_S = 1.5  # peak trunk tilt over this long after the push
+TILT_AT_NS = 2.0  # the impulse the table compares the trunk tilt at (a bisection midpoint)
 GAIT_CYCLE_S = 0.34  # two steps of 0.17 s (the base set walks 0.3 m/s)
 PHASES_PER_CYCLE = 10
 AFTER_PUSH_S = 3.0  # a fall shows within this (the torso is down in < 1.5 s)
@@ -144,8 +150,17 @@ def scenario_text(mode, direction, impulse_ns, seed=1):
     return "\n".join(lines) + "\n"
 
 
-def episode_falls(build, work, walk_params, mode, direction, impulse_ns, seed):
-    """True if the robot fell (ground truth) in one in-process episode."""
+def peak_tilt_rad(truth_rows, t_push_s):
+    """Largest trunk tilt (ground truth, hypot of roll and pitch) in the
+    TILT_WINDOW_S after the push; None without samples."""
+    tilt = [math.hypot(r["roll_rad"], r["pitch_rad"]) for r in truth_rows
+            if t_push_s <= r["t_s"] <= t_push_s + TILT_WINDOW_S]
+    return round(max(tilt), 4) if tilt else None
+
+
+def run_push_episode(build, work, walk_params, mode, direction, impulse_ns, seed):
+    """One in-process episode -> (fell (ground truth), peak trunk tilt after the
+    push in rad, None if it fell)."""
     tag = f"{mode}-{direction}-{os.path.basename(walk_params)}-s{seed}-{impulse_ns:.4f}"
     path = os.path.join(work, tag + ".yaml")
     with open(path, "w") as f:
@@ -155,8 +170,17 @@ def episode_falls(build, work, walk_params, mode, direction, impulse_ns, seed):
                                 plots=False, quiet=True)
     if "falls_ground_truth" not in r:
         raise ExperimentError(f"episode {tag}: no ground truth ({r.get('agent_error')})")
+    fell = r["falls_ground_truth"] > 0
+    tilt = None if fell else peak_tilt_rad(
+        rc3d_runner.read_csv(os.path.join(out, tag, "ground_truth.csv")),
+        push_time_s(mode, seed))
     shutil.rmtree(out, ignore_errors=True)
-    return r["falls_ground_truth"] > 0
+    return fell, tilt
+
+
+def episode_falls(build, work, walk_params, mode, direction, impulse_ns, seed):
+    """True if the robot fell (ground truth) in one in-process episode."""
+    return run_push_episode(build, work, walk_params, mode, direction, impulse_ns, seed)[0]
 
 
 def bisect_threshold(falls, max_ns, tol_ns, check=0):
@@ -199,16 +223,29 @@ def bisect_threshold(falls, max_ns, tol_ns, check=0):
     return out
 
 
+def bisection_step(max_ns, tol_ns):
+    """The width the bisection on [0, max_ns] ends with: halved until <= tol_ns."""
+    step = max_ns
+    while step > tol_ns + 1e-9:
+        step /= 2
+    return step
+
+
 def bisect_condition(job):
     """Largest impulse survived for one (direction, mode, balance, seed)."""
     build, work, walk_params, mode, direction, seed, max_ns, tol_ns, check = job
     row = {"direction": direction, "mode": mode, "seed": seed,
            "balance": os.path.basename(walk_params)[len("walk-"):],
            "push_t_s": push_time_s(mode, seed)}
-    r = bisect_threshold(
-        lambda j: episode_falls(build, work, walk_params, mode, direction, j, seed),
-        max_ns, tol_ns, check)
-    return {**row, **r}
+    tilts = {}
+
+    def falls(j):
+        fell, tilts[round(j, 4)] = run_push_episode(build, work, walk_params, mode, direction,
+                                                    j, seed)
+        return fell
+
+    r = bisect_threshold(falls, max_ns, tol_ns, check)
+    return {**row, **r, "peak_tilt_rad": tilts}
 
 
 # ----------------------------------------------------------------- outputs
@@ -239,23 +276,36 @@ def summarise(rows):
                       "fell_unpushed_seeds": [r["seed"] for r in rs
                                               if r["survived_ns"] is None],
                       "capped": any(r["fell_ns"] is None for r in rs)})
+        tilts = [t for t in (tilt_at(r, TILT_AT_NS) for r in rs) if t is not None]
+        table[-1]["tilt_at_ns"] = TILT_AT_NS
+        table[-1]["tilt_median_rad"] = round(statistics.median(tilts), 4) if tilts else None
+        table[-1]["tilt_seeds"] = len(tilts)
     return table
 
 
-def paired(rows, direction, mode):
-    """Balance on vs off on the same seeds (same noise, same push time): (seeds
-    where on survived more, where less, where equal within the resolution,
-    median of the per-seed differences on - off)."""
+def tilt_at(row, impulse_ns):
+    """Peak trunk tilt after a push of impulse_ns in one bisection, if it tried that
+    impulse and the robot stayed up (JSON keys are strings)."""
+    for j, tilt in (row.get("peak_tilt_rad") or {}).items():
+        if abs(float(j) - impulse_ns) < 1e-6:
+            return tilt
+    return None
+
+
+def paired(rows, direction, mode, balance="on", against="off"):
+    """One balance setting against another on the same seeds (same noise, same
+    push time): seeds where it survived more, less, the same (within the
+    resolution), and the median of the per-seed differences."""
     by = {(r["balance"], r["seed"]): r for r in rows
           if r["direction"] == direction and r["mode"] == mode}
     diffs = []
-    for (balance, seed), r in by.items():
-        off = by.get(("off", seed))
-        if balance != "on" or off is None:
+    for (b, seed), r in sorted(by.items(), key=lambda kv: kv[0][1]):
+        other = by.get((against, seed))
+        if b != balance or other is None:
             continue
-        if r["survived_ns"] is None or off["survived_ns"] is None:
+        if r["survived_ns"] is None or other["survived_ns"] is None:
             continue
-        diffs.append(r["survived_ns"] - off["survived_ns"])
+        diffs.append(r["survived_ns"] - other["survived_ns"])
     if not diffs:
         return None
     eps = 1e-6
@@ -269,12 +319,20 @@ def cell(v):
 
 
 def markdown(table, rows, args):
+    lines = []
+    if "on" in args.balance or "off" in args.balance:
+        lines += main_table(table, rows, args)
+    else:
+        lines.append("(neither balance on nor off was run)")
+    return more_tables(lines, table, rows, args)
+
+
+def main_table(table, rows, args):
     lines = ["| direction | mode | balance ON: survived, median (min-max) N·s | ON: lowest "
              "fall | balance OFF: survived, median (min-max) N·s | OFF: lowest fall | "
              "ON - OFF, median of seeds | seeds ON more / less / same |",
              "|---|---|---|---|---|---|---|---|"]
     by = {(t["direction"], t["mode"], t["balance"]): t for t in table}
-    notes = []
     for direction in args.directions:
         for mode in args.modes:
             cells = []
@@ -292,18 +350,44 @@ def markdown(table, rows, args):
             counts = f"{p['more']} / {p['less']} / {p['equal']}" if p else "-"
             walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
             lines.append(f"| {direction} | {walk} | {' | '.join(cells)} | {diff} | {counts} |")
+    return lines
+
+
+def more_tables(lines, table, rows, args):
+    by = {(t["direction"], t["mode"], t["balance"]): t for t in table}
+    notes = []
     lines.append("")
     lines.append(f"Largest impulse on the torso centre (N·s) after which the robot did not "
-                 f"fall, bisection to {args.tolerance:g} N·s in [0, {args.max_impulse:g}] "
+                 f"fall, bisection in [0, {args.max_impulse:g}] to "
+                 f"{bisection_step(args.max_impulse, args.tolerance):.3g} N·s (--tolerance "
+                 f"{args.tolerance:g}) "
                  f"plus {args.check} checks below, seeds {args.seeds_text}; \"lowest fall\": "
                  f"median over the seeds of the smallest impulse tried that felled it. Push "
                  f"at {PUSH_AT_S['stand']:g} s standing; walking at {PUSH_AT_S['walk']:g} s "
                  f"+ (seed-1 mod {PHASES_PER_CYCLE}) x {GAIT_CYCLE_S / PHASES_PER_CYCLE:g} s "
                  f"(the gait phase); watched for {AFTER_PUSH_S:g} s after.")
+    if any(t.get("tilt_seeds") for t in table):
+        labels = list(args.balance)
+        lines += ["", f"Peak trunk tilt (ground truth, rad) in the {TILT_WINDOW_S:g} s after a "
+                  f"{TILT_AT_NS:g} N·s push, median over the seeds that stayed up (their "
+                  "number):", "",
+                  "| direction | mode | " + " | ".join(labels) + " |",
+                  "|---|---|" + "---|" * len(labels)]
+        for direction in args.directions:
+            for mode in args.modes:
+                cells = []
+                for b in labels:
+                    t = by.get((direction, mode, b))
+                    cells.append("-" if t is None or t.get("tilt_median_rad") is None else
+                                 f"{t['tilt_median_rad']:.3f} ({t['tilt_seeds']})")
+                walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
+                lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
     others = [b for b in args.balance if b not in ("on", "off")]
     if others:
         lines += ["", "Balance gains scaled (xK: every gain of every set times K, P gains "
-                  "capped at 2): largest push survived, median (min-max) N·s; lowest fall", "",
+                  "capped at 2): largest push survived, median (min-max) N·s; lowest fall; "
+                  "where OFF was run, against OFF per seed: median difference (seeds more / "
+                  "less / same)", "",
                   "| direction | mode | " + " | ".join(others) + " |",
                   "|---|---|" + "---|" * len(others)]
         for direction in args.directions:
@@ -311,9 +395,13 @@ def markdown(table, rows, args):
                 cells = []
                 for b in others:
                     t = by.get((direction, mode, b))
+                    vs = paired(rows, direction, mode, b, "off")
+                    vs = (f"; vs OFF {vs['median_diff_ns']:+.2f} ({vs['more']}/{vs['less']}/"
+                          f"{vs['equal']})" if vs else "")
                     cells.append("not run" if t is None else
                                  f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
-                                 f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}")
+                                 f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}"
+                                 f"{vs}")
                 walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
                 lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
     for t in table:
@@ -388,6 +476,106 @@ def plot(path, table, args):
     plt.close(fig)
 
 
+def plot_phase(path, rows, args):
+    """Walking: the largest push survived against when in the gait it came (the
+    seeds' push times), one panel per direction, a line per balance setting."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    walk = [r for r in rows if MODES.get(r["mode"], 0) > 0]
+    if not walk:
+        return False
+    fig, axes = plt.subplots(1, len(args.directions), figsize=(3.6 * len(args.directions), 3.4),
+                             squeeze=False, sharey=True)
+    for ax, direction in zip(axes[0], args.directions):
+        for balance in args.balance:
+            pts = sorted((r["push_t_s"], r["survived_ns"]) for r in walk
+                         if r["direction"] == direction and r["balance"] == balance and
+                         r["survived_ns"] is not None)
+            if pts:
+                ax.plot([(t - PUSH_AT_S["walk"]) / GAIT_CYCLE_S for t, _ in pts],
+                        [v for _, v in pts], "o-", ms=4, label=f"balance {balance.upper()}")
+        ax.set_title(f"{direction}, walking {MODES['walk']:g} m/s")
+        ax.set_xlabel(f"push time - {PUSH_AT_S['walk']:g} s, gait cycles ({GAIT_CYCLE_S:g} s)")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].set_ylabel("largest push survived (N·s)")
+    axes[0][0].legend(fontsize=8)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return True
+
+
+def seeds_text(seeds):
+    """[1, 2, 3, 5] -> '1-3,5'."""
+    parts, seeds = [], sorted(set(seeds))
+    i = 0
+    while i < len(seeds):
+        j = i
+        while j + 1 < len(seeds) and seeds[j + 1] == seeds[j] + 1:
+            j += 1
+        parts.append(f"{seeds[i]}-{seeds[j]}" if j > i else f"{seeds[i]}")
+        i = j + 1
+    return ",".join(parts)
+
+
+def write_outputs(out_dir, rows, args):
+    """table.md, results.csv, results.json and the plots; -> (markdown, file list)."""
+    table = summarise(rows)
+    md = markdown(table, rows, args)
+    with open(os.path.join(out_dir, "table.md"), "w") as f:
+        f.write(md)
+    write_csv(os.path.join(out_dir, "results.csv"), rows)
+    with open(os.path.join(out_dir, "results.json"), "w") as f:
+        json.dump({"directions_deg_robot_frame": DIRECTIONS, "modes_vx_mps": MODES,
+                   "push_at_s": PUSH_AT_S, "gait_cycle_s": GAIT_CYCLE_S,
+                   "phases_per_cycle": PHASES_PER_CYCLE, "after_push_s": AFTER_PUSH_S,
+                   "check": args.check, "command": getattr(args, "command", None),
+                   "directions": args.directions, "modes": args.modes, "balance": args.balance,
+                   "max_impulse_ns": args.max_impulse, "tolerance_ns": args.tolerance,
+                   "seeds": args.seeds, "summary": table, "runs": rows}, f, indent=1,
+                  default=str)
+    plot(os.path.join(out_dir, "push_recovery.png"), table, args)
+    files = "table.md, results.csv, results.json, push_recovery.png"
+    if plot_phase(os.path.join(out_dir, "push_recovery_phase.png"), rows, args):
+        files += ", push_recovery_phase.png"
+    return md, files
+
+
+def replot(out_dir, merge=()):
+    """Table and plots again from out_dir/results.json (no episodes), with the runs
+    of the results.json of each folder in `merge` added (runs of the same
+    settings: same seeds, bisection and push times)."""
+    with open(os.path.join(out_dir, "results.json")) as f:
+        data = json.load(f)
+    rows = data["runs"]
+    for other in merge:
+        with open(os.path.join(other, "results.json")) as f:
+            more = json.load(f)
+        for key in ("tolerance_ns", "max_impulse_ns", "check", "push_at_s", "gait_cycle_s"):
+            if more.get(key) != data.get(key):
+                raise ExperimentError(f"{other}: {key} {more.get(key)} differs from "
+                                      f"{out_dir}'s {data.get(key)}")
+        have = {(r["direction"], r["mode"], r["balance"], r["seed"]) for r in rows}
+        rows = rows + [r for r in more["runs"]
+                       if (r["direction"], r["mode"], r["balance"], r["seed"]) not in have]
+        data["seeds"] = sorted(set(data["seeds"]) | set(more["seeds"]))
+        data["command"] = f"{data.get('command')} + {more.get('command')}"
+
+    def ordered(key, preferred):
+        return sorted({r[key] for r in rows},
+                      key=lambda v: (preferred.index(v) if v in preferred else 99, v))
+
+    args = argparse.Namespace(
+        directions=ordered("direction", list(DIRECTIONS)),
+        modes=ordered("mode", list(MODES)),
+        balance=sorted({r["balance"] for r in rows},
+                       key=lambda b: ({"on": 0, "off": 1}.get(b, 2), balance_scale(b))),
+        tolerance=data["tolerance_ns"], max_impulse=data["max_impulse_ns"],
+        check=data.get("check", 0), seeds=data["seeds"], seeds_text=seeds_text(data["seeds"]),
+        command=data.get("command"))
+    return write_outputs(out_dir, rows, args)
+
+
 # ----------------------------------------------------------------- main
 
 
@@ -409,6 +597,9 @@ def parse_args(argv):
     ap.add_argument("--check", type=int, default=5,
                     help="impulses tried below each bisection's answer (default 5)")
     ap.add_argument("--jobs", type=int, default=2, help="episodes in parallel (default 2)")
+    ap.add_argument("--replot", nargs="*", metavar="DIR",
+                    help="no episodes: table and plots again from DIR/results.json "
+                    "(default --results), adding the runs of every further DIR")
     args = ap.parse_args(argv)
     try:
         args.seeds_text = args.seeds
@@ -435,7 +626,19 @@ def parse_args(argv):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
     args = parse_args(argv)
+    if args.replot is not None:
+        dirs = args.replot or [args.results]
+        try:
+            md, files = replot(dirs[0], dirs[1:])
+        except (OSError, KeyError, ExperimentError) as e:
+            print(f"push-recovery --replot: {e}", file=sys.stderr)
+            return 1
+        print(md)
+        print(f"-> {dirs[0]}/{files}")
+        return 0
+    args.command = "experiments/push_recovery.py " + " ".join(argv)
     rc3d_runner.tool(args.build, "optimize", "rc3d-episode")  # a clear error if not built
     out_dir = args.results
     os.makedirs(out_dir, exist_ok=True)
@@ -461,23 +664,10 @@ def main(argv=None):
         return 1
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    table = summarise(rows)
-    md = markdown(table, rows, args)
-    with open(os.path.join(out_dir, "table.md"), "w") as f:
-        f.write(md)
-    write_csv(os.path.join(out_dir, "results.csv"), rows)
-    with open(os.path.join(out_dir, "results.json"), "w") as f:
-        json.dump({"directions_deg_robot_frame": DIRECTIONS, "modes_vx_mps": MODES,
-                   "push_at_s": PUSH_AT_S, "gait_cycle_s": GAIT_CYCLE_S,
-                   "phases_per_cycle": PHASES_PER_CYCLE, "after_push_s": AFTER_PUSH_S,
-                   "check": args.check, "command": " ".join(sys.argv),
-                   "max_impulse_ns": args.max_impulse, "tolerance_ns": args.tolerance,
-                   "seeds": args.seeds, "summary": table, "runs": rows}, f, indent=1,
-                  default=str)
-    plot(os.path.join(out_dir, "push_recovery.png"), table, args)
+    md, files = write_outputs(out_dir, rows, args)
     print()
     print(md)
-    print(f"-> {out_dir}/table.md, results.csv, results.json, push_recovery.png")
+    print(f"-> {out_dir}/{files}")
     return 0
 
 

@@ -118,6 +118,8 @@ class Tables(unittest.TestCase):
         self.assertIn("| 3.00 (2.50-3.50) | 3.25 | 2.00 (2.00-3.50) | 2.25 | +0.50 | 2 / 0 / 1 |",
                       line)
         self.assertIn("a fall below a survived push on seed(s) 3", md)
+        self.assertIn("to 0.25 N·s (--tolerance 0.25)", md)
+        self.assertEqual(pr.bisection_step(8.0, 0.05), 0.03125)
 
     def test_csv_and_plot_are_written(self):
         rows = self.rows() + [row("front", "stand", "off", 4, None)]
@@ -128,6 +130,64 @@ class Tables(unittest.TestCase):
             self.assertEqual(lines[-1], "front,stand,off,4,2.0,,,,1,1")
             pr.plot(os.path.join(d, "p.png"), pr.summarise(rows), self.args())
             self.assertGreater(os.path.getsize(os.path.join(d, "p.png")), 1000)
+
+
+class Outputs(unittest.TestCase):
+    def test_written_then_replotted_from_the_json_alone(self):
+        rows = Tables.rows(self) + [dict(row("front", "walk", b, s, 2.0 + 0.1 * s), push_t_s=
+                                         pr.push_time_s("walk", s))
+                                    for b in ("on", "off") for s in (1, 2, 3)]
+        args = Tables.args(self)
+        args.modes = ["stand", "walk"]
+        args.seeds = [1, 2, 3]
+        with tempfile.TemporaryDirectory() as d:
+            md, files = pr.write_outputs(d, rows, args)
+            self.assertIn("push_recovery_phase.png", files)
+            for name in ("table.md", "results.csv", "results.json", "push_recovery.png",
+                         "push_recovery_phase.png"):
+                self.assertTrue(os.path.exists(os.path.join(d, name)), name)
+            os.remove(os.path.join(d, "push_recovery.png"))
+            md2, _ = pr.replot(d)
+            self.assertEqual(md2, md)
+            self.assertTrue(os.path.exists(os.path.join(d, "push_recovery.png")))
+
+    def test_peak_tilt_and_the_tilt_table(self):
+        truth = [{"t_s": 0.02 * k, "roll_rad": 0.0, "pitch_rad": 0.3 if k == 150 else 0.01}
+                 for k in range(300)]
+        self.assertEqual(pr.peak_tilt_rad(truth, 2.0), 0.3)  # t = 3.0 s is in [2, 3.5]
+        self.assertEqual(pr.peak_tilt_rad(truth, 3.1), 0.01)
+        self.assertIsNone(pr.peak_tilt_rad(truth, 10.0))
+        rows = Tables.rows(self)
+        for r, tilt in zip(rows, (0.2, 0.3, None, 0.1, 0.1, 0.12)):
+            r["peak_tilt_rad"] = {"2.0": tilt, "4.0": None}  # as results.json holds it
+        t = {x["balance"]: x for x in pr.summarise(rows)}
+        self.assertEqual((t["on"]["tilt_median_rad"], t["on"]["tilt_seeds"]), (0.25, 2))
+        self.assertEqual((t["off"]["tilt_median_rad"], t["off"]["tilt_seeds"]), (0.1, 3))
+        md = pr.markdown(pr.summarise(rows), rows, Tables.args(self))
+        self.assertIn("| front | stand | 0.250 (2) | 0.100 (3) |", md)
+
+    def test_replot_merges_a_second_run_of_the_same_settings(self):
+        args = Tables.args(self)
+        args.seeds = [1, 2, 3]
+        gains = [row("front", "stand", "x2.5", s, 3.5) for s in (1, 2, 3)]
+        with tempfile.TemporaryDirectory() as d:
+            a, b = os.path.join(d, "a"), os.path.join(d, "b")
+            os.makedirs(a)
+            os.makedirs(b)
+            pr.write_outputs(a, Tables.rows(self), args)
+            args.balance = ["x2.5"]
+            pr.write_outputs(b, gains, args)
+            md, _ = pr.replot(a, [b])
+            self.assertIn("| direction | mode | x2.5 |", md)
+            self.assertIn("vs OFF +1.50 (2/0/1)", md)  # OFF 2.0, 3.5, 2.0
+            args.tolerance = 0.1
+            pr.write_outputs(b, gains, args)
+            with self.assertRaises(pr.ExperimentError):
+                pr.replot(a, [b])
+
+    def test_seeds_text(self):
+        self.assertEqual(pr.seeds_text([3, 1, 2, 5, 7, 8]), "1-3,5,7-8")
+        self.assertEqual(pr.seeds_text(pr.parse_seeds("1-10")), "1-10")
 
 
 class Pieces(unittest.TestCase):
@@ -174,7 +234,8 @@ class Pieces(unittest.TestCase):
         args.balance = ["on", "off", "x2"]
         md = pr.markdown(pr.summarise(rows), rows, args)
         self.assertIn("| direction | mode | x2 |", md)
-        self.assertIn("| front | stand | 1.50 (1.50-1.50); 1.75 |", md)
+        # Seed 1: x2 survived 1.5, OFF 2.0.
+        self.assertIn("| front | stand | 1.50 (1.50-1.50); 1.75; vs OFF -0.50 (0/1/0) |", md)
 
     def test_scenario_has_the_push_at_its_time(self):
         text = pr.scenario_text("walk", "left", 1.5, seed=2)
@@ -290,7 +351,7 @@ def main():
     global BUILD
     argv = sys.argv[1:]
     if argv == ["unit"]:
-        suites = [Bisection, Tables, Pieces]
+        suites = [Bisection, Tables, Outputs, Pieces]
     elif len(argv) == 2 and argv[1] in ("episode", "sockets"):
         BUILD = argv[0]
         suites = [Episode] if argv[1] == "episode" else [Sockets]
