@@ -469,7 +469,9 @@ def plot(path, table, args):
         ax.set_ylabel("largest push survived (N·s)")
         ax.set_title("standing" if mode == "stand" else f"walking {MODES[mode]:g} m/s")
         ax.grid(True, axis="y", alpha=0.3)
-        ax.legend(fontsize=8)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), fontsize=8,
+               ncol=min(4, len(labels)))
     fig.suptitle("Push recovery: impulse on the torso (median over seeds, bars min-max, "
                  "dots per seed)")
     fig.savefig(path, dpi=110, bbox_inches="tight")

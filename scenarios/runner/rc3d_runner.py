@@ -176,9 +176,11 @@ class PushSender:
     PlayOn) and the torso pose of each sample, so it lags the server by the reader's
     reaction only (about a cycle in sync mode); rc3d-episode applies them exactly."""
 
-    def __init__(self, pushes, method, send):
+    def __init__(self, pushes, method, send, detect=None):
+        """method "rc3dPush" or "ball"; None = ask detect() at the first push."""
         self.pending = sorted(pushes, key=lambda p: p["t_s"])
         self.method = method
+        self.detect = detect
         self.send = send
         self.sent = []  # (scenario time sent, push, commands)
         self.ball_reset_at = None
@@ -187,6 +189,8 @@ class PushSender:
         out = []
         while self.pending and self.pending[0]["t_s"] <= t_s + 1e-9:
             push = self.pending.pop(0)
+            if self.method is None:
+                self.method = self.detect()
             cmds = push_commands(push, pose, self.method)
             self.sent.append((round(t_s, 3), push, cmds))
             out += cmds
@@ -643,16 +647,13 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         monitor.send("(rc3dGroundTruth on)")
         pushes = None
         if scn.get("pushes"):
-            # simserver-lite (it sends rc3dGT) takes rc3dPush, any other server a ball.
+            # simserver-lite (it sends rc3dGT) takes rc3dPush, any other server a ball;
+            # against --server that is known once the game runs, at the first push.
             method = push_method or ("rc3dPush" if not server else None)
-            if method is None:
-                t_wait = time.time()
-                while monitor.messages == 0 and time.time() - t_wait < 5:
-                    time.sleep(0.02)
-                time.sleep(0.1)
-                method = "rc3dPush" if monitor.gt_messages else "ball"
-            pushes = monitor.pushes = PushSender(scn["pushes"], method, monitor.send)
-            log(f"    {len(scn['pushes'])} push(es) by {method}")
+            pushes = monitor.pushes = PushSender(
+                scn["pushes"], method, monitor.send,
+                detect=lambda: "rc3dPush" if monitor.gt_messages else "ball")
+            log(f"    {len(scn['pushes'])} push(es) by {method or 'rc3dPush or ball'}")
         # Against a running server the reset is said even with --quiet.
         reset_game(monitor, (lambda text: print(text, flush=True)) if server else log)
         agent_csv = os.path.join(out_dir, "agent.csv")

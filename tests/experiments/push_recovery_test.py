@@ -275,6 +275,16 @@ class Pieces(unittest.TestCase):
         self.assertEqual(sent[1], rc3d_runner.BALL_RESET)
         self.assertEqual(s.sent[0][0], 2.0)
         sent.clear()
+        # Method left open: decided at the first push (a server without rc3dGT: ball).
+        asked = []
+        s = rc3d_runner.PushSender(pushes, None, lambda *c: sent.extend(c),
+                                   detect=lambda: asked.append(1) or "rc3dPush")
+        for k in range(200):
+            s.feed(k * 0.02, (0.0, 0.0, 0.35, 0.0))
+        self.assertEqual((len(asked), s.method), (1, "rc3dPush"))
+        self.assertEqual(len(sent), 1)
+        self.assertTrue(sent[0].startswith("(rc3dPush "))
+        sent.clear()
         s = rc3d_runner.PushSender(pushes, "rc3dPush", lambda *c: sent.extend(c))
         for k in range(200):
             s.feed(k * 0.02, (0.0, 0.0, 0.35, 0.0))
@@ -335,6 +345,44 @@ class Sockets(unittest.TestCase):
         with tempfile.TemporaryDirectory() as work:
             self.assertFalse(self.run_push(work, 0.3, "ball"))
             self.assertTrue(self.run_push(work, 8.0, "ball"))
+
+    def test_a_server_without_ground_truth_gets_a_ball_timed_by_the_scene_graph(self):
+        # A long-lived simserver-lite (--server) that is never asked for rc3dGT:
+        # as with the stock rcssserver3d, the runner has only the scene graph.
+        import re
+        import subprocess
+        orig = rc3d_runner.Monitor.send
+
+        def send(monitor, *commands):
+            commands = [c for c in commands if c != "(rc3dGroundTruth on)"]
+            if commands:
+                orig(monitor, *commands)
+
+        proc = subprocess.Popen([os.path.join(BUILD, "simserver-lite", "simserver-lite"),
+                                 "--agent-port", "0", "--monitor-port", "0", "--sync"],
+                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        try:
+            ports = re.search(r"agent port (\d+) monitor port (\d+)", proc.stdout.readline())
+            rc3d_runner.Monitor.send = send
+            with tempfile.TemporaryDirectory() as work:
+                fell = {}
+                for j in (0.3, 8.0):
+                    path = os.path.join(work, f"scene-{j:g}.yaml")
+                    with open(path, "w") as f:
+                        f.write(STAND_PUSH.format(dir=0, j=j))
+                    r = rc3d_runner.run_scenario(path, BUILD, work, quiet=True, plots=False,
+                                                 server=f"127.0.0.1:{ports.group(1)}",
+                                                 monitor_port=int(ports.group(2)))
+                    self.assertNotIn("falls_ground_truth", r)
+                    (sent,) = r["pushes_sent"]
+                    self.assertTrue(sent["commands"][0].startswith("(ball (pos "), sent)
+                    self.assertLess(abs(sent["t_s"] - 1.5), 0.1)
+                    fell[j] = r["falls_scene_graph"] > 0
+                self.assertEqual(fell, {0.3: False, 8.0: True})
+        finally:
+            rc3d_runner.Monitor.send = orig
+            proc.terminate()
+            proc.wait(timeout=10)
 
     def test_a_thrown_ball_hands_on_about_the_impulse(self):
         # 1.5 N*s from behind and from the right (the ball hits an arm): the CoM

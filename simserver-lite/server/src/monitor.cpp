@@ -393,7 +393,8 @@ std::string to_text(std::string_view v) {
   return std::string(v);
 }
 
-/// Bound on a push: far above what knocks a NAO over (about 5 N·s), catches unit mistakes.
+/// Bound on a push: far above what knocks a NAO over (1.5-3.3 N·s, ./run experiment
+/// push-recovery), catches unit mistakes.
 constexpr double kMaxPushImpulse_ns = 100.0;
 
 /// (rc3dPush (team T) (unum N) (impulse x y z)): both player fields required.
