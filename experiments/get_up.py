@@ -58,6 +58,27 @@ def read_episode(out_dir):
     return rows
 
 
+def read_server_run(out_dir):
+    """The same rows from a run against another server (scenarios/runner): the truth
+    is the monitor's scene graph (every other cycle, time since PlayOn), paired
+    with the agent's row of the same or a neighbouring cycle."""
+    truth = {}
+    with open(os.path.join(out_dir, "scene_graph.csv")) as f:
+        for r in csv.DictReader(f):
+            if r.get("tilt_deg") not in (None, ""):
+                truth[round(float(r["t_s"]) / 0.02)] = (float(r["torso_z_m"]), float(r["tilt_deg"]))
+    rows = []
+    with open(os.path.join(out_dir, "agent.csv")) as f:
+        for r in csv.DictReader(f):
+            t = float(r["t_s"])
+            if t > 0:
+                k = round(t / 0.02)
+                gt = next((truth[j] for j in (k, k - 1, k + 1) if j in truth), None)
+                rows.append({"t_s": t, "fall_state": int(r["fall_state"]), "motion": r["motion"],
+                             "gt": gt})
+    return rows
+
+
 def is_up(row):
     return row["gt"] is not None and row["gt"][0] >= STAND_Z_M and row["gt"][1] <= STAND_TILT_DEG
 
@@ -95,7 +116,8 @@ def measure_fall(window):
     if first_get_up is not None:
         rec["get_up_s"] = round(walking["t_s"] - first_get_up["t_s"], 3)
     walked = [r for r in after if r["t_s"] >= walking["t_s"]]
-    rec["fell_again"] = any(not is_up(r) for r in walked)
+    # A row without a truth sample (after the run, or a gap) is not a fall.
+    rec["fell_again"] = any(r["gt"] is not None and not is_up(r) for r in walked)
     check = [r for r in walked if r["t_s"] <= walking["t_s"] + CHECK_S]
     if len(check) < int(CHECK_S / 0.02) - 1 or not all(is_up(r) for r in check):
         rec["reason"] = "walking but not up (ground truth) for the second after"
@@ -122,38 +144,61 @@ def scenario_fall_times(build, scenario):
     return [e["t_s"] for e in scn["timeline"] if e["action"] == "fall"], scn
 
 
+def run_in_process(args, scenario, seed, out):
+    """One episode in process (rc3d-episode); the rows of read_episode."""
+    episode = os.path.join(args.build, "optimize", "rc3d-episode")
+    cmd = [episode, "--scenario", scenario, "--seed", str(seed), "--out", out]
+    if args.robot_type is not None:
+        cmd += ["--type", str(args.robot_type)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if not os.path.exists(os.path.join(out, "agent.csv")):
+        sys.exit(f"get-up: {' '.join(cmd)} failed ({proc.returncode}): {proc.stderr[-400:]}")
+    return read_episode(out)
+
+
+def run_on_server(args, scenario, out):
+    """One run against --server through the scenario runner (it resets the game)."""
+    cmd = [sys.executable, os.path.join(ROOT, "scenarios", "runner", "run_scenario.py"),
+           "--build", args.build, "--results", out, "--no-plots", "--quiet",
+           "--server", args.server, "--monitor-port", str(args.monitor_port), scenario]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    run_dir = os.path.join(out, scenario)
+    if not os.path.exists(os.path.join(run_dir, "scene_graph.csv")):
+        sys.exit(f"get-up: {' '.join(cmd)} failed ({proc.returncode}): "
+                 f"{(proc.stderr or proc.stdout)[-400:]}")
+    return read_server_run(run_dir)
+
+
 def run(args):
     episode = os.path.join(args.build, "optimize", "rc3d-episode")
-    if not os.access(episode, os.X_OK):
+    if not args.server and not os.access(episode, os.X_OK):
         sys.exit(f"get-up: {episode} is missing: build first (./run build)")
     os.makedirs(args.results, exist_ok=True)
-    report = {"robot_type": args.robot_type, "seeds": args.seeds, "directions": {}}
+    report = {"robot_type": args.robot_type, "seeds": args.seeds, "directions": {},
+              "where": (f"{args.server}, {len(args.seeds)} runs per direction in a row"
+                        if args.server else "in process (rc3d-episode)")}
     for direction in ("front", "back"):
         scenario = f"get-up-{direction}"
         times, scn = scenario_fall_times(args.build, scenario)
         falls = []
         for seed in args.seeds:
             out = os.path.join(args.results, "episodes", f"{direction}-seed{seed}")
-            cmd = [episode, "--scenario", scenario, "--seed", str(seed), "--out", out]
-            if args.robot_type is not None:
-                cmd += ["--type", str(args.robot_type)]
-            proc = subprocess.run(cmd, capture_output=True, text=True)
-            if not os.path.exists(os.path.join(out, "agent.csv")):
-                sys.exit(f"get-up: {' '.join(cmd)} failed ({proc.returncode}): {proc.stderr[-400:]}")
-            for rec in measure_falls(read_episode(out), times):
+            rows = (run_on_server(args, scenario, out) if args.server
+                    else run_in_process(args, scenario, seed, out))
+            for rec in measure_falls(rows, times):
                 rec["seed"] = seed
                 falls.append(rec)
-                print(describe(direction, rec), flush=True)
+                print(describe(direction, rec, "run" if args.server else "seed"), flush=True)
         report["directions"][direction] = summarise(falls)
         report["directions"][direction]["falls"] = falls
     write(args.results, report)
 
 
-def describe(direction, rec):
+def describe(direction, rec, word="seed"):
     def t(key):
         return f"{rec[key]:.2f} s" if rec[key] is not None else "-"
     what = "got up" if rec["success"] else "FAILED: " + rec["reason"]
-    return (f"  {direction:5s} seed {rec['seed']:2d} fall at {rec['fall_at_s']:4.0f} s: {what}; "
+    return (f"  {direction:5s} {word} {rec['seed']:2d} fall at {rec['fall_at_s']:4.0f} s: {what}; "
             f"fallen -> standing {t('time_to_standing_s')}, -> walking {t('time_to_walking_s')}, "
             f"get-up {t('get_up_s')}, attempts {rec['get_up_attempts']}"
             + (", fell again later" if rec["fell_again"] else ""))
@@ -184,7 +229,8 @@ def write(results, report):
         json.dump(report, f, indent=1)
     seeds = report["seeds"]
     lines = [f"Robot type {report['robot_type'] if report['robot_type'] is not None else 0}, "
-             f"seeds {seeds[0]}-{seeds[-1]} ({len(seeds)} seeds x 6 falls), in process (rc3d-episode)", "",
+             f"{'runs' if 'runs' in report['where'] else 'seeds'} {seeds[0]}-{seeds[-1]} "
+             f"({len(seeds)} x 6 falls), {report['where']}", "",
              "| from | got up and walking | first attempt | fallen -> standing, median (max) | "
              "fallen -> walking, median (max) | get-up motion to walking, median (max) | "
              "fell again later |",
@@ -210,7 +256,18 @@ def main():
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-10"),
                     help="e.g. 1-10 or 1,4,7 (default 1-10: 60 falls per direction)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
-    run(ap.parse_args())
+    ap.add_argument("--server", help="HOST:PORT of a running server (e.g. a stock rcssserver3d): "
+                    "the runs go to it one after another, the truth is its scene graph")
+    ap.add_argument("--monitor-port", type=int, default=3200, help="its monitor port (default 3200)")
+    ap.add_argument("--runs", type=int, default=5, help="with --server: runs per direction (default 5)")
+    args = ap.parse_args()
+    if args.server:
+        if args.runs < 1:
+            ap.error("--runs must be at least 1")
+        if args.robot_type is not None:
+            ap.error("--robot-type: the scenario's type is used against --server")
+        args.seeds = list(range(1, args.runs + 1))  # run numbers: the server has its own seed
+    run(args)
 
 
 if __name__ == "__main__":

@@ -241,7 +241,7 @@ class Monitor:
         import rc3d_scene
         self.scene = rc3d_scene.SceneTracker("left", 1)
         self.track_scene = track_scene
-        self.scene_samples = []  # (game time, play mode, x, y, z, yaw)
+        self.scene_samples = []  # (game time, play mode, x, y, z, yaw, tilt deg)
         self.pushes = None  # a PushSender, fed with every sample once kicked off
         self.kicked_off = False  # set by the runner once it sent the kick-off
         self.gt_t0 = None  # rc3dGT time of the first sample after the kick-off
@@ -287,7 +287,8 @@ class Monitor:
                         if pose is not None and self.scene.game_time_s is not None:
                             with self.lock:
                                 self.scene_samples.append(
-                                    (self.scene.game_time_s, self.scene.play_mode, *pose))
+                                    (self.scene.game_time_s, self.scene.play_mode, *pose,
+                                     self.scene.torso_tilt_deg()))
                             if self.gt_messages == 0:
                                 self._feed_pushes_scene(pose)
 
@@ -316,7 +317,7 @@ class Monitor:
             return self.samples[-1] if self.samples else None
 
     def latest_scene(self):
-        """Last scene-graph sample (game time, play mode, x, y, z, yaw), or None."""
+        """Last scene-graph sample (game time, play mode, x, y, z, yaw, tilt deg), or None."""
         with self.lock:
             return self.scene_samples[-1] if self.scene_samples else None
 
@@ -720,7 +721,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
         # Kick off once the agent has beamed: its torso is near the start pose.
         sx, sy = scn["start"]["x_m"], scn["start"]["y_m"]
         beamed_at = None
-        scene_beamed_wall = None
+        scene_beamed_wall, scene_beamed_n = None, 0
         kicked = False
         deadline = time.time() + 30
         while not kicked:
@@ -735,13 +736,22 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
                 elif s[0] - beamed_at >= 1.0:  # settle after the beam
                     monitor.send("(kickOff Left)", "(playMode PlayOn)")
                     kicked = monitor.kicked_off = True
-            elif server and monitor.gt_messages == 0 and time.time() - t_agent > 2:
-                # A real rcssserver3d: no rc3dGT stream. Kick off 1 s (wall) after the
-                # scene graph shows the torso at the start pose (after 10 s without).
+            elif server and monitor.gt_messages == 0 and \
+                    (monitor.messages >= SETTLE_SCENE_SAMPLES or time.time() - t_agent > 2):
+                # A real rcssserver3d: no rc3dGT stream. Kick off once the scene graph
+                # has shown the torso at the start pose for SETTLE_SCENE_SAMPLES
+                # updates (a simulated second: a sync-mode server can run 100 times
+                # faster than the wall clock, and the agent's kick-off wait is
+                # simulated time) or 1 s of wall time, whichever comes first; after
+                # 10 s without it, anyway.
                 pose = monitor.latest_scene()
-                if pose and math.hypot(pose[2] - sx, pose[3] - sy) < 0.3:
-                    scene_beamed_wall = scene_beamed_wall or time.time()
-                if (scene_beamed_wall and time.time() - scene_beamed_wall >= 1.0) or \
+                if pose and math.hypot(pose[2] - sx, pose[3] - sy) < 0.3 and \
+                        scene_beamed_wall is None:
+                    scene_beamed_wall = time.time()
+                    scene_beamed_n = len(monitor.scene_samples)
+                if (scene_beamed_wall and (time.time() - scene_beamed_wall >= 1.0 or
+                                           len(monitor.scene_samples) - scene_beamed_n >=
+                                           SETTLE_SCENE_SAMPLES)) or \
                         time.time() - t_agent > 10:
                     monitor.send("(kickOff Left)", "(playMode PlayOn)")
                     kicked = monitor.kicked_off = True
@@ -944,6 +954,9 @@ def run_episode(name, build, results_root, seed=1, walk_params=None, plots=True,
 
 
 PLAY_ON = 3  # monitor play_mode index of PlayOn (protocol.md §9.1)
+# Scene-graph updates to wait at the start pose before the kick-off: one simulated
+# second at the stock server's monitor step (0.04 s).
+SETTLE_SCENE_SAMPLES = 25
 
 
 def scene_track(samples):
@@ -954,12 +967,14 @@ def scene_track(samples):
         return []
     t0 = on[0][0]
     rows, seen = [], set()
-    for gt, mode, x, y, z, yaw in samples:
+    for gt, mode, x, y, z, yaw, *tilt in samples:
         if gt < t0 or gt in seen:
             continue  # BeforeKickOff (clock frozen) or a repeated time stamp
         seen.add(gt)
-        rows.append({"t_s": gt - t0, "torso_x_m": x, "torso_y_m": y, "torso_z_m": z,
-                     "yaw_rad": yaw})
+        row = {"t_s": gt - t0, "torso_x_m": x, "torso_y_m": y, "torso_z_m": z, "yaw_rad": yaw}
+        if tilt and tilt[0] is not None:
+            row["tilt_deg"] = tilt[0]
+        rows.append(row)
     return rows
 
 

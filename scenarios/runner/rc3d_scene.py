@@ -134,6 +134,16 @@ class SceneTracker:
 
     def torso(self):
         """(x, y, z, yaw) of the torso mesh in the field frame, or None."""
+        m = self._torso_matrix()
+        return None if m is None else (m[12], m[13], m[14], math.atan2(m[5], m[4]))
+
+    def torso_tilt_deg(self):
+        """Angle between the torso's up axis and the field's, degrees, or None."""
+        m = self._torso_matrix()
+        return None if m is None else math.degrees(math.acos(max(-1.0, min(1.0, m[10]))))
+
+    def _torso_matrix(self):
+        """The torso body's field-frame transform (column-major 4x4), or None."""
         if not self.path:
             return None
         nodes = self.path[:-1]
@@ -147,5 +157,5 @@ class SceneTracker:
         for node in nodes:
             if node.slt:
                 m = _mul(m, node.slt)
-        # Column 1 is the torso's +y (forward) axis in the field frame.
-        return m[12], m[13], m[14], math.atan2(m[5], m[4])
+        # Column 1 is the torso's +y (forward) axis in the field frame, column 2 its up.
+        return m

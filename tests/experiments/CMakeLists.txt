@@ -13,3 +13,7 @@ foreach(case episode sockets)
            COMMAND /usr/bin/python3 ${RC3D_PUSH_TEST} ${CMAKE_BINARY_DIR} ${case})
   set_tests_properties(push_recovery_${case} PROPERTIES LABELS scenario TIMEOUT 120)
 endforeach()
+
+add_test(NAME experiment_get_up_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/get_up_test.py)
+set_tests_properties(experiment_get_up_test PROPERTIES LABELS unit TIMEOUT 60)

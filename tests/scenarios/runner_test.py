@@ -194,6 +194,17 @@ class SceneGraph(unittest.TestCase):
         self.assertIsNone(rc3d_scene.SceneTracker("right", 1).feed(self.FULL) and
                           rc3d_scene.SceneTracker("right", 1).torso())
 
+    def test_tilt_of_the_torso(self):
+        t = rc3d_scene.SceneTracker("left", 1)
+        t.feed(self.FULL)
+        self.assertAlmostEqual(t.torso_tilt_deg(), 0.0)
+        c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+        # The torso pitched 30 deg about the field x axis (its up axis leans to -y).
+        t.feed("((time 2)(play_mode 3))(RDS 0 1)((nd)(nd (SLT 1 0 0 0 0 %f %f 0 0 %f %f 0 "
+               "-1 3.5 0.2 1)(nd)))" % (c, s, -s, c))
+        self.assertAlmostEqual(t.torso_tilt_deg(), 30.0, places=4)
+        self.assertIsNone(rc3d_scene.SceneTracker("left", 2).torso_tilt_deg())
+
     def test_other_robot_and_bad_input(self):
         t = rc3d_scene.SceneTracker("left", 2)
         t.feed(self.FULL)
