@@ -52,16 +52,8 @@ def com_path(out_dir, scn, truth):
                 last_xy = xy
             prev = c
     ax.plot(run[0]["com_x_m"], run[0]["com_y_m"], "ko", label="start")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x (m, field)")
-    ax.set_ylabel("y (m, field)")
-    ax.set_title(f"{scn['name']}: CoM path and footprints (cf. paper Figs. 7, 8)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
-    path = os.path.join(out_dir, "com_footprints.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_field_plot(fig, ax, f"{scn['name']}: CoM path and footprints (cf. paper Figs. 7, 8)",
+                           out_dir)
 
 
 def zmp(out_dir, scn, agent_rows):
@@ -138,6 +130,20 @@ def preview_gains(out_dir, gains_csv):
     return path
 
 
+def save_field_plot(fig, ax, title, out_dir):
+    """A path on the field, to scale, as com_footprints.png in out_dir; its path."""
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m, field)")
+    ax.set_ylabel("y (m, field)")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    path = os.path.join(out_dir, "com_footprints.png")
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
 def torso_path(out_dir, scn, scene_rows):
     """The CoM/footprint plot's stand-in where there is no rc3dGT ground truth (a
     real rcssserver3d): the torso path from the monitor's scene graph."""
@@ -148,16 +154,7 @@ def torso_path(out_dir, scn, scene_rows):
     ax.plot([r["torso_x_m"] for r in run], [r["torso_y_m"] for r in run], "b-", lw=1.2,
             label="torso (scene graph; this server sends no CoM or foot contacts)")
     ax.plot(run[0]["torso_x_m"], run[0]["torso_y_m"], "ko", label="start")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x (m, field)")
-    ax.set_ylabel("y (m, field)")
-    ax.set_title(f"{scn['name']}: torso path (cf. paper Figs. 7, 8)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
-    path = os.path.join(out_dir, "com_footprints.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_field_plot(fig, ax, f"{scn['name']}: torso path (cf. paper Figs. 7, 8)", out_dir)
 
 
 def scenario_plots(out_dir, scn, truth, agent_rows, build, scene_rows=()):

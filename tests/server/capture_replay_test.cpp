@@ -240,17 +240,12 @@ std::vector<parser::Perception> replay(const ServerProcess& server, const Captur
   }
   for (std::size_t k = 1; k <= capture.messages.size(); ++k) {
     // Generous: a loaded 2-core machine, maybe a sanitizer build.
-    const auto m = client.receive(20s);
-    if (!m) {
-      error = "no message " + std::to_string(k) + " within 20 s";
+    auto got = receive_perception(client, k, 20s);
+    if (auto* why = std::get_if<std::string>(&got)) {
+      error = *why;
       return ours;
     }
-    parser::Perception p;
-    if (auto st = parser::parse_perception(*m, p); !st) {
-      error = "message " + std::to_string(k) + " does not parse: " + st.error().reason;
-      return ours;
-    }
-    ours.push_back(std::move(p));
+    ours.push_back(std::move(std::get<parser::Perception>(got)));
     if (!client.send(capture.sent[k - 1])) {
       error = "send failed after message " + std::to_string(k);
       return ours;

@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 namespace rc3d::sim::server::test {
@@ -188,6 +189,22 @@ class Client {
 inline parser::Perception parse(const std::string& message) {
   parser::Perception p;
   if (!parser::parse_perception(message, p)) p.clear();
+  return p;
+}
+
+/// Message k of a replay, parsed: the Perception (the text in `raw` if given), or
+/// an error text that names k (none within `timeout`, or it does not parse).
+inline std::variant<parser::Perception, std::string> receive_perception(
+    Client& client, std::size_t k, std::chrono::milliseconds timeout,
+    std::string* raw = nullptr) {
+  const auto m = client.receive(timeout);
+  if (!m)
+    return "no message " + std::to_string(k) + " within " +
+           std::to_string(timeout.count() / 1000) + " s";
+  parser::Perception p;
+  if (auto st = parser::parse_perception(*m, p); !st)
+    return "message " + std::to_string(k) + " does not parse: " + st.error().reason;
+  if (raw) *raw = *m;
   return p;
 }
 

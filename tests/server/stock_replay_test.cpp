@@ -291,18 +291,14 @@ std::vector<parser::Perception> replay(const StockLikeServer& server, const Reco
     return ours;
   }
   for (std::size_t k = 1; k <= r.real.size(); ++k) {
-    const auto m = agent.receive(20s);  // generous: a loaded 2-core machine
-    if (!m) {
-      error = "no message " + std::to_string(k) + " within 20 s";
+    std::string text;
+    auto got = receive_perception(agent, k, 20s, &text);  // generous: a loaded 2-core machine
+    if (auto* why = std::get_if<std::string>(&got)) {
+      error = *why;
       return ours;
     }
-    parser::Perception p;
-    if (auto st = parser::parse_perception(*m, p); !st) {
-      error = "message " + std::to_string(k) + " does not parse: " + st.error().reason;
-      return ours;
-    }
-    ours.push_back(std::move(p));
-    if (dump) dump << *m << '\n';
+    ours.push_back(std::move(std::get<parser::Perception>(got)));
+    if (dump) dump << text << '\n';
     drain(monitor);
     if (k <= r.monitor.size() && !r.monitor[k - 1].empty()) {
       if (!monitor.send(r.monitor[k - 1])) {
