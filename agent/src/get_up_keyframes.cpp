@@ -27,6 +27,11 @@ Twin twin(JointId left) {
   return {right, flips ? -1.0 : 1.0};
 }
 
+/// Hip pitch, knee and ankle pitch of both legs, degrees.
+struct Legs {
+  double hip_deg, knee_deg, ankle_deg;
+};
+
 /// One keyframe being written: its duration in s, joint angles in degrees (this
 /// file only; the Keyframe holds radians); both(left joint, deg) sets both sides.
 struct Pose {
@@ -43,6 +48,7 @@ struct Pose {
     return *this;
   }
   /// Hip pitch, knee, ankle pitch of both legs; hip yaw-pitch, hip and ankle roll zero.
+  Pose& legs(const Legs& l) { return legs(l.hip_deg, l.knee_deg, l.ankle_deg); }
   Pose& legs(double hip_deg, double knee_deg, double ankle_deg) {
     return both(JointId::kLHipYawPitch, 0)
         .both(JointId::kLHipRoll, 0)
@@ -73,23 +79,72 @@ Pose stand(double duration_s) {
   return std::move(Pose(duration_s).legs(40, -80, 40).arms(-90, 8).head(0).hold(1.0));
 }
 
+/// Types 1 and 3 (nao-model.md §4): thighs 18-28 mm, shanks 18-28 mm and upper
+/// arms 37-56 mm longer than type 0's, the same boxes and masses.
+bool long_limbs(nao::RobotType type) {
+  return type == nao::RobotType::kType1 || type == nao::RobotType::kType3;
+}
+
 /// From the V-shaped squat both get-ups reach (hip yaw-pitch -90 deg, knees
-/// folded, hands on the ground) to the stand. Each step keeps the hips above the
-/// ankles with flat feet: shank forward by the ankle angle, thigh back by
-/// -(knee + ankle), so 0.10 sin(ankle) ~ 0.12 sin(-(knee + ankle)); the trunk leans
-/// forward by hip + knee + ankle and keeps the centre of mass over the feet. Rising
-/// in one move from the V tipped the robot over its heels or toes in about one
-/// get-up in three (simserver-lite, seeds 1-6). Durations: the shortest that got
-/// up at the first attempt in 48 of 48 falls each way (seeds 1-8); the squat and
-/// the half-way pose 20-30 % faster fell in one get-up in three.
-void rise(KeyframeSequence& s, nao::RobotType type) {
-  // Deep squat on flat feet, legs closed, trunk 40 deg forward; still before rising.
-  // Type 4 (toes) tipped forward here onto its hands with the arms forward (got
-  // up from 0 of 60 falls, seeds 1-5); arms 30 deg down: 110 of 120 (seeds 1-10).
+/// folded, hands on the ground) to the stand: a still deep squat, a half squat,
+/// the stand. Each step keeps the hips above the ankles with flat feet: shank
+/// forward by the ankle angle, thigh back by -(knee + ankle), so 0.10 sin(ankle) ~
+/// 0.12 sin(-(knee + ankle)); the trunk leans forward by hip + knee + ankle and
+/// keeps the centre of mass over the feet. Rising in one move from the V tipped
+/// the robot over its heels or toes in about one get-up in three (simserver-lite,
+/// seeds 1-6).
+struct RiseShape {
+  double squat_arms_deg;  ///< shoulder pitch in the squat (0: arms forward)
+  double squat_s;
+  Legs squat;
+  double half_s;
+  Legs half;
+  double stand_s;
+};
+
+/// Durations for types 0, 2 and 4: the shortest that got up at the first attempt
+/// in 48 of 48 falls each way (type 0, seeds 1-8); the squat and the half-way pose
+/// 20-30 % faster fell in one get-up in three. Type 4 (toes) tipped forward onto
+/// its hands in the squat with the arms forward (got up from 0 of 60 falls, seeds
+/// 1-5); arms 30 deg down: 110 of 120 (seeds 1-10). Types 1 and 3: a shallower
+/// squat ankle (trunk 25 deg forward instead of 40), found by a (1+1) search over
+/// these numbers together with the front fold (type 1 and 3, seed 1) and rounded;
+/// with type 0's rise neither got up from any fall (0/30 each way, seeds 1-5).
+RiseShape rise_shape(nao::RobotType type) {
+  if (long_limbs(type)) return {-10, 0.75, {95, -130, 60}, 0.6, {58, -105, 50}, 0.37};
   const double arms_deg = type == nao::RobotType::kType4 ? -30 : 0;
-  s.push_back(Pose(0.85).arms(arms_deg, 10).legs(95, -130, 75).hold(1.0).frame);
-  s.push_back(Pose(0.56).legs(60, -100, 55).frame);  // half way up, trunk 15 deg forward
-  s.push_back(stand(0.3).frame);
+  return {arms_deg, 0.85, {95, -130, 75}, 0.56, {60, -100, 55}, 0.3};
+}
+
+void rise(KeyframeSequence& s, nao::RobotType type) {
+  const RiseShape r = rise_shape(type);
+  s.push_back(Pose(r.squat_s).arms(r.squat_arms_deg, 10).legs(r.squat).hold(1.0).frame);
+  s.push_back(Pose(r.half_s).legs(r.half).frame);  // half way up
+  s.push_back(stand(r.stand_s).frame);
+}
+
+/// The front get-up to the V: fold the legs under the hips with the hands under
+/// the shoulders, open the thighs with the hip yaw-pitch joints (the torso rises
+/// between them), sit into the V on the feet (hip yaw-pitch -90 deg).
+struct FrontFold {
+  double fold_s, fold_arms_deg;
+  Legs fold;
+  double open_s, open_arms_deg, open_hip_yaw_pitch_deg;
+  double shoulder_roll_deg;  ///< outward, while opening and sitting
+  double sit_s, sit_arms_deg;
+  Legs sit;
+};
+
+/// Type 0's fold brought the longer-legged types 1 and 3 onto head and feet,
+/// upside down (torso tilt 110-150 deg, 0 of 30 falls got up). Theirs folds more
+/// slowly with the arms 30 deg further down (below the shoulders), opens the V to
+/// -80 deg first and sits with the hips half open (47 deg) and the ankles
+/// plantar-flexed (-20 deg): the torso swings up over the feet (the search of
+/// rise_shape).
+FrontFold front_fold(nao::RobotType type) {
+  if (long_limbs(type))
+    return {0.68, 30, {93, -117, 75}, 0.21, -30, -80, 15, 0.3, -5, {47, -130, -20}};
+  return {0.42, 0, {100, -130, 75}, 0.28, -20, -90, 10, 0.42, -35, {100, -130, 0}};
 }
 
 KeyframeSequence sequence(std::initializer_list<Pose> poses) {
@@ -115,12 +170,14 @@ KeyframeSequence lying_keyframes(nao::RobotType /*type*/) {
 
 KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
   using J = JointId;
+  const FrontFold f = front_fold(type);
+  const double roll = f.shoulder_roll_deg;
   KeyframeSequence s = sequence({
-      // Knees and ankles folded under the hips, hands under the shoulders.
-      Pose(0.42).arms(0, 10).legs(100, -130, 75).head(0),
-      // Hip yaw-pitch opens the thighs into a V: the torso rises between them.
-      Pose(0.28).arms(-20, 10).both(J::kLHipYawPitch, -90),
-      Pose(0.42).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
+      Pose(f.fold_s).arms(f.fold_arms_deg, 10).legs(f.fold).head(0),
+      Pose(f.open_s).arms(f.open_arms_deg, roll).both(J::kLHipYawPitch, f.open_hip_yaw_pitch_deg),
+      Pose(f.sit_s).arms(f.sit_arms_deg, roll).both(J::kLHipYawPitch, -90)
+          .both(J::kLHipPitch, f.sit.hip_deg).both(J::kLKneePitch, f.sit.knee_deg)
+          .both(J::kLAnklePitch, f.sit.ankle_deg).hold(1.0),
   });
   rise(s, type);
   return s;

@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <vector>
 
 #include "rc3d/agent/get_up_keyframes.hpp"
 #include "rc3d/agent/keyframe_motion.hpp"
 #include "rc3d/agent/motion_selector.hpp"
+#include "rc3d/nao/model.hpp"
 
 namespace rc3d::agent {
 namespace {
@@ -111,8 +114,10 @@ class FakeWalk final : public Motion {
 };
 
 struct SelectorRig {
+  explicit SelectorRig(nao::RobotType type = kType)
+      : selector{std::make_unique<FakeWalk>(&resets), type} {}
   int resets = 0;
-  MotionSelector selector{std::make_unique<FakeWalk>(&resets), kType};
+  MotionSelector selector;
   WorldState w = still_world(0.0, {0, 0, 9.81});
   double t_s = 0.0;
 
@@ -230,6 +235,125 @@ TEST(MotionSelector, AFallThatTipsNothingOverEndsAndWalksOn) {
   EXPECT_EQ(r.selector.active(), ActiveMotion::kLying);
   r.run_while(ActiveMotion::kLying, 5.0);  // the accelerometer says upright
   EXPECT_EQ(r.selector.active(), ActiveMotion::kWalk);
+}
+
+// --- Per robot type: which keyframes each type gets -------------------------
+
+using nao::RobotType;
+constexpr RobotType kAllTypes[] = {RobotType::kType0, RobotType::kType1, RobotType::kType2,
+                                   RobotType::kType3, RobotType::kType4};
+
+bool same_frames(const KeyframeSequence& a, const KeyframeSequence& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].duration_s != b[k].duration_s ||
+        a[k].hold_until_still_max_s != b[k].hold_until_still_max_s ||
+        a[k].targets.size() != b[k].targets.size())
+      return false;
+    for (std::size_t i = 0; i < a[k].targets.size(); ++i)
+      if (a[k].targets[i].joint != b[k].targets[i].joint ||
+          a[k].targets[i].angle_rad != b[k].targets[i].angle_rad)
+        return false;
+  }
+  return true;
+}
+
+/// The target of `joint` in keyframe `k`; NAN when that keyframe does not list it.
+double target_deg(const KeyframeSequence& s, std::size_t k, JointId joint) {
+  for (const auto& t : s.at(k).targets)
+    if (t.joint == joint) return t.angle_rad * 180 / kPi;
+  return NAN;
+}
+
+using Sequences = std::function<KeyframeSequence(RobotType)>;
+const std::vector<Sequences> kAllMotions = {fall_front_keyframes, fall_back_keyframes,
+                                            lying_keyframes,      get_up_front_keyframes,
+                                            get_up_back_keyframes, roll_over_keyframes};
+
+TEST(GetUpKeyframes, EveryTargetIsAJointOfItsTypeWithinItsLimits) {
+  for (const RobotType type : kAllTypes) {
+    const nao::RobotModel model = nao::make_robot_model(type);
+    for (const auto& motion : kAllMotions)
+      for (const auto& frame : motion(type))
+        for (const auto& t : frame.targets) {
+          ASSERT_TRUE(model.has(t.joint)) << nao::index(t.joint);
+          const auto& j = model.joint(t.joint);
+          EXPECT_GE(t.angle_rad, j.min_rad - 1e-9) << "type " << int(type) << " joint "
+                                                   << nao::index(t.joint);
+          EXPECT_LE(t.angle_rad, j.max_rad + 1e-9) << "type " << int(type) << " joint "
+                                                   << nao::index(t.joint);
+        }
+  }
+}
+
+TEST(GetUpKeyframes, TypeTwoHasTypeZerosGeometryAndItsKeyframes) {
+  for (const auto& motion : kAllMotions)
+    EXPECT_TRUE(same_frames(motion(RobotType::kType2), motion(RobotType::kType0)));
+}
+
+TEST(GetUpKeyframes, TypeFourDiffersOnlyInTheSquatsArms) {
+  for (const auto& motion : {get_up_front_keyframes, get_up_back_keyframes}) {
+    const KeyframeSequence t0 = motion(RobotType::kType0), t4 = motion(RobotType::kType4);
+    ASSERT_EQ(t0.size(), t4.size());
+    const std::size_t squat = t0.size() - 3;  // squat, half squat, stand
+    for (std::size_t k = 0; k < t0.size(); ++k)
+      if (k != squat) {
+        EXPECT_TRUE(same_frames({t0[k]}, {t4[k]})) << k;
+      }
+    EXPECT_NEAR(target_deg(t0, squat, JointId::kLShoulderPitch), 0, 1e-9);
+    EXPECT_NEAR(target_deg(t4, squat, JointId::kLShoulderPitch), -30, 1e-9);
+    EXPECT_NEAR(target_deg(t4, squat, JointId::kLAnklePitch), 75, 1e-9);
+  }
+}
+
+TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
+  const auto t0f = get_up_front_keyframes(RobotType::kType0);
+  const auto t1f = get_up_front_keyframes(RobotType::kType1);
+  EXPECT_TRUE(same_frames(t1f, get_up_front_keyframes(RobotType::kType3)));
+  EXPECT_TRUE(same_frames(get_up_back_keyframes(RobotType::kType1),
+                          get_up_back_keyframes(RobotType::kType3)));
+  ASSERT_EQ(t1f.size(), t0f.size());
+  // The fold: arms 30 deg below the shoulders (type 0: forward, under them).
+  EXPECT_NEAR(target_deg(t1f, 0, JointId::kLShoulderPitch), 30, 1e-9);
+  EXPECT_NEAR(target_deg(t0f, 0, JointId::kLShoulderPitch), 0, 1e-9);
+  // Sitting into the V: hips half open, ankles plantar-flexed (type 0: 100 and 0 deg).
+  EXPECT_NEAR(target_deg(t1f, 2, JointId::kLHipPitch), 47, 1e-9);
+  EXPECT_NEAR(target_deg(t1f, 2, JointId::kRAnklePitch), -20, 1e-9);
+  EXPECT_NEAR(target_deg(t0f, 2, JointId::kLHipPitch), 100, 1e-9);
+  EXPECT_NEAR(target_deg(t0f, 2, JointId::kLHipYawPitch), -90, 1e-9);
+  EXPECT_NEAR(target_deg(t1f, 2, JointId::kRHipYawPitch), -90, 1e-9);
+  // The rise: a shallower squat ankle (60 deg, type 0 75 deg), the same stand.
+  const std::size_t squat = t1f.size() - 3;
+  EXPECT_NEAR(target_deg(t1f, squat, JointId::kLAnklePitch), 60, 1e-9);
+  EXPECT_NEAR(target_deg(t0f, squat, JointId::kLAnklePitch), 75, 1e-9);
+  ASSERT_EQ(t1f.back().targets.size(), t0f.back().targets.size());
+  for (std::size_t i = 0; i < t1f.back().targets.size(); ++i)
+    EXPECT_EQ(t1f.back().targets[i].angle_rad, t0f.back().targets[i].angle_rad) << i;
+  // From the back: type 0's roll up to the V, then the long-limbed rise.
+  const auto t0b = get_up_back_keyframes(RobotType::kType0);
+  const auto t1b = get_up_back_keyframes(RobotType::kType1);
+  ASSERT_EQ(t1b.size(), t0b.size());
+  for (std::size_t k = 0; k + 3 < t0b.size(); ++k)
+    EXPECT_TRUE(same_frames({t0b[k]}, {t1b[k]})) << k;
+  EXPECT_TRUE(same_frames({t1b[t1b.size() - 3]}, {t1f[squat]}));
+}
+
+TEST(MotionSelector, RunsTheGetUpOfItsRobotType) {
+  // Type 1's get-up lasts 0.08 s longer than type 0's: the selector's get-up takes
+  // the duration of its own type's keyframes.
+  const double t0_s = get_up_duration_s(get_up_front_keyframes(RobotType::kType0));
+  const double t1_s = KeyframeMotion("x", get_up_front_keyframes(RobotType::kType1),
+                                     RobotType::kType1).duration_s();
+  ASSERT_GT(std::abs(t1_s - t0_s), 3 * kDt);
+  SelectorRig r(RobotType::kType1);
+  r.knock_down({0, -1, 0});
+  (void)r.step();
+  (void)r.run_while(ActiveMotion::kLying, 5.0);
+  ASSERT_EQ(r.selector.active(), ActiveMotion::kGetUpFront);
+  r.w = still_world(0.0, {0, 0, 9.81});
+  const double up_s = r.run_while(ActiveMotion::kGetUpFront, 20.0);
+  EXPECT_EQ(r.selector.active(), ActiveMotion::kWalk);
+  EXPECT_NEAR(up_s, t1_s, 2 * kDt);
 }
 
 }  // namespace

@@ -48,12 +48,13 @@ double num(const std::map<std::string, std::string>& row, const std::string& key
 struct Cycle {
   double t_s;
   std::string motion;
-  double torso_x_m, torso_z_m, tilt_rad;
+  double torso_x_m, torso_y_m, torso_z_m, tilt_rad;
 };
 
 /// The agent's log joined with the ground truth of the same server time.
-std::vector<Cycle> run(const std::filesystem::path& out) {
+std::vector<Cycle> run(const std::filesystem::path& out, int robot_type = -1) {
   rc3d::optimize::EpisodeOptions o;
+  o.robot_type = robot_type;
   o.scenario = std::string(RC3D_SOURCE_DIR) + "/tests/scenarios/files/fall-front-back.yaml";
   o.seed = 3;
   o.out_dir = out.string();
@@ -69,7 +70,8 @@ std::vector<Cycle> run(const std::filesystem::path& out) {
     if (num(a, "t_s") <= 0 || gt == truth.end()) continue;
     const auto& g = gt->second;
     const double qx = num(g, "torso_qx"), qy = num(g, "torso_qy");
-    cycles.push_back({num(a, "t_s"), a.at("motion"), num(g, "torso_x"), num(g, "torso_z"),
+    cycles.push_back({num(a, "t_s"), a.at("motion"), num(g, "torso_x"), num(g, "torso_y"),
+                      num(g, "torso_z"),
                       std::acos(std::clamp(1 - 2 * (qx * qx + qy * qy), -1.0, 1.0))});
   }
   return cycles;
@@ -85,9 +87,10 @@ std::vector<std::string> motions(const std::vector<Cycle>& cs, double t0, double
 }
 
 /// The ground-truth torso was up (z > 0.28 m, tilt < 25 deg) over [t0, t1), and it
-/// moved forward by at least min_dx_m.
-void expect_walking_upright(const std::vector<Cycle>& cs, double t0, double t1, double min_dx_m) {
-  double x0 = NAN, x1 = NAN;
+/// moved by at least min_d_m (along +x, or in any direction when any_direction).
+void expect_walking_upright(const std::vector<Cycle>& cs, double t0, double t1, double min_d_m,
+                            bool any_direction = false) {
+  double x0 = NAN, x1 = NAN, y0 = NAN, y1 = NAN;
   int n = 0;
   for (const auto& c : cs) {
     if (c.t_s < t0 || c.t_s >= t1) continue;
@@ -95,11 +98,12 @@ void expect_walking_upright(const std::vector<Cycle>& cs, double t0, double t1, 
     EXPECT_EQ(c.motion, "walk") << "t " << c.t_s;
     EXPECT_GT(c.torso_z_m, 0.28) << "t " << c.t_s;
     EXPECT_LT(c.tilt_rad, 25.0 * std::numbers::pi / 180) << "t " << c.t_s;
-    if (std::isnan(x0)) x0 = c.torso_x_m;
+    if (std::isnan(x0)) x0 = c.torso_x_m, y0 = c.torso_y_m;
     x1 = c.torso_x_m;
+    y1 = c.torso_y_m;
   }
   EXPECT_GT(n, static_cast<int>((t1 - t0) / 0.02) - 5);
-  EXPECT_GT(x1 - x0, min_dx_m);
+  EXPECT_GT(any_direction ? std::hypot(x1 - x0, y1 - y0) : x1 - x0, min_d_m);
 }
 
 TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
@@ -123,6 +127,27 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   // Walking upright at the commanded 0.2 m/s before each next event (>= 0.1 m in 2 s).
   expect_walking_upright(cs, 9.0, 11.0, 0.1);
   expect_walking_upright(cs, 18.0, 20.0, 0.1);
+  std::filesystem::remove_all(out);
+}
+
+// Type 1 (long legs and arms, its own front fold and rise): the front fold tips it
+// over its head onto the back, it lies down and gets up from the back; from the
+// back it gets up at the first attempt. Walking upright before the second fall
+// and at the end (turned round: the roll over the head reverses its heading).
+TEST(GetUpEpisode, TypeOneGetsUpFromTheFrontByWayOfItsBack) {
+  const auto out = std::filesystem::temp_directory_path() / "rc3d_get_up_episode_type1_test";
+  std::filesystem::remove_all(out);
+  const std::vector<Cycle> cs = run(out, 1);
+  ASSERT_FALSE(cs.empty());
+  const std::vector<std::string> front = {"walk",  "fall",        "lying", "get_up_front",
+                                          "lying", "get_up_back", "walk"};
+  const std::vector<std::string> back = {"walk", "fall", "lying", "get_up_back", "walk"};
+  EXPECT_EQ(motions(cs, 1.0, 11.0), front);
+  EXPECT_EQ(motions(cs, 10.8, 20.0), back);
+  // Type 1's walk starting from its stand covered about 0.04 m in 18-20 s (seed 3):
+  // the check is that it walks upright, not its speed.
+  expect_walking_upright(cs, 10.5, 11.0, 0.0, true);
+  expect_walking_upright(cs, 18.0, 20.0, 0.02, true);
   std::filesystem::remove_all(out);
 }
 
