@@ -139,8 +139,9 @@ struct FrontFold {
 /// upside down (torso tilt 110-150 deg, 0 of 30 falls got up). Theirs folds more
 /// slowly with the arms 30 deg further down (below the shoulders), opens the V to
 /// -80 deg first and sits with the hips half open (47 deg) and the ankles
-/// plantar-flexed (-20 deg): the torso swings up over the feet (the search of
-/// rise_shape).
+/// plantar-flexed (-20 deg): that tips them over the head onto the back, from
+/// where get_up_front_keyframes goes on with the back get-up (found by the search
+/// of rise_shape, which scored getting up at all; 60 of 60 falls each, seeds 1-10).
 FrontFold front_fold(nao::RobotType type) {
   if (long_limbs(type))
     return {0.68, 30, {93, -117, 75}, 0.21, -30, -80, 15, 0.3, -5, {47, -130, -20}};
@@ -179,6 +180,13 @@ KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
           .both(J::kLHipPitch, f.sit.hip_deg).both(J::kLKneePitch, f.sit.knee_deg)
           .both(J::kLAnklePitch, f.sit.ankle_deg).hold(1.0),
   });
+  if (long_limbs(type)) {
+    // The fold tips types 1 and 3 over the head onto the back: lie straight there
+    // until still, then get up from the back.
+    s.push_back(Pose(0.4).legs(0, 0, 0).arms(-90).head(0).hold(1.0).frame);
+    for (const auto& k : get_up_back_keyframes(type)) s.push_back(k);
+    return s;
+  }
   rise(s, type);
   return s;
 }

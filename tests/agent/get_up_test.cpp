@@ -312,7 +312,14 @@ TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
   EXPECT_TRUE(same_frames(t1f, get_up_front_keyframes(RobotType::kType3)));
   EXPECT_TRUE(same_frames(get_up_back_keyframes(RobotType::kType1),
                           get_up_back_keyframes(RobotType::kType3)));
-  ASSERT_EQ(t1f.size(), t0f.size());
+  // After the fold (3 keyframes, on the back now) and lying straight until still
+  // (1): type 1's own back get-up; type 0 rises from its V instead (3 + 3).
+  const auto t1b = get_up_back_keyframes(RobotType::kType1);
+  ASSERT_EQ(t1f.size(), 3 + 1 + t1b.size());
+  EXPECT_TRUE(same_frames(KeyframeSequence(t1f.begin() + 4, t1f.end()), t1b));
+  EXPECT_NEAR(target_deg(t1f, 3, JointId::kLHipPitch), 0, 1e-9);
+  EXPECT_GT(t1f[3].hold_until_still_max_s, 0);
+  ASSERT_EQ(t0f.size(), 6u);
   // The fold: arms 30 deg below the shoulders (type 0: forward, under them).
   EXPECT_NEAR(target_deg(t1f, 0, JointId::kLShoulderPitch), 30, 1e-9);
   EXPECT_NEAR(target_deg(t0f, 0, JointId::kLShoulderPitch), 0, 1e-9);
@@ -325,13 +332,12 @@ TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
   // The rise: a shallower squat ankle (60 deg, type 0 75 deg), the same stand.
   const std::size_t squat = t1f.size() - 3;
   EXPECT_NEAR(target_deg(t1f, squat, JointId::kLAnklePitch), 60, 1e-9);
-  EXPECT_NEAR(target_deg(t0f, squat, JointId::kLAnklePitch), 75, 1e-9);
+  EXPECT_NEAR(target_deg(t0f, t0f.size() - 3, JointId::kLAnklePitch), 75, 1e-9);
   ASSERT_EQ(t1f.back().targets.size(), t0f.back().targets.size());
   for (std::size_t i = 0; i < t1f.back().targets.size(); ++i)
     EXPECT_EQ(t1f.back().targets[i].angle_rad, t0f.back().targets[i].angle_rad) << i;
   // From the back: type 0's roll up to the V, then the long-limbed rise.
   const auto t0b = get_up_back_keyframes(RobotType::kType0);
-  const auto t1b = get_up_back_keyframes(RobotType::kType1);
   ASSERT_EQ(t1b.size(), t0b.size());
   for (std::size_t k = 0; k + 3 < t0b.size(); ++k)
     EXPECT_TRUE(same_frames({t0b[k]}, {t1b[k]})) << k;
@@ -339,8 +345,8 @@ TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
 }
 
 TEST(MotionSelector, RunsTheGetUpOfItsRobotType) {
-  // Type 1's get-up lasts 0.08 s longer than type 0's: the selector's get-up takes
-  // the duration of its own type's keyframes.
+  // Type 1's front get-up (fold onto the back, lie, back get-up) lasts 1.8 s longer
+  // than type 0's: the selector's get-up takes the duration of its own type's keyframes.
   const double t0_s = get_up_duration_s(get_up_front_keyframes(RobotType::kType0));
   const double t1_s = KeyframeMotion("x", get_up_front_keyframes(RobotType::kType1),
                                      RobotType::kType1).duration_s();

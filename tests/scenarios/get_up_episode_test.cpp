@@ -130,17 +130,16 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   std::filesystem::remove_all(out);
 }
 
-// Type 1 (long legs and arms, its own front fold and rise): the front fold tips it
-// over its head onto the back, it lies down and gets up from the back; from the
-// back it gets up at the first attempt. Walking upright before the second fall
+// Type 1 (long legs and arms, its own front fold and rise): the front get-up's fold
+// tips it over its head onto the back, and the same get-up lies straight and gets
+// up from the back, at the first attempt. Walking upright before the second fall
 // and at the end (turned round: the roll over the head reverses its heading).
 TEST(GetUpEpisode, TypeOneGetsUpFromTheFrontByWayOfItsBack) {
   const auto out = std::filesystem::temp_directory_path() / "rc3d_get_up_episode_type1_test";
   std::filesystem::remove_all(out);
   const std::vector<Cycle> cs = run(out, 1);
   ASSERT_FALSE(cs.empty());
-  const std::vector<std::string> front = {"walk",  "fall",        "lying", "get_up_front",
-                                          "lying", "get_up_back", "walk"};
+  const std::vector<std::string> front = {"walk", "fall", "lying", "get_up_front", "walk"};
   const std::vector<std::string> back = {"walk", "fall", "lying", "get_up_back", "walk"};
   EXPECT_EQ(motions(cs, 1.0, 11.0), front);
   EXPECT_EQ(motions(cs, 10.8, 20.0), back);
