@@ -106,14 +106,19 @@ struct RiseShape {
 /// in 48 of 48 falls each way (type 0, seeds 1-8); the squat and the half-way pose
 /// 20-30 % faster fell in one get-up in three. Type 4 (toes) tipped forward onto
 /// its hands in the squat with the arms forward (got up from 0 of 60 falls, seeds
-/// 1-5); arms 30 deg down: 110 of 120 (seeds 1-10). Types 1 and 3: a shallower
+/// 1-5); arms 30 deg down: 110 of 120 (seeds 1-10, an older tree). Types 1 and 3: a shallower
 /// squat ankle (trunk 25 deg forward instead of 40), found by a (1+1) search over
 /// these numbers together with the front fold (type 1 and 3, seed 1) and rounded;
 /// with type 0's rise neither got up from any fall (0/30 each way, seeds 1-5).
+/// Type 4 with type 0's squat and half squat (arms 30 deg down) got up from 49 and
+/// 46 of 60 falls (seeds 1-10); the same search from there (scored on first
+/// attempts, type 4, seed 1, front and back) found a hip 5 deg more bent in the
+/// squat, a half squat with the trunk nearly upright (5 deg forward) and slightly
+/// shorter durations.
 RiseShape rise_shape(nao::RobotType type) {
   if (long_limbs(type)) return {-10, 0.75, {95, -130, 60}, 0.6, {58, -105, 50}, 0.37};
-  const double arms_deg = type == nao::RobotType::kType4 ? -30 : 0;
-  return {arms_deg, 0.85, {95, -130, 75}, 0.56, {60, -100, 55}, 0.3};
+  if (type == nao::RobotType::kType4) return {-30, 0.73, {100, -130, 75}, 0.5, {46, -100, 59}, 0.36};
+  return {0, 0.85, {95, -130, 75}, 0.56, {60, -100, 55}, 0.3};
 }
 
 void rise(KeyframeSequence& s, nao::RobotType type) {

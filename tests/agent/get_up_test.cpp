@@ -291,18 +291,20 @@ TEST(GetUpKeyframes, TypeTwoHasTypeZerosGeometryAndItsKeyframes) {
     EXPECT_TRUE(same_frames(motion(RobotType::kType2), motion(RobotType::kType0)));
 }
 
-TEST(GetUpKeyframes, TypeFourDiffersOnlyInTheSquatsArms) {
+TEST(GetUpKeyframes, TypeFourDiffersOnlyInItsRise) {
   for (const auto& motion : {get_up_front_keyframes, get_up_back_keyframes}) {
     const KeyframeSequence t0 = motion(RobotType::kType0), t4 = motion(RobotType::kType4);
     ASSERT_EQ(t0.size(), t4.size());
     const std::size_t squat = t0.size() - 3;  // squat, half squat, stand
-    for (std::size_t k = 0; k < t0.size(); ++k)
-      if (k != squat) {
-        EXPECT_TRUE(same_frames({t0[k]}, {t4[k]})) << k;
-      }
+    for (std::size_t k = 0; k < squat; ++k) EXPECT_TRUE(same_frames({t0[k]}, {t4[k]})) << k;
+    // Arms 30 deg down in the squat; a half squat with the trunk nearly upright.
     EXPECT_NEAR(target_deg(t0, squat, JointId::kLShoulderPitch), 0, 1e-9);
     EXPECT_NEAR(target_deg(t4, squat, JointId::kLShoulderPitch), -30, 1e-9);
     EXPECT_NEAR(target_deg(t4, squat, JointId::kLAnklePitch), 75, 1e-9);
+    EXPECT_NEAR(target_deg(t0, squat + 1, JointId::kLHipPitch), 60, 1e-9);
+    EXPECT_NEAR(target_deg(t4, squat + 1, JointId::kLHipPitch), 46, 1e-9);
+    for (std::size_t i = 0; i < t0.back().targets.size(); ++i)
+      EXPECT_EQ(t4.back().targets.at(i).angle_rad, t0.back().targets[i].angle_rad) << i;
   }
 }
 

@@ -2,7 +2,7 @@
 // The keyframes of the fall motions for the NAO of nao-model.md (joint signs of
 // §3.1; angles in radians): tipping over on purpose, the lying pose, getting up
 // from the front and from the back, rolling off a side. Tuned in simserver-lite
-// for robot type 0; type 4 has its own squat arms, the longer-limbed types 1 and
+// for robot type 0; type 4 has its own rise, the longer-limbed types 1 and
 // 3 their own front fold and rise (README "Getting up" gives what was measured
 // for each type).
 
