@@ -16,30 +16,12 @@ beam repeats stop. Exit when either side closes.
 import argparse
 import re
 import socket
-import struct
 import sys
 import time
 
+from frames import recv_frame, send_frame
+
 BEAM = re.compile(rb"\(beam [^()]*\)")
-
-
-def recv_frame(s):
-    head = recv_exact(s, 4)
-    return recv_exact(s, struct.unpack(">I", head)[0])
-
-
-def recv_exact(s, n):
-    b = bytearray()
-    while len(b) < n:
-        d = s.recv(n - len(b))
-        if not d:
-            raise EOFError
-        b += d
-    return bytes(b)
-
-
-def send_frame(s, b):
-    s.sendall(struct.pack(">I", len(b)) + b)
 
 
 def main():

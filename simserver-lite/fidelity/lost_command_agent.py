@@ -4,26 +4,44 @@ and (he1 1.0) after message K only, (syn) in every reply; prints whether hj1 mov
 messages K..K+5 and writes every message to OUT. Made the stock recording
 tests/data/rcssserver3d-0.7.3/lost_command.txt (K = 20, SCENE rsg/agent/nao/nao.rsg):
 the command arrives in the step in which the idle robot falls asleep and is lost."""
-import socket, struct, sys, re
-port = int(sys.argv[1]); K = int(sys.argv[2])
-scene = sys.argv[3] if len(sys.argv) > 3 else 'rsg/agent/nao/nao_hetero.rsg 0'
-def send(s, m):
-    b = m.encode(); s.sendall(struct.pack('!I', len(b)) + b)
-def recv(s):
-    h = b''
-    while len(h) < 4: h += s.recv(4 - len(h))
-    n = struct.unpack('!I', h)[0]; d = b''
-    while len(d) < n: d += s.recv(n - len(d))
-    return d.decode()
-s = socket.create_connection(('127.0.0.1', port))
-send(s, '(scene %s)(syn)' % scene)
-out = []
-msgs = []
-for k in range(1, K + 6):
-    m = recv(s); msgs.append(m)
-    hj = float(re.search(r'\(HJ \(n hj1\) \(ax ([-\d.]+)\)\)', m).group(1))
-    if k >= K: out.append(hj)
-    send(s, ('(init (unum 1)(teamname L))' if k == 1 else '(he1 1.0)' if k == K else '') + '(syn)')
-open(sys.argv[4] if len(sys.argv) > 4 else "/dev/null", "w").write("\n".join(msgs) + "\n")
-print(K, 'moved' if out[-1] != out[0] else 'LOST', out)
-s.close()
+import re
+import sys
+
+from frames import connect, recv_frame, send_frame
+
+HJ1 = re.compile(r"\(HJ \(n hj1\) \(ax ([-\d.]+)\)\)")
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    port, k_command = int(sys.argv[1]), int(sys.argv[2])
+    scene = sys.argv[3] if len(sys.argv) > 3 else "rsg/agent/nao/nao_hetero.rsg 0"
+    out_path = sys.argv[4] if len(sys.argv) > 4 else None
+    sock = connect(port)
+    send_frame(sock, f"(scene {scene})(syn)")
+    messages, hj1 = [], []
+    try:
+        for k in range(1, k_command + 6):
+            msg = recv_frame(sock).decode()
+            messages.append(msg)
+            m = HJ1.search(msg)
+            if m is None:
+                sys.exit(f"lost_command_agent.py: message {k} has no hj1: {msg[:120]}")
+            if k >= k_command:
+                hj1.append(float(m.group(1)))
+            reply = ("(init (unum 1)(teamname L))" if k == 1 else
+                     "(he1 1.0)" if k == k_command else "")
+            send_frame(sock, reply + "(syn)")
+    except EOFError as e:
+        sys.exit(f"lost_command_agent.py: the server closed the connection ({e})")
+    finally:
+        sock.close()
+    if out_path:
+        with open(out_path, "w") as f:
+            f.write("\n".join(messages) + "\n")
+    print(k_command, "moved" if hj1[-1] != hj1[0] else "LOST", hj1)
+
+
+if __name__ == "__main__":
+    main()

@@ -9,19 +9,9 @@ stream of an older capture (e.g. tests/data/rcssserver3d/moving.sent.txt)
 against the stock server through record.py.
 """
 import argparse
-import socket
-import struct
 import sys
 
-
-def recv_exact(s, n):
-    b = bytearray()
-    while len(b) < n:
-        d = s.recv(n - len(b))
-        if not d:
-            raise EOFError
-        b += d
-    return bytes(b)
+from frames import connect, recv_frame, send_frame
 
 
 def main():
@@ -41,21 +31,16 @@ def main():
     count = a.count or len(lines)
     if count > len(lines):
         sys.exit("script_agent.py: the script has %d lines, --count %d" % (len(lines), count))
-    s = socket.create_connection(("127.0.0.1", a.port))
-    s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    s = connect(a.port)
 
-    def put(msg):
-        b = msg.encode()
-        s.sendall(struct.pack(">I", len(b)) + b)
-
-    put(first)
+    send_frame(s, first)
     k = 0
     try:
         while k < count:
-            recv_exact(s, struct.unpack(">I", recv_exact(s, 4))[0])
+            recv_frame(s)
             k += 1
             if lines[k - 1]:
-                put(lines[k - 1])
+                send_frame(s, lines[k - 1])
     except EOFError:
         pass
     s.close()

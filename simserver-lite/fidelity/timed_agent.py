@@ -3,21 +3,41 @@
 frame, then line k of SENT.txt after message k) against a sync-mode server and prints
 the wall time per cycle from message 10 to the last: the side-by-side speed of
 simserver-lite and the stock rcssserver3d (FIDELITY.md, "Speed")."""
-import socket, struct, sys, time
-port=int(sys.argv[1]); first=open(sys.argv[2]).readline().strip(); sent=open(sys.argv[3]).read().splitlines()
-def send(s,m):
-    b=m.encode(); s.sendall(struct.pack('!I',len(b))+b)
-def recv(s):
-    h=b''
-    while len(h)<4: h+=s.recv(4-len(h))
-    n=struct.unpack('!I',h)[0]; d=b''
-    while len(d)<n: d+=s.recv(n-len(d))
-    return d
-s=socket.create_connection(('127.0.0.1',port)); s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-send(s,first)
-t=[]
-for k,line in enumerate(sent):
-    recv(s); t.append(time.monotonic())
-    if line: send(s,line)
-n=len(t)
-print('%d messages; messages 10-%d: %.2f ms per cycle, %.0fx real time' % (n, n, 1000*(t[-1]-t[9])/(n-10), 0.02*(n-10)/(t[-1]-t[9])))
+import sys
+import time
+
+from frames import connect, recv_frame, send_frame
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    port = int(sys.argv[1])
+    with open(sys.argv[2]) as f:
+        first = f.readline().strip()
+    with open(sys.argv[3]) as f:
+        sent = f.read().splitlines()
+    if len(sent) <= 10:
+        sys.exit(f"timed_agent.py: {sys.argv[3]} has {len(sent)} lines; more than 10 needed")
+    sock = connect(port)
+    send_frame(sock, first)
+    stamps = []
+    try:
+        for line in sent:
+            recv_frame(sock)
+            stamps.append(time.monotonic())
+            if line:
+                send_frame(sock, line)
+    except EOFError as e:
+        sys.exit(f"timed_agent.py: the server closed the connection after {len(stamps)} "
+                 f"messages ({e})")
+    finally:
+        sock.close()
+    n = len(stamps)
+    wall = stamps[-1] - stamps[9]
+    print(f"{n} messages; messages 10-{n}: {1000 * wall / (n - 10):.2f} ms per cycle, "
+          f"{0.02 * (n - 10) / wall:.0f}x real time")
+
+
+if __name__ == "__main__":
+    main()
