@@ -327,29 +327,34 @@ def markdown(table, rows, args):
     return more_tables(lines, table, rows, args)
 
 
+def table_cells(args):
+    """(direction, mode, its table label) for every row of a direction x mode table."""
+    for direction in args.directions:
+        for mode in args.modes:
+            yield direction, mode, "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
+
+
 def main_table(table, rows, args):
     lines = ["| direction | mode | balance ON: survived, median (min-max) N·s | ON: lowest "
              "fall | balance OFF: survived, median (min-max) N·s | OFF: lowest fall | "
              "ON - OFF, median of seeds | seeds ON more / less / same |",
              "|---|---|---|---|---|---|---|---|"]
     by = {(t["direction"], t["mode"], t["balance"]): t for t in table}
-    for direction in args.directions:
-        for mode in args.modes:
-            cells = []
-            for balance in ("on", "off"):
-                t = by.get((direction, mode, balance))
-                if t is None:
-                    cells += ["not run", "-"]
-                    continue
-                cap = " (≥ cap)" if t["capped"] else ""
-                cells.append(f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
-                             f"{cell(t['max_ns'])}){cap}")
-                cells.append(cell(t["lowest_fell_median_ns"]))
-            p = paired(rows, direction, mode)
-            diff = f"{p['median_diff_ns']:+.2f}" if p else "-"
-            counts = f"{p['more']} / {p['less']} / {p['equal']}" if p else "-"
-            walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
-            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} | {diff} | {counts} |")
+    for direction, mode, walk in table_cells(args):
+        cells = []
+        for balance in ("on", "off"):
+            t = by.get((direction, mode, balance))
+            if t is None:
+                cells += ["not run", "-"]
+                continue
+            cap = " (≥ cap)" if t["capped"] else ""
+            cells.append(f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
+                         f"{cell(t['max_ns'])}){cap}")
+            cells.append(cell(t["lowest_fell_median_ns"]))
+        p = paired(rows, direction, mode)
+        diff = f"{p['median_diff_ns']:+.2f}" if p else "-"
+        counts = f"{p['more']} / {p['less']} / {p['equal']}" if p else "-"
+        lines.append(f"| {direction} | {walk} | {' | '.join(cells)} | {diff} | {counts} |")
     return lines
 
 
@@ -373,15 +378,13 @@ def more_tables(lines, table, rows, args):
                   "number):", "",
                   "| direction | mode | " + " | ".join(labels) + " |",
                   "|---|---|" + "---|" * len(labels)]
-        for direction in args.directions:
-            for mode in args.modes:
-                cells = []
-                for b in labels:
-                    t = by.get((direction, mode, b))
-                    cells.append("-" if t is None or t.get("tilt_median_rad") is None else
-                                 f"{t['tilt_median_rad']:.3f} ({t['tilt_seeds']})")
-                walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
-                lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+        for direction, mode, walk in table_cells(args):
+            cells = []
+            for b in labels:
+                t = by.get((direction, mode, b))
+                cells.append("-" if t is None or t.get("tilt_median_rad") is None else
+                             f"{t['tilt_median_rad']:.3f} ({t['tilt_seeds']})")
+            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
     others = [b for b in args.balance if b not in ("on", "off")]
     if others:
         lines += ["", "Balance gains scaled (xK: every gain of every set times K, P gains "
@@ -390,20 +393,18 @@ def more_tables(lines, table, rows, args):
                   "less / same)", "",
                   "| direction | mode | " + " | ".join(others) + " |",
                   "|---|---|" + "---|" * len(others)]
-        for direction in args.directions:
-            for mode in args.modes:
-                cells = []
-                for b in others:
-                    t = by.get((direction, mode, b))
-                    vs = paired(rows, direction, mode, b, "off")
-                    vs = (f"; vs OFF {vs['median_diff_ns']:+.2f} ({vs['more']}/{vs['less']}/"
-                          f"{vs['equal']})" if vs else "")
-                    cells.append("not run" if t is None else
-                                 f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
-                                 f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}"
-                                 f"{vs}")
-                walk = "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
-                lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+        for direction, mode, walk in table_cells(args):
+            cells = []
+            for b in others:
+                t = by.get((direction, mode, b))
+                vs = paired(rows, direction, mode, b, "off")
+                vs = (f"; vs OFF {vs['median_diff_ns']:+.2f} ({vs['more']}/{vs['less']}/"
+                      f"{vs['equal']})" if vs else "")
+                cells.append("not run" if t is None else
+                             f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
+                             f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}"
+                             f"{vs}")
+            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
     for t in table:
         what = f"{t['direction']} {t['mode']} balance {t['balance']}"
         if t["non_monotone_seeds"]:
