@@ -283,14 +283,13 @@ class Monitor:
                         self._feed_pushes_gt(parsed[0], parsed[1][self.key])
                 elif self.track_scene or (self.track_scene is None and self.gt_messages == 0):
                     if self.scene.feed(msg):
-                        pose = self.scene.torso()
+                        pose = self.scene.torso_with_tilt()
                         if pose is not None and self.scene.game_time_s is not None:
                             with self.lock:
                                 self.scene_samples.append(
-                                    (self.scene.game_time_s, self.scene.play_mode, *pose,
-                                     self.scene.torso_tilt_deg()))
+                                    (self.scene.game_time_s, self.scene.play_mode, *pose))
                             if self.gt_messages == 0:
-                                self._feed_pushes_scene(pose)
+                                self._feed_pushes_scene(pose[:4])
 
     def _feed_pushes_gt(self, t, a):
         if self.pushes is None or not self.kicked_off:

@@ -134,13 +134,21 @@ class SceneTracker:
 
     def torso(self):
         """(x, y, z, yaw) of the torso mesh in the field frame, or None."""
-        m = self._torso_matrix()
-        return None if m is None else (m[12], m[13], m[14], math.atan2(m[5], m[4]))
+        pose = self.torso_with_tilt()
+        return None if pose is None else pose[:4]
 
     def torso_tilt_deg(self):
         """Angle between the torso's up axis and the field's, degrees, or None."""
+        pose = self.torso_with_tilt()
+        return None if pose is None else pose[4]
+
+    def torso_with_tilt(self):
+        """(x, y, z, yaw, tilt deg) from one walk down the tree, or None."""
         m = self._torso_matrix()
-        return None if m is None else math.degrees(math.acos(max(-1.0, min(1.0, m[10]))))
+        if m is None:
+            return None
+        return (m[12], m[13], m[14], math.atan2(m[5], m[4]),
+                math.degrees(math.acos(max(-1.0, min(1.0, m[10])))))
 
     def _torso_matrix(self):
         """The torso body's field-frame transform (column-major 4x4), or None."""
