@@ -427,6 +427,18 @@ TEST(StockReplay, LostCommand) {
 TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame, 1)}); }
 TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }
 TEST(StockReplay, Type4Fall) { run("type4_fall", {within_print(1, 0, 0.21)}); }
+TEST(StockReplay, UtBall) {
+  // Another team's agent (the UT Austin Villa base agent): its own beam in every
+  // cycle for 2.25 s (freezes 3-5, 16, 26, ..., 116 in both), then PlayOn and a ball
+  // placed ahead, behind, left and right of it, so it walks every way and turns.
+  // Agrees to the print until message 389 (the first last-digit differences: GYR
+  // in 25, HJ in 67, FRP in 122); the robot then stands at the ball and the ulp-level
+  // difference grows (GYR beyond a digit in 390, first joint beyond 0.1° in 586).
+  // Both robots end upright, their cameras 0.12 m apart at most.
+  run("ut_ball", {within_print(1, 389, 0.09),
+                  Bounds{.gyr = 249.39, .acc = 39.46, .hj = 9.43, .frp_f = 1202.7, .frp_c = 0.171,
+                         .mypos = 0.121, .myorien = 55.03, .frp_presence = 47}});
+}
 
 }  // namespace
 }  // namespace rc3d::sim::server::test
