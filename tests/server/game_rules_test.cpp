@@ -277,15 +277,56 @@ TEST(Hear, DirectionInTheListenersTeamFrame) {
 TEST(JointFreeze, FrozenOneSecondThenNoRefreezeForTwo) {
   JointFreeze freeze;
   const auto j = nao::JointId::kLElbowRoll;
-  EXPECT_FALSE(freeze.frozen(j, 0.0));
+  EXPECT_FALSE(freeze.frozen(j));
   EXPECT_TRUE(freeze.freeze(j, 10.0));
-  EXPECT_TRUE(freeze.frozen(j, 10.5));
-  EXPECT_FALSE(freeze.frozen(nao::JointId::kRElbowRoll, 10.5));  // per joint
-  EXPECT_FALSE(freeze.frozen(j, 11.0));
-  EXPECT_FALSE(freeze.freeze(j, 12.9));  // thaw period: 2 s after the freeze ended
-  EXPECT_FALSE(freeze.frozen(j, 12.9));
-  EXPECT_TRUE(freeze.freeze(j, 13.0));
-  EXPECT_TRUE(freeze.frozen(j, 13.99));
+  EXPECT_TRUE(freeze.frozen(j));
+  EXPECT_FALSE(freeze.frozen(nao::JointId::kRElbowRoll));  // per joint
+  freeze.update(10.98);
+  EXPECT_TRUE(freeze.frozen(j));
+  freeze.update(11.0);  // UpdateSelfCollisions: >= 1 s thaws
+  EXPECT_FALSE(freeze.frozen(j));
+  EXPECT_FALSE(freeze.freeze(j, 12.9));  // 2 s more before it can freeze again
+  EXPECT_FALSE(freeze.freeze(j, 13.0));  // AnalyseSelfCollisionFouls: only once > 3 s
+  EXPECT_FALSE(freeze.frozen(j));
+  freeze.update(13.0);  // ... and the update of that cycle forgets it
+  EXPECT_TRUE(freeze.freeze(j, 13.02));
+  EXPECT_TRUE(freeze.frozen(j));
+}
+
+TEST(JointFreeze, ResetThawsAndForgets) {
+  JointFreeze freeze;
+  const auto j = nao::JointId::kRKneePitch;
+  ASSERT_TRUE(freeze.freeze(j, 5.0));
+  freeze.reset();
+  EXPECT_FALSE(freeze.frozen(j));
+  EXPECT_TRUE(freeze.freeze(j, 5.02));
+}
+
+TEST(GameControl, PausedUntilAKickOffNotByATrainersPlayOn) {
+  GameControl game;
+  const Eigen::Vector3d ball(0, 0, nao::Ball::kRadius_m);
+  EXPECT_TRUE(game.paused());
+  game.update(0.02, ball, false);
+  EXPECT_TRUE(game.paused());
+  // (playMode PlayOn) straight from BeforeKickOff: the game clock runs, the fouls
+  // and the self-collision rule stay off (upstream's UpdatePlayOn does not unpause).
+  game.set_play_mode(PlayMode::kPlayOn);
+  game.update(0.02, ball, false);
+  EXPECT_TRUE(game.paused());
+  EXPECT_GT(game.game_time_s(), 0.0);
+  // A kick-off unpauses in its first cycle, and PlayOn after it stays unpaused.
+  game.set_play_mode(PlayMode::kKickOffLeft);
+  game.update(0.02, ball, true);
+  EXPECT_FALSE(game.paused());
+  EXPECT_EQ(game.play_mode(), PlayMode::kPlayOn);
+  game.update(0.02, ball, false);
+  EXPECT_FALSE(game.paused());
+  game.set_play_mode(PlayMode::kBeforeKickOff);
+  game.update(0.02, ball, false);
+  EXPECT_TRUE(game.paused());
+  game.set_play_mode(PlayMode::kCornerKickRight);
+  game.update(0.02, ball, false);
+  EXPECT_FALSE(game.paused());
 }
 
 TEST(Options, DefaultsFlagsAndErrors) {

@@ -221,6 +221,35 @@ void GameControl::kick_off(Team team, Team coin_toss) {
   set_play_mode(team == Team::kRight ? PlayMode::kKickOffRight : PlayMode::kKickOffLeft);
 }
 
+/// SoccerRuleAspect::Update: UpdateBeforeKickOff pauses; UpdateKickOff, UpdateKickIn,
+/// UpdateFreeKick (both kinds), UpdateGoalKick, UpdateCornerKick and UpdatePassMode
+/// unpause, before this cycle's fouls are analysed.
+void GameControl::update_paused() {
+  switch (mode_) {
+    case PlayMode::kBeforeKickOff:
+      paused_ = true;
+      break;
+    case PlayMode::kKickOffLeft:
+    case PlayMode::kKickOffRight:
+    case PlayMode::kKickInLeft:
+    case PlayMode::kKickInRight:
+    case PlayMode::kFreeKickLeft:
+    case PlayMode::kFreeKickRight:
+    case PlayMode::kDirectFreeKickLeft:
+    case PlayMode::kDirectFreeKickRight:
+    case PlayMode::kGoalKickLeft:
+    case PlayMode::kGoalKickRight:
+    case PlayMode::kCornerKickLeft:
+    case PlayMode::kCornerKickRight:
+    case PlayMode::kPassLeft:
+    case PlayMode::kPassRight:
+      paused_ = false;
+      break;
+    default:
+      break;
+  }
+}
+
 GameControl::Output GameControl::update(double dt_s, const Eigen::Vector3d& p_ball_m,
                                         bool ball_touched) {
   Output out;
@@ -228,6 +257,7 @@ GameControl::Output GameControl::update(double dt_s, const Eigen::Vector3d& p_ba
   const bool clock_runs = mode_ != PlayMode::kBeforeKickOff && mode_ != PlayMode::kGameOver;
   if (clock_runs) game_time_s_ += dt_s;
   mode_time_s_ += dt_s;
+  update_paused();
 
   switch (mode_) {
     case PlayMode::kBeforeKickOff:

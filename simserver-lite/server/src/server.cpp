@@ -150,6 +150,17 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     }
   }
 
+  /// As the stock server's PrintSelfCollisions line, once per freeze.
+  void log_freeze(const SelfCollisionFreeze& f) {
+    static const nao::RobotModel names = nao::make_robot_model(nao::RobotType::kType0);
+    std::ostringstream line;
+    line << "simserver-lite: self-collision at game time " << f.game_time_s << ": player "
+         << f.player->unum << (f.player->team == Team::kRight ? " (right)" : " (left)") << ", "
+         << names.body(f.a).name << " and " << names.body(f.b).name
+         << ": their joints frozen for 1 s";
+    log(line.str());
+  }
+
   void log_client(Connection& c, std::string_view kind, std::string_view reason) {
     ++counters.errors_logged;
     ++c.log_lines;
@@ -680,7 +691,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
     // 3. Physics (with the BeforeKickOff rule of §6.2 before it), 4. game control.
     // (A client dropped by send() is closed later, from the io_context: the list holds.)
-    sim.physics_and_referee(cycle_players);
+    for (const auto& f : sim.physics_and_referee(cycle_players)) log_freeze(f);
 
     // 5. EndCycle.
     for (auto& [id, agent] : agents) make_percept(*agent);

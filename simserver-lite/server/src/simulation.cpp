@@ -147,7 +147,7 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
 
 void Simulation::execute(Player& p, const Complaint& complain, parser::command::Hinge& hinge) {
   if (!p.robot) return warn_no_effector(complain, nao::joint_names(hinge.joint).effector);
-  const bool frozen = p.freeze.frozen(hinge.joint, world.time_s());
+  const bool frozen = p.freeze.frozen(hinge.joint);
   const auto r =
       world.set_joint_velocity(*p.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
   if (r == JointCommandResult::kNoSuchJoint)
@@ -219,15 +219,17 @@ void Simulation::deliver_says(const std::vector<Player*>& players) {
 
 // ------------------------------------------------------------------ physics and referee
 
-void Simulation::physics_and_referee(const std::vector<Player*>& players) {
+std::vector<SelfCollisionFreeze> Simulation::physics_and_referee(
+    const std::vector<Player*>& players) {
   if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
   world.step();
   // "Touched" = a robot body had a contact with the ball in this step (the
   // World's collision callback records them), as upstream's referee.
   const bool touched = !world.ball_contacts().empty();
   const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
-  check_self_collisions(players);
+  auto freezes = check_self_collisions(players);
   if (control.place_ball_m) world.place_ball(*control.place_ball_m);
+  return freezes;
 }
 
 /// §6.2 BeforeKickOff rule: a robot whose bounding box reaches into the
@@ -247,25 +249,30 @@ void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
   }
 }
 
-/// nao-model.md §6.4: two of a robot's boxes overlapping by more than 0.04 m
-/// freeze the effectors of both for 1 s (velocity 0, commands replaced by 0);
-/// a frozen effector cannot be frozen again for a further 2 s. Checked while the
-/// game clock runs (not in BeforeKickOff / GameOver). The foul it also counts
-/// upstream is not reported.
-void Simulation::check_self_collisions(const std::vector<Player*>& players) {
-  const PlayMode mode = game.play_mode();
-  if (mode == PlayMode::kBeforeKickOff || mode == PlayMode::kGameOver) return;
-  const double now = world.time_s();
+/// nao-model.md §6.4 as SoccerRuleAspect runs it after the mode's update: while the
+/// game is paused every frozen joint thaws; otherwise two of a robot's boxes that
+/// collide by the stock test (World::self_collisions) disable the effectors of both
+/// for 1 s (JointFreeze). Returns the collisions that froze a joint.
+std::vector<SelfCollisionFreeze> Simulation::check_self_collisions(
+    const std::vector<Player*>& players) {
+  std::vector<SelfCollisionFreeze> freezes;
+  if (game.paused()) {
+    for (Player* p : players) p->freeze.reset();
+    return freezes;
+  }
+  const double now = game.game_time_s();
   for (Player* p : players) {
     if (!p->robot) continue;
     for (const auto& hit : world.self_collisions(*p->robot)) {
-      for (const auto body : {hit.a, hit.b}) {
-        for (const auto joint : self_collision_joints(body, p->type)) {
-          if (p->freeze.freeze(joint, now)) (void)world.set_joint_velocity(*p->robot, joint, 0.0);
-        }
-      }
+      bool froze = false;
+      for (const auto body : {hit.a, hit.b})
+        for (const auto joint : self_collision_joints(body, p->type))
+          froze = p->freeze.freeze(joint, now) || froze;
+      if (froze) freezes.push_back({p, hit.a, hit.b, now});
     }
+    p->freeze.update(now);
   }
+  return freezes;
 }
 
 // ------------------------------------------------------------------ EndCycle

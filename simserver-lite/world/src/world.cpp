@@ -364,37 +364,27 @@ bool excluded_pair(BodyId a, BodyId b) {
          is(BodyId::kLToe, BodyId::kLFoot) || is(BodyId::kRToe, BodyId::kRFoot);
 }
 
-struct Obb {
-  Vector3d centre;
-  Matrix3d axes;  ///< columns: box axes in the world frame
-  Vector3d half;
-};
+}  // namespace
 
-/// Separating-axis test: true if the boxes overlap by more than `tolerance` along
-/// each of the 15 candidate axes (degenerate cross products skipped).
-bool overlap_more_than(const Obb& a, const Obb& b, double tolerance) {
-  auto overlap_along = [&](const Vector3d& axis) {
-    double ra = 0, rb = 0;
-    for (int i = 0; i < 3; ++i) {
-      ra += a.half[i] * std::abs(a.axes.col(i).dot(axis));
-      rb += b.half[i] * std::abs(b.axes.col(i).dot(axis));
-    }
-    const double ca = a.centre.dot(axis);
-    const double cb = b.centre.dot(axis);
-    return std::min(ca + ra, cb + rb) - std::max(ca - ra, cb - rb);
+bool stock_boxes_collide(const RefereeBox& a, const RefereeBox& b, float tolerance) {
+  const Eigen::Vector3f d = b.centre - a.centre;
+  auto separates = [&](const Eigen::Vector3f& plane) {
+    float extent = 0.0f;
+    for (int i = 0; i < 3; ++i) extent += std::fabs((a.axes.col(i) * a.half[i]).dot(plane));
+    for (int i = 0; i < 3; ++i) extent += std::fabs((b.axes.col(i) * b.half[i]).dot(plane));
+    return std::fabs(d.dot(plane)) + tolerance > extent;
   };
-  for (int i = 0; i < 3; ++i) {
-    if (overlap_along(a.axes.col(i)) <= tolerance) return false;
-    if (overlap_along(b.axes.col(i)) <= tolerance) return false;
-  }
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const Vector3d c = a.axes.col(i).cross(b.axes.col(j));
-      if (c.norm() < 1e-9) continue;
-      if (overlap_along(c.normalized()) <= tolerance) return false;
-    }
+    if (separates(a.axes.col(i))) return false;
+  for (int i = 0; i < 3; ++i)
+    if (separates(b.axes.col(i))) return false;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (separates(a.axes.col(i).cross(b.axes.col(j)))) return false;
   return true;
 }
+
+namespace {
 
 }  // namespace
 
@@ -1130,13 +1120,15 @@ std::vector<SelfCollision> World::self_collisions(RobotId id, double tolerance_m
   }
   auto obb = [&r](BodyId b) {
     dBodyID body = r.body(b);
-    return Obb{to_eigen(dBodyGetPosition(body)), rotation_of(body), r.model.body(b).size_m / 2};
+    const Eigen::Vector3f size = r.model.body(b).size_m.cast<float>();
+    return RefereeBox{to_eigen(dBodyGetPosition(body)).cast<float>(),
+                      rotation_of(body).cast<float>(), size * 0.5f};
   };
   std::vector<SelfCollision> out;
   for (std::size_t i = 0; i < boxes.size(); ++i)
     for (std::size_t j = i + 1; j < boxes.size(); ++j) {
       if (excluded_pair(boxes[i], boxes[j])) continue;
-      if (overlap_more_than(obb(boxes[i]), obb(boxes[j]), tolerance_m))
+      if (stock_boxes_collide(obb(boxes[i]), obb(boxes[j]), static_cast<float>(tolerance_m)))
         out.push_back({boxes[i], boxes[j]});
     }
   return out;

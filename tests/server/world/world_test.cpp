@@ -493,15 +493,17 @@ TEST(WorldDeterminism, SameCallsGiveIdenticalResults) {
 namespace rc3d::sim {
 namespace {
 
-TEST(WorldReferee, ZeroPoseHasNoSelfCollisionArmThroughTorsoHas) {
+TEST(WorldReferee, ZeroPoseHasNoSelfCollisionNorAnArmThroughTheTorsoOnParallelHinges) {
   World world(WorldParams{.vision_noise = false, .seed = 1});
   const RobotId id = world.add_robot(nao::RobotType::kType0);
   world.place_robot(id, -3, 0, 0.4, 0);
   EXPECT_TRUE(world.self_collisions(id).empty());
-  EXPECT_TRUE(world.self_collisions(id, 0.0).empty());  // no two boxes even touch
+  EXPECT_TRUE(world.self_collisions(id, 0.0).empty());
   // Right arm hanging down (raj1 -> -89.4 deg), then the elbow flexed inward
   // (raj4 -> 90 deg): the lower arm lies across the torso box, overlapping it by
-  // about 0.057 x 0.05 x 0.05 m (> 0.04 on every axis).
+  // about 0.057 x 0.05 x 0.05 m. The stock test still finds no collision: the lower
+  // arm's axes stay nearly parallel to the torso's, and a cross axis of two nearly
+  // parallel axes is nearly zero, which separates (stock_boxes_collide).
   world.set_joint_velocity(id, JointId::kRShoulderPitch, -6.0);
   world.set_joint_velocity(id, JointId::kRElbowRoll, 6.0);
   for (int i = 0; i < 13; ++i) world.step();
@@ -509,15 +511,41 @@ TEST(WorldReferee, ZeroPoseHasNoSelfCollisionArmThroughTorsoHas) {
   for (int i = 0; i < 5; ++i) world.step();
   ASSERT_NEAR(world.joint_angle(id, JointId::kRShoulderPitch) / kDeg, -89.4, 2.0);
   ASSERT_GT(world.joint_angle(id, JointId::kRElbowRoll) / kDeg, 80.0);
-  bool lowerarm_torso = false;
-  for (const auto& c : world.self_collisions(id)) {
-    lowerarm_torso =
-        lowerarm_torso || (c.a == nao::BodyId::kTorso && c.b == nao::BodyId::kRLowerArm);
-    EXPECT_FALSE(c.a == nao::BodyId::kTorso && c.b == nao::BodyId::kRThigh);  // excluded pair
-  }
-  EXPECT_TRUE(lowerarm_torso);
-  // The same pose with a tolerance larger than the overlap: no collision.
-  EXPECT_TRUE(world.self_collisions(id, 0.06).empty());
+  EXPECT_TRUE(world.self_collisions(id).empty());
+}
+
+RefereeBox box(const Eigen::Vector3f& centre, const Eigen::Matrix3f& axes, float half) {
+  return RefereeBox{centre, axes, Eigen::Vector3f::Constant(half)};
+}
+
+TEST(WorldReferee, StockBoxTestSeparatesOnParallelAxesAndUnnormalisedCrossAxes) {
+  const Eigen::Matrix3f I = Eigen::Matrix3f::Identity();
+  // Turned 45 deg about z, then 45 deg about x: no axis parallel to the other box's.
+  const Eigen::Matrix3f R =
+      (Eigen::AngleAxisf(0.785398f, Eigen::Vector3f::UnitX()) *
+       Eigen::AngleAxisf(0.785398f, Eigen::Vector3f::UnitZ()))
+          .toRotationMatrix();
+  const auto a = box(Eigen::Vector3f::Zero(), I, 0.05f);
+  // The same centre: every axis overlaps by far more than the tolerance.
+  EXPECT_TRUE(stock_boxes_collide(a, box(Eigen::Vector3f::Zero(), R, 0.05f), 0.04f));
+  // Two identical, aligned boxes at the same place: the parallel axes give L = 0,
+  // and 0 + tol > 0 separates. The stock referee never sees this pair collide.
+  EXPECT_FALSE(stock_boxes_collide(a, box(Eigen::Vector3f::Zero(), I, 0.05f), 0.04f));
+  // Turned only 20 deg about z and x, concentric: a textbook test with normalised
+  // axes finds more than 0.04 m of overlap on every axis, the stock test does not
+  // (its short cross axes ask for 0.04 / |L|).
+  const Eigen::Matrix3f R20 =
+      (Eigen::AngleAxisf(0.349066f, Eigen::Vector3f::UnitX()) *
+       Eigen::AngleAxisf(0.349066f, Eigen::Vector3f::UnitZ()))
+          .toRotationMatrix();
+  EXPECT_FALSE(stock_boxes_collide(a, box(Eigen::Vector3f::Zero(), R20, 0.05f), 0.04f));
+  EXPECT_TRUE(stock_boxes_collide(a, box(Eigen::Vector3f::Zero(), R20, 0.05f), 0.0f));
+  // Apart along x by 0.1 m: the face axis x separates.
+  EXPECT_FALSE(stock_boxes_collide(a, box(Eigen::Vector3f(0.2f, 0, 0), R, 0.05f), 0.04f));
+  // A centre offset the tolerance decides: colliding without it, not with it.
+  const auto near = box(Eigen::Vector3f(0.07f, 0.0f, 0.0f), R, 0.05f);
+  EXPECT_TRUE(stock_boxes_collide(a, near, 0.0f));
+  EXPECT_FALSE(stock_boxes_collide(a, near, 0.04f));
 }
 
 TEST(WorldReferee, FrozenJointListsFollowTheBoxes) {

@@ -137,6 +137,22 @@ struct Aabb {
 
 /// Two box colliders of one robot that overlap in the referee's sense
 /// (nao-model.md §6.4): by more than the tolerance along every separating axis.
+/// One box of the referee's check as SimSpark's BoxCollider sees it: float world
+/// transform and lengths.
+struct RefereeBox {
+  Eigen::Vector3f centre;
+  Eigen::Matrix3f axes;  ///< columns: Right(), Up(), Forward() of the world transform
+  Eigen::Vector3f half;  ///< GetBoxLengths() * 0.5
+};
+
+/// BoxCollider::CheckCollisions(box2, tol) of the stock server, in its float arithmetic:
+/// the boxes collide unless one of the 15 axes L separates them, and L separates if
+/// |d·L| + tol > Σ|h_i (a_i·L)| over both boxes' half-extents, d the centre offset. The
+/// nine cross axes a_i × b_j are not normalised, so the overlap they ask for grows as
+/// tol / |L|, and two parallel axes (L = 0) always separate: boxes that share an axis
+/// direction (every pair turned only about parallel hinges) never collide.
+bool stock_boxes_collide(const RefereeBox& a, const RefereeBox& b, float tolerance);
+
 struct SelfCollision {
   nao::BodyId a;
   nao::BodyId b;
@@ -277,10 +293,9 @@ class World {
   /// The referee's self-collision check (nao-model.md §6.4; not physics): every
   /// pair of the robot's box colliders (torso, upper/lower arms, thighs, shanks,
   /// feet, toes) except thigh–torso, shank–thigh, foot–shank and toe–foot of the
-  /// same side, tested with the 15-axis separating-axis test; a pair collides if
-  /// the boxes overlap by more than `tolerance_m` (SelfCollisionsTolerance, 0.04 m)
-  /// along every axis. The game layer freezes the effectors of both boxes
-  /// (self_collision_joints()) while the game is not paused. Precondition:
+  /// same side, tested by stock_boxes_collide() with `tolerance_m`
+  /// (SelfCollisionsTolerance, 0.04 m). The game layer freezes the effectors of both
+  /// boxes (self_collision_joints()) while the game is not paused. Precondition:
   /// has_robot(id).
   std::vector<SelfCollision> self_collisions(RobotId id, double tolerance_m = 0.04) const;
 

@@ -155,6 +155,11 @@ class GameControl {
   }
 
   PlayMode play_mode() const { return mode_; }
+  /// GameStateAspect's paused flag, which gates the fouls and the self-collision rule:
+  /// set at the start and in every BeforeKickOff cycle, cleared by a cycle of kick-off,
+  /// kick-in, free kick, goal kick, corner kick or pass mode. A trainer's (playMode
+  /// PlayOn) straight from BeforeKickOff leaves it set, as upstream.
+  bool paused() const { return paused_; }
   double game_time_s() const { return game_time_s_; }
   int score_left() const { return score_left_; }
   int score_right() const { return score_right_; }
@@ -163,7 +168,10 @@ class GameControl {
   double mode_time_s() const { return mode_time_s_; }
 
  private:
+  void update_paused();
+
   PlayMode mode_ = PlayMode::kBeforeKickOff;
+  bool paused_ = true;
   double game_time_s_ = 0.0;
   double mode_time_s_ = 0.0;
   int score_left_ = 0;
@@ -173,28 +181,47 @@ class GameControl {
   bool none_kick_off_used_this_half_ = false;
 };
 
-/// The self-collision rule of nao-model.md §6.4 for one robot: effectors named by
-/// a colliding box are frozen (velocity forced to 0) for 1 s and cannot be frozen
-/// again for a further 2 s. Times are simulated seconds.
+/// The self-collision rule of nao-model.md §6.4 for one robot, as SoccerRuleAspect keeps
+/// it (AnalyseSelfCollisionFouls, UpdateSelfCollisions): the effectors named by a
+/// colliding box are disabled, a disabled hinge effector turns every command into 0 (the
+/// joint keeps its motor velocity until the next command), and a joint can be frozen
+/// again only once 3 s have passed. Times are game seconds (GameStateAspect::GetTime).
 class JointFreeze {
  public:
-  /// Freezes `joint` at `now_s` unless it is still in its no-refreeze period.
-  /// True if it was (newly) frozen: the caller sets its velocity to 0.
+  /// A collision names `joint` at `now_s`: frozen unless it was frozen in the last
+  /// kFrozen + kThaw seconds. True if it was (newly) frozen.
   bool freeze(nao::JointId joint, double now_s) {
     const auto j = static_cast<std::size_t>(nao::index(joint));
-    if (now_s < refreeze_allowed_at_s_[j]) return false;
-    frozen_until_s_[j] = now_s + RefereeRules::kSelfCollisionFrozenTime_s;
-    refreeze_allowed_at_s_[j] = frozen_until_s_[j] + RefereeRules::kSelfCollisionThawTime_s;
+    if (last_frozen_s_[j] && !(now_s - *last_frozen_s_[j] > kRefreezeAfter_s)) return false;
+    last_frozen_s_[j] = now_s;
+    disabled_[j] = true;
     return true;
   }
+  /// After the cycle's collision checks: joints frozen kFrozen ago thaw, and joints
+  /// frozen kFrozen + kThaw ago may be frozen again from the next cycle.
+  void update(double now_s) {
+    for (std::size_t j = 0; j < disabled_.size(); ++j) {
+      if (!last_frozen_s_[j]) continue;
+      const double since = now_s - *last_frozen_s_[j];
+      if (since >= RefereeRules::kSelfCollisionFrozenTime_s) disabled_[j] = false;
+      if (since >= kRefreezeAfter_s) last_frozen_s_[j].reset();
+    }
+  }
+  /// While the game is paused (GameControl::paused): every joint thaws and is forgotten.
+  void reset() {
+    disabled_.fill(false);
+    last_frozen_s_.fill(std::nullopt);
+  }
   /// True while commands to `joint` must be replaced by 0.
-  bool frozen(nao::JointId joint, double now_s) const {
-    return now_s < frozen_until_s_[static_cast<std::size_t>(nao::index(joint))];
+  bool frozen(nao::JointId joint) const {
+    return disabled_[static_cast<std::size_t>(nao::index(joint))];
   }
 
  private:
-  std::array<double, nao::kJointCount> frozen_until_s_{};
-  std::array<double, nao::kJointCount> refreeze_allowed_at_s_{};
+  static constexpr double kRefreezeAfter_s =
+      RefereeRules::kSelfCollisionFrozenTime_s + RefereeRules::kSelfCollisionThawTime_s;
+  std::array<bool, nao::kJointCount> disabled_{};
+  std::array<std::optional<double>, nao::kJointCount> last_frozen_s_{};
 };
 
 }  // namespace rc3d::sim::server

@@ -44,6 +44,14 @@ struct Player {
 /// Receives a complaint about one player's input (the server logs it with the peer).
 using Complaint = std::function<void(std::string_view reason)>;
 
+/// A self-collision that froze joints this cycle (the stock server logs each as
+/// `ANALYSECOLLISIONS: Collision GTime ...`).
+struct SelfCollisionFreeze {
+  const Player* player;
+  nao::BodyId a, b;
+  double game_time_s;
+};
+
 class Simulation {
  public:
   /// Uses options.noise, seed, ground_truth_in_see, percept_decimals and first_see_message.
@@ -63,7 +71,8 @@ class Simulation {
   void deliver_says(const std::vector<Player*>& players);
   /// Steps 3 and 4 of the cycle: the BeforeKickOff rule, World::step(), the
   /// referee (clock, play mode, ball), the self-collision freeze.
-  void physics_and_referee(const std::vector<Player*>& players);
+  /// Returns the self-collisions that froze joints, for the log.
+  std::vector<SelfCollisionFreeze> physics_and_referee(const std::vector<Player*>& players);
   /// EndCycle for one player: the framed percept to send at the next SenseAgent,
   /// or an empty string (no robot, or before its first percept).
   std::string make_percept(Player& player);
@@ -97,7 +106,7 @@ class Simulation {
   static void warn_before_body(const Complaint& complain, const C& command);
   static void warn_no_effector(const Complaint& complain, std::string_view name);
   void clear_opponent_half(const std::vector<Player*>& players);
-  void check_self_collisions(const std::vector<Player*>& players);
+  std::vector<SelfCollisionFreeze> check_self_collisions(const std::vector<Player*>& players);
 
   bool noise_;
   int percept_decimals_;
