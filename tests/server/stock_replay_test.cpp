@@ -427,6 +427,27 @@ TEST(StockReplay, LostCommand) {
 TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame, 1)}); }
 TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }
 TEST(StockReplay, Type4Fall) { run("type4_fall", {within_print(1, 0, 0.21)}); }
+// Types 1-3: our agent, table2-forward at the type's speed, repeated beams until
+// message 100 (freezes 15, 25, ..., 95 in both), a kick-off after 100, 9 s of walking.
+// Each agrees to the print until the ulp-level seed of its creation poses grows: type
+// 1 in 493 (GYR 0.09 deg/s at most by the end), type 2 in 368 (GYR 0.05), type 3, whose
+// wide hips and long limbs round worst in float, in 137 (both robots end upright,
+// 0.26 m apart after 6 m).
+TEST(StockReplay, Type1Walk) {
+  run("type1_walk", {within_print(1, 492, 0.07),
+                     Bounds{.gyr = 0.091, .acc = 0.021, .hj = kDigit, .frp_f = 0.23,
+                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit}});
+}
+TEST(StockReplay, Type2Walk) {
+  run("type2_walk", {within_print(1, 367, 0.14),
+                     Bounds{.gyr = 0.051, .acc = kDigit, .hj = kDigit, .frp_f = 0.14,
+                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit}});
+}
+TEST(StockReplay, Type3Walk) {
+  run("type3_walk", {within_print(1, 136, 0.17),
+                     Bounds{.gyr = 185.39, .acc = 39.21, .hj = 8.17, .frp_f = 815.9, .frp_c = 0.161,
+                            .mypos = 0.251, .myorien = 12.21, .frp_presence = 16}});
+}
 TEST(StockReplay, UtBall) {
   // Another team's agent (the UT Austin Villa base agent): its own beam in every
   // cycle for 2.25 s (freezes 3-5, 16, 26, ..., 116 in both), then PlayOn and a ball
