@@ -448,6 +448,35 @@ TEST(StockReplay, Type3Walk) {
                      Bounds{.gyr = 185.39, .acc = 39.21, .hj = 8.17, .frp_f = 815.9, .frp_c = 0.161,
                             .mypos = 0.251, .myorien = 12.21, .frp_presence = 16}});
 }
+// The BeforeKickOff rule (probes: script_agent.py beaming a robot of team Probe near the
+// centre line). The stock referee moves a robot to x = -2.5 one cycle after a beam
+// that puts a collider centre over the line (beam_half: to x = +1.0; beam_half2: to
+// -0.03, and to -0.06 turned 90 deg) and leaves one whose raised arms and feet reach
+// over it by their extents only (beam_half: -0.1 with raj1 -103 deg). Every position
+// agrees. What does not: the robot asleep since the init is beamed 15 m, and in the
+// next messages the stock server's stays frozen where ours moves (GYR 0.44 deg/s in
+// one message, FRP presence in 5-8 messages from 13); beam_half's FRP force also
+// differs by up to 5.3 % after its last beam (message 125 on).
+TEST(StockReplay, BeamHalf) {
+  run("beam_half", {Bounds{.gyr = 0.45, .acc = kDigit, .hj = kDigit, .frp_f = 5.33,
+                           .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
+                           .frp_presence = 8, .freeze = 1}});
+}
+TEST(StockReplay, BeamHalf2) {
+  run("beam_half2", {Bounds{.gyr = 0.45, .acc = kDigit, .hj = kDigit, .frp_f = kSame,
+                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
+                            .frp_presence = 5, .freeze = 3}});
+}
+// The UT base agent's kick (its fixedKickAgent: beams next to the ball in every cycle,
+// the trainer's BeforeKickOff and KickOff_Left from the agent itself, a left-leg kick
+// that sends the ball 6 m; KickOff_Left -> PlayOn on the touch in the same message in
+// both). Joints within 0.01 deg for all 700 messages; after the kick's impact the torso
+// rates differ by up to 1.35 deg/s (message 354 on) and in message 285 the kicking
+// foot reports a ball contact on FRP in ours, none in the stock server.
+TEST(StockReplay, UtKick) {
+  run("ut_kick", {Bounds{.gyr = 1.36, .acc = 0.211, .hj = kDigit, .frp_f = 11.08, .frp_c = 0.021,
+                         .mypos = kDigit, .myorien = 0.051, .frp_presence = 1}});
+}
 TEST(StockReplay, UtBall) {
   // Another team's agent (the UT Austin Villa base agent): its own beam in every
   // cycle for 2.25 s (freezes 3-5, 16, 26, ..., 116 in both), then PlayOn and a ball

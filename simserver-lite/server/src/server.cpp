@@ -661,7 +661,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     const std::uint64_t cycle = ++counters.cycles;
     const bool monitor_cycle = cycle % 2 == 0;
 
-    // 1. StartCycle.
+    // 1. StartCycle (the BeforeKickOff rule on the positions the last cycle left).
+    sim.referee_before_commands(players());
     for (auto& [id, agent] : agents) execute_agent_commands(*agent);
     if (monitor_cycle) execute_trainer_commands();
     if (finished) return;
@@ -689,7 +690,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     }
     // send() may have dropped a client that does not read.
 
-    // 3. Physics (with the BeforeKickOff rule of §6.2 before it), 4. game control.
+    // 3. Physics, 4. game control.
     // (A client dropped by send() is closed later, from the io_context: the list holds.)
     for (const auto& f : sim.physics_and_referee(cycle_players)) log_freeze(f);
 

@@ -221,7 +221,6 @@ void Simulation::deliver_says(const std::vector<Player*>& players) {
 
 std::vector<SelfCollisionFreeze> Simulation::physics_and_referee(
     const std::vector<Player*>& players) {
-  if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
   world.step();
   // "Touched" = a robot body had a contact with the ball in this step (the
   // World's collision callback records them), as upstream's referee.
@@ -232,12 +231,18 @@ std::vector<SelfCollisionFreeze> Simulation::physics_and_referee(
   return freezes;
 }
 
-/// §6.2 BeforeKickOff rule: a robot whose bounding box reaches into the
-/// opponent half is moved to x = -2.5 (own frame), y kept.
+void Simulation::referee_before_commands(const std::vector<Player*>& players) {
+  if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
+}
+
+/// §6.2 BeforeKickOff rule: a robot with a collider centre in the opponent half
+/// (World::robot_collider_centres, as the stock referee behaves) is moved to x = -2.5
+/// (own frame), y and z kept, before the cycle's commands: a beam over the line shows
+/// in one percept, and an init places a robot that has no team yet.
 void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
   for (const Player* p : players) {
     if (!p->robot || p->team == Team::kNone) continue;
-    const auto box = world.robot_bounds(*p->robot);
+    const Aabb box = world.robot_collider_centres(*p->robot);
     const bool over =
         p->team == Team::kRight ? box.min_world_m.x() < 0.0 : box.max_world_m.x() > 0.0;
     if (!over) continue;

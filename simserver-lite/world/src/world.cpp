@@ -1111,6 +1111,20 @@ Aabb World::robot_bounds(RobotId id) const {
   return box;
 }
 
+Aabb World::robot_collider_centres(RobotId id) const {
+  const Robot& r = impl_->get(id);
+  Aabb box;
+  bool first = true;
+  for (dGeomID g : r.geoms) {
+    if (g == nullptr) continue;
+    const Vector3d c = to_eigen(dGeomGetPosition(g));
+    box.min_world_m = first ? c : Vector3d(box.min_world_m.cwiseMin(c));
+    box.max_world_m = first ? c : Vector3d(box.max_world_m.cwiseMax(c));
+    first = false;
+  }
+  return box;
+}
+
 std::vector<SelfCollision> World::self_collisions(RobotId id, double tolerance_m) const {
   const Robot& r = impl_->get(id);
   std::vector<BodyId> boxes(kRefereeBoxes.begin(), kRefereeBoxes.end());

@@ -290,6 +290,14 @@ class World {
   /// has_robot(id).
   Aabb robot_bounds(RobotId id) const;
 
+  /// The box spanned by the centres of a robot's colliders. The stock referee's
+  /// BeforeKickOff rule (SoccerRuleAspect::ClearPlayers with
+  /// SoccerBase::GetAgentBoundingRect) behaves as if it tested this, not the colliders'
+  /// extents: a robot whose feet reach 5 mm over the centre line, or whose raised arms
+  /// do not, is left where it is, one whose forward arms' centres are over it is moved
+  /// (stock probes, simserver-lite/FIDELITY.md). Precondition: has_robot(id).
+  Aabb robot_collider_centres(RobotId id) const;
+
   /// The referee's self-collision check (nao-model.md §6.4; not physics): every
   /// pair of the robot's box colliders (torso, upper/lower arms, thighs, shanks,
   /// feet, toes) except thigh–torso, shank–thigh, foot–shank and toe–foot of the
