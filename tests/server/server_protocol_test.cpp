@@ -628,7 +628,8 @@ TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
   step("(init (unum 1)(teamname L))", "(init (unum 1)(teamname R))");
   for (int k = 0; k < 3; ++k) step("", "");
   // Left beams into its own half; right beams to own-frame (-0.1, 3): world (0.1, -3),
-  // its box reaches over the centre line: moved to own x = -2.5, i.e. world x = 2.5.
+  // its arms' centres (forward in the zero pose) reach over the centre line: moved to
+  // own x = -2.5, i.e. world x = 2.5, at the start of the next cycle.
   step("(beam -4 1 0)", "(beam -0.1 3 0)");
   for (int k = 0; k < 6; ++k) step("", "");
   monitor.drain();
