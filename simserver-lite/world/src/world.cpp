@@ -1094,16 +1094,16 @@ double World::joint_target_velocity(RobotId id, JointId joint) const {
   return dJointGetHingeParam(r.joint(joint), dParamVel);
 }
 
-Aabb World::robot_bounds(RobotId id) const {
-  const Robot& r = impl_->get(id);
+namespace {
+
+/// The box enclosing `box_of(g)` (a geom's lo and hi corners) over a robot's colliders.
+template <typename Geoms, typename BoxOf>
+Aabb enclose_geoms(const Geoms& geoms, BoxOf box_of) {
   Aabb box;
   bool first = true;
-  for (dGeomID g : r.geoms) {
+  for (dGeomID g : geoms) {
     if (g == nullptr) continue;
-    dReal a[6];
-    dGeomGetAABB(g, a);
-    const Vector3d lo(a[0], a[2], a[4]);
-    const Vector3d hi(a[1], a[3], a[5]);
+    const auto [lo, hi] = box_of(g);
     box.min_world_m = first ? lo : Vector3d(box.min_world_m.cwiseMin(lo));
     box.max_world_m = first ? hi : Vector3d(box.max_world_m.cwiseMax(hi));
     first = false;
@@ -1111,18 +1111,21 @@ Aabb World::robot_bounds(RobotId id) const {
   return box;
 }
 
+}  // namespace
+
+Aabb World::robot_bounds(RobotId id) const {
+  return enclose_geoms(impl_->get(id).geoms, [](dGeomID g) {
+    dReal a[6];
+    dGeomGetAABB(g, a);
+    return std::pair{Vector3d(a[0], a[2], a[4]), Vector3d(a[1], a[3], a[5])};
+  });
+}
+
 Aabb World::robot_collider_centres(RobotId id) const {
-  const Robot& r = impl_->get(id);
-  Aabb box;
-  bool first = true;
-  for (dGeomID g : r.geoms) {
-    if (g == nullptr) continue;
+  return enclose_geoms(impl_->get(id).geoms, [](dGeomID g) {
     const Vector3d c = to_eigen(dGeomGetPosition(g));
-    box.min_world_m = first ? c : Vector3d(box.min_world_m.cwiseMin(c));
-    box.max_world_m = first ? c : Vector3d(box.max_world_m.cwiseMax(c));
-    first = false;
-  }
-  return box;
+    return std::pair{c, c};
+  });
 }
 
 std::vector<SelfCollision> World::self_collisions(RobotId id, double tolerance_m) const {
