@@ -453,10 +453,10 @@ TEST(StockReplay, Type3Walk) {
 // that puts a collider centre over the line (beam_half: to x = +1.0; beam_half2: to
 // -0.03, and to -0.06 turned 90 deg) and leaves one whose raised arms and feet reach
 // over it by their extents only (beam_half: -0.1 with raj1 -103 deg). Every position
-// agrees. What does not: the robot asleep since the init is beamed 15 m, and in the
-// next messages the stock server's stays frozen where ours moves (GYR 0.44 deg/s in
-// one message, FRP presence in 5-8 messages from 13); beam_half's FRP force also
-// differs by up to 5.3 % after its last beam (message 125 on).
+// agrees. What does not: in the message of the first beam (13, the robot beamed 15 m
+// after standing still since its init) the stock gyro is exactly 0 where ours moves
+// (GYR 0.44 deg/s in one message, FRP presence in 5-8 messages from 13; FIDELITY.md);
+// beam_half's FRP force also differs by up to 5.3 % after its last beam (125 on).
 TEST(StockReplay, BeamHalf) {
   run("beam_half", {Bounds{.gyr = 0.45, .acc = kDigit, .hj = kDigit, .frp_f = 5.33,
                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
