@@ -334,6 +334,17 @@ def table_cells(args):
             yield direction, mode, "stand" if mode == "stand" else f"walk {MODES[mode]:g} m/s"
 
 
+def balance_columns_table(args, labels, cell_text, by):
+    """A direction x mode table with one column per balance label; cell_text(direction,
+    mode, label, its table entry or None) -> the cell."""
+    lines = ["| direction | mode | " + " | ".join(labels) + " |",
+             "|---|---|" + "---|" * len(labels)]
+    for direction, mode, walk in table_cells(args):
+        cells = [cell_text(direction, mode, b, by.get((direction, mode, b))) for b in labels]
+        lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+    return lines
+
+
 def main_table(table, rows, args):
     lines = ["| direction | mode | balance ON: survived, median (min-max) N·s | ON: lowest "
              "fall | balance OFF: survived, median (min-max) N·s | OFF: lowest fall | "
@@ -375,36 +386,28 @@ def more_tables(lines, table, rows, args):
         labels = list(args.balance)
         lines += ["", f"Peak trunk tilt (ground truth, rad) in the {TILT_WINDOW_S:g} s after a "
                   f"{TILT_AT_NS:g} N·s push, median over the seeds that stayed up (their "
-                  "number):", "",
-                  "| direction | mode | " + " | ".join(labels) + " |",
-                  "|---|---|" + "---|" * len(labels)]
-        for direction, mode, walk in table_cells(args):
-            cells = []
-            for b in labels:
-                t = by.get((direction, mode, b))
-                cells.append("-" if t is None or t.get("tilt_median_rad") is None else
-                             f"{t['tilt_median_rad']:.3f} ({t['tilt_seeds']})")
-            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+                  "number):", ""]
+        lines += balance_columns_table(
+            args, labels,
+            lambda direction, mode, b, t: "-" if t is None or t.get("tilt_median_rad") is None
+            else f"{t['tilt_median_rad']:.3f} ({t['tilt_seeds']})", by)
     others = [b for b in args.balance if b not in ("on", "off")]
     if others:
         lines += ["", "Balance gains scaled (xK: every gain of every set times K, P gains "
                   "capped at 2): largest push survived, median (min-max) N·s; lowest fall; "
                   "where OFF was run, against OFF per seed: median difference (seeds more / "
-                  "less / same)", "",
-                  "| direction | mode | " + " | ".join(others) + " |",
-                  "|---|---|" + "---|" * len(others)]
-        for direction, mode, walk in table_cells(args):
-            cells = []
-            for b in others:
-                t = by.get((direction, mode, b))
-                vs = paired(rows, direction, mode, b, "off")
-                vs = (f"; vs OFF {vs['median_diff_ns']:+.2f} ({vs['more']}/{vs['less']}/"
-                      f"{vs['equal']})" if vs else "")
-                cells.append("not run" if t is None else
-                             f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-"
-                             f"{cell(t['max_ns'])}); {cell(t['lowest_fell_median_ns'])}"
-                             f"{vs}")
-            lines.append(f"| {direction} | {walk} | {' | '.join(cells)} |")
+                  "less / same)", ""]
+
+        def gain_cell(direction, mode, b, t):
+            if t is None:
+                return "not run"
+            vs = paired(rows, direction, mode, b, "off")
+            vs = (f"; vs OFF {vs['median_diff_ns']:+.2f} ({vs['more']}/{vs['less']}/"
+                  f"{vs['equal']})" if vs else "")
+            return (f"{cell(t['median_ns'])} ({cell(t['min_ns'])}-{cell(t['max_ns'])}); "
+                    f"{cell(t['lowest_fell_median_ns'])}{vs}")
+
+        lines += balance_columns_table(args, others, gain_cell, by)
     for t in table:
         what = f"{t['direction']} {t['mode']} balance {t['balance']}"
         if t["non_monotone_seeds"]:
