@@ -59,7 +59,9 @@ void BM_AgentCycle(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     if (rc3d::parser::parse_perception(lines[i++ % lines.size()], p)) world.update(p, 0.02);
-    const auto out = motion->update({.command = walk, .world = &world.state(), .fall_request = std::nullopt}, 0.02);
+    const rc3d::agent::MotionInput in{
+        .command = walk, .world = &world.state(), .fall_request = std::nullopt};
+    const auto out = motion->update(in, 0.02);
     writer.clear();
     for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j)
       (void)writer.hinge(rc3d::nao::joint_at(j), out.velocity_radps[static_cast<std::size_t>(j)]);

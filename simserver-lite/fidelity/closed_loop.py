@@ -14,8 +14,9 @@ after message K, the ball placed relative to the robot, every server message log
 stops after C messages and measures the path with `path.py` (camera ground truth in See).
 
 `--ut REF` runs the UT Austin Villa base agent built by the shared refserver `build.sh`
-(unum 1, type 0, its stock behaviour: beams in every cycle for 2.25 s, then goes for the
-ball). `--agent` runs any command, `{port}` standing for the agent port.
+through its `run_ut_agent.sh` (unum 1, type 0, its stock behaviour: beams in every cycle
+for 2.25 s, then goes for the ball). `--agent` runs any command, `{port}` standing for
+the agent port.
 
 Writes DIR/SERVER-i.txt (the logs), DIR/runs.json and DIR/table.md.
 """
@@ -33,21 +34,21 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent.parent
 sys.path.insert(0, str(HERE))
-import path as pathlib_  # noqa: E402  (this folder's path.py)
+import path as log_path  # noqa: E402  (this folder's path.py)
 
 DEFAULT_BALLS = ["150:2.5:0", "400:-0.7:0", "550:0:0.7", "700:0:-0.7", "850:-2:1", "1100:1.5:-1.5"]
 
 
-def ut_command(ref):
-    ut = Path(ref) / "src" / "utaustinvilla3d"
-    exe = ut / "build" / "agentspark"
+def ut_command(ref, tools):
+    """The shared refserver's run_ut_agent.sh (unum 1, type 0, the stock behaviour)."""
+    exe = Path(ref) / "src" / "utaustinvilla3d" / "build" / "agentspark"
     if not exe.exists():
         raise SystemExit(f"closed_loop.py: no UT agent at {exe} (build it with the shared "
                          "tools/refserver/build.sh)")
-    cmd = (f"{exe} --host=127.0.0.1 --port {{port}} --team UTAustinVilla_Base --unum 1 --type 0 "
-           "--paramsfile paramfiles/defaultParams.txt --paramsfile paramfiles/defaultParams_t0.txt")
-    env = {"LD_LIBRARY_PATH": str(Path(ref) / "install" / "lib" / "simspark")}
-    return cmd, str(ut), env
+    script = Path(tools) / "run_ut_agent.sh"
+    if not script.exists():
+        raise SystemExit(f"closed_loop.py: no run_ut_agent.sh in {tools} (--tools)")
+    return f"{script} {{port}}", None, {"REF": str(ref)}
 
 
 class StockServer:
@@ -118,14 +119,15 @@ def one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env, shim_port):
                 p.wait()
         server.stop()
     try:
-        samples = pathlib_.read_path(str(log))
+        samples = log_path.read_path(str(log))
     except SystemExit as e:
         print(f"  {kind} seed {seed}: {e}", file=sys.stderr)
         return None
-    messages = sum(1 for _ in open(log, "rb"))
+    with open(log, "rb") as f:
+        messages = sum(1 for _ in f)
     return {"server": kind, "seed": seed, "messages": messages, "wall_s": wall_s,
-            "motion": pathlib_.motion_summary(samples, a.kickoff_after),
-            "end": pathlib_.end_state(samples)}
+            "motion": log_path.motion_summary(samples, a.kickoff_after),
+            "end": log_path.end_state(samples)}
 
 
 def table(runs, kinds):
@@ -179,7 +181,7 @@ def main():
     if a.stock and not (Path(a.tools) / "start_server.sh").exists():
         raise SystemExit(f"closed_loop.py: no start_server.sh in {a.tools} (--tools)")
     if a.ut:
-        agent_cmd, agent_cwd, agent_env = ut_command(a.ut)
+        agent_cmd, agent_cwd, agent_env = ut_command(a.ut, a.tools)
     else:
         if "{port}" not in a.agent:
             raise SystemExit("closed_loop.py: --agent needs {port} where the port goes")

@@ -384,10 +384,6 @@ bool stock_boxes_collide(const RefereeBox& a, const RefereeBox& b, float toleran
   return true;
 }
 
-namespace {
-
-}  // namespace
-
 std::vector<JointId> self_collision_joints(BodyId body, nao::RobotType type) {
   std::vector<JointId> joints;
   if (body == BodyId::kTorso) return joints;

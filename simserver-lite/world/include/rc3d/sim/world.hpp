@@ -135,8 +135,6 @@ struct Aabb {
   Eigen::Vector3d max_world_m = Eigen::Vector3d::Zero();
 };
 
-/// Two box colliders of one robot that overlap in the referee's sense
-/// (nao-model.md §6.4): by more than the tolerance along every separating axis.
 /// One box of the referee's check as SimSpark's BoxCollider sees it: float world
 /// transform and lengths.
 struct RefereeBox {
@@ -153,6 +151,8 @@ struct RefereeBox {
 /// direction (every pair turned only about parallel hinges) never collide.
 bool stock_boxes_collide(const RefereeBox& a, const RefereeBox& b, float tolerance);
 
+/// Two box colliders of one robot that collide in the referee's sense
+/// (nao-model.md §6.4, stock_boxes_collide()).
 struct SelfCollision {
   nao::BodyId a;
   nao::BodyId b;
