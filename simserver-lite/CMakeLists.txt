@@ -11,3 +11,4 @@ target_link_libraries(rc3d-server-bench PRIVATE rc3d_parser rc3d_nao_joints Boos
 target_compile_definitions(rc3d-server-bench PRIVATE
   SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>")
 add_dependencies(rc3d-server-bench simserver-lite)
+add_subdirectory(fidelity/ode_trace)

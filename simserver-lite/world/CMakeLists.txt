@@ -1,6 +1,6 @@
 # rc3d_sim_world: the ODE physics world of simserver-lite and the perceptor
 # values it produces (nao-model.md §2-§8, protocol.md §5).
-add_library(rc3d_sim_world src/world.cpp)
+add_library(rc3d_sim_world src/world.cpp src/rsg_numbers.cpp)
 target_include_directories(rc3d_sim_world PUBLIC include)
 target_link_libraries(rc3d_sim_world
   PUBLIC rc3d_nao rc3d_parser Eigen3::Eigen

@@ -25,14 +25,28 @@ void Simulation::execute_commands(Player& player, const Complaint& complain) {
   // Upstream builds the body in the pre-physics update after the StartCycle that
   // read `scene`, so until then only `scene` exists: an `init` in the same
   // message (or cycle) as `scene` is "No effector registered", as there.
+  //
+  // Two passes, as SimSpark realises a message: a hinge (or say) command acts when
+  // it is parsed (HingeEffector::Realize sets the motor and wakes the body), an init
+  // or beam in its effector's PrePhysicsUpdate, after every command of the cycle.
+  // The order matters to the bit: the hinge limit test reads the angle before the
+  // placement's float rounding, and the placement's order of body moves is the
+  // order of the geoms in the robot's space (contact order; FIDELITY.md).
   const bool had_body = player.robot.has_value();
-  for (auto& command : player.pending) {
-    if (!had_body && !player.killed && !std::holds_alternative<parser::command::Scene>(command)) {
-      std::visit([&](auto& c) { warn_before_body(complain, c); }, command);
-      continue;
+  auto is_placement = [](const parser::Command& c) {
+    return std::holds_alternative<parser::command::Init>(c) ||
+           std::holds_alternative<parser::command::Beam>(c);
+  };
+  for (bool placements : {false, true})
+    for (auto& command : player.pending) {
+      if (is_placement(command) != placements) continue;
+      if (!had_body && !player.killed &&
+          !std::holds_alternative<parser::command::Scene>(command)) {
+        std::visit([&](auto& c) { warn_before_body(complain, c); }, command);
+        continue;
+      }
+      std::visit([&](auto& c) { execute(player, complain, c); }, command);
     }
-    std::visit([&](auto& c) { execute(player, complain, c); }, command);
-  }
   player.pending.clear();
 }
 

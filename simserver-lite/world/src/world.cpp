@@ -1,6 +1,7 @@
 #include "rc3d/sim/world.hpp"
 
 #include "rc3d/sim/contact.hpp"
+#include "rc3d/sim/rsg_numbers.hpp"
 
 #include "rc3d/nao/world.hpp"
 #include "rc3d/parser/perception.hpp"
@@ -155,8 +156,35 @@ void add_drag(dBodyID b, double k_lin, double k_ang) {
 /// A number as SimSpark hands it to ODE: its physics interface (World, RigidBody,
 /// Joint, ContactJointHandler, effectors) takes float, so every parameter and
 /// command reaches ODE rounded to single precision.
+///
+/// The float goes through a volatile: GCC 12's -O2 full redundancy elimination
+/// (-ftree-fre) dropped the double -> float -> double round trip of a contact's
+/// bounce here (the ODE trace showed 0.8 where the stock server passes 0.8f).
 double as_float(double x) {
-  return static_cast<float>(x);
+  const volatile float f = static_cast<float>(x);
+  return f;
+}
+
+/// HingeJoint::SetAnchor: the rsg's anchor, given relative to the joint's first body
+/// (its child), is turned into world coordinates by that body's float world
+/// transform (identity rotation at creation): float(body position) + float(local
+/// anchor), summed in float.
+Vector3d float_anchor(const Vector3d& body_world_m, const Vector3d& local_m) {
+  Vector3d a;
+  for (int k = 0; k < 3; ++k) {
+    const volatile float sum = static_cast<float>(body_world_m[k]) + static_cast<float>(local_m[k]);
+    a[k] = sum;
+  }
+  return a;
+}
+
+/// A hinge axis as the rsg writes it and HingeJoint::SetAxis hands it to ODE (which
+/// normalises it): components to 4 decimals (the hip yaw-pitch's 1/√2 is 0.7071 in
+/// naoleg.rsg; every other axis is a unit vector of the frame), in float.
+Vector3d rsg_axis(const Vector3d& unit) {
+  Vector3d a;
+  for (int k = 0; k < 3; ++k) a[k] = as_float(std::round(unit[k] * 1e4) / 1e4);
+  return a;
 }
 
 /// salt's gDegToRad<float>: float(float(deg) · (π/180)).
@@ -296,9 +324,13 @@ int view_crossings(Vector3d a, Vector3d b,
 // ---------------------------------------------------------------------------------
 
 nao::SurfaceSpec mix_surfaces(const nao::SurfaceSpec& a, const nao::SurfaceSpec& b) {
-  auto mix = [](bool on_a, double va, bool on_b, double vb) {
-    if (on_a && on_b) return (va + vb) / 2;
-    return on_a ? va : vb;
+  // ContactJointHandlerImp::MixValues: float arguments, the mean in float.
+  auto mix = [](bool on_a, double va, bool on_b, double vb) -> double {
+    if (on_a && on_b) {
+      const volatile float mean = (static_cast<float>(va) + static_cast<float>(vb)) / 2.0f;
+      return mean;
+    }
+    return as_float(on_a ? va : vb);
   };
   nao::SurfaceSpec m;
   m.bounce = a.bounce || b.bounce;
@@ -430,6 +462,7 @@ struct FrpState {
 struct Robot {
   RobotId id;
   nao::RobotModel model;
+  RsgRobot rsg;  ///< the numbers SimSpark's scene files give this robot's physics
   dSpaceID space = nullptr;
   std::array<dBodyID, nao::kBodyCount> bodies{};
   std::array<dGeomID, nao::kBodyCount> geoms{};
@@ -530,7 +563,10 @@ World::Impl::Impl(WorldParams p) : params(p) {
   dWorldSetCFM(world, as_float(nao::WorldSettings::kCfm));
   dWorldSetContactSurfaceLayer(world, as_float(nao::WorldSettings::kContactSurfaceLayer_m));
   dWorldSetAutoDisableFlag(world, nao::WorldSettings::kAutoDisable ? 1 : 0);
-  space = dSimpleSpaceCreate(nullptr);
+  // SimSpark makes every Space a hash space (SpaceImp::CreateSpace), the scene's
+  // top-level one too; its collide visits pairs in another order than a simple
+  // space, and that order is the order of the contacts.
+  space = dHashSpaceCreate(nullptr);
   dSpaceSetCleanup(space, 0);
   contacts = dJointGroupCreate(0);
   if (params.physics_threads > 1) {
@@ -561,10 +597,12 @@ World::Impl::Impl(WorldParams p) : params(p) {
 
   ball_body = dBodyCreate(world);
   dMass m;
-  dMassSetSphereTotal(&m, nao::Ball::kMass_kg, nao::Ball::kRadius_m);
+  // ball.rsg through SimSpark's float interface, as the robot's bodies below.
+  dMassSetSphereTotal(&m, as_float(nao::Ball::kMass_kg), as_float(nao::Ball::kRadius_m));
   dBodySetMass(ball_body, &m);
-  dBodySetPosition(ball_body, nao::Ball::kStart_m.x, nao::Ball::kStart_m.y, nao::Ball::kStart_m.z);
-  ball_geom = dCreateSphere(space, nao::Ball::kRadius_m);
+  dBodySetPosition(ball_body, as_float(nao::Ball::kStart_m.x), as_float(nao::Ball::kStart_m.y),
+                   as_float(nao::Ball::kStart_m.z));
+  ball_geom = dCreateSphere(space, as_float(nao::Ball::kRadius_m));
   dGeomSetBody(ball_geom, ball_body);
   dGeomSetData(ball_geom, &ball_tag);
 }
@@ -589,39 +627,39 @@ World::Impl::~Impl() {
 
 void World::Impl::build_robot(Robot& r) {
   const nao::RobotModel& m = r.model;
-  const Vector3d origin = to_eigen(nao::Placement::kFileTorso_m);
+  r.rsg = rsg_robot(m);
+  const RsgRobot& rsg = r.rsg;
   r.space = dHashSpaceCreate(space);
   dSpaceSetCleanup(r.space, 0);
 
   for (BodyId id : kCreationOrder) {
     if (!m.has(id)) continue;
     const nao::BodySpec& spec = m.body(id);
+    const auto i = static_cast<std::size_t>(nao::index(id));
+    const double mass_kg = as_float(rsg.mass_kg[i]);
+    const Vector3d size_m(as_float(rsg.size_m[i].x()), as_float(rsg.size_m[i].y()),
+                          as_float(rsg.size_m[i].z()));
     dBodyID b = dBodyCreate(world);
     dMass mass;
     dGeomID g = nullptr;
     switch (spec.shape) {
       case nao::Shape::kBox:
-        dMassSetBoxTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()),
-                         as_float(spec.size_m.y()), as_float(spec.size_m.z()));
-        if (spec.has_collider)
-          g = dCreateBox(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()),
-                         as_float(spec.size_m.z()));
+        dMassSetBoxTotal(&mass, mass_kg, size_m.x(), size_m.y(), size_m.z());
+        if (spec.has_collider) g = dCreateBox(r.space, size_m.x(), size_m.y(), size_m.z());
         break;
       case nao::Shape::kSphere:
-        dMassSetSphereTotal(&mass, as_float(spec.mass_kg), as_float(spec.size_m.x()));
-        if (spec.has_collider) g = dCreateSphere(r.space, as_float(spec.size_m.x()));
+        dMassSetSphereTotal(&mass, mass_kg, size_m.x());
+        if (spec.has_collider) g = dCreateSphere(r.space, size_m.x());
         break;
       case nao::Shape::kCapsule:
-        dMassSetCapsuleTotal(&mass, as_float(spec.mass_kg), 3, as_float(spec.size_m.x()),
-                             as_float(spec.size_m.y()));
-        if (spec.has_collider)
-          g = dCreateCapsule(r.space, as_float(spec.size_m.x()), as_float(spec.size_m.y()));
+        dMassSetCapsuleTotal(&mass, mass_kg, 3, size_m.x(), size_m.y());
+        if (spec.has_collider) g = dCreateCapsule(r.space, size_m.x(), size_m.y());
         break;
     }
     dBodySetMass(b, &mass);
-    const Vector3d p = origin + spec.p_torso_m;
-    dBodySetPosition(b, p.x(), p.y(), p.z());
-    const auto i = static_cast<std::size_t>(nao::index(id));
+    // A float Transform holds the rsg's position text.
+    const Vector3d& p = rsg.position_m[i];
+    dBodySetPosition(b, as_float(p.x()), as_float(p.y()), as_float(p.z()));
     r.bodies[i] = b;
     if (g != nullptr) {
       dGeomSetBody(g, b);
@@ -634,11 +672,14 @@ void World::Impl::build_robot(Robot& r) {
   for (JointId id : kJointCreationOrder) {
     if (!m.has(id)) continue;
     const nao::JointSpec& spec = m.joint(id);
+    const auto i = static_cast<std::size_t>(nao::index(id));
     dJointID j = dJointCreateHinge(world, nullptr);
     dJointAttach(j, r.body(spec.child), r.body(spec.parent));
-    const Vector3d a = origin + spec.anchor_torso_m;
+    const Vector3d a = float_anchor(rsg.position_m[static_cast<std::size_t>(nao::index(spec.child))],
+                                    rsg.anchor_local_m[i]);
     dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
-    dJointSetHingeAxis(j, spec.axis_torso.x(), spec.axis_torso.y(), spec.axis_torso.z());
+    const Vector3d axis = rsg_axis(spec.axis_torso);
+    dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
     // hingejoint.rsg: setLowStopDeg / setHighStopDeg and the motor parameters, in float.
     dJointSetHingeParam(j, dParamLoStop, deg_to_rad_float(spec.names.min_deg));
     dJointSetHingeParam(j, dParamHiStop, deg_to_rad_float(spec.names.max_deg));
@@ -650,7 +691,7 @@ void World::Impl::build_robot(Robot& r) {
     dJointSetHingeParam(j, dParamFudgeFactor, as_float(H::kFudgeFactor));
     dJointSetHingeParam(j, dParamBounce, as_float(H::kBounce));
     dJointSetHingeParam(j, dParamVel, 0.0);
-    r.joints[static_cast<std::size_t>(nao::index(id))] = j;
+    r.joints[i] = j;
   }
 }
 
@@ -1014,7 +1055,10 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
   // −90° for the left team).
   const double angle_deg = std::remainder(yaw_rad * kRadToDeg - 90.0, 360.0);
   const SinglePrecisionMove move(r->body(BodyId::kTorso), Vector3d(x_m, y_m, z_m), angle_deg);
-  for (dBodyID b : r->bodies) {
+  // MoveAndRotateAgent walks the robot's RigidBody nodes in scene order (the
+  // creation order): each move puts the body's geom first in the robot's space.
+  for (BodyId id : kCreationOrder) {
+    dBodyID b = r->body(id);
     if (b == nullptr) continue;
     move.apply(b);
     dBodySetLinearVel(b, 0, 0, 0);
@@ -1027,12 +1071,22 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
 bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m, BodyWake wake) {
   Robot* r = impl_->find(id);
   if (r == nullptr || !all_finite({x_m, y_m, z_m})) return false;
-  const Vector3d delta =
-      Vector3d(x_m, y_m, z_m) - to_eigen(dBodyGetPosition(r->body(BodyId::kTorso)));
-  for (dBodyID b : r->bodies) {
+  // SoccerBase::MoveAgent, in salt's float Vector3f: pos + (body − torso).
+  const std::array<float, 3> target{static_cast<float>(x_m), static_cast<float>(y_m),
+                                    static_cast<float>(z_m)};
+  const dReal* torso = dBodyGetPosition(r->body(BodyId::kTorso));
+  const std::array<float, 3> agent{static_cast<float>(torso[0]), static_cast<float>(torso[1]),
+                                   static_cast<float>(torso[2])};
+  for (BodyId id : kCreationOrder) {
+    dBodyID b = r->body(id);
     if (b == nullptr) continue;
-    const Vector3d p = to_eigen(dBodyGetPosition(b)) + delta;
-    dBodySetPosition(b, p.x(), p.y(), p.z());
+    const dReal* c = dBodyGetPosition(b);
+    std::array<double, 3> p{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const volatile float moved = target[k] + (static_cast<float>(c[k]) - agent[k]);
+      p[k] = moved;
+    }
+    dBodySetPosition(b, p[0], p[1], p[2]);
     dBodySetLinearVel(b, 0, 0, 0);
     dBodySetAngularVel(b, 0, 0, 0);
     if (wake == BodyWake::kWake) dBodyEnable(b);
@@ -1072,7 +1126,8 @@ JointCommandResult World::set_joint_velocity(RobotId id, JointId joint, double v
   if (!(angle_deg < hi_deg && angle_deg > lo_deg)) return JointCommandResult::kIgnoredAtLimit;
   // The command and the clamp in float (HingeAction's velocity, setJointMaxSpeed1).
   const float commanded = static_cast<float>(v_radps);
-  const float max_speed = static_cast<float>(spec.max_speed_radps);
+  const float max_speed =
+      static_cast<float>(r->rsg.max_speed_radps[static_cast<std::size_t>(nao::index(joint))]);
   const float v = std::clamp(commanded, -max_speed, max_speed);
   dJointSetHingeParam(j, dParamVel, v);
   return v == commanded ? JointCommandResult::kApplied : JointCommandResult::kClamped;
@@ -1157,8 +1212,10 @@ Pose World::body_pose(RobotId id, BodyId body) const {
 bool World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
   if (!p_world_m.allFinite() || !v_world_mps.allFinite()) return false;
   dBodyID b = impl_->ball_body;
-  dBodySetPosition(b, p_world_m.x(), p_world_m.y(), p_world_m.z());
-  dBodySetLinearVel(b, v_world_mps.x(), v_world_mps.y(), v_world_mps.z());
+  // SoccerBase::MoveBall: salt's float Vector3f.
+  dBodySetPosition(b, as_float(p_world_m.x()), as_float(p_world_m.y()), as_float(p_world_m.z()));
+  dBodySetLinearVel(b, as_float(v_world_mps.x()), as_float(v_world_mps.y()),
+                    as_float(v_world_mps.z()));
   dBodySetAngularVel(b, 0, 0, 0);
   dBodyEnable(b);
   return true;
@@ -1177,7 +1234,8 @@ void World::step() {
   w.pre_physics();
   w.ball_contacts.clear();
   dSpaceCollide(w.space, &w, &Impl::near_callback);
-  dWorldStep(w.world, kStep_s);
+  // The step length reaches ODE as SimSpark's float 0.02 (Simulation's step).
+  dWorldStep(w.world, as_float(kStep_s));
   w.post_physics();
   ++w.steps;
 }

@@ -11,3 +11,7 @@ rc3d_add_gtest(sim_world_contact_test
   SOURCES contact_test.cpp
   LIBS rc3d_sim_world
   LABELS unit)
+rc3d_add_gtest(sim_rsg_numbers_test
+  SOURCES rsg_numbers_test.cpp
+  LIBS rc3d_sim_world
+  LABELS unit)

@@ -264,11 +264,11 @@ TEST(WorldJoints, VelocityIsClampedToTheJointsMaxSpeed) {
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 10.0), JointCommandResult::kClamped);
   // Commands and limits reach ODE in float, as through SimSpark's interface.
   auto f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
-  EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   f(nao::HingeMotor::kMaxSpeed_radps));
+  // The rsg's $MaxAbsJointSpeed: eval($PI * eval(351.77 / 180.0)) through 6-digit text,
+  // 6.13955 rad/s (the UT agent commands -6.13955 and gets it; ut_ball's ODE trace).
+  EXPECT_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw), f(6.13955));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, -10.0), JointCommandResult::kClamped);
-  EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw),
-                   -f(nao::HingeMotor::kMaxSpeed_radps));
+  EXPECT_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw), -f(6.13955));
   EXPECT_EQ(world.set_joint_velocity(t0, JointId::kHeadYaw, 1.5), JointCommandResult::kApplied);
   EXPECT_DOUBLE_EQ(world.joint_target_velocity(t0, JointId::kHeadYaw), 1.5);
   // Type 2 ankles: pitch faster, roll slower (nao-model.md §4).
@@ -392,7 +392,8 @@ TEST(WorldPlacement, InitShowsTheAccelerometerSpikeBeamDoesNot) {
 
 TEST(WorldBall, DropsBouncesAndRestsOnTheGround) {
   World world(noise_off());
-  EXPECT_NEAR(world.ball().p_world_m.z(), nao::Ball::kRadius_m, 1e-12);
+  // ball.rsg's position reaches ODE through a float Transform.
+  EXPECT_EQ(world.ball().p_world_m.z(), static_cast<double>(static_cast<float>(nao::Ball::kRadius_m)));
   world.place_ball(Eigen::Vector3d(1, 2, 1.0));
   double max_z_after_first_bounce = 0;
   bool bounced = false;
