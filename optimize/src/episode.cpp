@@ -140,9 +140,7 @@ EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
   std::size_t next_push = 0;
   while (!agent.finished() && cycle < o.max_cycles) {
     ++cycle;
-    // 1. StartCycle: the BeforeKickOff rule, the agent's commands, then the trainer's
-    //    on monitor cycles.
-    sim.referee_before_commands(players);
+    // 1. StartCycle: the agent's commands, then the trainer's on monitor cycles.
     sim.execute_commands(player, complain);
     if (cycle % 2 == 0 && kickoff_due && cycle >= *kickoff_due && !result.kickoff_cycle) {
       sim.kick_off(server::Team::kLeft);

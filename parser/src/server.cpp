@@ -174,7 +174,16 @@ class PerceptWriter {
 
   void text(std::string_view s) { out_.append(s); }
   void ch(char c) { out_.push_back(c); }
-  void real(double v) { detail::append_fixed(out_, v, decimals_); }
+  /// Every number of a stock percept is a float (the perceptors' Vector3f, HingeJoint's
+  /// float GetAngle = float(rad · 180/π), ...) printed with the decimals: a double
+  /// within a float ulp of a rounding midpoint prints the other way (HJ in stock
+  /// recordings type1_walk 353, ut_ball 585). The volatile keeps GCC from folding
+  /// the round trip away (see as_float in simserver-lite's world.cpp).
+  void real(double v) {
+    const volatile float f = static_cast<float>(v);
+    // Beyond float range (never from a perceptor) the double is printed.
+    detail::append_fixed(out_, std::isfinite(f) || !std::isfinite(v) ? f : v, decimals_);
+  }
   void integer(long long v) { detail::append_int(out_, v); }
   void vec3(const Vec3& v) {
     real(v.x);

@@ -179,6 +179,20 @@ void expect_same(const Perception& a, const Perception& b, double tol_rad, doubl
   EXPECT_NEAR(*a.agent_state->battery, *b.agent_state->battery, tol);
 }
 
+TEST(RoundTrip, NumbersArePrintedAsTheFloatsTheStockServerHolds) {
+  // 0.055 as a double is just above the midpoint (prints 0.06); the float nearest it
+  // is just below, and the stock server, whose perceptors hold floats, prints 0.05
+  // (HJ llj3 -0.34 for the angle whose double prints -0.35 in stock type4_fall).
+  Perception p = full_perception();
+  p.acc_mps2 = Vec3{0.055, 0.0, 9.81};
+  const std::string text = write_perception(p);
+  EXPECT_NE(text.find("(a 0.05 0.00 9.81)"), std::string::npos) << text;
+  // A number beyond float range stays printable (and parseable) as a double.
+  p.acc_mps2 = Vec3{1e300, 0.0, 0.0};
+  Perception parsed;
+  EXPECT_TRUE(parse_perception(write_perception(p), parsed));
+}
+
 TEST(RoundTrip, EveryFieldTwoDecimals) {
   const Perception original = full_perception();
   const std::string text = write_perception(original);
@@ -292,11 +306,14 @@ TEST(RoundTrip, RandomPerceptionsThreeDecimals) {
       p.vision.players_before_landmarks = p.vision.players.size();
     const std::string text = write_perception(p, 3);
     ASSERT_TRUE(parse_perception(text, parsed)) << text;
-    expect_same(p, parsed, 0.0005 * kDeg + 1e-12, 0.0005 + 1e-12);
+    // Half a unit of the last decimal, plus the float rounding of every number the
+    // writer prints as the stock server does (|v| < 500 here: 500 · 2^-24).
+    const double float_ulp = 500.0 * std::ldexp(1.0, -24);
+    expect_same(p, parsed, (0.0005 + float_ulp) * kDeg + 1e-12, 0.0005 + float_ulp + 1e-12);
     for (std::size_t i = 0; i < p.foot_pressure.size(); ++i)
       if (p.foot_pressure[i]) {
         EXPECT_NEAR(p.foot_pressure[i]->point_m.x, parsed.foot_pressure[i]->point_m.x,
-                    0.0005 + 1e-12);
+                    0.0005 + float_ulp + 1e-12);
       }
   }
 }

@@ -661,8 +661,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
     const std::uint64_t cycle = ++counters.cycles;
     const bool monitor_cycle = cycle % 2 == 0;
 
-    // 1. StartCycle (the BeforeKickOff rule on the positions the last cycle left).
-    sim.referee_before_commands(players());
+    // 1. StartCycle.
     for (auto& [id, agent] : agents) execute_agent_commands(*agent);
     if (monitor_cycle) execute_trainer_commands();
     if (finished) return;

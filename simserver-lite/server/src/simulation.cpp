@@ -240,19 +240,19 @@ std::vector<SelfCollisionFreeze> Simulation::physics_and_referee(
   // World's collision callback records them), as upstream's referee.
   const bool touched = !world.ball_contacts().empty();
   const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
-  auto freezes = check_self_collisions(players);
-  if (control.place_ball_m) world.place_ball(*control.place_ball_m);
-  return freezes;
-}
-
-void Simulation::referee_before_commands(const std::vector<Player*>& players) {
+  if (control.place_ball_m)
+    world.place_ball(*control.place_ball_m, Eigen::Vector3d::Zero(), SceneGraph::kAtNextStep);
   if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
+  return check_self_collisions(players);
 }
 
 /// §6.2 BeforeKickOff rule: a robot with a collider centre in the opponent half
 /// (World::robot_collider_centres, as the stock referee behaves) is moved to x = -2.5
-/// (own frame), y and z kept, before the cycle's commands: a beam over the line shows
-/// in one percept, and an init places a robot that has no team yet.
+/// (own frame), y and z kept. SimSpark's SoccerRuleAspect does it in the game
+/// control update after the step, before the percepts: the gyro, read from ODE,
+/// shows the move's zeroed velocities (0.00 in stock recordings beam_half and
+/// beam_half2), while vision reads the scene graph of the step (World::see) and
+/// still shows the beamed position. An init places a robot that has no team yet.
 void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
   for (const Player* p : players) {
     if (!p->robot || p->team == Team::kNone) continue;

@@ -119,25 +119,32 @@ class SinglePrecisionMove {
   M3 mat_{};
 };
 
-/// SimSpark's GyroRatePerceptor in its float arithmetic: invRot = the torso's salt
-/// Matrix with InvertRotationMatrix (transpose; the translation −Rotate(0), from ODE's
-/// zero padding), rate = invRot · ω (salt's Matrix · Vector3f adds the translation).
-/// It matters for the sign of zero: a frozen robot's ω = +0 prints "0.00" there.
-parser::Vec3 gyro_rate_radps(dBodyID torso) {
-  const dReal* R = dBodyGetRotation(torso);
-  const dReal* w = dBodyGetAngularVel(torso);
+/// salt's `invRot * v` for a perceptor: invRot = the body's salt Matrix (ODE's 3x4
+/// rotation, its zero padding as translation) with InvertRotationMatrix (transpose;
+/// translation −Rotate(padding)), then Matrix · Vector3f, which adds the translation.
+/// The padding matters for the sign of zero: a frozen robot's ω = +0 prints "0.00".
+parser::Vec3 salt_inverse_rotate(dBodyID body, const std::array<float, 3>& v) {
+  const dReal* R = dBodyGetRotation(body);
   float inv[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) inv[i][j] = static_cast<float>(R[j * 4 + i]);
   const float pad[3] = {static_cast<float>(R[3]), static_cast<float>(R[7]),
                         static_cast<float>(R[11])};
-  float rate[3];
+  float out[3];
   for (int i = 0; i < 3; ++i) {
     const float t = -(pad[0] * inv[i][0] + pad[1] * inv[i][1] + pad[2] * inv[i][2]);
-    rate[i] = static_cast<float>(w[0]) * inv[i][0] + static_cast<float>(w[1]) * inv[i][1] +
-              static_cast<float>(w[2]) * inv[i][2] + t;
+    out[i] = v[0] * inv[i][0] + v[1] * inv[i][1] + v[2] * inv[i][2] + t;
   }
-  return parser::Vec3{rate[0], rate[1], rate[2]};
+  return parser::Vec3{out[0], out[1], out[2]};
+}
+
+std::array<float, 3> float_vector(const dReal* v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+/// SimSpark's GyroRatePerceptor: invRot · ω in float.
+parser::Vec3 gyro_rate_radps(dBodyID torso) {
+  return salt_inverse_rotate(torso, float_vector(dBodyGetAngularVel(torso)));
 }
 
 /// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
@@ -453,11 +460,36 @@ struct FrpState {
   Vector3d point_foot = Vector3d::Zero();
   Vector3d force_foot = Vector3d::Zero();
   Vector3d force_world = Vector3d::Zero();
-  // accumulators of the current step
-  Vector3d sum_force_world = Vector3d::Zero();
-  Vector3d sum_weighted_point_world = Vector3d::Zero();
-  double sum_force_norm = 0;
+  // accumulators of the current step (ForceResistancePerceptor::Percept, in float)
+  std::array<float, 3> sum_force_world{};
+  std::array<float, 3> sum_weighted_point_world{};
+  float sum_force_norm = 0;
 };
+
+/// The rest of ForceResistancePerceptor::Percept: the foot's scene-graph matrix
+/// (its pose after the step, in float) inverted as salt's InvertRotationMatrix
+/// (transpose, translation −Rotate(pos)); centre = inv · (Σ pos·|f| / Σ |f|) with
+/// the translation, force = inv.Rotate(Σ f), each sum left to right in float.
+void frp_in_foot_frame(dBodyID foot, FrpState& s) {
+  const dReal* R = dBodyGetRotation(foot);
+  const dReal* p = dBodyGetPosition(foot);
+  auto rt = [R](std::size_t i, std::size_t j) { return static_cast<float>(R[j * 4 + i]); };
+  std::array<float, 3> centre{};
+  for (std::size_t k = 0; k < 3; ++k) centre[k] = s.sum_weighted_point_world[k] / s.sum_force_norm;
+  const std::array<float, 3> pos{static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                 static_cast<float>(p[2])};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const float t = -(pos[0] * rt(i, 0) + pos[1] * rt(i, 1) + pos[2] * rt(i, 2));
+    const float c = centre[0] * rt(i, 0) + centre[1] * rt(i, 1) + centre[2] * rt(i, 2) + t;
+    const float f = s.sum_force_world[0] * rt(i, 0) + s.sum_force_world[1] * rt(i, 1) +
+                    s.sum_force_world[2] * rt(i, 2);
+    const auto e = static_cast<Eigen::Index>(i);
+    s.point_foot[e] = c;
+    s.force_foot[e] = f;
+    s.force_world[e] = s.sum_force_world[i];
+  }
+}
+
 
 struct Robot {
   RobotId id;
@@ -475,8 +507,13 @@ struct Robot {
   int unum = 0;
   TeamSide side = TeamSide::kNone;
 
-  Vector3d v_prev_torso = Vector3d::Zero();
-  Vector3d acc_torso = Vector3d::Zero();
+  /// The scene graph: every body's pose as SimSpark's PostPhysicsUpdate last copied
+  /// it from ODE (creation, then after each step; a placement between steps is not
+  /// in it). Vision reads it, as RestrictedVisionPerceptor reads world transforms.
+  std::array<Vector3d, nao::kBodyCount> scene_p_world{};
+  Matrix3d scene_R_world_head = Matrix3d::Identity();
+  std::array<float, 3> v_prev_torso{};  ///< Accelerometer's mLastVel (float)
+  parser::Vec3 acc_torso{};
   bool acc_sampled_early = false;  ///< a beam already took this cycle's sample
   bool torso_drag_early = false;   ///< a placement already applied this cycle's torso drag
   std::array<FrpState, parser::kFootSensorCount> frp{};
@@ -489,11 +526,11 @@ struct Robot {
 };
 
 /// A contact of a foot/toe: its joint's feedback (valid after dWorldStep).
+/// The foot is always body1: only the first geom's handler acts (below).
 struct SensorContact {
   const dJointFeedback* feedback = nullptr;
   Robot* robot = nullptr;
   int sensor = -1;
-  bool sensor_is_body1 = true;  ///< the foot is body1 of the contact joint
   Vector3d p_world = Vector3d::Zero();
 };
 
@@ -545,7 +582,12 @@ struct World::Impl {
     return *r;
   }
 
+  Vector3d scene_ball_m = Vector3d::Zero();  ///< the ball in the scene graph
+
   void build_robot(Robot& r);
+  /// SimSpark's PostPhysicsUpdate: the scene graph takes every body's pose from ODE.
+  void sync_scene_graph();
+  void sync_scene_graph(Robot& r);
   void destroy_robot(Robot& r);
   void collide_pair(dGeomID g1, dGeomID g2);
   static void near_callback(void* data, dGeomID g1, dGeomID g2);
@@ -603,6 +645,7 @@ World::Impl::Impl(WorldParams p) : params(p) {
   dBodySetPosition(ball_body, as_float(nao::Ball::kStart_m.x), as_float(nao::Ball::kStart_m.y),
                    as_float(nao::Ball::kStart_m.z));
   ball_geom = dCreateSphere(space, as_float(nao::Ball::kRadius_m));
+  scene_ball_m = to_eigen(dBodyGetPosition(ball_body));
   dGeomSetBody(ball_geom, ball_body);
   dGeomSetData(ball_geom, &ball_tag);
 }
@@ -695,6 +738,17 @@ void World::Impl::build_robot(Robot& r) {
   }
 }
 
+void World::Impl::sync_scene_graph() {
+  scene_ball_m = to_eigen(dBodyGetPosition(ball_body));
+  for (auto& r : robots) sync_scene_graph(*r);
+}
+
+void World::Impl::sync_scene_graph(Robot& r) {
+  for (std::size_t i = 0; i < r.bodies.size(); ++i)
+    if (r.bodies[i] != nullptr) r.scene_p_world[i] = to_eigen(dBodyGetPosition(r.bodies[i]));
+  r.scene_R_world_head = rotation_of(r.body(BodyId::kHead));
+}
+
 void World::Impl::destroy_robot(Robot& r) {
   // Contact joints of the last step may reference the bodies: empty them first.
   dJointGroupEmpty(contacts);
@@ -753,14 +807,15 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
     c.geom = cg[static_cast<std::size_t>(i)];
     dJointID j = dJointCreateContact(world, contacts, &c);
     dJointAttach(j, b1, b2);
-    // Joint feedback on foot/toe contacts only (nao-model.md §7). A foot against
-    // a foot of another robot is a sensor contact for both.
-    if (t1->sensor < 0 && t2->sensor < 0) continue;
+    // Joint feedback on foot/toe contacts only (nao-model.md §7), and only when the
+    // foot is the pair's first geom: SimSpark calls the first collider's handler
+    // (CT_DIRECT) and not the second's (ContactJointHandler is not symmetric), so a
+    // foot that comes second, under the ball or another robot's foot, feels nothing
+    // (stock recordings ut_kick, beam_half: the ball under a foot gives no FRP).
+    if (t1->sensor < 0) continue;
     dJointFeedback& fb = feedback.emplace_back();
     dJointSetFeedback(j, &fb);
-    const Vector3d p = to_eigen(c.geom.pos);
-    if (t1->sensor >= 0) sensor_contacts.push_back({&fb, t1->robot, t1->sensor, true, p});
-    if (t2->sensor >= 0) sensor_contacts.push_back({&fb, t2->robot, t2->sensor, false, p});
+    sensor_contacts.push_back({&fb, t1->robot, t1->sensor, to_eigen(c.geom.pos)});
   }
 }
 
@@ -787,29 +842,45 @@ void World::Impl::pre_physics() {
 }
 
 void World::Impl::sample_accelerometer(Robot& r) {
-  const Vector3d g(0, 0, nao::WorldSettings::kGravityZ_mps2);
+  // Accelerometer::PrePhysicsUpdateInternal in salt's float Vector3f:
+  // acc = (v − v_last) / 0.02f − g (the world's float gravity), then invRot · acc.
   dBodyID torso = r.body(BodyId::kTorso);
-  const Vector3d v = to_eigen(dBodyGetLinearVel(torso));
-  const Vector3d a_world = (v - r.v_prev_torso) / kStep_s - g;
-  r.acc_torso = rotation_of(torso).transpose() * a_world;
+  const std::array<float, 3> v = float_vector(dBodyGetLinearVel(torso));
+  const std::array<float, 3> g{0.0f, 0.0f, static_cast<float>(nao::WorldSettings::kGravityZ_mps2)};
+  const auto dt = static_cast<float>(kStep_s);
+  std::array<float, 3> a{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const volatile float rate = (v[k] - r.v_prev_torso[k]) / dt;
+    a[k] = rate - g[k];
+  }
   r.v_prev_torso = v;
+  r.acc_torso = salt_inverse_rotate(torso, a);
 }
 
 void World::Impl::post_physics() {
   for (auto& r : robots)
     for (FrpState& f : r->frp) {
       f.contact = false;
-      f.sum_force_world.setZero();
-      f.sum_weighted_point_world.setZero();
+      f.sum_force_world = {};
+      f.sum_weighted_point_world = {};
       f.sum_force_norm = 0;
     }
-  for (const SensorContact& c : sensor_contacts) {
-    const Vector3d force = to_eigen(c.sensor_is_body1 ? c.feedback->f1 : c.feedback->f2);
-    FrpState& s = c.robot->frp[static_cast<std::size_t>(c.sensor)];
+  // ForceResistancePerceptor keeps its contacts with push_front and sums them
+  // newest first, in salt's float Vector3f: force += f1, |f1| = sqrt(x² + y² + z²),
+  // centre += pos · |f1|.
+  for (auto c = sensor_contacts.rbegin(); c != sensor_contacts.rend(); ++c) {
+    FrpState& s = c->robot->frp[static_cast<std::size_t>(c->sensor)];
     s.contact = true;
-    s.sum_force_world += force;
-    s.sum_weighted_point_world += c.p_world * force.norm();
-    s.sum_force_norm += force.norm();
+    const std::array<float, 3> f{static_cast<float>(c->feedback->f1[0]),
+                                 static_cast<float>(c->feedback->f1[1]),
+                                 static_cast<float>(c->feedback->f1[2])};
+    const float square = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    const auto length = static_cast<float>(std::sqrt(square));
+    for (std::size_t k = 0; k < 3; ++k) {
+      s.sum_force_world[k] += f[k];
+      s.sum_weighted_point_world[k] += static_cast<float>(c->p_world[static_cast<Eigen::Index>(k)]) * length;
+    }
+    s.sum_force_norm += length;
   }
   for (auto& r : robots)
     for (std::size_t i = 0; i < r->frp.size(); ++i) {
@@ -822,14 +893,8 @@ void World::Impl::post_physics() {
         s.has_value = false;
         continue;
       }
-      if (s.sum_force_norm <= 0) continue;  // contacts, zero force (asleep): keep last (§5.7)
-      dBodyID foot = r->body(kSensorBody[i]);
-      const Vector3d p_world = s.sum_weighted_point_world / s.sum_force_norm;
-      dVector3 p_local;
-      dBodyGetPosRelPoint(foot, p_world.x(), p_world.y(), p_world.z(), p_local);
-      s.point_foot = to_eigen(p_local);
-      s.force_foot = rotation_of(foot).transpose() * s.sum_force_world;
-      s.force_world = s.sum_force_world;
+      if (s.sum_force_norm == 0) continue;  // contacts, zero force (asleep): keep last (§5.7)
+      frp_in_foot_frame(r->body(kSensorBody[i]), s);
       s.has_value = true;
     }
   dJointGroupEmpty(contacts);
@@ -839,9 +904,8 @@ void World::Impl::post_physics() {
 
 void World::Impl::see(Robot& r, parser::Vision& out) {
   using V = nao::VisionSpec;
-  dBodyID head = r.body(BodyId::kHead);
-  const Vector3d cam = to_eigen(dBodyGetPosition(head));
-  const Matrix3d R_world_head = rotation_of(head);
+  const Vector3d cam = r.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))];
+  const Matrix3d& R_world_head = r.scene_R_world_head;
   const Matrix3d R_head_world = R_world_head.transpose();
   const bool noise = params.vision_noise;
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -889,14 +953,15 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
     out.landmarks[landmark_index(lm.name)] = object(to_eigen(lm.p_world_m));
   }
   out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] =
-      object(to_eigen(dBodyGetPosition(ball_body)));
+      object(scene_ball_m);
 
   for (const auto& other : robots) {
     if (!other->has_identity) continue;
     parser::SeenPlayer player;
     bool any = false;
     for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
-      player.parts[k] = object(to_eigen(dBodyGetPosition(other->body(kVisibleParts[k]))));
+      player.parts[k] =
+          object(other->scene_p_world[static_cast<std::size_t>(nao::index(kVisibleParts[k]))]);
       any = any || player.parts[k].has_value();
     }
     if (!any) continue;
@@ -952,10 +1017,15 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
   if (params.ground_truth_in_see) {
     const double s = r.side == TeamSide::kRight ? -1.0 : 1.0;
     out.my_pos_m = parser::Vec3{s * cam.x(), s * cam.y(), cam.z()};
+    // RestrictedVisionPerceptor: gArcTan2 of the head's float world matrix Up() (its
+    // y column, flipped for the right team), in float; the writer's float(rad·180/π)
+    // is then gRadToDeg<float>.
     const Vector3d fwd = R_world_head.col(1);
-    double heading = std::atan2(s * fwd.y(), s * fwd.x());
+    const auto up_x = static_cast<float>(s * fwd.x());
+    const auto up_y = static_cast<float>(s * fwd.y());
+    const volatile float heading = std::atan2(up_y, up_x);
     out.my_orien_rad = heading;
-    const Vector3d ball = to_eigen(dBodyGetPosition(ball_body));
+    const Vector3d& ball = scene_ball_m;
     out.ball_pos_m = parser::Vec3{s * ball.x(), s * ball.y(), ball.z()};
   }
 }
@@ -985,6 +1055,7 @@ RobotId World::add_robot(nao::RobotType type) {
     r->calibration_m = Vector3d(cx, cy, cz);
   }
   impl_->build_robot(*r);
+  impl_->sync_scene_graph(*r);  // the rsg's Transforms hold the creation pose
   r->added_at_step = impl_->steps;
   const RobotId id = r->id;
   impl_->robots.push_back(std::move(r));
@@ -1065,6 +1136,10 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
     dBodySetAngularVel(b, 0, 0, 0);
     if (wake == BodyWake::kWake) dBodyEnable(b);
   }
+  // The scene graph shows a placement only from the next step on, which the server
+  // always makes before a percept; taking it now lets a caller of perceive() look
+  // before stepping. translate_robot (the referee's move after a step) does not.
+  impl_->sync_scene_graph(*r);
   return true;
 }
 
@@ -1209,7 +1284,7 @@ Pose World::body_pose(RobotId id, BodyId body) const {
   return Pose{to_eigen(dBodyGetPosition(b)), rotation_of(b)};
 }
 
-bool World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
+bool World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps, SceneGraph scene) {
   if (!p_world_m.allFinite() || !v_world_mps.allFinite()) return false;
   dBodyID b = impl_->ball_body;
   // SoccerBase::MoveBall: salt's float Vector3f.
@@ -1218,6 +1293,7 @@ bool World::place_ball(const Vector3d& p_world_m, const Vector3d& v_world_mps) {
                     as_float(v_world_mps.z()));
   dBodySetAngularVel(b, 0, 0, 0);
   dBodyEnable(b);
+  if (scene == SceneGraph::kUpdateNow) impl_->scene_ball_m = to_eigen(dBodyGetPosition(b));
   return true;
 }
 
@@ -1237,6 +1313,7 @@ void World::step() {
   // The step length reaches ODE as SimSpark's float 0.02 (Simulation's step).
   dWorldStep(w.world, as_float(kStep_s));
   w.post_physics();
+  w.sync_scene_graph();
   ++w.steps;
 }
 
@@ -1258,7 +1335,7 @@ void World::perceive(RobotId id, bool vision_cycle, parser::Perception& out) {
   Robot& r = impl_->get(id);
   dBodyID torso = r.body(BodyId::kTorso);
   out.gyro_radps = gyro_rate_radps(torso);
-  out.acc_mps2 = to_parser(r.acc_torso);
+  out.acc_mps2 = r.acc_torso;
   for (int i = 0; i < nao::kJointCount; ++i) {
     const JointId j = nao::joint_at(i);
     out.joint_angle_rad[static_cast<std::size_t>(i)] =

@@ -29,8 +29,12 @@
 //      calling them any time before step() is equivalent; pass
 //      PlacementTiming::kAfterAccelerometerSample for beam).
 //   2. send the percepts made at the end of the previous cycle.
-//   3. step(): drag, accelerometer sample, collision, one dWorldStep(0.02).
-//   4. perceive() for every robot -> the percepts to send next cycle.
+//   3. step(): drag, accelerometer sample, collision, one dWorldStep(0.02), the
+//      scene graph (every pose, for vision) taken from ODE.
+//   4. the referee's moves (translate_robot, place_ball with SceneGraph::kAtNextStep),
+//      as SimSpark's game control update after the step.
+//   5. perceive() for every robot -> the percepts to send next cycle. Vision reads
+//      the scene graph of step 3, the other perceptors ODE as it is now.
 // Timing seen in the real server's captures (simserver-lite/FIDELITY.md): the
 // robot is built by `scene` one cycle before its first percept, i.e. the first
 // percept sent is the one made after the robot's second step(); a command read
@@ -192,6 +196,14 @@ enum class BodyWake : std::uint8_t {
   kKeep,  ///< init, beam, BeforeKickOff clearing: the bodies stay as ODE has them
 };
 
+/// When vision (perceive's See, which reads SimSpark's scene graph, not ODE) shows
+/// a ball placement. The scene graph takes every pose from ODE after each step();
+/// the referee moves the ball after the step, so its move shows one percept later.
+enum class SceneGraph : std::uint8_t {
+  kUpdateNow,   ///< trainer: seen at once (the server steps before the next percept anyway)
+  kAtNextStep,  ///< the referee's ball reset after a step, as SoccerRuleAspect
+};
+
 /// Heading in this header's convention from a beam `rot` (degrees, 0 = facing the
 /// opponent goal, CCW, protocol.md §6.2) of a robot of `side` (the right team's
 /// frame is rotated by 180°). Beam x/y of the right team must be negated by the
@@ -258,11 +270,12 @@ class World {
   bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
                    PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample,
                    BodyWake wake = BodyWake::kWake);
-  /// Trainer `(agent ... (pos x y z))`: translate the whole robot so the torso
-  /// centre is at world (x, y, z); orientation and joint pose kept, velocities
-  /// zeroed (the next ACC shows the spike, as kBeforeAccelerometerSample), bodies
-  /// woken if `wake`. False (and nothing done) if no robot or a coordinate is not
-  /// finite.
+  /// Trainer `(agent ... (pos x y z))` and the BeforeKickOff clearing: translate the
+  /// whole robot so the torso centre is at world (x, y, z), in float as
+  /// SoccerBase::MoveAgent; orientation and joint pose kept, velocities zeroed (the
+  /// next ACC shows the spike, as kBeforeAccelerometerSample), bodies woken if
+  /// `wake`. Vision sees it from the next step() on (the scene graph), the gyro at
+  /// once. False (and nothing done) if no robot or a coordinate is not finite.
   bool translate_robot(RobotId id, double x_m, double y_m, double z_m,
                        BodyWake wake = BodyWake::kWake);
   /// A push (simserver-lite's trainer extension `rc3dPush`, scenario action `push`):
@@ -314,10 +327,11 @@ class World {
   // ---- ball -------------------------------------------------------------------
 
   /// Teleport the ball: centre at `p_world_m`, linear velocity `v_world_mps`,
-  /// angular velocity zero, woken (trainer `(ball (pos ..) (vel ..))`). False
-  /// (and nothing done) if a value is not finite.
+  /// angular velocity zero, woken (trainer `(ball (pos ..) (vel ..))`), in float as
+  /// SoccerBase::MoveBall. False (and nothing done) if a value is not finite.
   bool place_ball(const Eigen::Vector3d& p_world_m,
-                  const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero());
+                  const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero(),
+                  SceneGraph scene = SceneGraph::kUpdateNow);
   BallTruth ball() const;
   /// Robots of which at least one body had a contact with the ball in the last
   /// step() (recorded by the collision callback; the referee's "ball touched",

@@ -69,11 +69,8 @@ class Simulation {
   /// Say events of this StartCycle -> hear entries of every listener, in the
   /// order self, teammate, opponent. `players` in connection order.
   void deliver_says(const std::vector<Player*>& players);
-  /// Step 1, before any command of the cycle runs: the BeforeKickOff rule of §6.2
-  /// (the stock server moves a robot beamed over the line one cycle after the beam).
-  void referee_before_commands(const std::vector<Player*>& players);
   /// Steps 3 and 4 of the cycle: World::step(), the referee (clock, play mode,
-  /// ball), the self-collision freeze.
+  /// ball, the BeforeKickOff rule of §6.2), the self-collision freeze.
   /// Returns the self-collisions that froze joints, for the log.
   std::vector<SelfCollisionFreeze> physics_and_referee(const std::vector<Player*>& players);
   /// EndCycle for one player: the framed percept to send at the next SenseAgent,
