@@ -370,125 +370,61 @@ void run(const std::string& name, const std::vector<Bounds>& bounds, int first_s
   }
 }
 
-// The bounds below are what the replays meet today (FIDELITY.md): one unit of the
-// last printed digit where the streams agree, the measured largest difference
-// where they do not. kDigit: the print resolution; kSame: identical prints.
-constexpr double kDigit = kPrintResolution;
+// Every stock capture replays identically (FIDELITY.md): every printed number of
+// every message equal, the same predicates, play modes, freezes and signs of zero.
+// The ODE state under them is identical too, number for number, which the ODE trace
+// shows (simserver-lite/fidelity/ode_trace); a regression in the physics, the
+// perceptors' float arithmetic or the cycle's order fails here at its first message.
 constexpr double kSame = kSamePrint;
 
-/// Agrees to the print: every GYR/ACC number within one last digit, joints and
-/// positions too, FRP within `frp_pct` %, the same predicates, play modes and
-/// freezes in every message.
-Bounds within_print(std::size_t from, std::size_t to, double frp_pct, int gyr_zero_sign = 1000) {
-  return Bounds{.from = from, .to = to, .gyr = kDigit, .acc = kDigit, .hj = kDigit,
-                .frp_f = frp_pct, .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
-                .gyr_zero_sign = gyr_zero_sign};
+Bounds identical() {
+  return Bounds{.gyr = kSame, .acc = kSame, .hj = kSame, .frp_f = kSame, .frp_c = kSame,
+                .mypos = kSame, .myorien = kSame, .gyr_zero_sign = 0};
 }
 
-TEST(StockReplay, BeamRepeat) {
-  // Beams every cycle until message 153; ODE auto-disable freezes the robot in
-  // messages 3, 12, 22, ..., 152 in both (gyro exactly 0, joints unchanged).
-  // Messages 1-142 agree to the print (one GYR number off by a digit, message 44),
-  // including raj1's overshoot of its 120° stop in message 133: the arm rests on
-  // the stop with the motor pushing, and after the freeze of message 132 the joint
-  // starts step 133 just inside the stop, so the motor turns it 1.15° past (one
-  // step at 1 rad/s) before the stop pulls it back. After the freeze of 142 the
-  // stock server overshoots in 143, ours in 144: which side of the stop the angle
-  // is on is decided at the 1e-7 level by the float rounding of the beams.
-  run("beam_repeat",
-      // The frozen messages' gyro prints "0.00 0.00 0.00" in both (message 1: the
-      // sign of the free-fall step's tiny y rate differs).
-      {within_print(1, 142, kSame, 1),
-       Bounds{.gyr = 10.43, .acc = 1.431, .hj = 1.151, .frp_f = kSame, .frp_c = kDigit,
-              .mypos = kDigit, .myorien = 0.121}});
-}
-TEST(StockReplay, BeamWalk) { run("beam_walk", {within_print(1, 0, 0.03)}); }
-TEST(StockReplay, Turn) {
-  // Agrees to the print until message 355 (the first difference of a last digit:
-  // FRP in 286, GYR in 306); then the shaky turn in place amplifies it (first GYR
-  // beyond a digit in 356, first joint beyond 0.1° in 454, first FRP presence
-  // difference in 498) and the two robots turn apart (myorien 13° at most).
-  run("turn", {within_print(1, 355, 0.05),
-               Bounds{.gyr = 132.05, .acc = 18.70, .hj = 5.30, .frp_f = 515.7, .frp_c = 0.161,
-                      .mypos = 0.091, .myorien = 13.35, .frp_presence = 17}});
-}
+// Beams every cycle until message 153: ODE auto-disable freezes the robot in messages
+// 3, 12, 22, ..., 152 (gyro exactly 0, joints unchanged); raj1, resting on its 120°
+// stop with the motor pushing, overshoots it by 1.15° after the freezes of 132 and 142.
+TEST(StockReplay, BeamRepeat) { run("beam_repeat", {identical()}); }
+// Our agent's table2-forward, beamed every cycle until message 100, 13 s of walking.
+TEST(StockReplay, BeamWalk) { run("beam_walk", {identical()}); }
+// A 9 s turn in place, gyro up to 130 °/s and the feet slipping: the chaotic one.
+TEST(StockReplay, Turn) { run("turn", {identical()}); }
 TEST(StockReplay, LostCommand) {
   // Recorded directly (no staller: See in 1, 4, 7, ...): init after message 1,
   // (he1 1.0) after message 20 only. The command lands in the step in which the
-  // idle robot falls asleep and is lost in both servers (hj1 stays 0); every
-  // message identical apart from the time stamp and the See contents.
-  run("lost_command", {within_print(1, 0, kSame, 1)}, 1);
+  // idle robot falls asleep and is lost in both servers (hj1 stays 0).
+  run("lost_command", {identical()}, 1);
   const Recording r = load("lost_command");
   ASSERT_EQ(r.real.size(), 25u);
   for (std::size_t i = 20; i < r.real.size(); ++i)
     EXPECT_EQ(r.real[i].joint(nao::JointId::kHeadYaw), r.real[19].joint(nao::JointId::kHeadYaw))
         << "the stock server's head moved in message " << i + 1;
 }
-TEST(StockReplay, Fall) { run("fall", {within_print(1, 0, kSame, 1)}); }
-TEST(StockReplay, Type4Walk) { run("type4_walk", {within_print(1, 0, 0.21)}); }
-TEST(StockReplay, Type4Fall) { run("type4_fall", {within_print(1, 0, 0.21)}); }
-// Types 1-3: our agent, table2-forward at the type's speed, repeated beams until
-// message 100 (freezes 15, 25, ..., 95 in both), a kick-off after 100, 9 s of walking.
-// Each agrees to the print until the ulp-level seed of its creation poses grows: type
-// 1 in 493 (GYR 0.09 deg/s at most by the end), type 2 in 368 (GYR 0.05), type 3, whose
-// wide hips and long limbs round worst in float, in 137 (both robots end upright,
-// 0.26 m apart after 6 m).
-TEST(StockReplay, Type1Walk) {
-  run("type1_walk", {within_print(1, 492, 0.07),
-                     Bounds{.gyr = 0.091, .acc = 0.021, .hj = kDigit, .frp_f = 0.23,
-                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit}});
-}
-TEST(StockReplay, Type2Walk) {
-  run("type2_walk", {within_print(1, 367, 0.14),
-                     Bounds{.gyr = 0.051, .acc = kDigit, .hj = kDigit, .frp_f = 0.14,
-                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit}});
-}
-TEST(StockReplay, Type3Walk) {
-  run("type3_walk", {within_print(1, 136, 0.17),
-                     Bounds{.gyr = 185.39, .acc = 39.21, .hj = 8.17, .frp_f = 815.9, .frp_c = 0.161,
-                            .mypos = 0.251, .myorien = 12.21, .frp_presence = 16}});
-}
-// The BeforeKickOff rule (probes: script_agent.py beaming a robot of team Probe near the
-// centre line). The stock referee moves a robot to x = -2.5 one cycle after a beam
-// that puts a collider centre over the line (beam_half: to x = +1.0; beam_half2: to
-// -0.03, and to -0.06 turned 90 deg) and leaves one whose raised arms and feet reach
-// over it by their extents only (beam_half: -0.1 with raj1 -103 deg). Every position
-// agrees. What does not: in the message of the first beam (13, the robot beamed 15 m
-// after standing still since its init) the stock gyro is exactly 0 where ours moves
-// (GYR 0.44 deg/s in one message, FRP presence in 5-8 messages from 13; FIDELITY.md);
-// beam_half's FRP force also differs by up to 5.3 % after its last beam (125 on).
-TEST(StockReplay, BeamHalf) {
-  run("beam_half", {Bounds{.gyr = 0.45, .acc = kDigit, .hj = kDigit, .frp_f = 5.33,
-                           .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
-                           .frp_presence = 8, .freeze = 1}});
-}
-TEST(StockReplay, BeamHalf2) {
-  run("beam_half2", {Bounds{.gyr = 0.45, .acc = kDigit, .hj = kDigit, .frp_f = kSame,
-                            .frp_c = kDigit, .mypos = kDigit, .myorien = kDigit,
-                            .frp_presence = 5, .freeze = 3}});
-}
-// The UT base agent's kick (its fixedKickAgent: beams next to the ball in every cycle,
-// the trainer's BeforeKickOff and KickOff_Left from the agent itself, a left-leg kick
-// that sends the ball 6 m; KickOff_Left -> PlayOn on the touch in the same message in
-// both). Joints within 0.01 deg for all 700 messages; after the kick's impact the torso
-// rates differ by up to 1.35 deg/s (message 354 on) and in message 285 the kicking
-// foot reports a ball contact on FRP in ours, none in the stock server.
-TEST(StockReplay, UtKick) {
-  run("ut_kick", {Bounds{.gyr = 1.36, .acc = 0.211, .hj = kDigit, .frp_f = 11.08, .frp_c = 0.021,
-                         .mypos = kDigit, .myorien = 0.051, .frp_presence = 1}});
-}
-TEST(StockReplay, UtBall) {
-  // Another team's agent (the UT Austin Villa base agent): its own beam in every
-  // cycle for 2.25 s (freezes 3-5, 16, 26, ..., 116 in both), then PlayOn and a ball
-  // placed ahead, behind, left and right of it, so it walks every way and turns.
-  // Agrees to the print until message 389 (the first last-digit differences: GYR
-  // in 25, HJ in 67, FRP in 122); the robot then stands at the ball and the ulp-level
-  // difference grows (GYR beyond a digit in 390, first joint beyond 0.1° in 586).
-  // Both robots end upright, their cameras 0.12 m apart at most.
-  run("ut_ball", {within_print(1, 389, 0.09),
-                  Bounds{.gyr = 249.39, .acc = 39.46, .hj = 9.43, .frp_f = 1202.7, .frp_c = 0.171,
-                         .mypos = 0.121, .myorien = 55.03, .frp_presence = 47}});
-}
+TEST(StockReplay, Fall) { run("fall", {identical()}); }
+// Type 4 (toes): the foot and toe numbers that naolegtoe.rsg derives step by step.
+TEST(StockReplay, Type4Walk) { run("type4_walk", {identical()}); }
+TEST(StockReplay, Type4Fall) { run("type4_fall", {identical()}); }
+// Types 1-3: table2-forward at each type's speed; type 3's wide hips and long limbs
+// are the rsg numbers that its 6-digit evaluation changes most (rsg_numbers.cpp).
+TEST(StockReplay, Type1Walk) { run("type1_walk", {identical()}); }
+TEST(StockReplay, Type2Walk) { run("type2_walk", {identical()}); }
+TEST(StockReplay, Type3Walk) { run("type3_walk", {identical()}); }
+// The BeforeKickOff rule (probes beaming a robot near the centre line): moved to
+// x = -2.5 after the step that follows a beam putting a collider centre over the line,
+// left alone when only extents reach over it. In the beam's message the gyro is 0.00
+// (the move zeroed the velocities) while vision still sees the beamed position, and
+// the robot beamed onto the ball (beam_half, message 13) has no FRP: the ball's
+// collider comes first in those pairs.
+TEST(StockReplay, BeamHalf) { run("beam_half", {identical()}); }
+TEST(StockReplay, BeamHalf2) { run("beam_half2", {identical()}); }
+// The UT base agent's kick (its fixedKickAgent): beams beside the ball every cycle, a
+// left-leg kick that sends the ball 6 m; the kicking foot on the ball gives no FRP.
+TEST(StockReplay, UtKick) { run("ut_kick", {identical()}); }
+// Another team's agent (the UT Austin Villa base agent): its own beam in every cycle
+// for 2.25 s, then PlayOn and a ball ahead, behind, left and right of it, so it walks
+// every way and turns; 800 messages.
+TEST(StockReplay, UtBall) { run("ut_ball", {identical()}); }
 
 }  // namespace
 }  // namespace rc3d::sim::server::test

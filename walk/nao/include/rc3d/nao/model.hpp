@@ -61,7 +61,9 @@ struct HingeMotor {
   static constexpr double kStopErp = 0.8;        ///< dParamStopERP
   static constexpr double kFudgeFactor = 1e-5;   ///< dParamFudgeFactor
   static constexpr double kBounce = 1.0;         ///< dParamBounce
-  /// Effector clamp of every joint except the type-2 ankles (§3, protocol §6.1).
+  /// The agent's speed limit of every joint except the type-2 ankles (§3, protocol
+  /// §6.1): the files' 351.77 °/s. The stock server's clamp, from the rsg's 6-digit
+  /// evaluation, is 6.13955 rad/s (§4.2; simserver-lite's rsg_numbers), 5e-5 above.
   static constexpr double kMaxSpeed_radps = 6.1395;
 };
 

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Two scripted agents on one server, in a fixed order, for comparing servers with
+several robots (the ODE trace of ode_trace/, FIDELITY.md "Several robots").
+
+    two_agents.py --port P --count N [--out DIR] [--gap X]
+
+Agent A connects and sends its scene; after A's first message agent B connects and
+sends its scene, and 0.3 s later A answers, so that both servers create B in the same
+cycle relative to A. Each agent then answers every message of its own with the next
+line of its script (sync mode: `(syn)` ends each reply). The scripts are made here:
+both robots beamed side by side `--gap` m apart (0.2 m: their arms touch), both facing
++x, then sine velocities on every joint (B half a period later), so they push into
+each other and fall. Every message each agent received goes to DIR/A.txt, DIR/B.txt.
+"""
+import argparse
+import math
+import os
+import select
+import sys
+import time
+
+from frames import connect, recv_frame, send_frame
+
+JOINTS = ["he1", "he2", "lae1", "lae2", "lae3", "lae4", "rae1", "rae2", "rae3", "rae4",
+          "lle1", "lle2", "lle3", "lle4", "lle5", "lle6", "rle1", "rle2", "rle3", "rle4",
+          "rle5", "rle6"]
+
+
+def script(unum, x, y, phase, count):
+    """Line k = the reply to message k."""
+    lines = []
+    for k in range(1, count + 1):
+        if k == 1:
+            cmd = f"(init (unum {unum})(teamname Pair))"
+        elif k <= 30:
+            cmd = f"(beam {x} {y} 0)"
+        else:
+            t = (k - 30) * 0.02
+            cmd = "".join(f"({j} {1.5 * math.sin(2 * math.pi * 0.7 * t + phase + i):.4f})"
+                          for i, j in enumerate(JOINTS))
+        lines.append(cmd + "(syn)")
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--port", type=int, required=True)
+    ap.add_argument("--count", type=int, default=300)
+    ap.add_argument("--gap", type=float, default=0.2)
+    ap.add_argument("--out", default=".")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    sa = script(1, -2.0, 0.0, 0.0, a.count)
+    sb = script(2, -2.0, a.gap, math.pi, a.count)
+    scene = "(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)"
+    A = connect(a.port)
+    send_frame(A, scene)
+    got_a = [recv_frame(A)]
+    B = connect(a.port)
+    send_frame(B, scene)
+    time.sleep(0.3)
+    send_frame(A, sa[0])
+    got_b = []
+    script_of = {A: (sa, got_a), B: (sb, got_b)}
+    try:
+        # Each agent answers its own k-th message with its own line k, whenever it
+        # arrives; the server steps only when both have answered.
+        while len(got_a) < a.count and len(got_b) < a.count:
+            ready, _, _ = select.select([A, B], [], [], 30.0)
+            if not ready:
+                print("two_agents.py: no message for 30 s", file=sys.stderr)
+                break
+            for sock in (A, B):
+                lines, got = script_of[sock]
+                if sock not in ready or len(got) >= a.count:
+                    continue
+                got.append(recv_frame(sock))
+                if len(got) <= len(lines):
+                    send_frame(sock, lines[len(got) - 1])
+    except EOFError:
+        print("two_agents.py: the server closed a connection", file=sys.stderr)
+    for name, got in (("A", got_a), ("B", got_b)):
+        with open(os.path.join(a.out, name + ".txt"), "w") as f:
+            for m in got:
+                f.write(m.decode() if isinstance(m, bytes) else m)
+                f.write("\n")
+    A.close()
+    B.close()
+
+
+if __name__ == "__main__":
+    main()
