@@ -43,3 +43,8 @@ add_dependencies(sim_server_stock_replay_test simserver-lite)
 add_test(NAME sim_fidelity_tools_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_tools_test.py)
 set_tests_properties(sim_fidelity_tools_test PROPERTIES LABELS protocol TIMEOUT 60)
+# Two robots at once against the stock server's messages for the same session.
+add_test(NAME sim_two_agents_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_agents_test.py
+                 $<TARGET_FILE:simserver-lite>)
+set_tests_properties(sim_two_agents_test PROPERTIES LABELS protocol TIMEOUT 120)

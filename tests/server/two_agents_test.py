@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""Two robots at once against the stock rcssserver3d 0.7.3: simserver-lite/fidelity/
+two_agents.py (two scripted agents side by side, pushing into each other and falling;
+the second connects while the first is running) against the executable, compared with
+the stock server's messages for the same session (tests/data/rcssserver3d-0.7.3/
+two_agents_A.txt, two_agents_B.txt, README there): every message of both agents, time
+stamps and the noisy See polar values aside, identical.
+
+    two_agents_test.py SIMSERVER_LITE_EXECUTABLE
+"""
+import os
+import subprocess
+import sys
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "simserver-lite", "fidelity"))
+import two_agents  # noqa: E402
+
+DATA = os.path.join(ROOT, "tests", "data", "rcssserver3d-0.7.3")
+EXE = None
+
+
+class TwoAgents(unittest.TestCase):
+    def setUp(self):
+        self.server = subprocess.Popen(
+            [EXE, "--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
+             "--ground-truth-in-see"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+            text=True)
+        line = self.server.stdout.readline()  # "simserver-lite: agent port N monitor port M"
+        words = line.split()
+        self.assertIn("port", words, line)
+        self.port = int(words[words.index("port") + 1])
+
+    def tearDown(self):
+        self.server.terminate()
+        self.server.wait(timeout=30)
+
+    def test_both_agents_see_what_they_saw_on_the_stock_server(self):
+        got_a, got_b = two_agents.run(self.port, 300)
+        for name, got in (("A", got_a), ("B", got_b)):
+            with open(os.path.join(DATA, f"two_agents_{name}.txt")) as f:
+                stock = f.read().splitlines()
+            # B started later: both logs end when A has 300 messages, B's within a message.
+            self.assertGreaterEqual(min(len(got), len(stock)), 280, name)
+            for k, (ours, theirs) in enumerate(zip(got, stock), start=1):
+                self.assertEqual(two_agents.comparable(ours), two_agents.comparable(theirs),
+                                 f"agent {name}, message {k}")
+        # The session is what it claims: the robots touched and fell (B's torso rates).
+        self.assertTrue(any("(rt " in m and abs(float(m.split("(rt ")[1].split()[0])) > 50
+                            for m in got_b))
+
+    def test_comparable_drops_the_time_and_the_noisy_see(self):
+        m = ("(time (now 1.00))(GS (t 0.00) (pm BeforeKickOff))(See (F1L (pol 1.0 2.0 3.0)) "
+             "(L (pol 1 2 3) (pol 4 5 6)) (mypos 1.00 2.00 0.50) (myorien 90.00))(HJ (n hj1) (ax 0.00))")
+        self.assertEqual(two_agents.comparable(m),
+                         "(GS (t 0.00) (pm BeforeKickOff))(See (mypos 1.00 2.00 0.50) "
+                         "(myorien 90.00))(HJ (n hj1) (ax 0.00))")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit("usage: two_agents_test.py SIMSERVER_LITE_EXECUTABLE")
+    EXE = sys.argv.pop(1)
+    unittest.main()
