@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""simserver-lite's speed as a multiple of the stock rcssserver3d's, side by side.
+
+    speed.py --stock REF [--tools DIR] [--runs 3] [--exe EXE] [NAME ...]
+
+For each stock recording NAME (default: fall beam_walk beam_repeat) and each run, replays
+its command stream through timed_agent.py (an instant client: it answers every message at
+once) into a fresh stock server (`REF_SEED=7 REF_GROUND_TRUTH=1 start_server.sh`) and into
+a fresh `simserver-lite --sync --ground-truth-in-see`, alternating, and prints a markdown
+table: wall ms per cycle (median of the runs) on each, real-time factors, and the ratio.
+The agent's round trip is included on both sides, as an agent sees it.
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+DATA = os.path.join(ROOT, "tests", "data", "rcssserver3d-0.7.3")
+
+
+def timed(port, name):
+    out = subprocess.run([sys.executable, os.path.join(HERE, "timed_agent.py"), str(port),
+                          os.path.join(DATA, name + ".first.txt"),
+                          os.path.join(DATA, name + ".sent.txt")],
+                         capture_output=True, text=True, timeout=600)
+    m = re.search(r"([0-9.]+) ms per cycle", out.stdout)
+    if out.returncode != 0 or not m:
+        raise SystemExit(f"speed.py: timed_agent.py failed on {name}: {out.stderr.strip()}")
+    return float(m.group(1))
+
+
+def stock_run(ref, tools, name):
+    env = dict(os.environ, REF=ref, REF_SEED="7", REF_GROUND_TRUTH="1")
+    start = subprocess.run([os.path.join(tools, "start_server.sh"), "3760", "3860"], env=env,
+                           capture_output=True, text=True, timeout=120)
+    pid = start.stdout.strip()
+    if start.returncode != 0 or not pid.isdigit():
+        raise SystemExit(f"speed.py: the stock server did not start: {start.stderr.strip()}")
+    try:
+        return timed(3760, name)
+    finally:
+        subprocess.run([os.path.join(tools, "stop_server.sh"), pid], env=env,
+                       capture_output=True, timeout=60)
+
+
+def lite_run(exe, name):
+    server = subprocess.Popen([exe, "--agent-port", "0", "--monitor-port", "0", "--sync",
+                               "--ground-truth-in-see"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True)
+    try:
+        words = server.stdout.readline().split()
+        if "port" not in words:
+            raise SystemExit("speed.py: simserver-lite printed no ports line")
+        return timed(int(words[words.index("port") + 1]), name)
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--stock", required=True, metavar="REF", help="the refserver build dir")
+    ap.add_argument("--tools", default=os.path.join(ROOT, "..", "shared", "tools", "refserver"))
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "release", "simserver-lite",
+                                                  "simserver-lite"))
+    ap.add_argument("names", nargs="*", default=["fall", "beam_walk", "beam_repeat"])
+    a = ap.parse_args()
+    for path in (a.exe, os.path.join(a.tools, "start_server.sh")):
+        if not os.path.exists(path):
+            raise SystemExit(f"speed.py: missing {path}")
+    print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load "
+          f"{os.getloadavg()[0]:.2f}, {a.runs} runs each, medians")
+    print("| stream | stock ms per cycle | simserver-lite ms per cycle | stock × real time | "
+          "simserver-lite × real time | ratio |")
+    print("|---|---|---|---|---|---|")
+    for name in a.names:
+        stock, lite = [], []
+        for _ in range(a.runs):
+            stock.append(stock_run(a.stock, a.tools, name))
+            lite.append(lite_run(a.exe, name))
+        s, l = statistics.median(stock), statistics.median(lite)
+        print(f"| {name} | {s:.2f} | {l:.2f} | {20 / s:.0f}× | {20 / l:.0f}× | {s / l:.2f}× |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
