@@ -225,9 +225,13 @@ void record_space(dSpaceID sp) {
   t.spaces.push_back(sp);
 }
 
-void forget(std::vector<dJointID>& v, dJointID j) {
-  for (auto& x : v)
-    if (x == j) x = nullptr;
+/// A destroyed object stays in its list as nullptr, so later indices keep their meaning.
+template <typename Id>
+void forget(std::vector<Id> Trace::*list, Id id) {
+  Trace& t = trace();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  for (auto& x : t.*list)
+    if (x == id) x = nullptr;
 }
 
 }  // namespace
@@ -245,12 +249,7 @@ dBodyID dBodyCreate(dWorldID w) {
 
 void dBodyDestroy(dBodyID b) {
   static const auto real = next<void (*)(dBodyID)>("dBodyDestroy");
-  {
-    Trace& t = trace();
-    std::lock_guard<std::mutex> lock(t.mutex);
-    for (auto& x : t.bodies)
-      if (x == b) x = nullptr;
-  }
+  forget(&Trace::bodies, b);
   real(b);
 }
 
@@ -283,11 +282,7 @@ dJointID dJointCreateContact(dWorldID w, dJointGroupID g, const dContact* c) {
 
 void dJointDestroy(dJointID j) {
   static const auto real = next<void (*)(dJointID)>("dJointDestroy");
-  {
-    Trace& t = trace();
-    std::lock_guard<std::mutex> lock(t.mutex);
-    forget(t.joints, j);
-  }
+  forget(&Trace::joints, j);
   real(j);
 }
 
@@ -352,12 +347,7 @@ dSpaceID dHashSpaceCreate(dSpaceID parent) {
 }
 void dSpaceDestroy(dSpaceID sp) {
   static const auto real = next<void (*)(dSpaceID)>("dSpaceDestroy");
-  {
-    Trace& t = trace();
-    std::lock_guard<std::mutex> lock(t.mutex);
-    for (auto& x : t.spaces)
-      if (x == sp) x = nullptr;
-  }
+  forget(&Trace::spaces, sp);
   real(sp);
 }
 
