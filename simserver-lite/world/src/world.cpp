@@ -49,6 +49,11 @@ Matrix3d rotation_of(dBodyID body) {
   return m;
 }
 
+/// An ODE vector as salt's Vector3f.
+std::array<float, 3> float_vector(const dReal* v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
 /// SimSpark's SoccerBase::MoveAndRotateAgent (init and beam), with its arithmetic:
 /// salt's single-precision Vector3f / Matrix. Every body pose is read into floats,
 /// turned by mat = Rz(angle) · R_torso⁻¹ about the torso and written back, so a
@@ -63,7 +68,7 @@ class SinglePrecisionMove {
   using V3 = std::array<float, 3>;
 
   SinglePrecisionMove(dBodyID torso, const Vector3d& p_new_m, double angle_deg) {
-    agent_pos_ = position(torso);
+    agent_pos_ = float_vector(dBodyGetPosition(torso));
     pos_ = {static_cast<float>(p_new_m.x()), static_cast<float>(p_new_m.y()),
             static_cast<float>(p_new_m.z())};
     M3 body_r = rotation(torso);  // InvertRotationMatrix: the transpose
@@ -77,7 +82,7 @@ class SinglePrecisionMove {
   }
 
   void apply(dBodyID b) const {
-    const V3 p = position(b);
+    const V3 p = float_vector(dBodyGetPosition(b));
     const V3 d{p[0] - agent_pos_[0], p[1] - agent_pos_[1], p[2] - agent_pos_[2]};
     V3 turned{};
     for (int i = 0; i < 3; ++i)
@@ -93,10 +98,6 @@ class SinglePrecisionMove {
   }
 
  private:
-  static V3 position(dBodyID b) {
-    const dReal* p = dBodyGetPosition(b);
-    return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
-  }
   static M3 rotation(dBodyID b) {
     const dReal* r = dBodyGetRotation(b);
     M3 m{};
@@ -119,32 +120,50 @@ class SinglePrecisionMove {
   M3 mat_{};
 };
 
-/// salt's `invRot * v` for a perceptor: invRot = the body's salt Matrix (ODE's 3x4
-/// rotation, its zero padding as translation) with InvertRotationMatrix (transpose;
-/// translation −Rotate(padding)), then Matrix · Vector3f, which adds the translation.
-/// The padding matters for the sign of zero: a frozen robot's ω = +0 prints "0.00".
-parser::Vec3 salt_inverse_rotate(dBodyID body, const std::array<float, 3>& v) {
-  const dReal* R = dBodyGetRotation(body);
-  float inv[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) inv[i][j] = static_cast<float>(R[j * 4 + i]);
-  const float pad[3] = {static_cast<float>(R[3]), static_cast<float>(R[7]),
-                        static_cast<float>(R[11])};
-  float out[3];
-  for (int i = 0; i < 3; ++i) {
-    const float t = -(pad[0] * inv[i][0] + pad[1] * inv[i][1] + pad[2] * inv[i][2]);
-    out[i] = v[0] * inv[i][0] + v[1] * inv[i][1] + v[2] * inv[i][2] + t;
+/// A body's salt Matrix (ODE's 3x4 rotation, `pos` as its translation) after
+/// InvertRotationMatrix: the transpose, translation −Rotate(pos); every product and sum
+/// left to right in float, as salt's Matrix::Rotate and Matrix · Vector3f.
+class SaltInverse {
+ public:
+  SaltInverse(dBodyID body, const std::array<float, 3>& pos) {
+    const dReal* R = dBodyGetRotation(body);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) inv_[i][j] = static_cast<float>(R[j * 4 + i]);
+    const std::array<float, 3> p = rotate(pos);
+    for (std::size_t i = 0; i < 3; ++i) t_[i] = -p[i];
   }
-  return parser::Vec3{out[0], out[1], out[2]};
-}
+  /// The perceptors' matrix: ODE's zero padding (R[3], R[7], R[11]) as translation.
+  /// It matters for the sign of zero: a frozen robot's ω = +0 prints "0.00".
+  static SaltInverse of_rotation(dBodyID body) {
+    const dReal* R = dBodyGetRotation(body);
+    return SaltInverse(body, {static_cast<float>(R[3]), static_cast<float>(R[7]),
+                              static_cast<float>(R[11])});
+  }
+  std::array<float, 3> rotate(const std::array<float, 3>& v) const {
+    std::array<float, 3> out{};
+    for (std::size_t i = 0; i < 3; ++i)
+      out[i] = v[0] * inv_[i][0] + v[1] * inv_[i][1] + v[2] * inv_[i][2];
+    return out;
+  }
+  std::array<float, 3> transform(const std::array<float, 3>& v) const {
+    std::array<float, 3> out = rotate(v);
+    for (std::size_t i = 0; i < 3; ++i) out[i] += t_[i];
+    return out;
+  }
 
-std::array<float, 3> float_vector(const dReal* v) {
-  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+ private:
+  std::array<std::array<float, 3>, 3> inv_{};
+  std::array<float, 3> t_{};
+};
+
+parser::Vec3 to_parser(const std::array<float, 3>& v) {
+  return parser::Vec3{v[0], v[1], v[2]};
 }
 
 /// SimSpark's GyroRatePerceptor: invRot · ω in float.
 parser::Vec3 gyro_rate_radps(dBodyID torso) {
-  return salt_inverse_rotate(torso, float_vector(dBodyGetAngularVel(torso)));
+  return to_parser(
+      SaltInverse::of_rotation(torso).transform(float_vector(dBodyGetAngularVel(torso))));
 }
 
 /// SimSpark's DragController: force −k_lin·v and torque −k_ang·ω, from the body's
@@ -467,29 +486,21 @@ struct FrpState {
 };
 
 /// The rest of ForceResistancePerceptor::Percept: the foot's scene-graph matrix
-/// (its pose after the step, in float) inverted as salt's InvertRotationMatrix
-/// (transpose, translation −Rotate(pos)); centre = inv · (Σ pos·|f| / Σ |f|) with
-/// the translation, force = inv.Rotate(Σ f), each sum left to right in float.
+/// (its pose after the step, in float) inverted; centre = inv · (Σ pos·|f| / Σ |f|),
+/// force = inv.Rotate(Σ f).
 void frp_in_foot_frame(dBodyID foot, FrpState& s) {
-  const dReal* R = dBodyGetRotation(foot);
-  const dReal* p = dBodyGetPosition(foot);
-  auto rt = [R](std::size_t i, std::size_t j) { return static_cast<float>(R[j * 4 + i]); };
+  const SaltInverse inv(foot, float_vector(dBodyGetPosition(foot)));
   std::array<float, 3> centre{};
   for (std::size_t k = 0; k < 3; ++k) centre[k] = s.sum_weighted_point_world[k] / s.sum_force_norm;
-  const std::array<float, 3> pos{static_cast<float>(p[0]), static_cast<float>(p[1]),
-                                 static_cast<float>(p[2])};
+  const std::array<float, 3> c = inv.transform(centre);
+  const std::array<float, 3> f = inv.rotate(s.sum_force_world);
   for (std::size_t i = 0; i < 3; ++i) {
-    const float t = -(pos[0] * rt(i, 0) + pos[1] * rt(i, 1) + pos[2] * rt(i, 2));
-    const float c = centre[0] * rt(i, 0) + centre[1] * rt(i, 1) + centre[2] * rt(i, 2) + t;
-    const float f = s.sum_force_world[0] * rt(i, 0) + s.sum_force_world[1] * rt(i, 1) +
-                    s.sum_force_world[2] * rt(i, 2);
     const auto e = static_cast<Eigen::Index>(i);
-    s.point_foot[e] = c;
-    s.force_foot[e] = f;
+    s.point_foot[e] = c[i];
+    s.force_foot[e] = f[i];
     s.force_world[e] = s.sum_force_world[i];
   }
 }
-
 
 struct Robot {
   RobotId id;
@@ -854,7 +865,7 @@ void World::Impl::sample_accelerometer(Robot& r) {
     a[k] = rate - g[k];
   }
   r.v_prev_torso = v;
-  r.acc_torso = salt_inverse_rotate(torso, a);
+  r.acc_torso = to_parser(SaltInverse::of_rotation(torso).transform(a));
 }
 
 void World::Impl::post_physics() {
@@ -871,9 +882,7 @@ void World::Impl::post_physics() {
   for (auto c = sensor_contacts.rbegin(); c != sensor_contacts.rend(); ++c) {
     FrpState& s = c->robot->frp[static_cast<std::size_t>(c->sensor)];
     s.contact = true;
-    const std::array<float, 3> f{static_cast<float>(c->feedback->f1[0]),
-                                 static_cast<float>(c->feedback->f1[1]),
-                                 static_cast<float>(c->feedback->f1[2])};
+    const std::array<float, 3> f = float_vector(c->feedback->f1);
     const float square = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
     const auto length = static_cast<float>(std::sqrt(square));
     for (std::size_t k = 0; k < 3; ++k) {
@@ -1149,9 +1158,7 @@ bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m, Body
   // SoccerBase::MoveAgent, in salt's float Vector3f: pos + (body − torso).
   const std::array<float, 3> target{static_cast<float>(x_m), static_cast<float>(y_m),
                                     static_cast<float>(z_m)};
-  const dReal* torso = dBodyGetPosition(r->body(BodyId::kTorso));
-  const std::array<float, 3> agent{static_cast<float>(torso[0]), static_cast<float>(torso[1]),
-                                   static_cast<float>(torso[2])};
+  const std::array<float, 3> agent = float_vector(dBodyGetPosition(r->body(BodyId::kTorso)));
   for (BodyId id : kCreationOrder) {
     dBodyID b = r->body(id);
     if (b == nullptr) continue;
