@@ -92,16 +92,15 @@ struct AgentSession : Connection, Player {
   std::string next_percept;  ///< framed, made at EndCycle, sent at the next SenseAgent
   std::string last_percept;  ///< framed, the last one sent (repeated after kill)
   Clock::time_point connected_at{};
-  /// Cycles run when the connection was accepted, and whether other agents were
-  /// connected then. SimSpark's StartCycle reads the existing clients first (waiting
-  /// for them in sync mode) and accepts new ones after (NetControl::StartCycle), so a
-  /// connection accepted while a cycle waits for other agents has its messages read
-  /// from the next cycle on (measured with two agents, fidelity/two_agents.py: the
-  /// second robot is built in the stock server's ODE trace one cycle after the first
-  /// agent's init that arrived with its scene). The first agent's start-up is
-  /// calibrated as a whole against the recordings (percept and monitor phases).
-  std::uint64_t accepted_after_cycle = 0;
-  bool joined_others = false;
+  /// The first cycle whose StartCycle executes this agent's messages. SimSpark's
+  /// StartCycle reads the existing clients first (waiting for them in sync mode) and
+  /// accepts new ones after (NetControl::StartCycle), so a connection accepted while a
+  /// cycle waits for other agents has its messages read from the cycle after that one
+  /// (measured with two agents, fidelity/two_agents.py: the second robot is built in
+  /// the stock server's ODE trace one cycle after the first agent's init that arrived
+  /// with its scene). The first agent's start-up is calibrated as a whole against the
+  /// recordings (percept and monitor phases): 0, no wait.
+  std::uint64_t first_cycle = 0;
   Clock::time_point waiting_since{};
   Clock::time_point last_wait_log{};
 };
@@ -254,8 +253,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
             auto agent = std::make_shared<AgentSession>(std::move(socket));
             agent->id = self->next_connection_id++;
             agent->connected_at = Clock::now();
-            agent->accepted_after_cycle = self->counters.cycles;
-            agent->joined_others = !self->agents.empty();
+            if (!self->agents.empty()) agent->first_cycle = self->counters.cycles + 2;
             agent->waiting_since = agent->connected_at;
             agent->last_wait_log = agent->waiting_since;
             self->agents.emplace(agent->id, agent);
@@ -675,8 +673,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
 
     // 1. StartCycle.
     for (auto& [id, agent] : agents)
-      if (!agent->joined_others || agent->accepted_after_cycle + 1 < cycle)
-        execute_agent_commands(*agent);
+      if (cycle >= agent->first_cycle) execute_agent_commands(*agent);
     if (monitor_cycle) execute_trainer_commands();
     if (finished) return;
     const std::vector<Player*> cycle_players = players();
