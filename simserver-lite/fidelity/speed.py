@@ -6,7 +6,8 @@
 For each stock recording NAME (default: fall beam_walk beam_repeat) and each run, replays
 its command stream through timed_agent.py (an instant client: it answers every message at
 once) into a fresh stock server (`REF_SEED=7 REF_GROUND_TRUTH=1 start_server.sh`) and into
-a fresh `simserver-lite --sync --ground-truth-in-see`, alternating, and prints a markdown
+a fresh `simserver-lite --sync --ground-truth-in-see --seed 7`, alternating (both started
+as closed_loop.py starts them), and prints a markdown
 table: wall ms per cycle (median of the runs) on each, real-time factors, and the ratio.
 The agent's round trip is included on both sides, as an agent sees it.
 """
@@ -17,10 +18,13 @@ import statistics
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 DATA = os.path.join(ROOT, "tests", "data", "rcssserver3d-0.7.3")
+sys.path.insert(0, HERE)
+from closed_loop import LiteServer, StockServer  # noqa: E402  (the same servers, started the same way)
 
 
 def timed(port, name):
@@ -35,31 +39,19 @@ def timed(port, name):
 
 
 def stock_run(ref, tools, name):
-    env = dict(os.environ, REF=ref, REF_SEED="7", REF_GROUND_TRUTH="1")
-    start = subprocess.run([os.path.join(tools, "start_server.sh"), "3760", "3860"], env=env,
-                           capture_output=True, text=True, timeout=120)
-    pid = start.stdout.strip()
-    if start.returncode != 0 or not pid.isdigit():
-        raise SystemExit(f"speed.py: the stock server did not start: {start.stderr.strip()}")
+    server = StockServer(ref, Path(tools), 7, 3760, 3860)
     try:
-        return timed(3760, name)
+        return timed(server.ports[0], name)
     finally:
-        subprocess.run([os.path.join(tools, "stop_server.sh"), pid], env=env,
-                       capture_output=True, timeout=60)
+        server.stop()
 
 
 def lite_run(exe, name):
-    server = subprocess.Popen([exe, "--agent-port", "0", "--monitor-port", "0", "--sync",
-                               "--ground-truth-in-see"], stdout=subprocess.PIPE,
-                              stderr=subprocess.DEVNULL, text=True)
+    server = LiteServer(exe, 7)
     try:
-        words = server.stdout.readline().split()
-        if "port" not in words:
-            raise SystemExit("speed.py: simserver-lite printed no ports line")
-        return timed(int(words[words.index("port") + 1]), name)
+        return timed(server.ports[0], name)
     finally:
-        server.terminate()
-        server.wait(timeout=30)
+        server.stop()
 
 
 def main():
