@@ -15,6 +15,13 @@ endif()
 option(RC3D_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(RC3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# ccache, when installed, makes rebuilds (and several checkouts side by side) cheap.
+# Optional: nothing depends on it.
+find_program(RC3D_CCACHE ccache)
+if(RC3D_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RC3D_CCACHE})
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/Flags.cmake)
 
