@@ -1,10 +1,15 @@
 #pragma once
 // The physics world of simserver-lite: the ODE simulation of the NAOs, the field,
 // the goals and the ball of rcssserver3d 0.7.3, and the perceptor values it
-// produces (GYR, ACC, HJ, FRP, See). Specs: shared/docs/nao-model.md §2-§8 and
-// protocol.md §2 (cycle order), §5 (perceptors), §6.1 (hinge effector), §6.2
+// produces (GYR, ACC, HJ, FRP, See). Specs: docs/nao-model.md §2-§8 and
+// docs/protocol.md §2 (cycle order), §5 (perceptors), §6.1 (hinge effector), §6.2
 // (beam placement). Every number of the robot comes from rc3d/nao/model.hpp,
 // every number of the world from rc3d/nao/world.hpp.
+//
+// This is the one header users include. It includes the World's vocabulary:
+//   rc3d/sim/placement.hpp      - TeamSide, the heading convention, placement timings
+//   rc3d/sim/ground_truth.hpp   - Pose, GroundTruth, BallTruth, Aabb
+//   rc3d/sim/self_collision.hpp - the referee's box test and frozen effectors
 //
 // Frames used in this header:
 //   world  - the field frame (nao-model.md §1.2): origin at the centre spot on
@@ -13,13 +18,8 @@
 //   head   - the camera frame = head body frame (same axes).
 //   foot   - the foot (toe) body frame, origin at the box centre.
 //
-// Heading ("yaw") convention of this API, used everywhere in it:
-//   yaw_rad = the angle, counter-clockwise about world +z, from world +x to the
-//   robot's forward axis (torso +y). yaw 0 = facing world +x (towards the right
-//   goal), pi/2 = facing world +y. The torso rotation is R_world_torso =
-//   Rz(yaw_rad - pi/2) (at yaw = pi/2 the torso frame is parallel to the world
-//   frame, which is the model file's orientation). The wire conventions differ:
-//   use world_yaw_from_beam() and world_yaw_from_trainer_move() to convert.
+// Heading ("yaw") convention of this API: rc3d/sim/placement.hpp (yaw 0 = facing
+// world +x, counter-clockwise, R_world_torso = Rz(yaw_rad - pi/2)).
 //
 // Cycle (protocol.md §2.2), as the networking layer drives it every 20 ms:
 //   1. StartCycle: set_joint_velocity() for every hinge command read this cycle
@@ -43,6 +43,10 @@
 // Deterministic: the same calls with the same WorldParams::seed give bit-identical
 // results (one ODE world per World, no global random state is used). Not thread
 // safe: use one World from one thread at a time.
+
+#include "rc3d/sim/ground_truth.hpp"
+#include "rc3d/sim/placement.hpp"
+#include "rc3d/sim/self_collision.hpp"
 
 #include "rc3d/nao/joints.hpp"
 #include "rc3d/nao/model.hpp"
@@ -73,9 +77,6 @@ struct RobotId {
   friend auto operator<=>(RobotId, RobotId) = default;
 };
 
-/// Team of a robot as the game layer assigned it at init.
-enum class TeamSide : std::uint8_t { kNone, kLeft, kRight };
-
 /// Construction-time settings of the world.
 struct WorldParams {
   /// Vision noise of protocol.md §5.8.5 (calibration offset per robot, gaussian
@@ -95,73 +96,6 @@ struct WorldParams {
   int physics_threads = 1;
 };
 
-/// A rigid pose in the world frame.
-struct Pose {
-  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();         ///< body centre, world frame, m
-  Eigen::Matrix3d R_world_body = Eigen::Matrix3d::Identity();  ///< body axes in world frame
-};
-
-/// Ground truth of one foot (or toe) body.
-struct FootTruth {
-  Pose pose;                ///< foot (toe) body centre and axes
-  bool in_contact = false;  ///< had at least one contact joint in the last step
-  /// Sum of the contact forces acting on the foot in the last step, world frame, N
-  /// (zero when not in contact).
-  Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();
-};
-
-/// Ground truth of one robot, after the last step() (for the scenario runner,
-/// the referee and the --log file; never sent to agents).
-struct GroundTruth {
-  double time_s = 0;  ///< simulated time of the world (step count · 0.02), s
-  Pose torso;         ///< torso centre and axes
-  Eigen::Vector3d v_torso_world_mps = Eigen::Vector3d::Zero();  ///< torso linear velocity
-  Eigen::Vector3d com_world_m = Eigen::Vector3d::Zero();        ///< whole-body centre of mass
-  /// Heading of the torso forward axis (torso +y) projected on the ground, in the
-  /// yaw convention of this header (0 = world +x, CCW positive), rad.
-  double yaw_rad = 0;
-  FootTruth left_foot;
-  FootTruth right_foot;
-  std::optional<FootTruth> left_toe;                       ///< type 4 only
-  std::optional<FootTruth> right_toe;                      ///< type 4 only
-  Eigen::Vector3d ball_world_m = Eigen::Vector3d::Zero();  ///< ball centre
-};
-
-/// State of the ball after the last step().
-struct BallTruth {
-  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_world_mps = Eigen::Vector3d::Zero();
-};
-
-/// An axis-aligned box in the world frame.
-struct Aabb {
-  Eigen::Vector3d min_world_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d max_world_m = Eigen::Vector3d::Zero();
-};
-
-/// One box of the referee's check as SimSpark's BoxCollider sees it: float world
-/// transform and lengths.
-struct RefereeBox {
-  Eigen::Vector3f centre;
-  Eigen::Matrix3f axes;  ///< columns: Right(), Up(), Forward() of the world transform
-  Eigen::Vector3f half;  ///< GetBoxLengths() * 0.5
-};
-
-/// BoxCollider::CheckCollisions(box2, tol) of the stock server, in its float arithmetic:
-/// the boxes collide unless one of the 15 axes L separates them, and L separates if
-/// |d·L| + tol > Σ|h_i (a_i·L)| over both boxes' half-extents, d the centre offset. The
-/// nine cross axes a_i × b_j are not normalised, so the overlap they ask for grows as
-/// tol / |L|, and two parallel axes (L = 0) always separate: boxes that share an axis
-/// direction (every pair turned only about parallel hinges) never collide.
-bool stock_boxes_collide(const RefereeBox& a, const RefereeBox& b, float tolerance);
-
-/// Two box colliders of one robot that collide in the referee's sense
-/// (nao-model.md §6.4, stock_boxes_collide()).
-struct SelfCollision {
-  nao::BodyId a;
-  nao::BodyId b;
-};
-
 /// What set_joint_velocity() did with a command.
 enum class JointCommandResult : std::uint8_t {
   kApplied,         ///< written to the motor as given
@@ -170,57 +104,6 @@ enum class JointCommandResult : std::uint8_t {
   kNoSuchJoint,     ///< the robot type has no such joint (toes on types 0-3) or no robot
   kNotFinite,       ///< nan/inf: ignored (the real server would hand it to ODE)
 };
-
-/// When a teleport happens relative to the accelerometer sample of the next
-/// step() (protocol.md §5.5: ACC is sampled in the pre-physics update). The
-/// captures show both orders (see simserver-lite/FIDELITY.md, "Timing"):
-enum class PlacementTiming : std::uint8_t {
-  /// init and trainer commands: the teleport precedes the sample, so the next ACC
-  /// shows the spike (v_after_teleport − v_before)/0.02 − g (real: 29.42 m/s² on z
-  /// after init from free fall).
-  kBeforeAccelerometerSample,
-  /// beam: the real server samples ACC first and beams after it in the same
-  /// pre-physics update, so the next ACC is the last pre-beam step's and the one
-  /// after it is (v_after_first_step_from_rest − v_before_beam)/0.02 − g.
-  kAfterAccelerometerSample,
-};
-
-/// Whether a teleport wakes (dBodyEnable) the robot's bodies. The real server's
-/// init, beam and BeforeKickOff clearing (SoccerBase::MoveAgent /
-/// MoveAndRotateAgent) set positions and zero velocities without waking, so ODE's
-/// auto-disable (nao-model.md: on, ODE defaults) keeps counting idle steps: an
-/// agent that beams every cycle is frozen for one step in ten (simserver-lite/
-/// FIDELITY.md, beam_repeat). The trainer's commands wake the bodies.
-enum class BodyWake : std::uint8_t {
-  kWake,  ///< trainer move/pos, repos, push
-  kKeep,  ///< init, beam, BeforeKickOff clearing: the bodies stay as ODE has them
-};
-
-/// When vision (perceive's See, which reads SimSpark's scene graph, not ODE) shows
-/// a ball placement. The scene graph takes every pose from ODE after each step();
-/// the referee moves the ball after the step, so its move shows one percept later.
-enum class SceneGraph : std::uint8_t {
-  kUpdateNow,   ///< trainer: seen at once (the server steps before the next percept anyway)
-  kAtNextStep,  ///< the referee's ball reset after a step, as SoccerRuleAspect
-};
-
-/// Heading in this header's convention from a beam `rot` (degrees, 0 = facing the
-/// opponent goal, CCW, protocol.md §6.2) of a robot of `side` (the right team's
-/// frame is rotated by 180°). Beam x/y of the right team must be negated by the
-/// caller as well.
-double world_yaw_from_beam(double rot_deg, TeamSide side);
-/// Heading in this header's convention from the trainer command
-/// `(agent ... (move x y z rot))` (degrees, absolute, 0 = facing world +y,
-/// protocol.md §10.4): yaw = rot + 90°.
-double world_yaw_from_trainer_move(double rot_deg);
-
-/// Heading of the default init place: left team faces +x (0), right team −x (pi).
-double world_yaw_for_side(TeamSide side);
-
-/// Effectors frozen when `body`'s box is in a self-collision (nao-model.md §6.4):
-/// an arm box lists that arm's four joints, a leg box (thigh, shank, foot, toe)
-/// that leg's six (seven with the type-4 toe), the torso none.
-std::vector<nao::JointId> self_collision_joints(nao::BodyId body, nao::RobotType type);
 
 class World {
  public:
