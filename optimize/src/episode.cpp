@@ -12,6 +12,7 @@
 #include "rc3d/parser/framing.hpp"
 #include "rc3d/parser/server.hpp"
 #include "rc3d/sim/server/monitor.hpp"
+#include "rc3d/sim/server/trainer.hpp"
 #include "rc3d/sim/server/simulation.hpp"
 
 namespace rc3d::optimize {
@@ -21,18 +22,25 @@ namespace server = sim::server;
 using Clock = std::chrono::steady_clock;
 
 /// The scenario's pushes due by `t_s` since PlayOn, each once, as the runner sends
-/// (rc3dPush ...) over the monitor port: an impulse on the torso; a robot-frame
-/// direction turns with the torso's heading at that moment.
-void apply_due_pushes(const scenario::Scenario& s, double t_s, std::size_t& next,
-                      server::Simulation& sim, const server::Player& player) {
+/// them over the monitor port: (rc3dPush (team T)(unum N)(impulse x y 0)), an
+/// impulse on the torso; a robot-frame direction turns with the torso's heading at
+/// that moment.
+std::vector<server::TrainerCommand> due_pushes(const scenario::Scenario& s, double t_s,
+                                               std::size_t& next, const sim::World& world,
+                                               const server::Player& player) {
+  std::vector<server::TrainerCommand> commands;
   while (next < s.pushes.size() && s.pushes[next].t_s <= t_s + 1e-9) {
     const scenario::Push& p = s.pushes[next++];
     if (!player.robot) continue;
-    const double heading = p.robot_frame ? sim.world.ground_truth(*player.robot).yaw_rad : 0.0;
+    const double heading = p.robot_frame ? world.ground_truth(*player.robot).yaw_rad : 0.0;
     const double a = heading + p.dir_rad;
-    sim.world.push_robot(*player.robot,
-                         Eigen::Vector3d(std::cos(a), std::sin(a), 0.0) * p.impulse_ns);
+    server::trainer::Push push;
+    push.player.team = player.team;
+    push.player.unum = player.unum;
+    push.impulse_world_ns = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0) * p.impulse_ns;
+    commands.emplace_back(push);
   }
+  return commands;
 }
 
 /// The runner's kick-off rule (scenarios/runner/rc3d_runner.py): once the torso has
@@ -93,6 +101,113 @@ agent::Options agent_options(const EpisodeOptions& o) {
   return a;
 }
 
+server::ServerOptions simulation_options(const EpisodeOptions& o) {
+  server::ServerOptions sopts;
+  sopts.sync_mode = true;
+  sopts.noise = o.noise;
+  sopts.seed = o.seed;
+  sopts.percept_decimals = o.percept_decimals;
+  return sopts;
+}
+
+/// The server's side of an episode: the Simulation with the one agent's Player and
+/// the trainer the scenario runner would be (kick-off, pushes), cycle by cycle.
+class ServerSide {
+ public:
+  ServerSide(const EpisodeOptions& o, const scenario::Scenario& scenario, std::ostream& err)
+      : sim_(simulation_options(o)),
+        scenario_(scenario),
+        err_(err),
+        kickoff_due_(o.kickoff_cycle),
+        complain_agent_([&err](std::string_view reason) {
+          err << "rc3d-episode: agent: " << reason << "\n";
+        }),
+        complain_trainer_([&err](std::string_view reason) {
+          err << "rc3d-episode: trainer: " << reason << "\n";
+        }) {}
+
+  /// The agent's bytes, as the server reads them (see take_reply).
+  void receive(std::string_view framed) { take_reply(framed, player_, scratch_, err_); }
+
+  /// Steps 1-2 of cycle `cycle` (server.hpp): StartCycle (the agent's commands, then
+  /// the trainer's on monitor cycles) and SenseAgent: returns the percept made at the
+  /// end of the previous cycle, empty if none.
+  std::string start_cycle(std::uint64_t cycle) {
+    sim_.execute_commands(player_, complain_agent_);
+    if (cycle % 2 == 0) trainer(cycle);
+    sim_.deliver_says(players_);
+    std::string percept = std::move(next_percept_);
+    next_percept_.clear();
+    return percept;
+  }
+
+  /// Steps 3-5: physics and referee, then EndCycle: the next percept, the ground
+  /// truth of the cycle, and the runner's kick-off rule.
+  void end_cycle(std::uint64_t cycle, EpisodeFiles& files) {
+    sim_.physics_and_referee(players_);
+    next_percept_ = sim_.make_percept(player_);
+    if (!player_.robot) return;
+    const std::vector<server::GroundTruthEntry> entries{
+        {player_.team, player_.unum, sim_.world.ground_truth(*player_.robot)}};
+    if (files.ground_truth.is_open()) {
+      files.ground_truth << server::ground_truth_message(sim_.world.time_s(), entries,
+                                                         sim_.world.ball().p_world_m)
+                         << '\n';
+      files.server_log << server::ground_truth_log_rows(cycle, sim_.world.time_s(),
+                                                        sim_.game.game_time_s(),
+                                                        sim_.game.play_mode(), entries,
+                                                        sim_.world.ball().p_world_m);
+    }
+    if (!kickoff_due_) settle_rule(cycle, entries.front().truth.torso.p_world_m);
+  }
+
+  std::optional<std::uint64_t> kickoff_cycle() const { return kickoff_cycle_; }
+  double time_s() const { return sim_.world.time_s(); }
+
+ private:
+  /// The trainer's commands of a monitor cycle: (kickOff Left)(playMode PlayOn) once
+  /// due, then the scenario's pushes as they fall due.
+  void trainer(std::uint64_t cycle) {
+    std::vector<server::TrainerCommand> commands;
+    if (kickoff_due_ && cycle >= *kickoff_due_ && !kickoff_cycle_) {
+      commands.emplace_back(server::trainer::KickOff{server::Team::kLeft});
+      commands.emplace_back(server::trainer::SetPlayMode{parser::PlayMode::kPlayOn});
+      kickoff_cycle_ = cycle;
+    }
+    if (kickoff_cycle_) {
+      const double since_play_on_s = 0.02 * static_cast<double>(cycle - *kickoff_cycle_);
+      for (auto& push : due_pushes(scenario_, since_play_on_s, next_push_, sim_.world, player_))
+        commands.push_back(std::move(push));
+    }
+    for (const auto& command : commands) sim_.execute_trainer(command, players_, complain_trainer_);
+  }
+
+  /// The runner's rule: kick off once the torso has been near the start for 1 s.
+  void settle_rule(std::uint64_t cycle, const Eigen::Vector3d& p_torso_world_m) {
+    const auto& start = scenario_.start;
+    const double now_s = sim_.world.time_s();
+    if (std::hypot(p_torso_world_m.x() - start.x_m, p_torso_world_m.y() - start.y_m) >=
+        kAtStartRadius_m)
+      return;
+    if (!at_start_since_s_) at_start_since_s_ = now_s;
+    if (now_s - *at_start_since_s_ >= kSettleAfterBeam_s - 1e-9) kickoff_due_ = cycle + 1;
+  }
+
+  server::Simulation sim_;
+  server::Player player_;
+  const std::vector<server::Player*> players_{&player_};
+  const scenario::Scenario& scenario_;
+  std::ostream& err_;
+  parser::EffectorMessage scratch_;
+  std::string next_percept_;
+  std::optional<std::uint64_t> kickoff_due_;
+  std::optional<std::uint64_t> kickoff_cycle_;
+  std::optional<double> at_start_since_s_;
+  std::size_t next_push_ = 0;
+  const server::Complaint complain_agent_;
+  const server::Complaint complain_trainer_;
+};
+
 }  // namespace
 
 EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
@@ -116,75 +231,21 @@ EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
     result.error = s.error;
     return result;
   }
-  const auto& start = agent.scenario().start;
-
-  server::ServerOptions sopts;
-  sopts.sync_mode = true;
-  sopts.noise = o.noise;
-  sopts.seed = o.seed;
-  sopts.percept_decimals = o.percept_decimals;
-  server::Simulation sim(sopts);
-  server::Player player;
-  const std::vector<server::Player*> players{&player};
-  parser::EffectorMessage scratch;
-  const server::Complaint complain = [&](std::string_view reason) {
-    err << "rc3d-episode: agent: " << reason << "\n";
-  };
-
-  take_reply(agent.start(), player, scratch, err);
-  std::string next_percept;
-  std::optional<std::uint64_t> kickoff_due = o.kickoff_cycle;
-  std::optional<double> at_start_since_s;
+  ServerSide server_side(o, agent.scenario(), err);
+  server_side.receive(agent.start());
   const auto wall0 = Clock::now();
   std::uint64_t cycle = 0;
-  std::size_t next_push = 0;
   while (!agent.finished() && cycle < o.max_cycles) {
     ++cycle;
-    // 1. StartCycle: the agent's commands, then the trainer's on monitor cycles.
-    sim.execute_commands(player, complain);
-    if (cycle % 2 == 0 && kickoff_due && cycle >= *kickoff_due && !result.kickoff_cycle) {
-      sim.kick_off(server::Team::kLeft);
-      sim.game.set_play_mode(parser::PlayMode::kPlayOn);
-      result.kickoff_cycle = cycle;
-    }
-    if (cycle % 2 == 0 && result.kickoff_cycle)
-      apply_due_pushes(agent.scenario(), 0.02 * static_cast<double>(cycle - *result.kickoff_cycle),
-                       next_push, sim, player);
-    sim.deliver_says(players);
-    // 2. SenseAgent: the percept made at the end of the previous cycle; the reply
-    //    runs at the next StartCycle.
-    if (!next_percept.empty()) {
-      take_reply(agent.on_bytes(next_percept), player, scratch, err);
-      next_percept.clear();
-    }
-    // 3-4. Physics and referee.
-    sim.physics_and_referee(players);
-    // 5. EndCycle.
-    next_percept = sim.make_percept(player);
-    if (!player.robot) continue;
-    const std::vector<server::GroundTruthEntry> entries{
-        {player.team, player.unum, sim.world.ground_truth(*player.robot)}};
-    if (files.ground_truth.is_open()) {
-      files.ground_truth << server::ground_truth_message(sim.world.time_s(), entries,
-                                                         sim.world.ball().p_world_m)
-                         << '\n';
-      files.server_log << server::ground_truth_log_rows(cycle, sim.world.time_s(),
-                                                        sim.game.game_time_s(),
-                                                        sim.game.play_mode(), entries,
-                                                        sim.world.ball().p_world_m);
-    }
-    if (!kickoff_due) {
-      const auto& p = entries.front().truth.torso.p_world_m;
-      const double now_s = sim.world.time_s();
-      if (std::hypot(p.x() - start.x_m, p.y() - start.y_m) < kAtStartRadius_m) {
-        if (!at_start_since_s) at_start_since_s = now_s;
-        if (now_s - *at_start_since_s >= kSettleAfterBeam_s - 1e-9) kickoff_due = cycle + 1;
-      }
-    }
+    // SenseAgent hands the agent its percept; the reply runs at the next StartCycle.
+    if (const auto percept = server_side.start_cycle(cycle); !percept.empty())
+      server_side.receive(agent.on_bytes(percept));
+    server_side.end_cycle(cycle, files);
   }
   result.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   result.cycles = cycle;
-  result.simulated_s = sim.world.time_s();
+  result.simulated_s = server_side.time_s();
+  result.kickoff_cycle = server_side.kickoff_cycle();
   const auto s = agent.summary();
   result.agent_exit_code = s.exit_code;
   result.completed = s.completed;

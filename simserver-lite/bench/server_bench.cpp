@@ -10,10 +10,10 @@
 // all bodies awake (the cost of a robot that moves).
 //
 // Robot types follow the team quota: 0 0 0 0 1 1 1 2 2 3 4 for each 11.
-// Starts `simserver-lite --sync --agent-port 0 --monitor-port 0 --noise on`,
-// connects N agents (scene, init), lets them stand for 1 simulated second, then
-// times S simulated seconds; repeats R times (a fresh server each time) and prints
-// every run and the median.
+// Starts `simserver-lite --sync --agent-port 0 --monitor-port 0 --noise on
+// --sync-start-agents N`, connects N agents (scene, init), lets them stand for 1
+// simulated second, then times S simulated seconds; repeats R times (a fresh server
+// each time) and prints every run and the median.
 
 // Boost 1.74 asio/awaitable.hpp uses std::exchange without <utility>.
 #include <utility>
@@ -91,78 +91,76 @@ struct MiniAgent {
   }
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The command line.
+struct BenchOptions {
   int agents = 1;
   double seconds = 20.0;
   int repeat = 5;
   std::string server = SIMSERVER_LITE_EXE;
   bool sine = false;
+};
+
+/// Parses argv; nullopt with the exit code in `exit_code` when the bench must not run.
+std::optional<BenchOptions> parse_options(int argc, char** argv, int& exit_code) {
+  BenchOptions o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
     if (a == "--agents") {
-      agents = std::stoi(value());
+      o.agents = std::stoi(value());
     } else if (a == "--seconds") {
-      seconds = std::stod(value());
+      o.seconds = std::stod(value());
     } else if (a == "--repeat") {
-      repeat = std::stoi(value());
+      o.repeat = std::stoi(value());
     } else if (a == "--motion") {
       const std::string m = value();
       if (m != "zero" && m != "sine") {
         std::cerr << "rc3d-server-bench: --motion zero|sine\n";
-        return 2;
+        exit_code = 2;
+        return std::nullopt;
       }
-      sine = m == "sine";
+      o.sine = m == "sine";
     } else if (a == "--server") {
-      server = value();
+      o.server = value();
     } else {
       std::cout << "usage: rc3d-server-bench [--agents N] [--seconds S] [--repeat R] "
                    "[--motion zero|sine] [--server PATH]\n";
-      return a == "--help" ? 0 : 2;
+      exit_code = a == "--help" ? 0 : 2;
+      return std::nullopt;
     }
   }
-  if (agents < 1 || agents > 22 || seconds <= 0 || repeat < 1) {
+  if (o.agents < 1 || o.agents > 22 || o.seconds <= 0 || o.repeat < 1) {
     std::cerr << "rc3d-server-bench: --agents 1-22, --seconds > 0, --repeat >= 1\n";
-    return 2;
+    exit_code = 2;
+    return std::nullopt;
   }
+  return o;
+}
 
-  // Zero velocity on every joint of type 0, then syn: what a standing agent sends.
+/// Every joint of type 0 (no toes) with `velocity` (a "%.4f" text), then (syn).
+std::string joint_reply(const char* velocity) {
   std::string reply;
   for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j) {
     reply += '(';
     reply += rc3d::nao::kJointNames[static_cast<std::size_t>(j)].effector;
-    reply += " 0.0000)";
+    reply += ' ';
+    reply += velocity;
+    reply += ')';
   }
-  reply += "(syn)";
-  const std::string framed_reply = parser::encode_frame(reply);
+  return reply + "(syn)";
+}
 
-  std::vector<double> ratios;
-  for (int run = 0; run < repeat; ++run) {
-    // The server's stderr (connect/disconnect lines) is left alone: it goes to ours.
-    auto child = spawn(server, {"--sync", "--agent-port", "0", "--monitor-port", "0", "--noise",
-                                "on", "--seed", std::to_string(run + 1)});
-    char line[512];
-    if (!child || !std::fgets(line, sizeof line, child->out)) {
-      std::cerr << "rc3d-server-bench: cannot start " << server << '\n';
-      return 1;
-    }
-    std::cmatch m;
-    if (!std::regex_search(line, m, std::regex(R"(agent port (\d+))"))) {
-      std::cerr << "rc3d-server-bench: unexpected first line: " << line;
-      return 1;
-    }
-    const auto port = static_cast<unsigned short>(std::stoi(m[1]));
-    asio::io_context io;
-    std::vector<std::unique_ptr<MiniAgent>> team;
-    for (int a = 0; a < agents; ++a) {
-      auto agent = std::make_unique<MiniAgent>(io);
+/// N connected agents that answer each percept they get.
+class Team {
+ public:
+  Team(const BenchOptions& o, unsigned short port) : options_(o) {
+    for (int a = 0; a < o.agents; ++a) {
+      auto agent = std::make_unique<MiniAgent>(io_);
       boost::system::error_code ec;
       agent->socket.connect({asio::ip::make_address("127.0.0.1"), port}, ec);
       if (ec) {
-        std::cerr << "rc3d-server-bench: connect: " << ec.message() << '\n';
-        return 1;
+        error_ = "connect: " + ec.message();
+        return;
       }
       agent->socket.set_option(tcp::no_delay(true));
       // Robot types that satisfy the team quota (at most 7 of a type, 9 in the two
@@ -172,74 +170,117 @@ int main(int argc, char** argv) {
       agent->send(parser::encode_frame(type == 0 ? std::string("(scene rsg/agent/nao/nao.rsg)(syn)")
                                                  : "(scene rsg/agent/nao/nao_hetero.rsg " +
                                                        std::to_string(type) + ")(syn)"));
-      team.push_back(std::move(agent));
+      fds_.push_back(pollfd{agent->socket.native_handle(), POLLIN, 0});
+      agents_.push_back(std::move(agent));
     }
-    // Every agent answers each percept it gets. The sockets are polled, never read
-    // in a fixed order: in sync mode an agent whose body appears a cycle later
-    // would otherwise block the replies of the others (and the server waits).
-    const int warmup = 50;
-    const int cycles = static_cast<int>(seconds / 0.02 + 0.5);
-    std::vector<int> received(static_cast<std::size_t>(agents), 0);
-    auto answer = [&](int a) {
-      const int k = received[static_cast<std::size_t>(a)]++;
-      if (k == 0)
-        return team[a]->send(parser::encode_frame(
-            "(init (unum 0)(teamname " + std::string(a < 11 ? "Bench" : "Bench2") + "))(syn)"));
-      if (!sine) return team[a]->send(framed_reply);
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, " %.4f)", 0.5 * std::sin(2 * 3.14159265 * k * 0.02));
-      std::string cmd;
-      for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j) {
-        cmd += '(';
-        cmd += rc3d::nao::kJointNames[static_cast<std::size_t>(j)].effector;
-        cmd += buffer;
+    received_.assign(agents_.size(), 0);
+  }
+  const std::string& error() const { return error_; }
+  int least_received() const { return *std::min_element(received_.begin(), received_.end()); }
+
+  /// Until every agent has received `target` percepts. The sockets are polled, never
+  /// read in a fixed order: in sync mode an agent whose body appears a cycle later
+  /// would otherwise block the replies of the others (and the server waits).
+  bool pump_until(int target) {
+    while (least_received() < target) {
+      if (::poll(fds_.data(), fds_.size(), 5000) <= 0) {
+        for (std::size_t a = 0; a < agents_.size(); ++a)
+          std::cerr << "agent " << a << ": " << received_[a] << " percepts, "
+                    << agents_[a]->decoder.buffered_bytes() << " bytes buffered\n";
+        return false;
       }
-      cmd += "(syn)";
-      return team[a]->send(parser::encode_frame(cmd));
-    };
-    std::vector<pollfd> fds;
-    for (auto& agent : team) fds.push_back(pollfd{agent->socket.native_handle(), POLLIN, 0});
-    auto pump_until = [&](int target) {
-      for (;;) {
-        const int least = *std::min_element(received.begin(), received.end());
-        if (least >= target) return true;
-        if (::poll(fds.data(), fds.size(), 5000) <= 0) {
-          for (int a = 0; a < agents; ++a)
-            std::cerr << "agent " << a << ": " << received[static_cast<std::size_t>(a)]
-                      << " percepts, " << team[a]->decoder.buffered_bytes() << " bytes buffered\n";
-          return false;
-        }
-        for (int a = 0; a < agents; ++a) {
-          if (!(fds[static_cast<std::size_t>(a)].revents & POLLIN)) continue;
-          char chunk[65536];
-          boost::system::error_code ec;
-          const auto n = team[a]->socket.read_some(asio::buffer(chunk), ec);
-          if (ec) return false;
-          team[a]->decoder.feed(std::string_view(chunk, n));
-          while (team[a]->decoder.next())
-            if (!answer(a)) return false;
-        }
+      for (std::size_t a = 0; a < agents_.size(); ++a) {
+        if (!(fds_[a].revents & POLLIN)) continue;
+        char chunk[65536];
+        boost::system::error_code ec;
+        const auto n = agents_[a]->socket.read_some(asio::buffer(chunk), ec);
+        if (ec) return false;
+        agents_[a]->decoder.feed(std::string_view(chunk, n));
+        while (agents_[a]->decoder.next())
+          if (!answer(a)) return false;
       }
-    };
-    if (!pump_until(warmup)) {
-      std::cerr << "rc3d-server-bench: lost the server during warm-up\n";
-      return 1;
     }
-    const int start_count = *std::min_element(received.begin(), received.end());
-    const auto start = std::chrono::steady_clock::now();
-    if (!pump_until(start_count + cycles)) {
-      std::cerr << "rc3d-server-bench: lost the server\n";
-      return 1;
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double ratio = cycles * 0.02 / wall;
-    ratios.push_back(ratio);
-    std::printf("run %d: %d agent(s), %s, %.1f simulated s in %.3f wall s: %.1fx real time\n",
-                run + 1, agents, sine ? "sine" : "zero", cycles * 0.02, wall, ratio);
+    return true;
+  }
+
+ private:
+  bool answer(std::size_t a) {
+    const int k = received_[a]++;
+    if (k == 0)
+      return agents_[a]->send(parser::encode_frame(
+          "(init (unum 0)(teamname " + std::string(a < 11 ? "Bench" : "Bench2") + "))(syn)"));
+    if (!options_.sine) return agents_[a]->send(standing_);
+    char velocity[32];
+    std::snprintf(velocity, sizeof velocity, "%.4f", 0.5 * std::sin(2 * 3.14159265 * k * 0.02));
+    return agents_[a]->send(parser::encode_frame(joint_reply(velocity)));
+  }
+
+  const BenchOptions& options_;
+  asio::io_context io_;
+  std::vector<std::unique_ptr<MiniAgent>> agents_;
+  std::vector<pollfd> fds_;
+  std::vector<int> received_;
+  std::string error_;
+  /// Zero velocity on every joint, then syn: what a standing agent sends.
+  const std::string standing_ = parser::encode_frame(joint_reply("0.0000"));
+};
+
+/// One run on a fresh server: the ratio of simulated to wall time, nullopt on failure.
+std::optional<double> run_once(const BenchOptions& o, int run) {
+  // The server's stderr (connect/disconnect lines) is left alone: it goes to ours.
+  // Every agent's scene is in before the first cycle, whatever the connect timing.
+  auto child = spawn(o.server, {"--sync", "--agent-port", "0", "--monitor-port", "0", "--noise",
+                                "on", "--seed", std::to_string(run + 1), "--sync-start-agents",
+                                std::to_string(o.agents)});
+  char line[512];
+  if (!child || !std::fgets(line, sizeof line, child->out)) {
+    std::cerr << "rc3d-server-bench: cannot start " << o.server << '\n';
+    return std::nullopt;
+  }
+  std::cmatch m;
+  if (!std::regex_search(line, m, std::regex(R"(agent port (\d+))"))) {
+    std::cerr << "rc3d-server-bench: unexpected first line: " << line;
+    return std::nullopt;
+  }
+  Team team(o, static_cast<unsigned short>(std::stoi(m[1])));
+  if (!team.error().empty()) {
+    std::cerr << "rc3d-server-bench: " << team.error() << '\n';
+    return std::nullopt;
+  }
+  constexpr int kWarmup = 50;
+  const int cycles = static_cast<int>(o.seconds / 0.02 + 0.5);
+  if (!team.pump_until(kWarmup)) {
+    std::cerr << "rc3d-server-bench: lost the server during warm-up\n";
+    return std::nullopt;
+  }
+  const int start_count = team.least_received();
+  const auto start = std::chrono::steady_clock::now();
+  if (!team.pump_until(start_count + cycles)) {
+    std::cerr << "rc3d-server-bench: lost the server\n";
+    return std::nullopt;
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double ratio = cycles * 0.02 / wall;
+  std::printf("run %d: %d agent(s), %s, %.1f simulated s in %.3f wall s: %.1fx real time\n",
+              run + 1, o.agents, o.sine ? "sine" : "zero", cycles * 0.02, wall, ratio);
+  return ratio;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code = 0;
+  const auto options = parse_options(argc, argv, exit_code);
+  if (!options) return exit_code;
+  std::vector<double> ratios;
+  for (int run = 0; run < options->repeat; ++run) {
+    const auto ratio = run_once(*options, run);
+    if (!ratio) return 1;
+    ratios.push_back(*ratio);
   }
   std::sort(ratios.begin(), ratios.end());
-  std::printf("median: %.1fx real time (%d agent(s), %d runs)\n", ratios[ratios.size() / 2], agents,
-              repeat);
+  std::printf("median: %.1fx real time (%d agent(s), %d runs)\n", ratios[ratios.size() / 2],
+              options->agents, options->repeat);
   return 0;
 }

@@ -339,11 +339,14 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_TRUE(parsed.options->noise);
   EXPECT_EQ(parsed.options->percept_decimals, 2) << "the release server prints 2 decimals";
   EXPECT_EQ(parsed.options->first_see_message, 1) << "the stock server's first See";
+  EXPECT_DOUBLE_EQ(parsed.options->sync_grace_wait_s, 0.1);
+  EXPECT_EQ(parsed.options->sync_start_agents, 0u) << "no start hold unless asked";
 
   parsed = parse_command_line({"--agent-port", "0", "--monitor-port=41235", "--sync", "--noise",
                                "off", "--seed", "42", "--duration", "2.5", "--log", "gt.csv",
                                "--ground-truth-in-see", "--bind", "0.0.0.0", "--sync-timeout", "3",
-                               "--decimals", "3", "--first-see", "2"});
+                               "--decimals", "3", "--first-see", "2", "--sync-grace-wait", "30",
+                               "--sync-start-agents=22"});
   ASSERT_TRUE(parsed.options) << parsed.error;
   const auto& o = *parsed.options;
   EXPECT_EQ(o.agent_port, 0);
@@ -359,6 +362,8 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_DOUBLE_EQ(o.sync_timeout_s, 3.0);
   EXPECT_EQ(o.percept_decimals, 3);
   EXPECT_EQ(o.first_see_message, 2);
+  EXPECT_DOUBLE_EQ(o.sync_grace_wait_s, 30.0);
+  EXPECT_EQ(o.sync_start_agents, 22u);
 
   EXPECT_TRUE(parse_command_line({"--help"}).options->help);
   for (const auto& bad : std::vector<std::vector<std::string_view>>{{"--agent-port", "70000"},
@@ -371,11 +376,17 @@ TEST(Options, DefaultsFlagsAndErrors) {
                                                                     {"--sync=1"},
                                                                     {"--decimals", "4"},
                                                                     {"--decimals", "1"},
-                                                                    {"--first-see", "0"}}) {
+                                                                    {"--first-see", "0"},
+                                                                    {"--sync-grace-wait", "-1"},
+                                                                    {"--sync-start-agents", "23"},
+                                                                    {"--sync-start-agents", "x"}}) {
     const auto r = parse_command_line(bad);
     EXPECT_FALSE(r.options) << bad[0];
     EXPECT_FALSE(r.error.empty());
   }
+  EXPECT_EQ(parse_command_line({"--frobnicate", "1"}).error,
+            "unknown option '--frobnicate' (see --help)")
+      << "the flag is named, not its value";
   EXPECT_EQ(ports_line(41234, 41235), "simserver-lite: agent port 41234 monitor port 41235");
 }
 

@@ -6,6 +6,7 @@
 #include "capture_text.hpp"
 #include "rc3d/parser/sexp.hpp"
 #include "rc3d/sim/server/monitor.hpp"
+#include "rc3d/sim/server/trainer.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -1,11 +1,16 @@
 #include "rc3d/sim/server/options.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <cmath>
 #include <sstream>
 
 namespace rc3d::sim::server {
 namespace {
+
+/// --sync-start-agents: two full teams at most.
+constexpr std::uint64_t kMaxStartAgents = 22;
 
 bool parse_port(std::string_view text, std::uint16_t& out) {
   unsigned value = 0;
@@ -29,6 +34,52 @@ bool parse_nonneg_double(std::string_view text, double& out) {
   return ec == std::errc{} && ptr == end && std::isfinite(out) && out >= 0.0;
 }
 
+/// Applies one flag that takes a value; returns why the value is bad, or "".
+std::string set_option(std::string_view flag, std::string_view value, ServerOptions& opt) {
+  const std::string bad = "bad value '" + std::string(value) + "' for " + std::string(flag);
+  if (flag == "--agent-port") {
+    if (!parse_port(value, opt.agent_port)) return bad + " (0-65535)";
+  } else if (flag == "--monitor-port") {
+    if (!parse_port(value, opt.monitor_port)) return bad + " (0-65535)";
+  } else if (flag == "--bind") {
+    if (value.empty()) return bad;
+    opt.bind_address = std::string(value);
+  } else if (flag == "--noise") {
+    if (value != "on" && value != "off") return bad + " (on|off)";
+    opt.noise = value == "on";
+  } else if (flag == "--seed") {
+    if (!parse_u64(value, opt.seed)) return bad + " (unsigned integer)";
+  } else if (flag == "--duration") {
+    double d = 0;
+    if (!parse_nonneg_double(value, d) || d <= 0.0) return bad + " (seconds > 0)";
+    opt.duration_s = d;
+  } else if (flag == "--log") {
+    if (value.empty()) return bad;
+    opt.log_path = std::string(value);
+  } else if (flag == "--decimals") {
+    if (value != "2" && value != "3") return bad + " (2|3)";
+    opt.percept_decimals = value == "2" ? 2 : 3;
+  } else if (flag == "--first-see") {
+    if (value != "1" && value != "2" && value != "3") return bad + " (1|2|3)";
+    opt.first_see_message = value[0] - '0';
+  } else if (flag == "--sync-timeout") {
+    if (!parse_nonneg_double(value, opt.sync_timeout_s)) return bad + " (seconds >= 0)";
+  } else if (flag == "--sync-grace-wait") {
+    if (!parse_nonneg_double(value, opt.sync_grace_wait_s)) return bad + " (seconds >= 0)";
+  } else if (flag == "--sync-start-agents") {
+    std::uint64_t n = 0;
+    if (!parse_u64(value, n) || n > kMaxStartAgents) return bad + " (0-22)";
+    opt.sync_start_agents = static_cast<std::size_t>(n);
+  }
+  return {};
+}
+
+/// The flags that set_option() takes, each with a value.
+constexpr std::string_view kValueFlags[] = {
+    "--agent-port", "--monitor-port", "--bind",         "--noise",
+    "--seed",       "--duration",     "--log",          "--decimals",
+    "--first-see",  "--sync-timeout", "--sync-grace-wait", "--sync-start-agents"};
+
 }  // namespace
 
 ParsedOptions parse_command_line(const std::vector<std::string_view>& args) {
@@ -41,70 +92,26 @@ ParsedOptions parse_command_line(const std::vector<std::string_view>& args) {
       inline_value = flag.substr(eq + 1);
       flag = flag.substr(0, eq);
     }
-    const bool takes_value =
-        flag != "--help" && flag != "-h" && flag != "--sync" && flag != "--ground-truth-in-see";
-    std::string_view value;
-    if (takes_value) {
-      if (inline_value) {
-        value = *inline_value;
-      } else if (i + 1 < args.size()) {
-        value = args[++i];
-      } else {
-        return fail(std::string(flag) + " needs a value (see --help)");
-      }
-    } else if (inline_value) {
-      return fail(std::string(flag) + " takes no value");
+    const bool switch_flag =
+        flag == "--help" || flag == "-h" || flag == "--sync" || flag == "--ground-truth-in-see";
+    if (switch_flag) {
+      if (inline_value) return fail(std::string(flag) + " takes no value");
+      opt.help = opt.help || flag == "--help" || flag == "-h";
+      opt.sync_mode = opt.sync_mode || flag == "--sync";
+      opt.ground_truth_in_see = opt.ground_truth_in_see || flag == "--ground-truth-in-see";
+      continue;
     }
-    const std::string bad = "bad value '" + std::string(value) + "' for " + std::string(flag);
-    if (flag == "--help" || flag == "-h") {
-      opt.help = true;
-    } else if (flag == "--sync") {
-      opt.sync_mode = true;
-    } else if (flag == "--ground-truth-in-see") {
-      opt.ground_truth_in_see = true;
-    } else if (flag == "--agent-port") {
-      if (!parse_port(value, opt.agent_port)) return fail(bad + " (0-65535)");
-    } else if (flag == "--monitor-port") {
-      if (!parse_port(value, opt.monitor_port)) return fail(bad + " (0-65535)");
-    } else if (flag == "--bind") {
-      if (value.empty()) return fail(bad);
-      opt.bind_address = std::string(value);
-    } else if (flag == "--noise") {
-      if (value == "on") {
-        opt.noise = true;
-      } else if (value == "off") {
-        opt.noise = false;
-      } else {
-        return fail(bad + " (on|off)");
-      }
-    } else if (flag == "--seed") {
-      if (!parse_u64(value, opt.seed)) return fail(bad + " (unsigned integer)");
-    } else if (flag == "--duration") {
-      double d = 0;
-      if (!parse_nonneg_double(value, d) || d <= 0.0) return fail(bad + " (seconds > 0)");
-      opt.duration_s = d;
-    } else if (flag == "--log") {
-      if (value.empty()) return fail(bad);
-      opt.log_path = std::string(value);
-    } else if (flag == "--decimals") {
-      if (value == "2") {
-        opt.percept_decimals = 2;
-      } else if (value == "3") {
-        opt.percept_decimals = 3;
-      } else {
-        return fail(bad + " (2|3)");
-      }
-    } else if (flag == "--first-see") {
-      if (value == "1" || value == "2" || value == "3") {
-        opt.first_see_message = value[0] - '0';
-      } else {
-        return fail(bad + " (1|2|3)");
-      }
-    } else if (flag == "--sync-timeout") {
-      if (!parse_nonneg_double(value, opt.sync_timeout_s)) return fail(bad + " (seconds >= 0)");
-    } else {
+    if (std::find(std::begin(kValueFlags), std::end(kValueFlags), flag) == std::end(kValueFlags))
       return fail("unknown option '" + std::string(args[i]) + "' (see --help)");
+    std::string_view value;
+    if (inline_value) {
+      value = *inline_value;
+    } else if (i + 1 < args.size()) {
+      value = args[++i];
+    } else {
+      return fail(std::string(flag) + " needs a value (see --help)");
     }
+    if (auto error = set_option(flag, value, opt); !error.empty()) return fail(error);
   }
   return ParsedOptions{opt, {}};
 }
@@ -122,6 +129,13 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
                           Without it: real-time mode, one cycle per 20 ms of wall time
   --sync-timeout SECONDS  sync mode: disconnect an agent that sent no (syn) for this long
                           (default 0 = wait forever like the real server, logging each second)
+  --sync-grace-wait SECONDS
+                          sync mode: longest wait for a reply in an agent's first 5
+                          percept cycles and for a new connection's first message
+                          (default 0.1; then the cycle goes on without it)
+  --sync-start-agents N   sync mode: no first cycle before N agents have each sent a
+                          message, so that agents started together start in the same
+                          cycles (default 0 = start with the first agent)
   --noise on|off          vision and beam noise (default on)
   --seed N                seed of all random draws (default 0)
   --duration SECONDS      stop after this many simulated seconds

@@ -1,5 +1,5 @@
 #pragma once
-// Command line of simserver-lite (issue 4, "Server"). Pure: parsing returns the
+// Command line of simserver-lite. Pure: parsing returns the
 // options or an error text; main() decides what to print and how to exit.
 
 #include <cstdint>
@@ -37,6 +37,13 @@ struct ServerOptions {
   /// Sync mode only: disconnect an agent that has not sent (syn) for this many wall
   /// seconds; 0 = wait forever (the real server's behaviour), logging once a second.
   double sync_timeout_s = 0.0;
+  /// Sync mode only: the longest wait for an agent's reply in its first 5 percept
+  /// cycles, and for a new connection's first message (server.hpp, "Grace"), wall
+  /// seconds. Tests on a loaded machine raise it so that no reply is ever late.
+  double sync_grace_wait_s = 0.1;
+  /// Sync mode only: hold the first cycle until this many agent connections have
+  /// each sent a message; 0 = start with the first agent's message.
+  std::size_t sync_start_agents = 0;
   bool help = false;  ///< --help was given: print usage() and exit 0
 };
 

@@ -21,20 +21,26 @@
 //  - An agent's first percept is never waited for (it has not received anything).
 //  - Grace (upstream: an agent counts as synced during its first 5 percept
 //    cycles): during those cycles the server waits for *any* message (not only
-//    (syn)) in reply to the previous percept, at most kSyncGraceWait (100 ms), then
-//    goes on. Upstream does not wait at all, which makes the cycle in which e.g.
-//    `init` lands depend on timing; this keeps sync mode deterministic for agents
-//    that answer every percept (and send `scene` right after connecting), and
+//    (syn)) in reply to the previous percept, at most the grace wait
+//    (ServerOptions::sync_grace_wait_s, 100 ms), then goes on. Upstream does not
+//    wait at all, which makes the cycle in which e.g. `init` lands depend on
+//    timing; this keeps sync mode deterministic for agents that answer every
+//    percept within the grace wait (and send `scene` right after connecting), and
 //    agents that do not still run.
 //  - A connection that has not sent its first message yet is waited for, at most
-//    kSyncGraceWait after it connected (so the cycle in which `scene` runs does not
+//    the grace wait after it connected (so the cycle in which `scene` runs does not
 //    depend on timing, while a silent port probe cannot stop the simulation).
+//  - Start hold (ServerOptions::sync_start_agents N, off by default): no first
+//    cycle before N agent connections have each sent a message, so that agents that
+//    connect together start in the same cycles whatever the timing (the first
+//    connection's scene runs in cycle 1, the others' in cycle 2: see
+//    AgentSession::first_cycle).
 //  - An agent killed by the trainer keeps getting its last percept and is waited
 //    for like any agent.
 //  - A silent agent: the server keeps waiting (as upstream) and logs once a second;
 //    with --sync-timeout S it closes that agent's connection after S seconds.
-//  - No agent connected (or none with a body / a pending scene): the simulation
-//    is paused; trainer commands are still executed every 20 ms.
+//  - No agent connected (or none with a body / a pending scene), or the start
+//    held: the simulation is paused; trainer commands are still executed every 20 ms.
 
 // Boost 1.74 asio/awaitable.hpp uses std::exchange without <utility> (C++20, gcc 12).
 #include <utility>
@@ -62,6 +68,8 @@ struct ServerStats {
   std::size_t agents_open = 0;         ///< agent connections open now
   std::size_t robots = 0;              ///< robots in the world now
   std::size_t monitors_open = 0;
+  /// Monitor messages read so far; their commands run at the next monitor cycle.
+  std::uint64_t monitor_messages_received = 0;
   std::uint64_t errors_logged = 0;  ///< log lines about bad input or closed connections
 };
 

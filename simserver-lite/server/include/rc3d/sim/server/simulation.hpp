@@ -1,15 +1,18 @@
 #pragma once
 // The transport-free part of simserver-lite's cycle (server.hpp has the order):
-// the world, the referee and the per-agent rules (scene, init, beam, hinge, say,
-// percept schedule, self-collision freeze). The Asio Server feeds it commands read
-// from sockets; rc3d-episode (optimize/) feeds it an agent in the same process.
-// Both run exactly these steps, so one seed gives one trajectory either way.
+// the world, the referee, the per-agent rules (scene, init, beam, hinge, say,
+// percept schedule, self-collision freeze) and the trainer commands (kick-off, play
+// mode, placement, kill, push, ...). The Asio Server feeds it commands read from
+// sockets; rc3d-episode (optimize/) feeds it an agent and its trainer commands in
+// the same process. Both run exactly these steps, so one seed gives one trajectory
+// either way.
 
 #include "rc3d/parser/server.hpp"
 #include "rc3d/parser/perception.hpp"
 #include "rc3d/sim/server/game_state.hpp"
 #include "rc3d/sim/server/hear.hpp"
 #include "rc3d/sim/server/options.hpp"
+#include "rc3d/sim/server/trainer.hpp"
 #include "rc3d/sim/world.hpp"
 
 #include <Eigen/Core>
@@ -20,6 +23,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rc3d::sim::server {
@@ -52,6 +56,17 @@ struct SelfCollisionFreeze {
   double game_time_s;
 };
 
+/// What a trainer command leaves to the transport; the Simulation did the rest.
+struct TrainerOutcome {
+  bool kill_simulation = false;       ///< (killsim): the server shuts down
+  bool full_state_requested = false;  ///< (reqfullstate): the sender's next message is a full state
+  /// (rc3dGroundTruth on|off|once): the sender's ground-truth stream.
+  std::optional<trainer::GroundTruthStream::Mode> ground_truth;
+  /// (kill ..): this player's robot and team slot are gone (Player::killed is set);
+  /// its connection keeps getting its last percept.
+  Player* killed = nullptr;
+};
+
 class Simulation {
  public:
   /// Uses options.noise, seed, ground_truth_in_see, percept_decimals and first_see_message.
@@ -76,6 +91,14 @@ class Simulation {
   /// EndCycle for one player: the framed percept to send at the next SenseAgent,
   /// or an empty string (no robot, or before its first percept).
   std::string make_percept(Player& player);
+
+  /// One trainer command, at StartCycle on a monitor cycle (protocol.md §10.4 and
+  /// ours, trainer.hpp). A player is named by team and unum (the first of `players`,
+  /// in connection order, that has a robot); (select) keeps the selection that an
+  /// incomplete (kill)/(repos) falls back on. A command naming no player is a
+  /// complaint, and has no effect.
+  TrainerOutcome execute_trainer(const TrainerCommand& command,
+                                 const std::vector<Player*>& players, const Complaint& complain);
 
   /// The trainer's (kickOff TEAM): the coin for kNone is drawn in every case, as
   /// the server always drew it.
@@ -105,6 +128,32 @@ class Simulation {
   template <typename C>
   static void warn_before_body(const Complaint& complain, const C& command);
   static void warn_no_effector(const Complaint& complain, std::string_view name);
+  /// The arguments of one execute_trainer call.
+  struct TrainerCall {
+    const std::vector<Player*>& players;
+    const Complaint& complain;
+    TrainerOutcome outcome;
+  };
+  void trainer_command(const trainer::SetPlayMode& c, TrainerCall& call);
+  void trainer_command(const trainer::KickOff& c, TrainerCall& call);
+  void trainer_command(const trainer::DropBall& c, TrainerCall& call);
+  void trainer_command(const trainer::Ball& c, TrainerCall& call);
+  void trainer_command(const trainer::Agent& c, TrainerCall& call);
+  void trainer_command(const trainer::Select& c, TrainerCall& call);
+  void trainer_command(const trainer::Kill& c, TrainerCall& call);
+  void trainer_command(const trainer::Repos& c, TrainerCall& call);
+  void trainer_command(const trainer::Time& c, TrainerCall& call);
+  void trainer_command(const trainer::Score& c, TrainerCall& call);
+  void trainer_command(const trainer::ReqFullState& c, TrainerCall& call);
+  void trainer_command(const trainer::KillSim& c, TrainerCall& call);
+  void trainer_command(const trainer::GetAck& c, TrainerCall& call);
+  void trainer_command(const trainer::GroundTruthStream& c, TrainerCall& call);
+  void trainer_command(const trainer::Push& c, TrainerCall& call);
+  void trainer_command(const trainer::Ignored& c, TrainerCall& call);
+  static Player* find_player(const std::vector<Player*>& players, Team team, int unum);
+  /// The player a PlayerRef names, or the selected one when it is incomplete.
+  Player* resolve(const std::vector<Player*>& players, const trainer::PlayerRef& ref) const;
+  void select_next(const std::vector<Player*>& players);
   void clear_opponent_half(const std::vector<Player*>& players);
   std::vector<SelfCollisionFreeze> check_self_collisions(const std::vector<Player*>& players);
 
@@ -112,6 +161,8 @@ class Simulation {
   int percept_decimals_;
   int first_see_message_;
   std::vector<SayEvent> says_;
+  /// The trainer's selected player (team, unum), set by (select ..).
+  std::optional<std::pair<Team, int>> selected_;
 };
 
 }  // namespace rc3d::sim::server
