@@ -6,7 +6,7 @@ rc3d_add_gtest(sim_server_rules_test
   LIBS rc3d_sim_server
   LABELS unit)
 rc3d_add_gtest(sim_server_protocol_test
-  SOURCES server_protocol_test.cpp
+  SOURCES server_protocol_test.cpp server_monitor_test.cpp server_robustness_test.cpp
   LIBS rc3d_sim_server
   LABELS protocol)
 rc3d_add_gtest(sim_server_executable_test

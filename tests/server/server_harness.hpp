@@ -69,6 +69,18 @@ class ServerThread {
     return future.get();
   }
 
+  /// Waits (polling, up to `timeout`) until `condition(stats())` holds; true if it did.
+  template <typename Condition>
+  bool wait_until(Condition condition,
+                  std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    do {
+      if (condition(stats())) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    } while (std::chrono::steady_clock::now() < until);
+    return condition(stats());
+  }
+
   /// Waits until the io thread has exited (killsim, --duration).
   bool wait_finished(std::chrono::milliseconds timeout) {
     const auto until = std::chrono::steady_clock::now() + timeout;

@@ -1,62 +1,20 @@
 // simserver-lite's server through real sockets on 127.0.0.1 (ephemeral ports):
-// connection sequence, cycle timing and latency, sync-mode determinism, say/hear,
-// the monitor port with trainer commands and rc3dGT, robustness against bad
-// clients, and an unmodified replay of a real agent's commands.
+// connection sequence, cycle latency, sync-mode determinism and start, say/hear,
+// the connection lifecycle, and an unmodified replay of a real agent's commands.
+// The monitor port is in server_monitor_test.cpp, bad clients in
+// server_robustness_test.cpp.
 #include <gtest/gtest.h>
 
-#include "capture_text.hpp"
-#include "server_harness.hpp"
+#include "protocol_test_support.hpp"
 
-#include "rc3d/parser/sexp.hpp"
-
-#include <Eigen/Geometry>
-
-#include <atomic>
-#include <cmath>
 #include <fstream>
-#include <numbers>
-#include <regex>
+#include <memory>
 #include <thread>
 
 namespace rc3d::sim::server::test {
 namespace {
 
-using namespace std::chrono_literals;
 using nao::JointId;
-
-constexpr std::string_view kSceneNao = "(scene rsg/agent/nao/nao.rsg)";
-
-ServerOptions sync_options(bool noise = false, std::uint64_t seed = 1) {
-  ServerOptions o;
-  o.sync_mode = true;
-  o.noise = noise;
-  o.seed = seed;
-  return o;
-}
-
-double rad2deg(double r) {
-  return r * 180.0 / std::numbers::pi;
-}
-
-/// An agent that answers every percept (UT Austin Villa style).
-struct Agent {
-  Client client;
-  std::vector<std::string> received;
-
-  explicit Agent(std::uint16_t port) : client(port) {}
-
-  bool start(std::string_view scene = kSceneNao) {
-    return client.connected() && client.send(std::string(scene) + "(syn)");
-  }
-  /// Receives one percept; empty string on timeout.
-  std::string next(std::chrono::milliseconds timeout = 5s) {
-    auto m = client.receive(timeout);
-    if (!m) return {};
-    received.push_back(*m);
-    return *m;
-  }
-  void reply(std::string_view commands) { client.send(std::string(commands) + "(syn)"); }
-};
 
 // ---------------------------------------------------------------- connection sequence
 
@@ -113,7 +71,7 @@ TEST(ServerProtocol, Type4HasToesAndTheirPressure) {
 }
 
 TEST(ServerProtocol, InitIsPlacedAtTheDefaultPlaceAndSecondTeamPlaysRight) {
-  ServerOptions o = sync_options();
+  ServerOptions o = sync_options_for(2);
   o.ground_truth_in_see = true;
   ServerThread server(o);
   ASSERT_TRUE(server.ok());
@@ -149,7 +107,7 @@ TEST(ServerProtocol, InitIsPlacedAtTheDefaultPlaceAndSecondTeamPlaysRight) {
 }
 
 TEST(ServerProtocol, TakenNumberIsRejectedAndARetryWithZeroWorks) {
-  ServerThread server(sync_options());
+  ServerThread server(sync_options_for(2));
   ASSERT_TRUE(server.ok());
   Agent a(server.agent_port());
   Agent b(server.agent_port());
@@ -261,12 +219,15 @@ TEST(ServerProtocol, SyncModeIsDeterministicForASeed) {
 // ---------------------------------------------------------------- say / hear
 
 TEST(ServerProtocol, SayIsHeardBySelfTeammatesAndOpponentsWithCapacity) {
-  ServerThread server(sync_options());
+  // The first cycle waits for all three scenes: Red 1's body is built in cycle 1 and
+  // the others' in cycle 2 whatever the timing of the connections, so every agent's
+  // k-th reply lands in the same cycle on every run.
+  ServerThread server(sync_options_for(3));
   ASSERT_TRUE(server.ok());
   std::vector<std::unique_ptr<Agent>> agents;
   const char* inits[] = {"(init (unum 1)(teamname Red))", "(init (unum 2)(teamname Red))",
                          "(init (unum 1)(teamname Blue))"};
-  // Connect all three first: in sync mode every connected agent must answer.
+  // In sync mode every connected agent must answer.
   for (int i = 0; i < 3; ++i) {
     agents.push_back(std::make_unique<Agent>(server.agent_port()));
     ASSERT_TRUE(agents.back()->start());
@@ -310,608 +271,91 @@ TEST(ServerProtocol, SayIsHeardBySelfTeammatesAndOpponentsWithCapacity) {
   EXPECT_TRUE(find(heard[2], "msgB").empty());
 }
 
-// ---------------------------------------------------------------- monitor
+// ---------------------------------------------------------------- sync start
 
-/// A monitor that reads messages into a list.
-struct Monitor {
-  Client client;
-  std::vector<std::string> received;
-  explicit Monitor(std::uint16_t port) : client(port) {}
-  std::string next(std::chrono::milliseconds timeout = 3s) {
-    auto m = client.receive(timeout);
-    if (!m) return {};
-    received.push_back(*m);
-    return *m;
-  }
-  void drain() {
-    while (auto m = client.receive(30ms)) received.push_back(*m);
-  }
-};
-
-struct GtAgent {
-  double x = 0, y = 0, z = 0, qw = 1, qx = 0, qy = 0, qz = 0;
-};
-struct GtMessage {
-  double t = -1;
-  std::vector<GtAgent> agents;
-  double ball[3] = {0, 0, 0};
-};
-
-std::optional<GtMessage> parse_gt(const std::string& msg) {
-  if (msg.rfind("(rc3dGT ", 0) != 0) return std::nullopt;
-  GtMessage gt;
-  std::smatch m;
-  if (std::regex_search(msg, m, std::regex(R"(\(t ([-0-9.]+)\))"))) gt.t = std::stod(m[1]);
-  const std::regex torso(
-      R"(\(torso ([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)\))");
-  for (auto it = std::sregex_iterator(msg.begin(), msg.end(), torso); it != std::sregex_iterator();
-       ++it) {
-    GtAgent a;
-    a.x = std::stod((*it)[1]);
-    a.y = std::stod((*it)[2]);
-    a.z = std::stod((*it)[3]);
-    a.qw = std::stod((*it)[4]);
-    a.qx = std::stod((*it)[5]);
-    a.qy = std::stod((*it)[6]);
-    a.qz = std::stod((*it)[7]);
-    gt.agents.push_back(a);
-  }
-  if (std::regex_search(msg, m, std::regex(R"(\(ball ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)\))"))) {
-    for (int i = 0; i < 3; ++i) gt.ball[i] = std::stod(m[i + 1]);
-  }
-  return gt;
+/// The simulated time of a lone agent's first percept.
+std::optional<double> lone_agent_first_percept_s() {
+  ServerThread server(sync_options());
+  if (!server.ok()) return std::nullopt;
+  Agent agent(server.agent_port());
+  if (!agent.start()) return std::nullopt;
+  return parse(agent.next()).time_s;
 }
 
-TEST(ServerMonitor, FullStateHeaderMatchesTheRealServer) {
-  ServerThread server(sync_options());
+TEST(ServerSyncStart, FirstCycleWaitsUntilEveryAgentHasSpoken) {
+  const auto lone_s = lone_agent_first_percept_s();
+  ASSERT_TRUE(lone_s);
+  ServerThread server(sync_options_for(2));
   ASSERT_TRUE(server.ok());
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  for (int k = 1; k <= 4; ++k) {
-    ASSERT_FALSE(agent.next().empty());
-    agent.reply(k == 1 ? "(init (unum 1)(teamname RefTest))" : "");
-  }
-  Monitor monitor(server.monitor_port());
-  const std::string full = monitor.next();
-  ASSERT_FALSE(full.empty());
-  const std::string real = capture_line("monitor.txt", 1);
-  ASSERT_FALSE(real.empty()) << "missing fixture monitor.txt";
-  EXPECT_EQ(first_list(full), first_list(real));
-  EXPECT_NE(full.find(")(RSG 0 1)("), std::string::npos);
-  EXPECT_NE(full.find("models/soccerball.obj"), std::string::npos);
-  EXPECT_NE(full.find("models/naobody0.obj"), std::string::npos);
-  EXPECT_TRUE(parser::check_sexp(full));
+  Agent a(server.agent_port());
+  ASSERT_TRUE(a.start());
+  // A server that started with `a` alone would send its first percept within three
+  // cycles, i.e. well within this wait.
+  EXPECT_FALSE(a.client.receive(300ms).has_value()) << "a cycle ran before the second agent spoke";
+  EXPECT_EQ(server.stats().cycles, 0u);
+  Agent b(server.agent_port());
+  ASSERT_TRUE(b.start());
+  const auto pa = parse(a.next());
+  a.reply("");
+  const auto pb = parse(b.next());
+  ASSERT_TRUE(pa.time_s && pb.time_s);
+  EXPECT_DOUBLE_EQ(*pa.time_s, *lone_s) << "the first agent starts as if it were alone";
+  EXPECT_NEAR(*pb.time_s - *pa.time_s, 0.02, 1e-9) << "the second agent's scene runs in cycle 2";
 }
 
-TEST(ServerMonitor, UpdatesEverySecondCycleAndGroundTruthEveryCycle) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  ASSERT_FALSE(monitor.next().empty());  // full state on connect
-  monitor.client.send("(rc3dGroundTruth on)");
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  for (int k = 1; k <= 60; ++k) {
-    ASSERT_FALSE(agent.next().empty());
-    agent.reply(k == 1 ? "(init (unum 1)(teamname M))" : "");
-  }
-  monitor.drain();
-  // Sequence after the stream started: GT every cycle, a monitor message every 2nd.
-  std::vector<char> kinds;
-  for (const auto& m : monitor.received) {
-    if (m.rfind("(rc3dGT", 0) == 0) {
-      kinds.push_back('g');
-    } else if (m.find("(RDS 0 1)") != std::string::npos ||
-               m.find("(RSG 0 1)") != std::string::npos) {
-      kinds.push_back('m');
+TEST(ServerSyncStart, AgentsStartedTogetherGetTheSameStreamsOnEveryRun) {
+  // Two runs of three agents whose connections and scenes land at different moments
+  // against the server's thread: the same percepts, byte for byte.
+  const auto run = [](int stagger) {
+    ServerThread server(sync_options_for(3));
+    std::vector<std::unique_ptr<Agent>> agents;
+    std::vector<std::vector<std::string>> streams(3);
+    for (int i = 0; i < 3; ++i) {
+      agents.push_back(std::make_unique<Agent>(server.agent_port()));
+      if (stagger > 0) std::this_thread::sleep_for(std::chrono::milliseconds(stagger * i));
+      if (!agents.back()->start()) return streams;
     }
-  }
-  const auto first_gt = std::find(kinds.begin(), kinds.end(), 'g');
-  ASSERT_NE(first_gt, kinds.end());
-  int gts = 0;
-  int between = -1;
-  for (auto it = first_gt; it != kinds.end(); ++it) {
-    if (*it == 'g') {
-      ++gts;
-      if (between >= 0) ++between;
-    } else {
-      if (between >= 0) {
-        EXPECT_EQ(between, 2) << "two cycles between monitor messages";
-      }
-      between = 0;
-    }
-  }
-  EXPECT_GE(gts, 55);
-  // Consecutive GT messages are 0.02 s apart.
-  std::vector<double> times;
-  for (const auto& m : monitor.received)
-    if (auto gt = parse_gt(m)) times.push_back(gt->t);
-  for (std::size_t i = 1; i < times.size(); ++i) EXPECT_NEAR(times[i] - times[i - 1], 0.02, 1e-5);
-  // Updates follow the real grammar: ((time ..))(RDS 0 1)(...).
-  for (const auto& m : monitor.received) {
-    if (m.find("(RDS 0 1)") == std::string::npos) continue;
-    EXPECT_EQ(m.rfind("((time ", 0), 0u);
-    EXPECT_TRUE(parser::check_sexp(m));
-  }
-}
-
-/// Runs `agent` for `cycles` percepts answering with syn only; returns the last.
-parser::Perception run_cycles(Agent& agent, int cycles, std::string_view first_reply = "") {
-  parser::Perception last;
-  for (int k = 0; k < cycles; ++k) {
-    const auto msg = agent.next();
-    if (msg.empty()) return {};
-    last = parse(msg);
-    agent.reply(k == 0 ? first_reply : "");
-  }
-  return last;
-}
-
-TEST(ServerMonitor, KickOffChangesThePlayModeAndStartsTheClock) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  auto p = run_cycles(agent, 5, "(init (unum 1)(teamname K))");
-  ASSERT_TRUE(p.game_state);
-  EXPECT_EQ(p.game_state->play_mode, parser::PlayMode::kBeforeKickOff);
-  monitor.client.send("(kickOff Left)");
-  std::this_thread::sleep_for(50ms);  // the command is read before the next cycles
-  std::optional<int> seen_at;
-  for (int k = 0; k < 10 && !seen_at; ++k) {
-    p = run_cycles(agent, 1);
-    ASSERT_TRUE(p.game_state);
-    if (p.game_state->play_mode == parser::PlayMode::kKickOffLeft) seen_at = k;
-  }
-  ASSERT_TRUE(seen_at) << "KickOff_Left never arrived";
-  EXPECT_LE(*seen_at, 3) << "executed on the next monitor cycle";
-  const double t0 = p.game_state->game_time_s;
-  p = run_cycles(agent, 10);
-  EXPECT_NEAR(p.game_state->game_time_s - t0, 0.2, 0.011) << "the game clock runs";
-  monitor.client.send("(playMode PlayOn)");
-  std::this_thread::sleep_for(50ms);
-  p = run_cycles(agent, 4);
-  EXPECT_EQ(p.game_state->play_mode, parser::PlayMode::kPlayOn);
-}
-
-/// The latest rc3dGT message a monitor has received (draining it first).
-std::optional<GtMessage> latest_gt(Monitor& monitor) {
-  monitor.drain();
-  for (auto it = monitor.received.rbegin(); it != monitor.received.rend(); ++it)
-    if (auto gt = parse_gt(*it)) return gt;
-  return std::nullopt;
-}
-
-TEST(ServerMonitor, KickOffEndsOnTheFirstRealBallTouchNotOnABallTeleport) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  monitor.client.send("(rc3dGroundTruth on)");
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  // Beam beside the centre circle's edge, facing the ball (own frame, rot 0).
-  run_cycles(agent, 4, "(init (unum 1)(teamname T))");
-  run_cycles(agent, 40, "(beam -0.6 0 0)");
-  monitor.client.send("(kickOff Left)");
-  double game_time_s = -1;
-  auto mode_after = [&](int cycles_max, parser::PlayMode wanted) {
-    for (int k = 0; k < cycles_max; ++k) {
-      const auto p = run_cycles(agent, 1);
-      if (p.game_state && p.game_state->play_mode == wanted) {
-        game_time_s = p.game_state->game_time_s;
-        return true;
+    for (int k = 0; k < 12; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        const auto m = agents[i]->next();
+        if (m.empty()) return streams;
+        streams[i].push_back(m);
+        const std::string init =
+            "(init (unum " + std::to_string(i + 1) + ")(teamname S" + std::to_string(i % 2) + "))";
+        agents[i]->reply(k == 0 ? init : k == 3 ? "(he1 1.0)(say hi)" : "");
       }
     }
-    return false;
+    return streams;
   };
-  // Conditions with generous limits, never sleeps: the command is read whenever the
-  // server thread gets to it and executed on the next monitor cycle.
-  ASSERT_TRUE(mode_after(500, parser::PlayMode::kKickOffLeft));
-  // A trainer teleport giving the ball speed is no touch (the old velocity-change
-  // approximation took it for one): the ball rolls away from the robot.
-  monitor.client.send("(ball (pos 0 3 0.042) (vel 0 2 0))");
-  bool moved = false;
-  for (int k = 0; k < 500 && !moved; ++k) {
-    run_cycles(agent, 1);
-    const auto gt = latest_gt(monitor);
-    moved = gt && gt->ball[1] > 2.9;
+  const auto together = run(0);
+  const auto staggered = run(40);
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(together[i].size(), 12u) << "agent " << i;
+    ASSERT_EQ(staggered[i].size(), 12u) << "agent " << i;
+    for (std::size_t k = 0; k < 12; ++k)
+      EXPECT_EQ(together[i][k], staggered[i][k]) << "agent " << i << ", percept " << k + 1;
   }
-  ASSERT_TRUE(moved) << "the ball command was never executed";
-  for (int k = 0; k < 20; ++k) {
-    const auto p = run_cycles(agent, 1);
-    ASSERT_TRUE(p.game_state);
-    EXPECT_EQ(p.game_state->play_mode, parser::PlayMode::kKickOffLeft) << "cycle " << k;
-  }
-  // The ball rolled into the robot's feet (world x -0.6): PlayOn.
-  monitor.client.send("(ball (pos 0.3 0 0.042) (vel -3 0 0))");
-  EXPECT_TRUE(mode_after(500, parser::PlayMode::kPlayOn)) << "the touch did not end KickOff";
-  EXPECT_LT(game_time_s, 14.0) << "PlayOn by the touch, not by the 15 s drop ball";
-  const auto gt = latest_gt(monitor);
-  ASSERT_TRUE(gt);
-  EXPECT_LT(gt->ball[0], 0.3) << "the ball reached the robot";
 }
 
-TEST(ServerMonitor, AgentMoveBallPosAndGroundTruthAgreeWithTheWorld) {
+// ---------------------------------------------------------------- lifecycle
+
+TEST(ServerLifecycle, SilentConnectionDoesNotStopTheSyncSimulation) {
   ServerOptions o = sync_options();
-  o.ground_truth_in_see = true;
+  o.sync_grace_wait_s = 0.1;  // the default: a silent connection is waited for this long
   ServerThread server(o);
   ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
   Agent agent(server.agent_port());
   ASSERT_TRUE(agent.start());
-  run_cycles(agent, 6, "(init (unum 1)(teamname G))");
-  // Facing +x is rot -90 in the trainer's convention (0 = facing +y).
-  monitor.client.send(
-      "(playMode PlayOn)(agent (unum 1) (team Left) (move -3 2 0.4 -90))(ball (pos 3 -2 0.042))"
-      "(rc3dGroundTruth on)");
-  std::this_thread::sleep_for(50ms);
-  parser::Perception with_vision;
-  for (int k = 0; k < 30; ++k) {
-    const auto p = run_cycles(agent, 1);
-    if (p.has_vision) with_vision = p;
-  }
-  monitor.drain();
-  std::optional<GtMessage> gt;
-  for (auto it = monitor.received.rbegin(); it != monitor.received.rend() && !gt; ++it)
-    gt = parse_gt(*it);
-  ASSERT_TRUE(gt);
-  ASSERT_EQ(gt->agents.size(), 1u);
-  const auto& a = gt->agents[0];
-  EXPECT_NEAR(a.x, -3.0, 0.05);
-  EXPECT_NEAR(a.y, 2.0, 0.05);
-  // Forward axis (torso +y) of the GT quaternion points along world +x.
-  const Eigen::Quaterniond q(a.qw, a.qx, a.qy, a.qz);
-  const Eigen::Vector3d forward = q * Eigen::Vector3d::UnitY();
-  EXPECT_GT(forward.x(), 0.95);
-  EXPECT_NEAR(gt->ball[0], 3.0, 0.01);
-  EXPECT_NEAR(gt->ball[1], -2.0, 0.01);
-  EXPECT_NEAR(gt->ball[2], 0.042, 0.01);
-  // The agent's own ground truth in See (left team: world frame) agrees.
-  ASSERT_TRUE(with_vision.vision.my_pos_m && with_vision.vision.ball_pos_m);
-  EXPECT_NEAR(with_vision.vision.my_pos_m->x, a.x, 0.08);
-  EXPECT_NEAR(with_vision.vision.my_pos_m->y, a.y, 0.08);
-  EXPECT_NEAR(with_vision.vision.ball_pos_m->x, gt->ball[0], 0.02);
-  EXPECT_NEAR(with_vision.vision.ball_pos_m->y, gt->ball[1], 0.02);
-}
-
-TEST(ServerMonitor, PushMovesTheNamedRobotTheWayOfTheImpulse) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  run_cycles(agent, 6, "(init (unum 1)(teamname G))");
-  monitor.client.send("(agent (unum 1) (team Left) (move -3 2 0.4 -90))(rc3dGroundTruth on)");
-  run_cycles(agent, 40);  // settle after the move
-  const auto torso_xy = [&]() -> std::optional<Eigen::Vector2d> {
-    monitor.drain();
-    for (auto it = monitor.received.rbegin(); it != monitor.received.rend(); ++it)
-      if (const auto gt = parse_gt(*it); gt && gt->agents.size() == 1)
-        return Eigen::Vector2d(gt->agents[0].x, gt->agents[0].y);
-    return std::nullopt;
-  };
-  const auto before = torso_xy();
-  ASSERT_TRUE(before);
-  // Not our player: logged, nothing moves; then 6 N*s along world -y.
-  monitor.client.send("(rc3dPush (team Right) (unum 1) (impulse 0 -6 0))");
-  run_cycles(agent, 10);
-  const auto unmoved = torso_xy();
-  ASSERT_TRUE(unmoved);
-  EXPECT_LT((*unmoved - *before).norm(), 0.01) << "a push on a missing player moved ours";
-  monitor.client.send("(rc3dPush (team Left) (unum 1) (impulse 0 -6 0))");
-  run_cycles(agent, 10);
-  const auto after = torso_xy();
-  ASSERT_TRUE(after);
-  const Eigen::Vector2d d = *after - *unmoved;
-  EXPECT_LT(d.y(), -0.05) << "the torso did not move along -y: " << d.transpose();
-  EXPECT_LT(std::abs(d.x()), std::abs(d.y()) / 2) << d.transpose();
-}
-
-TEST(ServerMonitor, BeamRulesAndTheBeforeKickOffClearing) {
-  ServerThread server(sync_options());  // noise off: exact beam targets
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  monitor.client.send("(rc3dGroundTruth on)");
-  Agent left(server.agent_port());
-  Agent right(server.agent_port());
-  ASSERT_TRUE(left.start());
-  ASSERT_TRUE(right.start());
-  std::string last_left;
-  auto step = [&](std::string_view l, std::string_view r) {
-    last_left = left.next();
-    ASSERT_FALSE(last_left.empty());
-    left.reply(l);
-    ASSERT_FALSE(right.next().empty());
-    right.reply(r);
-  };
-  step("(init (unum 1)(teamname L))", "(init (unum 1)(teamname R))");
-  for (int k = 0; k < 3; ++k) step("", "");
-  // Left beams into its own half; right beams to own-frame (-0.1, 3): world (0.1, -3),
-  // its arms' centres (forward in the zero pose) reach over the centre line: moved to
-  // own x = -2.5, i.e. world x = 2.5, at the start of the next cycle.
-  step("(beam -4 1 0)", "(beam -0.1 3 0)");
-  for (int k = 0; k < 6; ++k) step("", "");
-  monitor.drain();
-  std::optional<GtMessage> gt;
-  for (auto it = monitor.received.rbegin(); it != monitor.received.rend() && !gt; ++it)
-    gt = parse_gt(*it);
-  ASSERT_TRUE(gt);
-  ASSERT_EQ(gt->agents.size(), 2u);
-  EXPECT_NEAR(gt->agents[0].x, -4.0, 0.05);
-  EXPECT_NEAR(gt->agents[0].y, 1.0, 0.05);
-  EXPECT_NEAR(gt->agents[1].x, 2.5, 0.05);
-  EXPECT_NEAR(gt->agents[1].y, -3.0, 0.05);
-  // The right robot faces -x (rot 0 = towards the opponent goal).
-  const Eigen::Quaterniond q(gt->agents[1].qw, gt->agents[1].qx, gt->agents[1].qy,
-                             gt->agents[1].qz);
-  EXPECT_LT((q * Eigen::Vector3d::UnitY()).x(), -0.95);
-  // After kick-off beam is ignored (logged).
-  monitor.client.send("(kickOff Left)");
-  // Wait for the mode in the percepts (generous limit), not for a fixed time.
-  bool kick_off = false;
-  for (int k = 0; k < 500 && !kick_off; ++k) {
-    step("", "");
-    const auto p = parse(last_left);
-    kick_off = p.game_state && p.game_state->play_mode == parser::PlayMode::kKickOffLeft;
-  }
-  ASSERT_TRUE(kick_off);
-  step("(beam -8 0 0)", "");
-  EXPECT_TRUE(server.find_log({"beam ignored", "KickOff_Left"}));
-}
-
-TEST(ServerMonitor, KillRemovesTheRobotAndRepeatsTheLastPercept) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  Agent agent(server.agent_port());
-  ASSERT_TRUE(agent.start());
-  run_cycles(agent, 5, "(init (unum 1)(teamname X))");
-  EXPECT_EQ(server.stats().robots, 1u);
-  monitor.client.send("(kill (unum 1) (team Left))");
-  // Percepts of a living robot always differ (time); wait (generous limit) for the
-  // first repetition, whenever the server gets to the command.
-  std::vector<std::string> tail;
-  for (int k = 0; k < 500; ++k) {
-    const auto m = agent.next();
-    ASSERT_FALSE(m.empty());
-    tail.push_back(m);
-    agent.reply("");
-    if (tail.size() >= 2 && tail[tail.size() - 1] == tail[tail.size() - 2]) break;
-  }
-  ASSERT_GE(tail.size(), 2u);
-  ASSERT_EQ(tail[tail.size() - 1], tail[tail.size() - 2]) << "no percept was ever repeated";
-  for (int k = 0; k < 3; ++k) {
-    const auto m = agent.next();
-    EXPECT_EQ(m, tail.back()) << "the last percept is repeated verbatim";
+  ASSERT_TRUE(run_cycles(agent, 10, "(init (unum 1)(teamname P))").time_s);
+  Client probe(server.agent_port());  // connects, never sends
+  ASSERT_TRUE(probe.connected());
+  ASSERT_TRUE(server.wait_until([](const ServerStats& s) { return s.agents_connected == 2; }));
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_FALSE(agent.next().empty()) << "the simulation stopped for a silent connection, percept "
+                                       << k;
     agent.reply("");
   }
-  EXPECT_EQ(server.stats().robots, 0u);
-}
-
-TEST(ServerMonitor, KillsimStopsTheServer) {
-  ServerThread server(sync_options());
-  ASSERT_TRUE(server.ok());
-  Monitor monitor(server.monitor_port());
-  ASSERT_FALSE(monitor.next().empty());
-  monitor.client.send("(killSim)(killsim)");  // only the lower-case one is known
-  EXPECT_TRUE(server.wait_finished(3s));
-  EXPECT_TRUE(server.find_log({"unknown trainer command", "killSim"}, 100ms));
-}
-
-// ---------------------------------------------------------------- robustness
-
-/// A well-behaved agent in real-time mode on its own thread, counting percepts.
-class BackgroundAgent {
- public:
-  explicit BackgroundAgent(std::uint16_t port, std::string team)
-      : thread_([this, port, team] { run(port, team); }) {}
-  ~BackgroundAgent() { stop(); }
-  void stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-  }
-  /// Waits until the agent has an identity and some percepts.
-  bool wait_ready(std::chrono::milliseconds timeout = 20s) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      if (ready_) return true;
-      std::this_thread::sleep_for(5ms);
-    }
-    return false;
-  }
-  std::vector<double> times() {
-    std::lock_guard lock(mutex_);
-    return times_;
-  }
-  /// Waits until the agent has received at least `n` percepts in all.
-  bool wait_percepts(std::size_t n, std::chrono::milliseconds timeout) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < until) {
-      if (times().size() >= n) return true;
-      std::this_thread::sleep_for(5ms);
-    }
-    return times().size() >= n;
-  }
-
- private:
-  void run(std::uint16_t port, const std::string& team) {
-    Client client(port);
-    if (!client.connected()) return;
-    client.send(std::string(kSceneNao) + "(syn)");
-    int k = 0;
-    while (!stop_) {
-      const auto m = client.receive(200ms);
-      if (!m) continue;
-      const auto p = parse(*m);
-      {
-        std::lock_guard lock(mutex_);
-        times_.push_back(p.time_s.value_or(-1));
-      }
-      client.send(++k == 1 ? "(init (unum 0)(teamname " + team + "))(syn)" : "(he1 0)(syn)");
-      if (k > 5) ready_ = true;
-    }
-  }
-  std::atomic<bool> stop_{false};
-  std::atomic<bool> ready_{false};
-  std::mutex mutex_;
-  std::vector<double> times_;
-  std::thread thread_;
-};
-
-class ServerRobustness : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ServerOptions o;  // real-time mode: the server never waits for anybody
-    o.noise = false;
-    server_ = std::make_unique<ServerThread>(o);
-    ASSERT_TRUE(server_->ok()) << server_->error();
-    good_ = std::make_unique<BackgroundAgent>(server_->agent_port(), "Good");
-    ASSERT_TRUE(good_->wait_ready());
-    before_ = good_->times().size();
-  }
-  /// The good agent got a percept for every cycle, with no gap, while the test ran.
-  void TearDown() override {
-    if (!good_) return;
-    // A condition, not a sleep: on a loaded machine 200 ms may hold only a few
-    // cycles. A server that stopped serving the good agent still fails here.
-    const bool receiving = good_->wait_percepts(before_ + 10, 20s);
-    good_->stop();
-    const auto times = good_->times();
-    ASSERT_TRUE(receiving) << "the good agent stopped receiving (" << times.size() - before_
-                           << " percepts during the test)";
-    for (std::size_t i = 1; i < times.size(); ++i)
-      ASSERT_NEAR(times[i] - times[i - 1], 0.02, 1e-6) << "gap before percept " << i;
-  }
-  ServerThread& server() { return *server_; }
-
-  std::unique_ptr<ServerThread> server_;
-  std::unique_ptr<BackgroundAgent> good_;
-  std::size_t before_ = 0;
-};
-
-TEST_F(ServerRobustness, UnframedGarbageIsLoggedAndClosed) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send_raw("(scene rsg/agent/nao/nao.rsg)"));  // no length prefix
-  EXPECT_TRUE(bad.wait_closed(10s));
-  EXPECT_TRUE(server().find_log({"bad frame", "connection closed"}));
-}
-
-TEST_F(ServerRobustness, FramedGarbageIsLoggedAndTheConnectionKept) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send("hello world \x01"));
-  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  EXPECT_TRUE(server().find_log({"command dropped"}));
-  EXPECT_TRUE(bad.receive(10s).has_value()) << "the scene after the garbage still works";
-}
-
-TEST_F(ServerRobustness, FrameLengthFFFFFFFFIsLoggedAndClosed) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(10s).has_value());
-  ASSERT_TRUE(bad.send_raw(std::string("\xFF\xFF\xFF\xFF", 4) + "(he1 1)"));
-  EXPECT_TRUE(bad.wait_closed(10s));
-  EXPECT_TRUE(server().find_log({"bad frame", "connection closed"}));
-  std::this_thread::sleep_for(100ms);
-  EXPECT_EQ(server().stats().robots, 1u) << "its robot is removed";
-}
-
-TEST_F(ServerRobustness, FrameOverTheMaximumIsLoggedAndClosed) {
-  Client bad(server().agent_port());
-  const std::string big(70 * 1024, ' ');
-  ASSERT_TRUE(bad.send(big));
-  EXPECT_TRUE(bad.wait_closed(10s));
-  EXPECT_TRUE(server().find_log({"bad frame"}));
-}
-
-TEST_F(ServerRobustness, FrameCutOffThenDisconnect) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(10s).has_value());
-  const std::string frame = parser::encode_frame("(he1 1.0)(he2 1.0)");
-  ASSERT_TRUE(bad.send_raw(frame.substr(0, 9)));
-  std::this_thread::sleep_for(60ms);
-  EXPECT_EQ(server().stats().robots, 2u);
-  // FIN right after the cut frame (a plain close could become a RST because of
-  // unread percepts, and a RST may drop the bytes before the server reads them).
-  bad.shutdown_send();
-  const auto line =
-      server().find_log({"disconnected", "9 bytes of an incomplete message discarded"});
-  EXPECT_TRUE(line);
-  if (!line) {
-    for (const auto& l : server().logs()) ADD_FAILURE() << l;
-  }
-  bad.close();
-  std::this_thread::sleep_for(100ms);
-  EXPECT_EQ(server().stats().robots, 1u);
-}
-
-TEST_F(ServerRobustness, UnknownEffectorIsLoggedAndTheRestExecuted) {
-  Agent bad(server().agent_port());
-  ASSERT_TRUE(bad.client.send(std::string(kSceneNao)));
-  ASSERT_FALSE(bad.next().empty());
-  bad.client.send("(frobnicate 1 2)(he1 2.0)(lle9 1)");
-  std::optional<double> hj1;
-  for (int k = 0; k < 10; ++k) {
-    const auto m = bad.next(10s);
-    ASSERT_FALSE(m.empty());
-    hj1 = parse(m).joint(JointId::kHeadYaw);
-  }
-  EXPECT_TRUE(server().find_log({"No effector registered for predicate frobnicate"}));
-  ASSERT_TRUE(hj1);
-  EXPECT_GT(rad2deg(*hj1), 5.0) << "he1 after the unknown effector was executed";
-}
-
-TEST_F(ServerRobustness, SceneTwiceIsLoggedAndIgnored) {
-  Agent bad(server().agent_port());
-  ASSERT_TRUE(bad.client.send(std::string(kSceneNao)));
-  ASSERT_FALSE(bad.next().empty());
-  bad.client.send("(scene rsg/agent/nao/nao_hetero.rsg 4)");
-  std::string last;
-  for (int k = 0; k < 5; ++k) last = bad.next(10s);
-  EXPECT_TRUE(server().find_log({"second scene ignored"}));
-  EXPECT_EQ(parse(last).joint_count(), 22) << "still the first body";
-  EXPECT_EQ(server().stats().robots, 2u);
-}
-
-TEST_F(ServerRobustness, InitBeforeSceneAndBadRobotType) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send("(init (unum 3)(teamname Early))"));
-  EXPECT_TRUE(server().find_log({"No effector registered for predicate init"}));
-  ASSERT_TRUE(bad.send("(scene rsg/agent/nao/nao_hetero.rsg 7)"));
-  EXPECT_TRUE(server().find_log({"scene rejected"}));
-  EXPECT_FALSE(bad.receive(200ms).has_value()) << "no body, nothing sent";
-  EXPECT_EQ(server().stats().robots, 1u);
-}
-
-TEST_F(ServerRobustness, InitInTheSceneMessageIsRejectedAsUpstream) {
-  // Upstream has no init effector before the body exists (built after that cycle).
-  Agent early(server().agent_port());
-  ASSERT_TRUE(early.client.send(std::string(kSceneNao) + "(init (unum 4)(teamname Good))"));
-  for (int k = 0; k < 4; ++k) {
-    const auto m = early.next(10s);
-    ASSERT_FALSE(m.empty());
-    EXPECT_EQ(m.find("(unum"), std::string::npos);
-  }
-  EXPECT_TRUE(server().find_log({"No effector registered for predicate init"}));
-  early.client.send("(init (unum 4)(teamname Good))");  // after the first percept: fine
-  bool identified = false;
-  for (int k = 0; k < 5 && !identified; ++k)
-    identified = early.next(10s).find("(unum 4)") != std::string::npos;
-  EXPECT_TRUE(identified);
-}
-
-TEST_F(ServerRobustness, AbruptDisconnectRemovesTheRobot) {
-  Client bad(server().agent_port());
-  ASSERT_TRUE(bad.send(std::string(kSceneNao)));
-  ASSERT_TRUE(bad.receive(10s).has_value());
-  ASSERT_TRUE(bad.send("(init (unum 0)(teamname Good))"));
-  std::this_thread::sleep_for(60ms);
-  EXPECT_EQ(server().stats().robots, 2u);
-  bad.reset();
-  EXPECT_TRUE(server().find_log({"robot removed"}));
-  std::this_thread::sleep_for(60ms);
-  EXPECT_EQ(server().stats().robots, 1u);
+  EXPECT_EQ(server.stats().agents_open, 2u);
 }
 
 TEST(ServerLifecycle, FiftyConnectDisconnectRoundsLeakNothing) {
