@@ -16,22 +16,31 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 using namespace std::chrono_literals;
 
-/// A port with nothing listening (bind, read the port, close).
-int closed_port() {
-  asio::io_context io;
-  tcp::acceptor a(io, tcp::endpoint(asio::ip::address_v4::loopback(), 0));
-  const int port = a.local_endpoint().port();
-  a.close();
-  return port;
-}
+/// A loopback port that refuses connections for as long as it lives: bound but not
+/// listening, and without SO_REUSEADDR, so that no other process (a server of a test
+/// running beside this one) can take the port meanwhile.
+class RefusingPort {
+ public:
+  RefusingPort() : socket_(io_) {
+    socket_.open(tcp::v4());
+    socket_.bind(tcp::endpoint(asio::ip::address_v4::loopback(), 0));
+  }
+  int port() const { return socket_.local_endpoint().port(); }
+
+ private:
+  asio::io_context io_;
+  tcp::socket socket_;
+};
 
 TEST(TcpClient, RefusedConnectionIsAnError) {
+  const RefusingPort refusing;
   TcpClient c;
-  const auto t0 = std::chrono::steady_clock::now();
-  const NetStatus st = c.connect("127.0.0.1", closed_port(), 2000ms);
+  // A timeout far beyond any stall of a loaded machine: a refusal is reported as an
+  // error (kError, "cannot connect"), never waited out (kTimeout).
+  const NetStatus st = c.connect("127.0.0.1", refusing.port(), 60s);
   EXPECT_FALSE(st.ok());
+  EXPECT_EQ(st.code, NetStatus::Code::kError) << st.reason;
   EXPECT_NE(st.reason.find("cannot connect"), std::string::npos) << st.reason;
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1500ms);
 }
 
 TEST(TcpClient, SilentServerTimesOutAndClosedServerIsReported) {
@@ -49,8 +58,9 @@ TEST(TcpClient, SilentServerTimesOutAndClosedServerIsReported) {
   NetStatus st = c.read_some(got, 200ms);
   const auto waited = std::chrono::steady_clock::now() - t0;
   EXPECT_EQ(st.code, NetStatus::Code::kTimeout) << st.reason;
-  EXPECT_GE(waited, 190ms);
-  EXPECT_LT(waited, 1500ms);
+  EXPECT_GE(waited, 190ms) << "the timeout was not waited for";
+  // A load-proof bound that still catches a read that ignores its timeout.
+  EXPECT_LT(waited, 20s);
   EXPECT_TRUE(got.empty());
 
   // Reconnect, receive bytes, then the server closes: kClosed.

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../temp_dir.hpp"
 #include "rc3d/optimize/episode.hpp"
 
 namespace {
@@ -107,9 +108,9 @@ void expect_walking_upright(const std::vector<Cycle>& cs, double t0, double t1, 
 }
 
 TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
-  const auto out = std::filesystem::temp_directory_path() / "rc3d_get_up_episode_test";
-  std::filesystem::remove_all(out);
-  const std::vector<Cycle> cs = run(out);
+  const rc3d::test::TempDir out;
+  ASSERT_FALSE(out.path().empty());
+  const std::vector<Cycle> cs = run(out.path());
   ASSERT_FALSE(cs.empty());
   const std::vector<std::string> front = {"walk", "fall", "lying", "get_up_front", "walk"};
   const std::vector<std::string> back = {"walk", "fall", "lying", "get_up_back", "walk"};
@@ -127,7 +128,6 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   // Walking upright at the commanded 0.2 m/s before each next event (>= 0.1 m in 2 s).
   expect_walking_upright(cs, 9.0, 11.0, 0.1);
   expect_walking_upright(cs, 18.0, 20.0, 0.1);
-  std::filesystem::remove_all(out);
 }
 
 // Type 1 (long legs and arms, its own front fold and rise): the front get-up's fold
@@ -135,9 +135,9 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
 // up from the back, at the first attempt. Walking upright before the second fall
 // and at the end (turned round: the roll over the head reverses its heading).
 TEST(GetUpEpisode, TypeOneGetsUpFromTheFrontByWayOfItsBack) {
-  const auto out = std::filesystem::temp_directory_path() / "rc3d_get_up_episode_type1_test";
-  std::filesystem::remove_all(out);
-  const std::vector<Cycle> cs = run(out, 1);
+  const rc3d::test::TempDir out;
+  ASSERT_FALSE(out.path().empty());
+  const std::vector<Cycle> cs = run(out.path(), 1);
   ASSERT_FALSE(cs.empty());
   const std::vector<std::string> front = {"walk", "fall", "lying", "get_up_front", "walk"};
   const std::vector<std::string> back = {"walk", "fall", "lying", "get_up_back", "walk"};
@@ -147,7 +147,6 @@ TEST(GetUpEpisode, TypeOneGetsUpFromTheFrontByWayOfItsBack) {
   // the check is that it walks upright, not its speed.
   expect_walking_upright(cs, 10.5, 11.0, 0.0, true);
   expect_walking_upright(cs, 18.0, 20.0, 0.02, true);
-  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // SIGTERM, --help, bad flags, and the --log CSV.
 #include <gtest/gtest.h>
 
+#include "../temp_dir.hpp"
 #include "process_harness.hpp"
 #include "server_harness.hpp"
 
@@ -14,7 +15,9 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(Executable, PrintsEphemeralPortsRunsForDurationAndWritesTheLog) {
-  const std::string log_path = ::testing::TempDir() + "simserver-lite-gt.csv";
+  const rc3d::test::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const std::string log_path = (dir.path() / "simserver-lite-gt.csv").string();
   Process server({"--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
                   "--duration", "1", "--log", log_path});
   const auto ports = ports_of(server.line());
