@@ -1,4 +1,4 @@
-# simserver-lite: targets are added by its issue.
+# simserver-lite: the world, the server layer, the executable and its benchmark.
 add_subdirectory(world)
 add_subdirectory(server)
 # The executable: a thin main() over rc3d_sim_server.

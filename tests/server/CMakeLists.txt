@@ -1,4 +1,4 @@
-# Tests of server are added by its issue.
+# Tests of simserver-lite: the world (world/), the server layer and the executable.
 add_subdirectory(world)
 # Tests of rc3d_sim_server (simserver-lite's networking and game layer).
 rc3d_add_gtest(sim_server_rules_test
