@@ -1,12 +1,12 @@
-# Tests of server are added by its issue.
+# Tests of simserver-lite: the world (world/), the server layer and the executable.
 add_subdirectory(world)
 # Tests of rc3d_sim_server (simserver-lite's networking and game layer).
 rc3d_add_gtest(sim_server_rules_test
-  SOURCES game_rules_test.cpp monitor_format_test.cpp
+  SOURCES game_rules_test.cpp monitor_format_test.cpp simulation_trainer_test.cpp
   LIBS rc3d_sim_server
   LABELS unit)
 rc3d_add_gtest(sim_server_protocol_test
-  SOURCES server_protocol_test.cpp
+  SOURCES server_protocol_test.cpp server_monitor_test.cpp server_robustness_test.cpp
   LIBS rc3d_sim_server
   LABELS protocol)
 rc3d_add_gtest(sim_server_executable_test
