@@ -581,7 +581,8 @@ bool read_line(Reader& r, std::size_t start, Perception& out) {
   return true;
 }
 
-/// `(See <object>* <player>* <line>* [(mypos ..)] [(myorien ..)] [(ballpos ..)])`
+/// `(See <object>* <player>* [(mypos ..)] [(myorien ..)] [(ballpos ..)] <line>*)`, the items
+/// in any order
 bool read_see(Reader& r, Perception& out) {
   out.has_vision = true;
   Vision& vision = out.vision;

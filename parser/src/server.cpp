@@ -268,14 +268,8 @@ class PerceptWriter {
       }
       ch(')');
     }
-    for (const SeenLine& line : v.lines) {
-      separate();
-      text("(L ");
-      polar(line.begin);
-      ch(' ');
-      polar(line.end);
-      ch(')');
-    }
+    // The stock server's order (every See of tests/data/rcssserver3d-0.7.3): objects
+    // and players, then mypos, myorien, ballpos, then the lines.
     if (v.my_pos_m) {
       separate();
       text("(mypos ");
@@ -292,6 +286,14 @@ class PerceptWriter {
       separate();
       text("(ballpos ");
       vec3(*v.ball_pos_m);
+      ch(')');
+    }
+    for (const SeenLine& line : v.lines) {
+      separate();
+      text("(L ");
+      polar(line.begin);
+      ch(' ');
+      polar(line.end);
       ch(')');
     }
     ch(')');

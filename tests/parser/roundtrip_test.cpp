@@ -211,7 +211,8 @@ TEST(RoundTrip, EveryFieldTwoDecimals) {
             std::string::npos);
   EXPECT_NE(text.find("(See (P (team teamRed) (id 1) (head (pol 16.98 -0.21 3.19)) (lfoot"),
             std::string::npos);
-  EXPECT_NE(text.find("(mypos -10.00 0.50 0.54) (myorien 90.00) (ballpos 0.00 0.00 0.04))"),
+  // The ground truth after the objects, before the lines, as the stock server writes it.
+  EXPECT_NE(text.find("(mypos -10.00 0.50 0.54) (myorien 90.00) (ballpos 0.00 0.00 0.04) (L (pol "),
             std::string::npos);
   EXPECT_NE(text.find("(TCH (n bumper) (val 1))(AgentState (pan_tilt 10 -5) (battery 100.00) "
                       "(temp 23.00))"),
