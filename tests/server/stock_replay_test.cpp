@@ -1,27 +1,37 @@
-// Issue 10: the simserver-lite EXECUTABLE against the stock rcssserver3d 0.7.3.
-// Every recording of tests/data/rcssserver3d-0.7.3/ (see its README.md) is replayed
-// over TCP: start simserver-lite as the stock server ran (--sync, 2 decimals,
-// --ground-truth-in-see, --first-see 2 as record.py's staller start-up; vision noise
-// off: the recordings have noise on, so See is
-// compared by presence and by the noise-free mypos/myorien only), connect a monitor,
-// send the recorded first frame (scene), then line k of NAME.sent.txt after message
-// k, and the trainer frames of NAME.mon.txt on the monitor port after message k.
-// Every message is parsed and compared with the recording quantity by quantity;
-// the test prints, per quantity, the largest difference (and where) and the first
-// message that differs by more than the print resolution, and asserts the bounds
-// the replays meet today (simserver-lite/FIDELITY.md tables them). Tight bounds:
-// a regression fails them.
+// The simserver-lite EXECUTABLE against the stock rcssserver3d 0.7.3. Every recording of
+// tests/data/rcssserver3d-0.7.3/ (see its README.md) is replayed over TCP: simserver-lite
+// runs as the stock server ran (--sync, 2 decimals, --ground-truth-in-see, --first-see 2
+// for record.py's staller start-up, 1 for a direct connection), except that its vision
+// noise is off; a client sends the recorded first frame (scene), then line k of
+// NAME.sent.txt after message k; a trainer sends the frames of NAME.mon.txt on the
+// monitor port after message k. Every message is checked three ways:
+//  1. Text (stock_compare.hpp): equal to the recording's byte for byte once the value of
+//     `(time (now T))` is masked and See is cut down to its mypos, myorien and ballpos.
+//     That is every GS, hear, GYR, ACC, HJ and FRP predicate with its labels, numbers and
+//     signs of zero, the predicates' order, where See is, and the ground truth in it.
+//  2. Quantities (stock_compare.hpp): the same numbers parsed, to print which quantity
+//     differs, where and by how much, and what the text cannot show: the time step
+//     (0.02 s) and ODE's auto-disable freezes.
+//  3. See contents (stock_vision.hpp). The recordings were made with vision noise on and
+//     simserver-lite draws its noise from its own generator, so these cannot be equal.
+//     The items seen by both are printed in the same order; an item seen by one server
+//     only is at the edge of the view (where the stock server's calibration offset
+//     decides) or a cut line the stock server drops; every polar number of an item seen
+//     by both is within 5 σ of the noise beyond what the calibration offset and the
+//     print explain, with an rms of at most 1 σ. A camera turned or tilted by 0.3°, or
+//     with distances 0.5 % long, fails this (asserted).
 #include <gtest/gtest.h>
 
 #include "process_harness.hpp"
 #include "server_harness.hpp"
+#include "stock_compare.hpp"
+#include "stock_vision.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include <linux/sockios.h>
+#include <sys/ioctl.h>
+
 #include <cstdlib>
 #include <fstream>
-#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,13 +40,6 @@ namespace rc3d::sim::server::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-/// The stock server prints 2 decimals: one unit of the last digit, plus what the
-/// degree <-> radian round trip of the parser adds.
-constexpr double kPrintResolution = 0.01 + 1e-6;
-/// Two printed numbers are the same number.
-constexpr double kSamePrint = 1e-6;
 
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);
@@ -52,6 +55,7 @@ struct Recording {
   std::string first;
   std::vector<std::string> sent;
   std::vector<std::string> monitor;
+  std::vector<std::string> text;
   std::vector<parser::Perception> real;
 };
 
@@ -63,187 +67,9 @@ Recording load(const std::string& name) {
   if (!first.empty()) r.first = first.front();
   r.sent = read_lines(base + ".sent.txt");
   r.monitor = read_lines(base + ".mon.txt");
-  for (const auto& m : read_lines(base + ".txt")) {
-    parser::Perception p;
-    if (!parser::parse_perception(m, p)) p.clear();
-    r.real.push_back(std::move(p));
-  }
+  r.text = read_lines(base + ".txt");
+  for (const auto& m : r.text) r.real.push_back(parse(m));
   return r;
-}
-
-/// One compared quantity over a whole recording, in wire units.
-struct Quantity {
-  std::string name;
-  double max = 0;             ///< largest |difference|
-  std::size_t max_at = 0;     ///< message of it (1-based), 0 = none
-  std::size_t first_any = 0;  ///< first message with any difference
-  std::size_t first_over = 0; ///< first message beyond the print resolution
-  int messages_over = 0;      ///< messages beyond the print resolution
-  double tolerance = kPrintResolution;
-
-  void add(std::size_t message, double diff) {
-    if (!std::isfinite(diff)) diff = 1e9;
-    if (diff > kSamePrint && first_any == 0) first_any = message;
-    if (diff > tolerance) {
-      if (first_over == 0) first_over = message;
-      ++messages_over;
-    }
-    if (diff > max) {
-      max = diff;
-      max_at = message;
-    }
-  }
-};
-
-/// Messages where one stream has something the other has not, or a label differs.
-struct Mismatches {
-  std::string name;
-  int count = 0;
-  std::size_t first = 0;
-  void add(std::size_t message, bool differs) {
-    if (!differs) return;
-    ++count;
-    if (first == 0) first = message;
-  }
-};
-
-/// The ODE auto-disable freeze (data README): GYR exactly 0 and every joint as in
-/// the message before.
-bool frozen(const parser::Perception& now, const parser::Perception& before) {
-  if (!now.gyro_radps || now.gyro_radps->x != 0 || now.gyro_radps->y != 0 ||
-      now.gyro_radps->z != 0)
-    return false;
-  for (std::size_t j = 0; j < now.joint_angle_rad.size(); ++j)
-    if (now.joint_angle_rad[j] != before.joint_angle_rad[j]) return false;
-  return true;
-}
-
-struct Comparison {
-  std::size_t messages = 0;
-  Quantity time_step{"time step [s]"};
-  Quantity gyr{"GYR [deg/s]"};
-  Quantity acc{"ACC [m/s^2]"};
-  Quantity hj{"HJ [deg]", 0, 0, 0, 0, 0, 0.1};  // done-when bar: 0.1 deg
-  Quantity frp_f{"FRP f [% of |f|, |f| >= 5 N]", 0, 0, 0, 0, 0, 2.0};  // bar: 2 %
-  Quantity frp_c{"FRP c [m]"};
-  Quantity mypos{"mypos [m]"};
-  Quantity myorien{"myorien [deg]"};
-  Mismatches play_mode{"GS pm"};
-  Mismatches game_time{"GS t"};
-  Mismatches unum_team{"GS unum/team"};
-  Mismatches frp_presence{"FRP presence"};
-  Mismatches see_presence{"See presence"};
-  Mismatches freeze{"auto-disable freeze"};
-  Mismatches gyr_zero_sign{"GYR sign of a printed 0.00"};
-  std::vector<std::size_t> real_frozen, ours_frozen;
-};
-
-void compare_vec(Quantity& q, std::size_t k, const parser::Vec3& a, const parser::Vec3& b,
-                 double scale = 1.0) {
-  q.add(k, std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}) * scale);
-}
-
-void compare_frp(Comparison& c, std::size_t k, const parser::Perception& ours,
-                 const parser::Perception& real) {
-  for (int s = 0; s < parser::kFootSensorCount; ++s) {
-    const auto sensor = static_cast<parser::FootSensor>(s);
-    const auto& a = ours.frp(sensor);
-    const auto& b = real.frp(sensor);
-    c.frp_presence.add(k, a.has_value() != b.has_value());
-    if (!a || !b) continue;
-    compare_vec(c.frp_c, k, a->point_m, b->point_m);
-    const double fx = a->force_n.x - b->force_n.x, fy = a->force_n.y - b->force_n.y,
-                 fz = a->force_n.z - b->force_n.z;
-    const double norm =
-        std::sqrt(b->force_n.x * b->force_n.x + b->force_n.y * b->force_n.y +
-                  b->force_n.z * b->force_n.z);
-    // Light touches (a foot landing or lifting) are compared against 5 N.
-    c.frp_f.add(k, 100.0 * std::sqrt(fx * fx + fy * fy + fz * fz) / std::max(norm, 5.0));
-  }
-}
-
-void compare_message(Comparison& c, std::size_t k, const parser::Perception& ours,
-                     const parser::Perception& real, const parser::Perception* ours_before,
-                     const parser::Perception* real_before) {
-  ++c.messages;
-  if (ours_before && real_before && ours.time_s && real.time_s && ours_before->time_s &&
-      real_before->time_s)
-    c.time_step.add(k, std::abs((*ours.time_s - *ours_before->time_s) -
-                                (*real.time_s - *real_before->time_s)));
-  const bool gs = ours.game_state && real.game_state;
-  c.play_mode.add(k, !gs || ours.game_state->play_mode_name() != real.game_state->play_mode_name());
-  c.game_time.add(k, !gs || std::abs(ours.game_state->game_time_s - real.game_state->game_time_s) >
-                                kSamePrint);
-  c.unum_team.add(k, !gs || ours.game_state->unum != real.game_state->unum ||
-                         ours.game_state->team != real.game_state->team);
-  if (ours.gyro_radps && real.gyro_radps) {
-    compare_vec(c.gyr, k, *ours.gyro_radps, *real.gyro_radps, kRadToDeg);
-    // "-0.00" vs "0.00" (a frozen robot's gyro is exactly +0 in the stock server).
-    const auto& a = *ours.gyro_radps;
-    const auto& b = *real.gyro_radps;
-    auto sign_differs = [](double x, double y) {
-      return x == 0 && y == 0 && std::signbit(x) != std::signbit(y);
-    };
-    c.gyr_zero_sign.add(k, sign_differs(a.x, b.x) || sign_differs(a.y, b.y) ||
-                               sign_differs(a.z, b.z));
-  }
-  if (ours.acc_mps2 && real.acc_mps2) compare_vec(c.acc, k, *ours.acc_mps2, *real.acc_mps2);
-  double hj = 0;
-  for (std::size_t j = 0; j < ours.joint_angle_rad.size(); ++j) {
-    const auto& a = ours.joint_angle_rad[j];
-    const auto& b = real.joint_angle_rad[j];
-    if (a.has_value() != b.has_value()) hj = 1e9;
-    if (a && b) hj = std::max(hj, std::abs(*a - *b) * kRadToDeg);
-  }
-  c.hj.add(k, hj);
-  compare_frp(c, k, ours, real);
-  c.see_presence.add(k, ours.has_vision != real.has_vision);
-  if (ours.has_vision && real.has_vision && ours.vision.my_pos_m && real.vision.my_pos_m)
-    compare_vec(c.mypos, k, *ours.vision.my_pos_m, *real.vision.my_pos_m);
-  if (ours.has_vision && real.has_vision && ours.vision.my_orien_rad && real.vision.my_orien_rad)
-    c.myorien.add(k, std::abs(std::remainder(*ours.vision.my_orien_rad - *real.vision.my_orien_rad,
-                                             2 * std::numbers::pi)) *
-                         kRadToDeg);
-  if (ours_before && real_before) {
-    const bool a = frozen(ours, *ours_before), b = frozen(real, *real_before);
-    if (a) c.ours_frozen.push_back(k);
-    if (b) c.real_frozen.push_back(k);
-    c.freeze.add(k, a != b);
-  }
-}
-
-Comparison compare_streams(const std::vector<parser::Perception>& ours,
-                           const std::vector<parser::Perception>& real, std::size_t from,
-                           std::size_t to) {
-  Comparison c;
-  for (std::size_t i = from - 1; i < to && i < ours.size() && i < real.size(); ++i)
-    compare_message(c, i + 1, ours[i], real[i], i > 0 ? &ours[i - 1] : nullptr,
-                    i > 0 ? &real[i - 1] : nullptr);
-  return c;
-}
-
-std::string list(const std::vector<std::size_t>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size() && i < 20; ++i) s += (i ? "," : "") + std::to_string(v[i]);
-  if (v.size() > 20) s += ",...(" + std::to_string(v.size()) + ")";
-  return s.empty() ? "none" : s;
-}
-
-void print(const std::string& what, const Comparison& c) {
-  std::printf("[stock] %s: %zu messages\n", what.c_str(), c.messages);
-  for (const Quantity* q : {&c.time_step, &c.gyr, &c.acc, &c.hj, &c.frp_f, &c.frp_c, &c.mypos,
-                            &c.myorien})
-    std::printf(
-        "[stock]   %-30s max %9.4f (message %zu); first difference in message %zu; first beyond "
-        "%.2f in message %zu (%d messages beyond)\n",
-        q->name.c_str(), q->max, q->max_at, q->first_any, q->tolerance, q->first_over,
-        q->messages_over);
-  for (const Mismatches* m : {&c.play_mode, &c.game_time, &c.unum_team, &c.frp_presence,
-                              &c.see_presence, &c.freeze, &c.gyr_zero_sign})
-    std::printf("[stock]   %-30s %d messages differ, the first is message %zu\n", m->name.c_str(),
-                m->count, m->first);
-  std::printf("[stock]   frozen messages: stock %s; ours %s\n", list(c.real_frozen).c_str(),
-              list(c.ours_frozen).c_str());
 }
 
 /// simserver-lite run as the stock server was for the recordings: the staller
@@ -269,85 +95,190 @@ class StockLikeServer {
   std::optional<std::pair<int, int>> ports_;
 };
 
-/// Reads every monitor frame already there (the server drops a monitor that does
-/// not read).
-void drain(Client& monitor) {
-  while (monitor.receive(1ms)) {
+/// The trainer on the monitor port: it reads whatever the server sends (the server
+/// drops a monitor that does not read) and sends trainer frames.
+class TrainerPort {
+ public:
+  explicit TrainerPort(std::uint16_t port) : socket_(io_) {
+    boost::system::error_code ec;
+    socket_.connect({boost::asio::ip::make_address("127.0.0.1"), port}, ec);
+    connected_ = !ec;
+    if (connected_) socket_.set_option(boost::asio::ip::tcp::no_delay(true), ec);
   }
-}
+  bool connected() const { return connected_; }
 
-/// Replays `r` into `server`: our parsed messages, or `error`.
-std::vector<parser::Perception> replay(const StockLikeServer& server, const Recording& r,
-                                       std::string& error) {
-  std::vector<parser::Perception> ours;
+  /// Reads every byte already there.
+  void drain() {
+    std::vector<char> buffer(1 << 16);
+    boost::system::error_code ec;
+    while (!ec && socket_.available(ec) > 0) socket_.read_some(boost::asio::buffer(buffer), ec);
+  }
+
+  /// Sends `payload` as one frame and returns once the server's kernel has acknowledged
+  /// every byte of it (SIOCOUTQ, the bytes sent but not acknowledged, is 0); false on a
+  /// socket error or after `timeout`. An acknowledged byte is in the server's socket
+  /// buffer, so the server's event loop reads the frame no later than an agent reply
+  /// sent after this returns, and queues its commands before the cycle that reply lets
+  /// run (the server posts the cycle from the reply's handler). No sleep decides it.
+  bool send_acknowledged(std::string_view payload, std::chrono::milliseconds timeout) {
+    const std::string frame = parser::encode_frame(payload);
+    boost::system::error_code ec;
+    boost::asio::write(socket_, boost::asio::buffer(frame), ec);
+    if (ec) return false;
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+      int unacknowledged = 0;
+      if (::ioctl(socket_.native_handle(), SIOCOUTQ, &unacknowledged) != 0) return false;
+      if (unacknowledged == 0) return true;
+      if (std::chrono::steady_clock::now() >= until) return false;
+      std::this_thread::sleep_for(100us);  // paces the poll; the order does not depend on it
+    }
+  }
+
+ private:
+  boost::asio::io_context io_;
+  boost::asio::ip::tcp::socket socket_;
+  bool connected_ = false;
+};
+
+/// Our side of a replay: every message as received and parsed.
+struct Replayed {
+  std::vector<std::string> text;
+  std::vector<parser::Perception> parsed;
+  std::string error;  ///< empty when every message came
+};
+
+/// Replays `r` into `server`.
+Replayed replay(const StockLikeServer& server, const Recording& r) {
+  Replayed ours;
   // RC3D_STOCK_DUMP_DIR=dir: our messages go to dir/NAME.txt (to diff by hand).
   std::ofstream dump;
   if (const char* dir = std::getenv("RC3D_STOCK_DUMP_DIR"))
     dump.open(std::string(dir) + "/" + r.name + ".txt");
-  Client monitor(server.monitor_port());
+  TrainerPort trainer(server.monitor_port());
   Client agent(server.agent_port());
-  if (!monitor.connected() || !agent.connected() || !agent.send(r.first)) {
-    error = "cannot connect / send the first frame";
+  if (!trainer.connected() || !agent.connected() || !agent.send(r.first)) {
+    ours.error = "cannot connect / send the first frame";
     return ours;
   }
   for (std::size_t k = 1; k <= r.real.size(); ++k) {
     std::string text;
     auto got = receive_perception(agent, k, 20s, &text);  // generous: a loaded 2-core machine
     if (auto* why = std::get_if<std::string>(&got)) {
-      error = *why;
+      ours.error = *why;
       return ours;
     }
-    ours.push_back(std::move(std::get<parser::Perception>(got)));
+    ours.parsed.push_back(std::move(std::get<parser::Perception>(got)));
     if (dump) dump << text << '\n';
-    drain(monitor);
-    if (k <= r.monitor.size() && !r.monitor[k - 1].empty()) {
-      if (!monitor.send(r.monitor[k - 1])) {
-        error = "monitor send failed after message " + std::to_string(k);
-        return ours;
-      }
-      // The trainer frame must be read before the agent's reply lets the cycle run.
-      std::this_thread::sleep_for(50ms);
+    ours.text.push_back(std::move(text));
+    trainer.drain();
+    if (k <= r.monitor.size() && !r.monitor[k - 1].empty() &&
+        !trainer.send_acknowledged(r.monitor[k - 1], 10s)) {
+      ours.error = "trainer frame after message " + std::to_string(k) + " not acknowledged";
+      return ours;
     }
     if (!agent.send(r.sent[k - 1])) {
-      error = "send failed after message " + std::to_string(k);
+      ours.error = "send failed after message " + std::to_string(k);
       return ours;
     }
   }
   return ours;
 }
 
-/// What a replay must meet (measured; FIDELITY.md). A quantity's bound is on its
-/// largest difference; `from`/`to` select the messages (1-based, inclusive).
-struct Bounds {
-  std::size_t from = 1, to = 0;  ///< 0 = up to the end
-  double gyr = 0, acc = 0, hj = 0, frp_f = 0, frp_c = 0, mypos = 0, myorien = 0;
-  int play_mode = 0, frp_presence = 0, see_presence = 0, freeze = 0;
-  /// Messages with a GYR number printed "-0.00" in one stream, "0.00" in the other:
-  /// mostly the sign of a number below 0.005 (noise), so only bounded where tight.
-  int gyr_zero_sign = 1000;
-};
-
-void expect_within(const std::string& what, const Comparison& c, const Bounds& b) {
-  EXPECT_LE(c.time_step.max, kSamePrint) << what;
-  EXPECT_LE(c.gyr.max, b.gyr) << what << ": GYR, message " << c.gyr.max_at;
-  EXPECT_LE(c.acc.max, b.acc) << what << ": ACC, message " << c.acc.max_at;
-  EXPECT_LE(c.hj.max, b.hj) << what << ": HJ, message " << c.hj.max_at;
-  EXPECT_LE(c.frp_f.max, b.frp_f) << what << ": FRP f, message " << c.frp_f.max_at;
-  EXPECT_LE(c.frp_c.max, b.frp_c) << what << ": FRP c, message " << c.frp_c.max_at;
-  EXPECT_LE(c.mypos.max, b.mypos) << what << ": mypos, message " << c.mypos.max_at;
-  EXPECT_LE(c.myorien.max, b.myorien) << what << ": myorien, message " << c.myorien.max_at;
-  EXPECT_LE(c.play_mode.count, b.play_mode) << what << ": pm, first " << c.play_mode.first;
-  EXPECT_EQ(c.unum_team.count, 0) << what << ": unum/team, first " << c.unum_team.first;
-  EXPECT_LE(c.frp_presence.count, b.frp_presence)
-      << what << ": FRP, first " << c.frp_presence.first;
-  EXPECT_LE(c.see_presence.count, b.see_presence)
-      << what << ": See, first " << c.see_presence.first;
-  EXPECT_LE(c.freeze.count, b.freeze) << what << ": freeze, first " << c.freeze.first;
-  EXPECT_LE(c.gyr_zero_sign.count, b.gyr_zero_sign)
-      << what << ": GYR -0.00 / 0.00, first " << c.gyr_zero_sign.first;
+/// Checks 1 and 2: the texts outside See's vision are equal and so is every quantity.
+void expect_identical(const Recording& r, const Replayed& ours) {
+  TextDiff text;
+  Comparison c;
+  for (std::size_t i = 0; i < r.real.size(); ++i) {
+    text.add(i + 1, text_outside_vision(ours.text[i]), text_outside_vision(r.text[i]));
+    compare_message(c, i + 1, ours.parsed[i], r.real[i], i > 0 ? &ours.parsed[i - 1] : nullptr,
+                    i > 0 ? &r.real[i - 1] : nullptr);
+  }
+  std::printf("[stock] %s: %d of %zu texts differ outside See's vision%s%s\n", r.name.c_str(),
+              text.messages, r.real.size(), text.first ? ", the first in message " : "",
+              text.first ? (std::to_string(text.first) + ", " + text.first_what).c_str() : "");
+  print(r.name, c);
+  const std::string& n = r.name;
+  EXPECT_EQ(text.messages, 0) << n << ": message " << text.first << ", " << text.first_what;
+  EXPECT_LE(c.time_step.max, kSamePrint) << n << ": time step, message " << c.time_step.max_at;
+  for (const Quantity* q :
+       {&c.gyr, &c.acc, &c.hj, &c.frp_f, &c.frp_c, &c.mypos, &c.myorien, &c.ballpos})
+    EXPECT_LE(q->max, kSamePrint) << n << ": " << q->name << ", message " << q->max_at;
+  for (const Mismatches* m :
+       {&c.presence, &c.play_mode, &c.game_time, &c.identity, &c.frp_presence, &c.see_presence,
+        &c.ground_truth_presence, &c.hear, &c.freeze, &c.gyr_zero_sign})
+    EXPECT_EQ(m->count, 0) << n << ": " << m->name << ", first in message " << m->first;
 }
 
-void run(const std::string& name, const std::vector<Bounds>& bounds, int first_see = 2) {
+/// Check 3 over the messages both streams have a See in.
+VisionNoise compare_vision(const Recording& r, const Replayed& ours) {
+  VisionNoise v;
+  for (std::size_t i = 0; i < r.real.size(); ++i)
+    if (ours.parsed[i].has_vision && r.real[i].has_vision)
+      compare_see(v, i + 1, ours.text[i], ours.parsed[i].vision, r.text[i], r.real[i].vision);
+  return v;
+}
+
+bool within_noise(const VisionNoise& v) {
+  bool ok = v.sees > 0 && v.unexplained == 0 &&
+            v.lines_ours_only <= vision_model::kMaxUncutShare * v.lines_cut;
+  for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border})
+    ok = ok && f->max_z <= vision_model::kMaxSigmas && f->rms() <= 1.0;
+  return ok;
+}
+
+void expect_within_noise(const std::string& name, const VisionNoise& v) {
+  print(name, v);
+  EXPECT_GT(v.sees, 0) << name;
+  EXPECT_EQ(v.unexplained, 0) << name << ": " << v.first_unexplained;
+  EXPECT_LE(v.lines_ours_only, vision_model::kMaxUncutShare * v.lines_cut)
+      << name << ": cut lines missing from the stock server's See";
+  // Under the noise model no z exceeds kMaxSigmas and their rms is at most 1 (each z is
+  // at most |noise| / σ).
+  for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border}) {
+    EXPECT_LE(f->max_z, vision_model::kMaxSigmas)
+        << name << ": " << f->name << ", message " << f->max_at;
+    EXPECT_LE(f->rms(), 1.0) << name << ": " << f->name;
+  }
+}
+
+/// Our replay's See numbers as a camera turned by `theta_deg` and `phi_deg`, with its
+/// distances scaled by `scale`, would print them.
+Replayed with_camera_error(Replayed ours, double theta_deg, double phi_deg, double scale) {
+  auto shift = [&](parser::Polar& p) {
+    p.theta_rad += theta_deg / kRadToDeg;
+    p.phi_rad += phi_deg / kRadToDeg;
+    p.distance_m *= scale;
+  };
+  for (auto& m : ours.parsed) {
+    for (auto& l : m.vision.landmarks)
+      if (l) shift(*l);
+    for (auto& player : m.vision.players)
+      for (auto& part : player.parts)
+        if (part) shift(*part);
+    for (auto& line : m.vision.lines) {
+      shift(line.begin);
+      shift(line.end);
+    }
+  }
+  return ours;
+}
+
+/// The See check resolves small errors of the camera: each of these fails it.
+void expect_camera_errors_fail(const Recording& r, const Replayed& ours) {
+  struct Error {
+    const char* what;
+    double theta_deg, phi_deg, scale;
+  };
+  for (const Error& e :
+       {Error{"turned 0.3 deg left", 0.3, 0, 1}, Error{"tilted 0.3 deg up", 0, 0.3, 1},
+        Error{"with distances 0.5 % long", 0, 0, 1.005}})
+    EXPECT_FALSE(
+        within_noise(compare_vision(r, with_camera_error(ours, e.theta_deg, e.phi_deg, e.scale))))
+        << r.name << ": a camera " << e.what << " passes the See check";
+}
+
+void run(const std::string& name, int first_see = 2) {
   const Recording r = load(name);
   ASSERT_FALSE(r.real.empty()) << "missing recording " << name;
   ASSERT_FALSE(r.first.empty()) << name << ".first.txt";
@@ -356,75 +287,84 @@ void run(const std::string& name, const std::vector<Bounds>& bounds, int first_s
     ASSERT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
   StockLikeServer server(first_see);
   ASSERT_TRUE(server.ok()) << "no ports line from simserver-lite";
-  std::string error;
-  const auto ours = replay(server, r, error);
-  ASSERT_TRUE(error.empty()) << name << ": " << error;
-  ASSERT_EQ(ours.size(), r.real.size());
-  for (const Bounds& b : bounds) {
-    const std::size_t to = b.to == 0 ? r.real.size() : b.to;
-    const std::string what =
-        name + " (messages " + std::to_string(b.from) + "-" + std::to_string(to) + ")";
-    const auto c = compare_streams(ours, r.real, b.from, to);
-    print(what, c);
-    expect_within(what, c, b);
-  }
-}
-
-// Every stock capture replays identically (FIDELITY.md): every printed number of
-// every message equal, the same predicates, play modes, freezes and signs of zero.
-// The ODE state under them is identical too, number for number, which the ODE trace
-// shows (simserver-lite/fidelity/ode_trace); a regression in the physics, the
-// perceptors' float arithmetic or the cycle's order fails here at its first message.
-constexpr double kSame = kSamePrint;
-
-Bounds identical() {
-  return Bounds{.gyr = kSame, .acc = kSame, .hj = kSame, .frp_f = kSame, .frp_c = kSame,
-                .mypos = kSame, .myorien = kSame, .gyr_zero_sign = 0};
+  const Replayed ours = replay(server, r);
+  ASSERT_TRUE(ours.error.empty()) << name << ": " << ours.error;
+  ASSERT_EQ(ours.parsed.size(), r.real.size());
+  expect_identical(r, ours);
+  expect_within_noise(name, compare_vision(r, ours));
+  expect_camera_errors_fail(r, ours);
 }
 
 // Beams every cycle until message 153: ODE auto-disable freezes the robot in messages
 // 3, 12, 22, ..., 152 (gyro exactly 0, joints unchanged); raj1, resting on its 120°
 // stop with the motor pushing, overshoots it by 1.15° after the freezes of 132 and 142.
-TEST(StockReplay, BeamRepeat) { run("beam_repeat", {identical()}); }
+TEST(StockReplay, BeamRepeat) {
+  run("beam_repeat");
+}
 // Our agent's table2-forward, beamed every cycle until message 100, 13 s of walking.
-TEST(StockReplay, BeamWalk) { run("beam_walk", {identical()}); }
+TEST(StockReplay, BeamWalk) {
+  run("beam_walk");
+}
 // A 9 s turn in place, gyro up to 130 °/s and the feet slipping: the chaotic one.
-TEST(StockReplay, Turn) { run("turn", {identical()}); }
+TEST(StockReplay, Turn) {
+  run("turn");
+}
 TEST(StockReplay, LostCommand) {
   // Recorded directly (no staller: See in 1, 4, 7, ...): init after message 1,
   // (he1 1.0) after message 20 only. The command lands in the step in which the
   // idle robot falls asleep and is lost in both servers (hj1 stays 0).
-  run("lost_command", {identical()}, 1);
+  run("lost_command", 1);
   const Recording r = load("lost_command");
   ASSERT_EQ(r.real.size(), 25u);
   for (std::size_t i = 20; i < r.real.size(); ++i)
     EXPECT_EQ(r.real[i].joint(nao::JointId::kHeadYaw), r.real[19].joint(nao::JointId::kHeadYaw))
         << "the stock server's head moved in message " << i + 1;
 }
-TEST(StockReplay, Fall) { run("fall", {identical()}); }
+TEST(StockReplay, Fall) {
+  run("fall");
+}
 // Type 4 (toes): the foot and toe numbers that naolegtoe.rsg derives step by step.
-TEST(StockReplay, Type4Walk) { run("type4_walk", {identical()}); }
-TEST(StockReplay, Type4Fall) { run("type4_fall", {identical()}); }
+TEST(StockReplay, Type4Walk) {
+  run("type4_walk");
+}
+TEST(StockReplay, Type4Fall) {
+  run("type4_fall");
+}
 // Types 1-3: table2-forward at each type's speed; type 3's wide hips and long limbs
 // are the rsg numbers that its 6-digit evaluation changes most (rsg_numbers.cpp).
-TEST(StockReplay, Type1Walk) { run("type1_walk", {identical()}); }
-TEST(StockReplay, Type2Walk) { run("type2_walk", {identical()}); }
-TEST(StockReplay, Type3Walk) { run("type3_walk", {identical()}); }
+TEST(StockReplay, Type1Walk) {
+  run("type1_walk");
+}
+TEST(StockReplay, Type2Walk) {
+  run("type2_walk");
+}
+TEST(StockReplay, Type3Walk) {
+  run("type3_walk");
+}
 // The BeforeKickOff rule (probes beaming a robot near the centre line): moved to
 // x = -2.5 after the step that follows a beam putting a collider centre over the line,
 // left alone when only extents reach over it. In the beam's message the gyro is 0.00
 // (the move zeroed the velocities) while vision still sees the beamed position, and
 // the robot beamed onto the ball (beam_half, message 13) has no FRP: the ball's
 // collider comes first in those pairs.
-TEST(StockReplay, BeamHalf) { run("beam_half", {identical()}); }
-TEST(StockReplay, BeamHalf2) { run("beam_half2", {identical()}); }
+TEST(StockReplay, BeamHalf) {
+  run("beam_half");
+}
+TEST(StockReplay, BeamHalf2) {
+  run("beam_half2");
+}
 // The UT base agent's kick (its fixedKickAgent): beams beside the ball every cycle, a
 // left-leg kick that sends the ball 6 m; the kicking foot on the ball gives no FRP.
-TEST(StockReplay, UtKick) { run("ut_kick", {identical()}); }
+// Its agent says something every few cycles: hear (self) in 31 messages.
+TEST(StockReplay, UtKick) {
+  run("ut_kick");
+}
 // Another team's agent (the UT Austin Villa base agent): its own beam in every cycle
 // for 2.25 s, then PlayOn and a ball ahead, behind, left and right of it, so it walks
-// every way and turns; 800 messages.
-TEST(StockReplay, UtBall) { run("ut_ball", {identical()}); }
+// every way and turns; 800 messages, hear (self) in 36.
+TEST(StockReplay, UtBall) {
+  run("ut_ball");
+}
 
 }  // namespace
 }  // namespace rc3d::sim::server::test
