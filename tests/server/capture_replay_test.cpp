@@ -2,14 +2,16 @@
 // --decimals 3 on ephemeral ports, connect a client that sends exactly what the real
 // agent sent (tests/data/rcssserver3d/X.sent.txt: `scene` first, then line k after
 // message k), parse every message with rc3d::parser and compare it with the real
-// server's capture X.txt message by message: time steps, GS, GYR, ACC, every HJ,
-// FRP presence and values, See presence (See contents excluded: vision noise).
+// server's capture X.txt message by message: the time step; GS unum, team, score,
+// play mode and game time; every GYR, ACC, HJ and FRP number; which predicates are
+// present (FRP per foot, See, hear). Not compared: what See contains (the captures
+// have vision noise on; sim_world_fidelity_test compares it within the noise) and
+// what hear says (nobody speaks in them).
 //
-// Bounds (simserver-lite/FIDELITY.md): every number within one unit of the
-// capture's last printed digit (0.001) except in at most 2 messages per capture,
-// where a number may be off by up to 0.006 (the World replay's 298/300 and 218/220,
-// worst 0.006); messages 1-3 (the first-percept timing and the init ACC spike) with
-// no exception; the same predicates present in every message.
+// Bounds (simserver-lite/FIDELITY.md): standing and unitvel_he1 identical, every
+// number printed the same. moving and type4, whose real beam carried the SPL fork's
+// beam noise (we beam without it), through their falls within two units of the last
+// printed digit (0.002; type4 within one, moving in 297 of 300 messages).
 #include <gtest/gtest.h>
 
 #include "process_harness.hpp"
@@ -30,11 +32,10 @@ using namespace std::chrono_literals;
 /// One unit of the capture's last printed digit (3 decimals), plus what the
 /// degree <-> radian round trip of the parser can add.
 constexpr double kLastDigit = 0.001 + 1e-6;
-/// FIDELITY.md: the worst number of the World replay of standing / unitvel_he1.
-constexpr double kDocumentedWorst = 0.006 + 1e-6;
-/// FIDELITY.md: messages with a number off by more than one last digit (298 of 300,
-/// 218 of 220).
-constexpr int kDocumentedMessagesOff = 2;
+/// Two printed numbers are the same number.
+constexpr double kSamePrint = 1e-6;
+/// moving's worst number after a noisy beam (FIDELITY.md): two last digits.
+constexpr double kAfterNoisyBeam = 0.002 + 1e-6;
 
 std::vector<std::string> read_lines(const std::string& name) {
   std::ifstream in(std::string(RC3D_SHARED_DATA_DIR) + "/" + name);
@@ -129,7 +130,6 @@ struct CaptureDiff {
   std::string worst_where;
   std::vector<std::string> structural;  ///< "message k: ..."
   std::vector<std::string> off;         ///< messages beyond one last digit: "message k: ..."
-  double first_three_worst = 0;         ///< worst number in messages 1-3
 };
 
 CaptureDiff compare_stream(const std::vector<parser::Perception>& ours,
@@ -147,7 +147,6 @@ CaptureDiff compare_stream(const std::vector<parser::Perception>& ours,
     } else {
       out.off.push_back(where + d.worst_what);
     }
-    if (i < 3) out.first_three_worst = std::max(out.first_three_worst, d.worst);
     if (d.worst > out.worst) {
       out.worst = d.worst;
       out.worst_where = where + d.worst_what;
@@ -263,22 +262,13 @@ void check_capture_files(const Capture& c) {
     ASSERT_TRUE(c.real[i].time_s) << c.name << " message " << i + 1 << " does not parse";
 }
 
-void expect_matches(const Capture& c, const std::vector<parser::Perception>& ours) {
+/// Every message has the capture's predicates and every number within `bound`.
+void expect_matches(const Capture& c, const std::vector<parser::Perception>& ours, double bound) {
   ASSERT_EQ(ours.size(), c.real.size());
   const auto d = compare_stream(ours, c.real, ours.size());
   print(c.name, d);
   EXPECT_TRUE(d.structural.empty()) << c.name << ": " << d.structural.front();
-  EXPECT_LE(d.first_three_worst, kLastDigit)
-      << c.name << ": messages 1-3 (first percept after the robot's 2nd step; init ACC spike)";
-  EXPECT_GE(d.messages_within_last_digit, d.messages - kDocumentedMessagesOff)
-      << c.name << ": more messages off by more than one last digit than FIDELITY.md allows";
-  EXPECT_LE(d.worst, kDocumentedWorst) << c.name << ": " << d.worst_where;
-  // The numbers the physics engineer found one cycle early (ACC z of messages 1-3).
-  for (int i = 0; i < 3; ++i) {
-    ASSERT_TRUE(ours[i].acc_mps2 && c.real[i].acc_mps2);
-    EXPECT_NEAR(ours[i].acc_mps2->z, c.real[i].acc_mps2->z, kLastDigit)
-        << c.name << " message " << i + 1 << " ACC z";
-  }
+  EXPECT_LE(d.worst, bound) << c.name << ": " << d.worst_where;
 }
 
 TEST(CaptureReplay, StandingMatchesTheRealServerMessageByMessage) {
@@ -289,7 +279,7 @@ TEST(CaptureReplay, StandingMatchesTheRealServerMessageByMessage) {
   std::string error;
   const auto ours = replay(server, standing, error);
   ASSERT_TRUE(error.empty()) << error;
-  expect_matches(standing, ours);
+  expect_matches(standing, ours, kSamePrint);
 }
 
 /// The four captures are one real server run, one agent after the other (time
@@ -307,19 +297,14 @@ TEST(CaptureReplay, UnitvelHe1AfterTheSessionsBeforeItMatchesTheRealServer) {
     std::string error;
     const auto ours = replay(server, *before, error);
     ASSERT_TRUE(error.empty()) << before->name << ": " << error;
-    // Before the fall (about 3 s after message 1 in moving and type4) the physics
-    // match too; the beam is noise-free here (the real one was not), so only the
-    // predicates are asserted for these two, the numbers are printed.
-    const std::size_t upto = before == &standing ? ours.size() : 150;
-    const auto d = compare_stream(ours, before->real, upto);
-    print(before->name + (before == &standing ? "" : " (messages 1-150)"), d);
-    EXPECT_TRUE(d.structural.empty()) << before->name << ": " << d.structural.front();
+    // moving and type4 fall about 3 s after message 1; their real beam was noisy.
+    expect_matches(*before, ours, before == &standing ? kSamePrint : kAfterNoisyBeam);
     ASSERT_TRUE(server.wait_robots(0)) << "the robot of " << before->name << " was not removed";
   }
   std::string error;
   const auto ours = replay(server, unitvel, error);
   ASSERT_TRUE(error.empty()) << error;
-  expect_matches(unitvel, ours);
+  expect_matches(unitvel, ours, kSamePrint);
 }
 
 }  // namespace
