@@ -57,6 +57,7 @@ struct Recording {
   std::vector<std::string> monitor;
   std::vector<std::string> text;
   std::vector<parser::Perception> real;
+  std::vector<std::vector<std::string>> see_keys;  ///< of each message (stock_vision.hpp)
 };
 
 Recording load(const std::string& name) {
@@ -68,7 +69,10 @@ Recording load(const std::string& name) {
   r.sent = read_lines(base + ".sent.txt");
   r.monitor = read_lines(base + ".mon.txt");
   r.text = read_lines(base + ".txt");
-  for (const auto& m : r.text) r.real.push_back(parse(m));
+  for (const auto& m : r.text) {
+    r.real.push_back(parse(m));
+    r.see_keys.push_back(see_keys(m));
+  }
   return r;
 }
 
@@ -145,7 +149,8 @@ class TrainerPort {
 struct Replayed {
   std::vector<std::string> text;
   std::vector<parser::Perception> parsed;
-  std::string error;  ///< empty when every message came
+  std::vector<std::vector<std::string>> see_keys;  ///< of each message (stock_vision.hpp)
+  std::string error;                               ///< empty when every message came
 };
 
 /// Replays `r` into `server`.
@@ -170,6 +175,7 @@ Replayed replay(const StockLikeServer& server, const Recording& r) {
     }
     ours.parsed.push_back(std::move(std::get<parser::Perception>(got)));
     if (dump) dump << text << '\n';
+    ours.see_keys.push_back(see_keys(text));
     ours.text.push_back(std::move(text));
     trainer.drain();
     if (k <= r.monitor.size() && !r.monitor[k - 1].empty() &&
@@ -215,7 +221,8 @@ VisionNoise compare_vision(const Recording& r, const Replayed& ours) {
   VisionNoise v;
   for (std::size_t i = 0; i < r.real.size(); ++i)
     if (ours.parsed[i].has_vision && r.real[i].has_vision)
-      compare_see(v, i + 1, ours.text[i], ours.parsed[i].vision, r.text[i], r.real[i].vision);
+      compare_see(v, i + 1, ours.see_keys[i], ours.parsed[i].vision, r.see_keys[i],
+                  r.real[i].vision);
   return v;
 }
 

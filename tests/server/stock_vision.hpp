@@ -95,27 +95,48 @@ inline Border border(const parser::Polar& p, bool noisy) {
   return top <= margin * elevation_gain(p) ? Border::kTopOrBottom : Border::kNone;
 }
 
+/// Up to three Terms.
+struct Terms {
+  std::array<Term, 3> term{};
+  std::size_t count = 0;
+  const Term* begin() const { return term.data(); }
+  const Term* end() const { return term.data() + count; }
+};
+
+/// Our line end point and its border, found once per See.
+struct OurEnd {
+  parser::Polar p;
+  Border border = Border::kNone;
+};
+inline OurEnd our_end(const parser::Polar& p) {
+  return {p, border(p, false)};
+}
+
 /// The numbers of a line end point. All three include the calibration offset. One on
 /// the view's border gives only the coordinate the border fixes (θ on a side, the
 /// image elevation on the top or bottom): the offset slides the cut along the line.
-inline std::vector<Term> line_end_terms(const parser::Polar& ours, const parser::Polar& stock) {
+inline Terms line_end_terms(const OurEnd& end, const parser::Polar& stock) {
+  const parser::Polar& ours = end.p;
   const double d = ours.distance_m;
   const Term theta{wrap_deg(theta_deg(stock) - theta_deg(ours)), theta_reach_deg(ours) + kPrint,
                    V::kThetaSigma_deg};
-  switch (border(ours, false)) {
+  switch (end.border) {
     case Border::kSide:
-      return {theta};
+      return Terms{{theta}, 1};
     case Border::kTopOrBottom: {
       const double gain = elevation_gain(ours);
-      return {Term{elevation_deg(stock) - elevation_deg(ours),
-                   (theta_reach_deg(ours) + kPrint) * gain,
-                   std::hypot(V::kThetaSigma_deg, V::kPhiSigma_deg) * gain}};
+      return Terms{
+          {Term{elevation_deg(stock) - elevation_deg(ours), (theta_reach_deg(ours) + kPrint) * gain,
+                std::hypot(V::kThetaSigma_deg, V::kPhiSigma_deg) * gain}},
+          1};
     }
     case Border::kNone:
       break;
   }
-  return {Term{stock.distance_m - d, kCalibration_m + kPrint, V::kDistanceSigma / 100 * d}, theta,
-          Term{phi_deg(stock) - phi_deg(ours), phi_reach_deg(ours) + kPrint, V::kPhiSigma_deg}};
+  return Terms{
+      {Term{stock.distance_m - d, kCalibration_m + kPrint, V::kDistanceSigma / 100 * d}, theta,
+       Term{phi_deg(stock) - phi_deg(ours), phi_reach_deg(ours) + kPrint, V::kPhiSigma_deg}},
+      3};
 }
 
 /// A flag, goal post, ball or body part seen by one server only may be out of the
@@ -272,11 +293,12 @@ inline void compare_objects(VisionNoise& v, std::size_t k, const parser::Vision&
 }
 
 /// Our and the stock server's line are one line: every number within the noise.
-inline bool same_line(const parser::SeenLine& ours, const parser::SeenLine& stock) {
-  for (const auto* ends : {&ours.begin, &ours.end})
-    for (const auto& t :
-         vision_model::line_end_terms(*ends, ends == &ours.begin ? stock.begin : stock.end))
-      if (t.z() > vision_model::kMaxSigmas) return false;
+inline bool same_line(const std::array<vision_model::OurEnd, 2>& ours,
+                      const parser::SeenLine& stock) {
+  for (const auto& t : vision_model::line_end_terms(ours[0], stock.begin))
+    if (t.z() > vision_model::kMaxSigmas) return false;
+  for (const auto& t : vision_model::line_end_terms(ours[1], stock.end))
+    if (t.z() > vision_model::kMaxSigmas) return false;
   return true;
 }
 
@@ -294,17 +316,20 @@ inline void compare_lines(VisionNoise& v, std::size_t k, const parser::Vision& o
   // cost[i][j]: fewest lines left out to align a[i..] with b[j..].
   std::vector<int> cost((n + 1) * (m + 1), kImpossible);
   auto at = [&](std::size_t i, std::size_t j) -> int& { return cost[i * (m + 1) + j]; };
-  std::vector<char> same(n * m);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < m; ++j) same[i * m + j] = same_line(a[i], b[j]);
+  std::vector<std::array<vision_model::OurEnd, 2>> ends(n);
+  std::vector<char> skippable_ours(n), skippable_stock(m), same(n * m);
+  for (std::size_t i = 0; i < n; ++i) {
+    ends[i] = {vision_model::our_end(a[i].begin), vision_model::our_end(a[i].end)};
+    skippable_ours[i] = vision_model::ours_only_line_explained(a[i]);
+    v.lines_cut += ends[i][0].border != vision_model::Border::kNone ||
+                   ends[i][1].border != vision_model::Border::kNone;
+    for (std::size_t j = 0; j < m; ++j) same[i * m + j] = same_line(ends[i], b[j]);
+  }
+  for (std::size_t j = 0; j < m; ++j)
+    skippable_stock[j] = vision_model::stock_only_line_explained(b[j]);
   auto pair = [&](std::size_t i, std::size_t j) { return i < n && j < m && same[i * m + j]; };
-  auto skip_ours = [&](std::size_t i) {
-    return i < n && vision_model::ours_only_line_explained(a[i]);
-  };
-  auto skip_stock = [&](std::size_t j) {
-    return j < m && vision_model::stock_only_line_explained(b[j]);
-  };
-  for (const auto& line : a) v.lines_cut += vision_model::cut(line, false);
+  auto skip_ours = [&](std::size_t i) { return i < n && skippable_ours[i]; };
+  auto skip_stock = [&](std::size_t j) { return j < m && skippable_stock[j]; };
   for (std::size_t i = n + 1; i-- > 0;)
     for (std::size_t j = m + 1; j-- > 0;) {
       int& c = at(i, j);
@@ -317,15 +342,14 @@ inline void compare_lines(VisionNoise& v, std::size_t k, const parser::Vision& o
     v.fail(k, "lines differ away from the view's edge");
     return;
   }
-  auto add_end = [&](const parser::Polar& o, const parser::Polar& s) {
-    const bool on_border = vision_model::border(o, false) != vision_model::Border::kNone;
-    for (const auto& t : vision_model::line_end_terms(o, s))
-      (on_border ? v.line_border : v.line_end).add(k, t);
+  auto add_end = [&](const vision_model::OurEnd& o, const parser::Polar& s) {
+    NoiseFit& fit = o.border != vision_model::Border::kNone ? v.line_border : v.line_end;
+    for (const auto& t : vision_model::line_end_terms(o, s)) fit.add(k, t);
   };
   for (std::size_t i = 0, j = 0; i < n || j < m;) {
     if (pair(i, j) && at(i + 1, j + 1) == at(i, j)) {
-      add_end(a[i].begin, b[j].begin);
-      add_end(a[i].end, b[j].end);
+      add_end(ends[i][0], b[j].begin);
+      add_end(ends[i][1], b[j].end);
       ++i;
       ++j;
     } else if (skip_ours(i) && at(i + 1, j) + 1 == at(i, j)) {
@@ -340,10 +364,10 @@ inline void compare_lines(VisionNoise& v, std::size_t k, const parser::Vision& o
   }
 }
 
-/// Compares the See contents of message `k`: what is seen, in which order, and the
-/// polar numbers.
-inline void compare_see(VisionNoise& v, std::size_t k, const std::string& ours_text,
-                        const parser::Vision& ours, const std::string& stock_text,
+/// Compares the See contents of message `k`: what is seen, in which order (`*_keys`, of
+/// see_keys), and the polar numbers.
+inline void compare_see(VisionNoise& v, std::size_t k, const std::vector<std::string>& ours_keys,
+                        const parser::Vision& ours, const std::vector<std::string>& stock_keys,
                         const parser::Vision& stock) {
   ++v.sees;
   std::multiset<std::string> drop_ours, drop_stock;
@@ -366,7 +390,7 @@ inline void compare_see(VisionNoise& v, std::size_t k, const std::string& ours_t
     }
     return kept;
   };
-  if (common(see_keys(ours_text), drop_ours) != common(see_keys(stock_text), drop_stock))
+  if (common(ours_keys, drop_ours) != common(stock_keys, drop_stock))
     v.fail(k, "the items seen by both are printed in another order");
 }
 
