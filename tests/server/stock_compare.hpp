@@ -7,14 +7,13 @@
 //  3. the rest of See against the stock server's vision noise (stock_vision.hpp): the
 //     recordings were made with noise on, our replay with noise off.
 
-#include "rc3d/nao/world.hpp"
 #include "rc3d/parser/perception.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -144,7 +143,8 @@ inline void compare_vec(Quantity& q, std::size_t k, const parser::Vec3& a, const
   q.add(k, std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}) * scale);
 }
 
-/// `a` and `b` both absent, or both present and within the print of each other.
+/// Counts a message where one of `a`, `b` is there and the other not; compares them when
+/// both are.
 template <typename T, typename Compare>
 void compare_optional(Mismatches& presence, std::size_t k, const std::optional<T>& a,
                       const std::optional<T>& b, Compare&& compare) {

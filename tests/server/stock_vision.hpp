@@ -13,8 +13,10 @@
 
 #include "stock_compare.hpp"
 
+#include "rc3d/nao/world.hpp"
 #include "rc3d/parser/sexp.hpp"
 
+#include <array>
 #include <set>
 
 namespace rc3d::sim::server::test {
