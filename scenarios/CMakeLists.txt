@@ -1,6 +1,6 @@
-# Scenario files (files/*.yaml), the library that reads and validates them,
-# rc3d-scenario (check / print as JSON), and the Python runner and bench
-# (run_scenario.py, bench.py) that ./run scenario and ./run bench call.
+# Scenario files (files/*.yaml), the library that reads and validates them, and
+# rc3d-scenario (check / print as JSON), which the Python runner and bench
+# (python/rc3d/runner, python/rc3d/bench.py: ./run scenario, ./run bench) call.
 add_library(rc3d_scenario src/scenario.cpp)
 target_include_directories(rc3d_scenario PUBLIC include)
 target_link_libraries(rc3d_scenario PUBLIC rc3d_nao_joints PRIVATE yaml-cpp rc3d_flags)

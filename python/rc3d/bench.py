@@ -1,14 +1,20 @@
-#!/usr/bin/python3
-"""./run bench: the Table 2 set on simserver-lite, a comparison table, results/bench/."""
+"""./run bench: the Table 2 set on simserver-lite, a comparison table, results/bench/.
+
+(python3 -m rc3d.bench with PYTHONPATH=python.)"""
 
 import argparse
 import json
+import math
 import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner"))
-import rc3d_runner  # noqa: E402
+from rc3d.paths import repo_path
+from rc3d.runner.episode import run_episode
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.report import print_report
+from rc3d.runner.sockets import run_scenario
+from rc3d.seeds import parse_seeds
 
 # walk-paper.txt Table 2 (RoboCup 2012 final round); None = not reported.
 TABLE2 = [
@@ -21,7 +27,7 @@ TABLE2 = [
     ("Turn in place", "table2-turn", "turn_dps", "deg/s", 125, 100, 110, None, 110),
 ]
 TEAMS = ["paper", "UT Austin Villa", "RoboCanes", "Bold Hearts", "magmaOffenburg"]
-# Table 1 commands = this issue's bar (zero falls and at least these).
+# The bar a Table 1 command must reach: zero falls and at least these.
 BAR = {"table2-forward": 0.5, "table2-backward": 0.5, "table2-side": 0.3, "table2-turn": 60.0}
 
 
@@ -29,10 +35,6 @@ def cell(v, digits=2):
     return "-" if v is None else f"{v:.{digits}f}"
 
 
-parse_seeds = rc3d_runner.parse_seeds
-
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Which per-motion set and key hold a Table 2 walk's top speed.
 TOP_SPEED = {"table2-forward": ("forward", "max_vx_mps", "vx_mps", 1.0),
              "table2-backward": ("backward", "max_vx_back_mps", "vx_mps", -1.0),
@@ -46,18 +48,17 @@ def top_speed_scenario(name, robot_type, out_dir):
     command type 0's. Returns the bundled name when nothing changes."""
     if name not in TOP_SPEED or robot_type in (None, 0):
         return name
-    import math
     import yaml
     motion, key, axis, sign = TOP_SPEED[name]
     for t in (robot_type, 0):
-        path = os.path.join(ROOT, "walk", "config", f"type{t}", f"{motion}.yaml")
+        path = repo_path("walk", "config", f"type{t}", f"{motion}.yaml")
         if os.path.exists(path):
             break
     else:
         return name
     with open(path) as f:
         top = float(yaml.safe_load(f)["planner"][key])
-    with open(os.path.join(ROOT, "scenarios", "files", f"{name}.yaml")) as f:
+    with open(repo_path("scenarios", "files", f"{name}.yaml")) as f:
         scn = yaml.safe_load(f)
     value = math.floor((math.degrees(top) if axis == "omega_dps" else top) * 1000) / 1000
     scn["timeline"][1][axis] = sign * value
@@ -73,16 +74,14 @@ def run_one(args, name, seed, results):
     name = top_speed_scenario(name, args.robot_type, os.path.join(args.results, "bench",
                                                                    "scenarios"))
     if args.in_process:
-        return rc3d_runner.run_episode(name, args.build, results, seed=seed,
-                                       walk_params=args.walk_params, plots=seed == args.seeds[0],
-                                       quiet=True, robot_type=args.robot_type)
-    return rc3d_runner.run_scenario(name, args.build, results, seed=seed,
-                                    walk_params=args.walk_params, server=args.server,
-                                    monitor_port=args.monitor_port, quiet=True,
-                                    plots=seed == args.seeds[0], robot_type=args.robot_type)
+        return run_episode(name, args.build, results, seed=seed, walk_params=args.walk_params,
+                           plots=seed == args.seeds[0], quiet=True, robot_type=args.robot_type)
+    return run_scenario(name, args.build, results, seed=seed, walk_params=args.walk_params,
+                        server=args.server, monitor_port=args.monitor_port, quiet=True,
+                        plots=seed == args.seeds[0], robot_type=args.robot_type)
 
 
-def main():
+def parse_args(argv=None):
     ap = argparse.ArgumentParser(prog="./run bench", description=__doc__)
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--results", default="results")
@@ -97,11 +96,13 @@ def main():
     ap.add_argument("--server", help="HOST:PORT of a running server instead of simserver-lite")
     ap.add_argument("--monitor-port", type=int, default=None)
     ap.add_argument("--only", nargs="*", help="scenario names (default: the whole set)")
-    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML file, 'tuned' (default: the tuned sets built into rc3d-agent) or 'paper' (Table 1)")
+    ap.add_argument("--walk-params", help="walk parameters for the agent: a walk/params YAML "
+                    "file, 'tuned' (default: the tuned sets built into rc3d-agent) or 'paper' "
+                    "(Table 1)")
     ap.add_argument("--runs", type=int, default=None,
                     help="with --server: run each motion N times against that one server "
                     "(default 1; its seed is the server's own, so --seeds does not apply)")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     if args.server and args.in_process:
         ap.error("--in-process runs its own simserver-lite: drop --server")
     if args.server and args.seeds is not None:
@@ -116,52 +117,56 @@ def main():
     except argparse.ArgumentTypeError as e:
         ap.error(f"--seeds: {e}")
     args.repeat_word = "runs" if args.server else "seeds"
-    rows, reports, failed = [], {}, 0
-    for motion, name, metric, unit, *others in TABLE2:
-        if args.only and name not in args.only:
+    return args
+
+
+def run_motion(args, name):
+    """Every seed (or run) of one Table 2 scenario -> (reports, failures)."""
+    runs, failed = [], 0
+    for seed in args.seeds:
+        results = args.results if seed == args.seeds[0] else os.path.join(
+            args.results, "bench", args.repeat_word, str(seed))
+        try:
+            r = run_one(args, name, seed, results)
+        except RunnerError as e:
+            print(f"bench: {name} {args.repeat_word[:-1]} {seed}: {e}", file=sys.stderr)
+            failed += 1
             continue
-        runs = []
-        for seed in args.seeds:
-            results = args.results if seed == args.seeds[0] else os.path.join(
-                args.results, "bench", args.repeat_word, str(seed))
-            try:
-                r = run_one(args, name, seed, results)
-            except rc3d_runner.RunnerError as e:
-                print(f"bench: {name} {args.repeat_word[:-1]} {seed}: {e}", file=sys.stderr)
-                failed += 1
-                continue
-            print(f"  {args.repeat_word[:-1]} {seed}:", end="")
-            rc3d_runner.print_report(r)
-            runs.append(r)
-            if r["agent_exit_code"] != 0:
-                failed += 1
-        if not runs:
-            continue
-        r = runs[0]
-        reports[name] = r
-        per_seed = [x.get(metric) for x in runs]
-        ours = statistics.median(per_seed) if None not in per_seed else None
-        falls = sum(x.get("falls") or 0 for x in runs)
-        motion_note = ""
-        if any(x.get("turn_incomplete") for x in runs):
-            motion_note = " (turns incomplete)"
-        if any(x.get("speed_window_incomplete") for x in runs):
-            motion_note = " (stopped early)"
-        values = {"this project": ours, **dict(zip(TEAMS, others))}
-        active = [e for e in r["timeline"] if e["t_s"] <= 2.0][-1]
-        commanded = (abs(active["omega_dps"]) if unit == "deg/s"
-                     else (active["vx_mps"] ** 2 + active["vy_mps"] ** 2) ** 0.5)
-        think = r.get("think_time_ms") or {}
-        rows.append({"motion": motion + motion_note, "motion_name": motion, "scenario": name,
-                     "metric": metric, "seeds": args.seeds, "per_seed": per_seed,
-                     "unit": unit, "values": values, "falls": falls,
-                     "commanded": commanded,
-                     "think_p50_ms": think.get("p50"), "think_p99_ms": think.get("p99"),
-                     "think_max_ms": think.get("max"), "bar": BAR.get(name),
-                     "meets_bar": (ours is not None and BAR.get(name) is not None and
-                                   ours >= BAR[name] and falls == 0)})
-    out_dir = os.path.join(args.results, "bench")
-    os.makedirs(out_dir, exist_ok=True)
+        print(f"  {args.repeat_word[:-1]} {seed}:", end="")
+        print_report(r)
+        runs.append(r)
+        if r["agent_exit_code"] != 0:
+            failed += 1
+    return runs, failed
+
+
+def table_row(args, motion, name, metric, unit, others, runs):
+    """One line of the table: the median over the runs beside the other teams'."""
+    r = runs[0]
+    per_seed = [x.get(metric) for x in runs]
+    ours = statistics.median(per_seed) if None not in per_seed else None
+    falls = sum(x.get("falls") or 0 for x in runs)
+    motion_note = ""
+    if any(x.get("turn_incomplete") for x in runs):
+        motion_note = " (turns incomplete)"
+    if any(x.get("speed_window_incomplete") for x in runs):
+        motion_note = " (stopped early)"
+    values = {"this project": ours, **dict(zip(TEAMS, others))}
+    active = [e for e in r["timeline"] if e["t_s"] <= 2.0][-1]
+    commanded = (abs(active["omega_dps"]) if unit == "deg/s"
+                 else (active["vx_mps"] ** 2 + active["vy_mps"] ** 2) ** 0.5)
+    think = r.get("think_time_ms") or {}
+    return {"motion": motion + motion_note, "motion_name": motion, "scenario": name,
+            "metric": metric, "seeds": args.seeds, "per_seed": per_seed,
+            "unit": unit, "values": values, "falls": falls,
+            "commanded": commanded,
+            "think_p50_ms": think.get("p50"), "think_p99_ms": think.get("p99"),
+            "think_max_ms": think.get("max"), "bar": BAR.get(name),
+            "meets_bar": (ours is not None and BAR.get(name) is not None and
+                          ours >= BAR[name] and falls == 0)}
+
+
+def table_text(args, rows, reports):
     header = (f"{'motion':<34} {'unit':<6} {'command':>7} {'this project':>12} {'paper':>6} {'UT':>5} "
               f"{'RoboCanes':>9} {'BoldH':>6} {'magma':>6} {'falls':>5} "
               f"{'think p50/p99/max ms':>22}")
@@ -189,14 +194,31 @@ def main():
     lines.append(f"falls: summed over the {word}; robot type "
                  f"{args.robot_type if args.robot_type is not None else 0}; "
                  f"{'in process (rc3d-episode)' if args.in_process else 'agent over TCP'}")
-    table = "\n".join(lines)
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    rows, reports, failed = [], {}, 0
+    for motion, name, metric, unit, *others in TABLE2:
+        if args.only and name not in args.only:
+            continue
+        runs, motion_failed = run_motion(args, name)
+        failed += motion_failed
+        if not runs:
+            continue
+        reports[name] = runs[0]
+        rows.append(table_row(args, motion, name, metric, unit, others, runs))
+    out_dir = os.path.join(args.results, "bench")
+    os.makedirs(out_dir, exist_ok=True)
+    table = table_text(args, rows, reports)
     print()
     print(table)
     bench = {"table": rows, "scenarios": reports, "table_text": table,
              "bar": {"falls": 0, "min": BAR, "think_p99_ms": 2.0}}
     try:
-        import rc3d_plots
-        bench["plot"] = os.path.basename(rc3d_plots.bench_plot(out_dir, rows))
+        from rc3d.runner import plots  # matplotlib only here
+        bench["plot"] = os.path.basename(plots.bench_plot(out_dir, rows))
     except Exception as e:  # noqa: BLE001
         print(f"bench: plot failed: {e}", file=sys.stderr)
     with open(os.path.join(out_dir, "report.json"), "w") as f:

@@ -1,14 +1,11 @@
 #!/usr/bin/python3
-"""experiments/get_up.py: one induced fall measured from made-up agent and truth rows."""
+"""rc3d.experiments.get_up: one induced fall measured from made-up agent and truth rows."""
 import csv
 import os
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                "experiments"))
-import get_up  # noqa: E402
+from rc3d.experiments import get_up
 
 UP, DOWN = (0.33, 2.0), (0.08, 88.0)
 

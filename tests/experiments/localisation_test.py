@@ -1,13 +1,8 @@
 #!/usr/bin/python3
-"""experiments/localisation.py: the per-run figures and the table, on made-up reports."""
-import argparse
-import os
-import sys
+"""rc3d.experiments.localisation: the per-run figures and the table, on made-up reports."""
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                "experiments"))
-import localisation  # noqa: E402
+from rc3d.experiments import localisation
 
 
 def report(rms_m, max_m, rms_deg=0.1, max_deg=0.5, odo=1.0, final=None, falls=0):
@@ -54,16 +49,6 @@ class Summary(unittest.TestCase):
         self.assertIn("| `paper-scenario-1` | 1/1 | 0.030 / 0.070 | 0.10 / 0.50 | 1.00 | "
                       "0.050-0.050 | 0 |", text)
         self.assertIn("| `table2-turn` | 0/2 | - |", text)
-
-
-class Seeds(unittest.TestCase):
-    def test_ranges_and_lists(self):
-        self.assertEqual(localisation.parse_seeds("1-3,7"), [1, 2, 3, 7])
-
-    def test_bad_text_names_the_problem(self):
-        with self.assertRaises(argparse.ArgumentTypeError) as e:
-            localisation.parse_seeds("one")
-        self.assertIn("one", str(e.exception))
 
 
 if __name__ == "__main__":

@@ -1,27 +1,24 @@
 #!/usr/bin/python3
-"""The walk optimizer (optimize/optimizer/): its maths alone, then a real two-worker
+"""The walk optimizer (rc3d.optimize): its maths alone, then a real two-worker
 Dask LocalCluster through a tiny optimization.
 
-usage: optimizer_test.py BUILD_DIR [unit|cluster]
+usage: optimizer_test.py BUILD_DIR [unit|cluster]   (PYTHONPATH=python)
 """
 
 import csv
+import json
 import os
+import pickle
 import subprocess
 import sys
 import tempfile
 import unittest
+import zipfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "optimize", "optimizer"))
-sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
+from rc3d.optimize import objectives, space, workers
+from rc3d.paths import REPO_ROOT, module_command, python_env
+
 BUILD = None
-
-import objectives  # noqa: E402
-import space  # noqa: E402
-
-OPTIMIZE = os.path.join(ROOT, "optimize", "optimizer", "run_optimize.py")
 
 
 def upright(score):
@@ -81,11 +78,12 @@ class Objectives(unittest.TestCase):
         text, windows = objectives.scenario_yaml("omni", cmds, segment_s=3.0)
         self.assertEqual(text.count("action: stop"), 2)  # at the start and the end only
         self.assertEqual([w[1:3] for w in windows][:2], [(2.0, 4.0), (5.0, 7.0)])
-        path = os.path.join(tempfile.mkdtemp(), "omni.yaml")
-        with open(path, "w") as f:
-            f.write(text)
-        check = subprocess.run([os.path.join(BUILD, "scenarios", "rc3d-scenario"), "check",
-                                path], capture_output=True, text=True)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "omni.yaml")
+            with open(path, "w") as f:
+                f.write(text)
+            check = subprocess.run([os.path.join(BUILD, "scenarios", "rc3d-scenario"), "check",
+                                    path], capture_output=True, text=True)
         self.assertEqual(check.returncode, 0, check.stderr)
         # Every segment counts against the best Table 2 figure of its direction.
         rows = [{"t_s": t / 10, "torso_x_m": 0.0, "torso_y_m": 0.0, "torso_z_m": 0.33,
@@ -130,9 +128,30 @@ class Space(unittest.TestCase):
             self.assertAlmostEqual(values[k], again[k])
 
 
+class Workers(unittest.TestCase):
+    """What a worker of --scheduler gets: the package as a zip it imports from."""
+
+    def test_the_zip_holds_the_package_and_imports_from_nothing_else(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = workers.package_zip(d)
+            names = zipfile.ZipFile(path).namelist()
+            for need in ("rc3d/__init__.py", "rc3d/optimize/evaluate.py",
+                         "rc3d/runner/episode.py", "rc3d/wire.py"):
+                self.assertIn(need, names)
+            self.assertFalse([n for n in names if "__pycache__" in n or not n.endswith(".py")])
+            # Only the zip on the path (upload_file puts it on the worker's sys.path).
+            probe = "import rc3d.optimize.evaluate as e; print(e.__file__)"
+            proc = subprocess.run([sys.executable, "-c", probe], cwd=d,
+                                  env=dict(os.environ, PYTHONPATH=path),
+                                  capture_output=True, text=True, timeout=60)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertTrue(proc.stdout.startswith(path), proc.stdout)
+
+
 def optimize(*args):
-    proc = subprocess.run(["/usr/bin/python3", OPTIMIZE, *args, "--build", BUILD,
-                           "--no-progress"], capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(module_command("rc3d.optimize", *args, "--build", BUILD,
+                                         "--no-progress"),
+                          capture_output=True, text=True, timeout=600, env=python_env())
     print(proc.stdout[-2000:], proc.stderr[-2000:])
     return proc
 
@@ -145,8 +164,12 @@ def history(directory):
 class Cluster(unittest.TestCase):
     """Two generations of short episodes on a real two-worker LocalCluster."""
 
+    def setUp(self):
+        self.scratch = tempfile.TemporaryDirectory(prefix="rc3d-optimize-test-")
+        self.addCleanup(self.scratch.cleanup)
+
     def test_two_workers_checkpoint_resume_and_best_yaml(self):
-        tmp = tempfile.mkdtemp(prefix="rc3d-optimize-test-")
+        tmp = self.scratch.name
         common = ["forward", "--population", "4", "--seeds", "2", "--walk-seconds", "2",
                   "--workers", "2", "--remeasure-seeds", "0"]
         whole = os.path.join(tmp, "whole")
@@ -154,7 +177,6 @@ class Cluster(unittest.TestCase):
                         "--remeasure-seeds", "1", "--finalists", "2")
         self.assertEqual(proc.returncode, 0)
         d = os.path.join(whole, "optimize", "forward")
-        import pickle
         with open(os.path.join(d, "checkpoint.pkl"), "rb") as f:
             state = pickle.load(f)
         self.assertEqual(state["generation"], 2)
@@ -169,12 +191,11 @@ class Cluster(unittest.TestCase):
         best = os.path.join(d, "best.yaml")
         ep = subprocess.run([os.path.join(BUILD, "optimize", "rc3d-episode"), "--scenario",
                              "tests/scenarios/files/stand-2s.yaml", "--walk-params", best],
-                            cwd=ROOT, capture_output=True, text=True, timeout=120)
+                            cwd=REPO_ROOT, capture_output=True, text=True, timeout=120)
         self.assertEqual(ep.returncode, 0, ep.stderr)
         top = max(float(r["fitness"]) for r in rows)
         self.assertIn(f"Fitness {top:.4f}", open(best).read())
         # The winner re-measured by the Table 2 protocol on an unseen seed (101).
-        import json
         with open(os.path.join(d, "remeasure.json")) as f:
             remeasured = json.load(f)
         self.assertEqual(remeasured["seeds"], [101])
@@ -219,7 +240,7 @@ if __name__ == "__main__":
         sys.exit(2)
     BUILD = os.path.abspath(sys.argv[1])
     which = sys.argv[2] if len(sys.argv) > 2 else "unit"
-    suites = {"unit": (Objectives, Space), "cluster": (Cluster,)}[which]
+    suites = {"unit": (Objectives, Space, Workers), "cluster": (Cluster,)}[which]
     loader = unittest.TestLoader()
     suite = unittest.TestSuite([loader.loadTestsFromTestCase(c) for c in suites])
     result = unittest.TextTestRunner(verbosity=2).run(suite)

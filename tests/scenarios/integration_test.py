@@ -9,20 +9,31 @@ cases: walk_forward, stop_stands, return_to_start, scene_graph, scene_graph_capt
 Exit 0 = pass; a failure prints what was expected and what happened.
 """
 
+import atexit
 import json
+import math
 import os
+import shutil
 import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "scenarios", "runner"))
-import rc3d_runner  # noqa: E402
+from rc3d import wire
+from rc3d.paths import repo_path
+from rc3d.runner.agent_log import missing_columns
+from rc3d.runner.csvio import read_csv, read_header
+from rc3d.runner.episode import run_episode
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.monitor import Monitor
+from rc3d.runner.processes import start_server
+from rc3d.runner.scene import SceneTracker
+from rc3d.runner.sockets import run_scenario
 
-FILES = os.path.join(HERE, "files")
+FILES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "files")
+CAPTURES = os.environ.get("RC3D_SHARED_DATA_DIR", repo_path("tests", "data", "rcssserver3d"))
 
 
 def check(cond, what):
@@ -32,9 +43,16 @@ def check(cond, what):
     print(f"ok: {what}")
 
 
+def scratch_dir():
+    """A folder of the kernel's naming, removed when the test exits (pass or fail)."""
+    path = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
+    atexit.register(shutil.rmtree, path, ignore_errors=True)
+    return path
+
+
 def run(build, name):
-    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
-    r = rc3d_runner.run_scenario(os.path.join(FILES, name), build, out, quiet=True, plots=False)
+    out = scratch_dir()
+    r = run_scenario(os.path.join(FILES, name), build, out, quiet=True, plots=False)
     print(json.dumps({k: r.get(k) for k in (
         "completed", "agent_exit_code", "agent_error", "motion", "falls", "displacement_m",
         "distance_m", "stand_at_end", "think_time_ms")}, indent=1))
@@ -65,9 +83,8 @@ def return_to_start(build):
     <= 3 deg against ground truth, the issue's bar). It stops on arriving within
     0.04 m; the steps the walk has already committed then carry it on by a few
     centimetres (0.04-0.08 m measured for paper-scenario-1, seeds 1-6)."""
-    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
-    r = rc3d_runner.run_scenario(os.path.join(FILES, "out-and-back.yaml"), build, out,
-                                 quiet=True, plots=False)
+    r = run_scenario(os.path.join(FILES, "out-and-back.yaml"), build, scratch_dir(),
+                     quiet=True, plots=False)
     loc = (r.get("localisation") or {}).get("estimate_walking") or {}
     odo = (r.get("localisation") or {}).get("odometry") or {}
     print({k: r.get(k) for k in ("completed", "falls", "distance_m", "final_position_error_m",
@@ -87,13 +104,12 @@ def return_to_start(build):
 def scene_graph(build):
     """Positions from the monitor's scene graph (for servers without rc3dGT) agree with
     simserver-lite's ground truth while the robot walks."""
-    import math
-    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
-    r = rc3d_runner.run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build, out,
-                                 quiet=True, plots=False, track_scene=True)
+    out = scratch_dir()
+    r = run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build, out, quiet=True,
+                     plots=False, track_scene=True)
     base = os.path.join(out, "walk-forward-5s")
-    gt = rc3d_runner.read_csv(os.path.join(base, "ground_truth.csv"))
-    sc = rc3d_runner.read_csv(os.path.join(base, "scene_graph.csv"))
+    gt = read_csv(os.path.join(base, "ground_truth.csv"))
+    sc = read_csv(os.path.join(base, "scene_graph.csv"))
     check(len(sc) > 100, f"scene-graph samples while running ({len(sc)})")
     worst, worst_yaw, matched = 0.0, 0.0, 0
     for s in sc:
@@ -112,12 +128,9 @@ def scene_graph(build):
 
 def scene_graph_capture(build):
     """The real server's monitor capture: the robot of moving.txt, beamed to (-5, 0, 0)."""
-    import math
-    import rc3d_scene
-    capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
-        SOURCE, "tests", "data", "rcssserver3d")), "monitor.txt")
+    capture = os.path.join(CAPTURES, "monitor.txt")
     check(os.path.exists(capture), f"capture {capture} exists")
-    t = rc3d_scene.SceneTracker("left", 1)
+    t = SceneTracker("left", 1)
     poses = []
     for line in open(capture):
         check(t.feed(line.strip()), "every monitor message parses")
@@ -147,7 +160,7 @@ def bad_scenario(build):
     check("vx_mps" in err and "outside" in err, "the message gives the reason")
     rc, err, _ = agent(build, "--scenario", "no-such-scenario")
     check(rc == 2 and "no such scenario" in err, "an unknown scenario name is a clear error")
-    bad_params = os.path.join(tempfile.mkdtemp(prefix="rc3d-scenario-test-"), "walk.yaml")
+    bad_params = os.path.join(scratch_dir(), "walk.yaml")
     with open(bad_params, "w") as f:
         f.write("planner:\n  step_period_s: 30\n")
     rc, err, _ = agent(build, "--walk-params", bad_params, "--port", "1")
@@ -156,16 +169,13 @@ def bad_scenario(build):
           "a bad walk parameter file is a clear error naming the file")
 
 
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def unreachable_server(build):
-    rc, err, took = agent(build, "--port", str(free_port()), "--scenario", "forward")
+    # A port the kernel gave this socket, bound and not listening: a connection to it
+    # is refused for as long as the socket is held (no other program can take it).
+    closed = socket.socket()
+    closed.bind(("127.0.0.1", 0))
+    rc, err, took = agent(build, "--port", str(closed.getsockname()[1]), "--scenario", "forward")
+    closed.close()
     print(err.strip())
     check(rc == 1, f"exit code 1 when nothing listens (got {rc})")
     check("cannot connect" in err, "the message says it cannot connect")
@@ -183,13 +193,30 @@ def unreachable_server(build):
     check(took < 10, f"no hang ({took:.1f} s)")
 
 
+def wait_robot_on_field(mon_port, agent, timeout_s=30):
+    """Until the server's ground truth shows the agent's robot (it has connected and
+    been built), or the agent exited; False after timeout_s."""
+    mon = Monitor("127.0.0.1", mon_port)
+    mon.key = ("left", 1)
+    try:
+        mon.send("(rc3dGroundTruth on)")
+        deadline = time.monotonic() + timeout_s
+        while not (mon.gt_messages and mon.robot_present()):
+            if agent.poll() is not None or time.monotonic() > deadline:
+                return False
+            time.sleep(0.01)
+        return True
+    finally:
+        mon.close()
+
+
 def server_dies(build):
-    out = tempfile.mkdtemp(prefix="rc3d-scenario-test-")
-    proc, aport, mport, _ = rc3d_runner.start_server(build, out)
+    proc, aport, mport, _ = start_server(build, scratch_dir())
     exe = os.path.join(build, "agent", "rc3d-agent")
     a = subprocess.Popen([exe, "--port", str(aport), "--sync", "--scenario", "forward",
                           "--read-timeout-ms", "2000"], stderr=subprocess.PIPE, text=True)
-    time.sleep(1.0)  # connected, waiting for kick-off (nobody kicks off)
+    # Connected, built, waiting for the kick-off (nobody kicks off): then the server dies.
+    on_field = wait_robot_on_field(mport, a)
     proc.kill()
     proc.wait()
     try:
@@ -198,6 +225,7 @@ def server_dies(build):
         a.kill()
         check(False, "the agent exits when the server dies")
     print(err.strip())
+    check(on_field, "the agent's robot was on the field before the server died")
     check(a.returncode == 1, f"exit code 1 when the server dies (got {a.returncode})")
     check("closed" in err or "no message" in err, "the message says the server is gone")
 
@@ -206,9 +234,7 @@ def malformed_message(build):
     """A fake server replays the real server's standing capture (sync-mode style, one
     percept per reply), switches to PlayOn, and sends one truncated message: the agent
     reports it, counts it, keeps its last good state and finishes the scenario."""
-    import threading
-    capture = os.path.join(os.environ.get("RC3D_SHARED_DATA_DIR", os.path.join(
-        SOURCE, "tests", "data", "rcssserver3d")), "standing.txt")
+    capture = os.path.join(CAPTURES, "standing.txt")
     check(os.path.exists(capture), f"capture {capture} exists")
     lines = [l.rstrip("\n") for l in open(capture) if l.startswith("(")]
     lsock = socket.socket()
@@ -219,39 +245,23 @@ def malformed_message(build):
 
     def serve():
         conn, _ = lsock.accept()
-        conn.settimeout(5)
-        buf = b""
-
-        def read_frame():
-            nonlocal buf
-            while len(buf) < 4 or len(buf) < 4 + int.from_bytes(buf[:4], "big"):
-                data = conn.recv(65536)
-                if not data:
-                    return None
-                buf += data
-            n = int.from_bytes(buf[:4], "big")
-            msg, buf = buf[4:4 + n].decode(), buf[4 + n:]
-            return msg
-
+        conn.settimeout(30)  # a guard against a hang only: the agent answers at once
         try:
-            replies.append(read_frame())  # scene
+            replies.append(wire.recv_frame(conn).decode())  # scene
             for i, line in enumerate(lines):
                 if i >= 50:
                     line = line.replace("(pm BeforeKickOff)", "(pm PlayOn)")
                 if i == 100:
                     line = line[:len(line) // 2]  # cut off mid-way: malformed
-                conn.sendall(rc3d_runner.frame(line))
-                reply = read_frame()
-                if reply is None:
-                    break
-                replies.append(reply)
-        except OSError:
+                wire.send_frame(conn, line)
+                replies.append(wire.recv_frame(conn).decode())
+        except (OSError, EOFError):
             pass
         conn.close()
 
     t = threading.Thread(target=serve, daemon=True)
     t.start()
-    summary = os.path.join(tempfile.mkdtemp(prefix="rc3d-scenario-test-"), "summary.json")
+    summary = os.path.join(scratch_dir(), "summary.json")
     rc, err, took = agent(build, "--port", str(port), "--sync", "--scenario",
                           os.path.join(FILES, "stand-2s.yaml"), "--summary", summary)
     lsock.close()
@@ -271,7 +281,7 @@ def malformed_message(build):
 
 def kickoff_cycle(server_log):
     """The cycle whose StartCycle ran the runner's (kickOff Left)(playMode PlayOn)."""
-    rows = rc3d_runner.read_csv(server_log)
+    rows = read_csv(server_log)
     return next(int(r["cycle"]) for r in rows if r["play_mode"] == "PlayOn")
 
 
@@ -294,8 +304,8 @@ def episode_matches_sockets(build):
     cycle, byte for byte, once the kick-off cycle (wall-clock dependent over
     sockets) is the same."""
     name = os.path.join(FILES, "walk-then-stop.yaml")
-    out = tempfile.mkdtemp(prefix="rc3d-episode-test-")
-    r = rc3d_runner.run_scenario(name, build, out, quiet=True, plots=False, seed=3)
+    out = scratch_dir()
+    r = run_scenario(name, build, out, quiet=True, plots=False, seed=3)
     check(r["completed"] and r["falls"] == 0, "the socket run completed without a fall")
     sock = open(os.path.join(out, "walk-then-stop", "server_log.csv")).read().splitlines()
     kick = kickoff_cycle(os.path.join(out, "walk-then-stop", "server_log.csv"))
@@ -306,12 +316,14 @@ def episode_matches_sockets(build):
           + ("" if first is None else f" (first difference at line {first + 1}:\n"
              f"  sockets {sock[first]}\n  episode {mine[first]})"))
     check(len(sock) >= len(mine), "the socket run lasted at least as long")
-    moved = [float(l.split(",")[6]) for l in mine[1:]]
+    moved = [r["torso_x"] for r in read_csv(os.path.join(out, "episode", "server_log.csv"))]
     check(max(moved) - min(moved) > 0.3, "the robot walked (torso x changed by > 0.3 m)")
+    missing = missing_columns(read_header(os.path.join(out, "episode", "agent.csv")))
+    check(not missing, f"the agent's log has every column the package reads (missing: {missing})")
     other = episode(build, name, os.path.join(out, "episode-seed4"), 4, kick)
     check(other[1:] != mine[1:], "another seed (beam and vision noise) gives another trajectory")
-    r2 = rc3d_runner.run_episode(name, build, os.path.join(out, "report"), seed=3, plots=False,
-                                 quiet=True, kickoff_cycle=kick)
+    r2 = run_episode(name, build, os.path.join(out, "report"), seed=3, plots=False, quiet=True,
+                     kickoff_cycle=kick)
     for key in ("displacement_m", "distance_m", "falls"):
         check(r2[key] == r[key], f"the in-process report has the socket run's {key} "
               f"({r2[key]} vs {r[key]})")
@@ -327,6 +339,6 @@ if __name__ == "__main__":
         sys.exit(2)
     try:
         CASES[sys.argv[2]](sys.argv[1])
-    except rc3d_runner.RunnerError as e:
+    except RunnerError as e:
         print(f"FAIL: {e}")
         sys.exit(1)

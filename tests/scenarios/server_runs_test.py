@@ -13,20 +13,22 @@ Exit 0 = pass, 1 = fail, 77 = skipped (RC3D_RCSSSERVER3D not set: ctest SKIP_RET
 
 import json
 import os
-import shutil
 import socket
 import subprocess
 import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(SOURCE, "scenarios", "runner"))
-import rc3d_runner  # noqa: E402
+from rc3d.paths import repo_path
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.monitor import Monitor
+from rc3d.runner.processes import start_server
+from rc3d.runner.reset import FULL_STATE_EVERY_S, POLL_S, reset_game
+from rc3d.runner.sockets import run_scenario
 
-FILES = os.path.join(HERE, "files")
+FILES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "files")
 SKIP = 77
+GAME_OVER = 12  # monitor play_mode index (protocol.md §9.1)
 
 
 def check(cond, what):
@@ -40,7 +42,7 @@ def check(cond, what):
 
 
 class FakeMonitor:
-    """Stands in for rc3d_runner.Monitor: the robot leaves after `leaves_after` polls."""
+    """Stands in for rc3d.runner.monitor.Monitor: the robot leaves after `leaves_after` polls."""
 
     def __init__(self, leaves_after):
         self.sent, self.polls, self.leaves_after = [], 0, leaves_after
@@ -58,60 +60,87 @@ class FakeMonitor:
         return self.leaves_after is None or self.polls <= self.leaves_after
 
 
+class FakeClock:
+    """The wait's time: it moves only when the wait sleeps."""
+
+    def __init__(self):
+        self.now_s = 0.0
+
+    def __call__(self):
+        return self.now_s
+
+    def sleep(self, dt_s):
+        self.now_s += dt_s
+
+
 def reset_unit(build):
     del build
     lines = []
-    m = FakeMonitor(leaves_after=3)
-    rc3d_runner.reset_game(m, lines.append, timeout_s=5)
+    m, clock = FakeMonitor(leaves_after=3), FakeClock()
+    waited = reset_game(m, lines.append, timeout_s=5, clock=clock, sleep=clock.sleep)
     check(m.sent[:2] == ["(playMode BeforeKickOff)", "(time 0)"],
           f"the reset sends BeforeKickOff and time 0 first ({m.sent[:2]})")
     check(m.polls == 4, f"it waited until the robot was gone ({m.polls} polls)")
+    check(abs(waited - 3 * POLL_S) < 1e-9, f"three polls of waiting ({waited} s)")
     check(lines and "(playMode BeforeKickOff)(time 0)" in lines[0], f"and says so: {lines}")
-    stuck = FakeMonitor(leaves_after=None)
-    t0 = time.time()
+    stuck, clock = FakeMonitor(leaves_after=None), FakeClock()
     try:
-        rc3d_runner.reset_game(stuck, lines.append, timeout_s=1.2)
+        reset_game(stuck, lines.append, timeout_s=2.5, clock=clock, sleep=clock.sleep)
         check(False, "a robot that never leaves is an error")
-    except rc3d_runner.RunnerError as e:
+    except RunnerError as e:
         check("still on the field" in str(e), f"a robot that never leaves: {e}")
-    check(time.time() - t0 < 5, "the wait is bounded by its timeout")
-    check("(reqfullstate)" in stuck.sent, "it asks for a full state while it waits")
+    check(2.5 < clock.now_s < 2.5 + 2 * POLL_S, f"the wait ends at its timeout ({clock.now_s} s)")
+    asks = stuck.sent.count("(reqfullstate)")
+    check(asks == int(2.5 / FULL_STATE_EVERY_S),
+          f"it asks for a full state every {FULL_STATE_EVERY_S:g} s while it waits ({asks})")
+
+
+def game_over(mon_port):
+    """Put the server's game in GameOver, as a clock that ran out does, and wait until
+    its monitor stream says so (the next run's reset must come after it)."""
+    mon = Monitor("127.0.0.1", mon_port, track_scene=True)
+    try:
+        mon.send("(playMode GameOver)")
+        deadline = time.monotonic() + 30
+        while mon.scene.play_mode != GAME_OVER:
+            check(time.monotonic() < deadline, "the server reports GameOver within 30 s")
+            time.sleep(0.01)
+    finally:
+        mon.close()
 
 
 # ----------------------------------------------------------------- simserver-lite
 
 
 def long_lived_lite(build):
-    out = tempfile.mkdtemp(prefix="rc3d-long-lived-")
-    proc, agent_port, mon_port, _ = rc3d_runner.start_server(build, out)
-    try:
-        server = f"127.0.0.1:{agent_port}"
-        for i in range(3):
-            if i == 2:  # a game whose clock ran out, as after many runs
-                mon = rc3d_runner.Monitor("127.0.0.1", mon_port)
-                mon.send("(playMode GameOver)")
-                time.sleep(0.5)
-                mon.close()
-            r = rc3d_runner.run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build,
-                                         os.path.join(out, str(i)), server=server,
-                                         monitor_port=mon_port, quiet=True, plots=False)
-            check(r["completed"] and r["agent_exit_code"] == 0,
-                  f"run {i + 1} against the same simserver-lite completed")
-            check(r["displacement_m"] >= 1.0 and r["falls"] == 0,
-                  f"run {i + 1} walked ({r['displacement_m']} m, falls {r['falls']})")
-            check(abs(r["start_xy_m"][0] + 8.0) < 0.3,
-                  f"run {i + 1} started at its own beam pose, not where the last one "
-                  f"ended ({r['start_xy_m']})")
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
-    shutil.rmtree(out, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="rc3d-long-lived-") as out:
+        proc, agent_port, mon_port, _ = start_server(build, out)
+        try:
+            server = f"127.0.0.1:{agent_port}"
+            for i in range(3):
+                if i == 2:  # a game whose clock ran out, as after many runs
+                    game_over(mon_port)
+                r = run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build,
+                                 os.path.join(out, str(i)), server=server,
+                                 monitor_port=mon_port, quiet=True, plots=False)
+                check(r["completed"] and r["agent_exit_code"] == 0,
+                      f"run {i + 1} against the same simserver-lite completed")
+                check(r["displacement_m"] >= 1.0 and r["falls"] == 0,
+                      f"run {i + 1} walked ({r['displacement_m']} m, falls {r['falls']})")
+                check(abs(r["start_xy_m"][0] + 8.0) < 0.3,
+                      f"run {i + 1} started at its own beam pose, not where the last one "
+                      f"ended ({r['start_xy_m']})")
+        finally:
+            proc.terminate()
+            proc.wait(timeout=10)
 
 
 # ----------------------------------------------------------------- real rcssserver3d
 
 
 def free_port():
+    """A port free now. The stock server cannot be told to take port 0 and say which
+    it got, so start_real picks ports and tries again when one was taken meanwhile."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -136,7 +165,7 @@ SYNC_HEADER = ("$agentSyncMode = true\n$threadedAgentControl = false\n"
 
 
 def start_real(exe, run_dir):
-    """The stock server as shared/tools/refserver/start_server.sh starts it: its own
+    """The stock server as the refserver tools' start_server.sh starts it: its own
     installed 3D-league script (prefix = the dir above bin/) with sync mode on,
     single-threaded, real time and log recording off, seed 1, loopback ports.
     Returns (process, agent port, monitor port)."""
@@ -199,7 +228,7 @@ def stop_real(proc):
 
 
 def bundled(name):
-    return os.path.join(SOURCE, "scenarios", "files", f"{name}.yaml")
+    return repo_path("scenarios", "files", f"{name}.yaml")
 
 
 def metric_of(r):
@@ -208,53 +237,48 @@ def metric_of(r):
 
 def real_forward_turn(build):
     exe = real_binary()
-    out = tempfile.mkdtemp(prefix="rc3d-real-server-")
-    proc, ap, mp = start_real(exe, out)
-    try:
-        for name in ("table2-forward", "table2-turn"):
-            lite = rc3d_runner.run_scenario(bundled(name), build, os.path.join(out, "lite"),
-                                            quiet=True, plots=False)
-            real = rc3d_runner.run_scenario(bundled(name), build, os.path.join(out, "real"),
-                                            server=f"127.0.0.1:{ap}", monitor_port=mp,
-                                            quiet=True, plots=False)
-            a, b = metric_of(lite), metric_of(real)
-            print(json.dumps({"scenario": name, "simserver-lite": a, "rcssserver3d": b,
-                              "position_source_real": real.get("position_source")}))
-            for label, r in (("simserver-lite", lite), ("rcssserver3d", real)):
-                check(r["completed"] and r["falls"] == 0 and metric_of(r) is not None,
-                      f"{name} on {label}: completed, no fall, a figure ({metric_of(r)})")
-            check(real["position_source"].startswith("the monitor's scene graph"),
-                  "real server positions from its scene graph")
-            check(abs(a - b) <= 0.05 * max(a, b),
-                  f"{name}: {a} (simserver-lite) and {b} (rcssserver3d) within 5 %")
-    finally:
-        stop_real(proc)
-    shutil.rmtree(out, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="rc3d-real-server-") as out:
+        proc, ap, mp = start_real(exe, out)
+        try:
+            for name in ("table2-forward", "table2-turn"):
+                lite = run_scenario(bundled(name), build, os.path.join(out, "lite"),
+                                    quiet=True, plots=False)
+                real = run_scenario(bundled(name), build, os.path.join(out, "real"),
+                                    server=f"127.0.0.1:{ap}", monitor_port=mp,
+                                    quiet=True, plots=False)
+                a, b = metric_of(lite), metric_of(real)
+                print(json.dumps({"scenario": name, "simserver-lite": a, "rcssserver3d": b,
+                                  "position_source_real": real.get("position_source")}))
+                for label, r in (("simserver-lite", lite), ("rcssserver3d", real)):
+                    check(r["completed"] and r["falls"] == 0 and metric_of(r) is not None,
+                          f"{name} on {label}: completed, no fall, a figure ({metric_of(r)})")
+                check(real["position_source"].startswith("the monitor's scene graph"),
+                      "real server positions from its scene graph")
+                check(abs(a - b) <= 0.05 * max(a, b),
+                      f"{name}: {a} (simserver-lite) and {b} (rcssserver3d) within 5 %")
+        finally:
+            stop_real(proc)
 
 
 def real_long_lived(build):
     exe = real_binary()
-    out = tempfile.mkdtemp(prefix="rc3d-real-long-lived-")
-    proc, ap, mp = start_real(exe, out)
-    try:
-        for i in range(10):
-            if i == 5:  # the clock ran out between runs, as it did before the reset
-                mon = rc3d_runner.Monitor("127.0.0.1", mp)
-                mon.send("(playMode GameOver)")
-                time.sleep(0.5)
-                mon.close()
-            r = rc3d_runner.run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build,
-                                         os.path.join(out, str(i)), server=f"127.0.0.1:{ap}",
-                                         monitor_port=mp, quiet=True, plots=False)
-            check(r["completed"] and r["agent_exit_code"] == 0 and r["falls"] == 0 and
-                  (r.get("displacement_m") or 0) >= 1.0,
-                  f"run {i + 1}/10 against one rcssserver3d: completed, "
-                  f"{r.get('displacement_m')} m, falls {r.get('falls')}")
-            check(abs(r["start_xy_m"][0] + 8.0) < 0.3,
-                  f"run {i + 1} started at its beam pose ({r['start_xy_m']})")
-    finally:
-        stop_real(proc)
-    shutil.rmtree(out, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="rc3d-real-long-lived-") as out:
+        proc, ap, mp = start_real(exe, out)
+        try:
+            for i in range(10):
+                if i == 5:  # the clock ran out between runs, as it did before the reset
+                    game_over(mp)
+                r = run_scenario(os.path.join(FILES, "walk-forward-5s.yaml"), build,
+                                 os.path.join(out, str(i)), server=f"127.0.0.1:{ap}",
+                                 monitor_port=mp, quiet=True, plots=False)
+                check(r["completed"] and r["agent_exit_code"] == 0 and r["falls"] == 0 and
+                      (r.get("displacement_m") or 0) >= 1.0,
+                      f"run {i + 1}/10 against one rcssserver3d: completed, "
+                      f"{r.get('displacement_m')} m, falls {r.get('falls')}")
+                check(abs(r["start_xy_m"][0] + 8.0) < 0.3,
+                      f"run {i + 1} started at its beam pose ({r['start_xy_m']})")
+        finally:
+            stop_real(proc)
 
 
 CASES = {f.__name__: f for f in (reset_unit, long_lived_lite, real_forward_turn,

@@ -39,12 +39,9 @@ target_compile_definitions(sim_server_stock_replay_test PRIVATE
   SIMSERVER_LITE_EXE="$<TARGET_FILE:simserver-lite>"
   RC3D_STOCK_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/rcssserver3d-0.7.3")
 add_dependencies(sim_server_stock_replay_test simserver-lite)
-# The recording helpers of simserver-lite/fidelity (path.py, beam_shim.py over sockets).
-add_test(NAME sim_fidelity_tools_test
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_tools_test.py)
-set_tests_properties(sim_fidelity_tools_test PROPERTIES LABELS protocol TIMEOUT 60)
+# The fidelity tools (rc3d.fidelity: path, beam_shim over sockets).
+rc3d_add_python_test(sim_fidelity_tools_test SCRIPT fidelity_tools_test.py
+                     LABELS protocol TIMEOUT 60)
 # Two robots at once against the stock server's messages for the same session.
-add_test(NAME sim_two_agents_test
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_agents_test.py
-                 $<TARGET_FILE:simserver-lite>)
-set_tests_properties(sim_two_agents_test PROPERTIES LABELS protocol TIMEOUT 120)
+rc3d_add_python_test(sim_two_agents_test SCRIPT two_agents_test.py
+                     ARGS $<TARGET_FILE:simserver-lite> LABELS protocol TIMEOUT 120)

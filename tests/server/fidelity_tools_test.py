@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""simserver-lite/fidelity: path.py on made-up logs, beam_shim.py over real sockets."""
+"""rc3d.fidelity (PYTHONPATH=python): path on made-up logs, beam_shim over real sockets."""
 import io
 import json
 import os
@@ -11,11 +11,9 @@ import threading
 import unittest
 from contextlib import redirect_stdout
 
-FIDELITY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "simserver-lite",
-                        "fidelity")
-sys.path.insert(0, FIDELITY)
-import path  # noqa: E402
-from frames import recv_frame, send_frame  # noqa: E402
+from rc3d.fidelity import path
+from rc3d.paths import module_command, python_env
+from rc3d.wire import recv_frame, send_frame
 
 
 def message(k, x, y, z, orien_deg, head_yaw_deg=0.0):
@@ -23,16 +21,21 @@ def message(k, x, y, z, orien_deg, head_yaw_deg=0.0):
             f"(See (mypos {x:.3f} {y:.3f} {z:.3f}) (myorien {orien_deg:.2f}))")
 
 
-def write_log(lines):
-    f = tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False)
-    f.write("\n".join(lines) + "\n")
-    f.close()
-    return f.name
-
-
 class Path(unittest.TestCase):
+    def setUp(self):
+        scratch = tempfile.TemporaryDirectory(prefix="rc3d-fidelity-test-")
+        self.addCleanup(scratch.cleanup)
+        self.dir, self.logs = scratch.name, 0
+
+    def write_log(self, lines):
+        self.logs += 1
+        name = os.path.join(self.dir, f"log{self.logs}.txt")
+        with open(name, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        return name
+
     def test_torso_heading_is_the_head_heading_less_the_head_yaw(self):
-        log = write_log([message(1, 0, 0, 0.5, 30.0, head_yaw_deg=40.0)])
+        log = self.write_log([message(1, 0, 0, 0.5, 30.0, head_yaw_deg=40.0)])
         (k, x, y, z, heading), = path.read_path(log)
         self.assertEqual(k, 1)
         self.assertAlmostEqual(heading, -10.0)
@@ -41,7 +44,7 @@ class Path(unittest.TestCase):
         # Facing +y (heading 90): 1 m along +y is forward, then 0.5 m along +x is right.
         lines = [message(k, 0, 0.01 * k, 0.5, 90.0) for k in range(0, 101)]
         lines += [message(100 + k, 0.01 * k, 1.0, 0.5, 90.0) for k in range(1, 51)]
-        m = path.motion_summary(path.read_path(write_log(lines)), walk_from=1, stride=1)
+        m = path.motion_summary(path.read_path(self.write_log(lines)), walk_from=1, stride=1)
         self.assertAlmostEqual(m["forward_m"], 1.0, places=6)
         self.assertAlmostEqual(m["right_m"], 0.5, places=6)
         self.assertAlmostEqual(m["left_m"] + m["backward_m"], 0.0, places=6)
@@ -52,7 +55,7 @@ class Path(unittest.TestCase):
         # Walks 1 m along x with a 2 cm side sway every other sample, then falls.
         lines = [message(k, 0.01 * k, 0.02 * (k % 2), 0.5, 0.0) for k in range(0, 101)]
         lines += [message(101, 1.0, 0.0, 0.1, 0.0), message(102, 1.0, 0.0, 0.1, 0.0)]
-        samples = path.read_path(write_log(lines))
+        samples = path.read_path(self.write_log(lines))
         coarse = path.motion_summary(samples, walk_from=1, stride=10)
         fine = path.motion_summary(samples, walk_from=1, stride=1)
         self.assertLess(coarse["walked_m"], 1.05)
@@ -61,10 +64,10 @@ class Path(unittest.TestCase):
         self.assertFalse(path.end_state(samples)["upright"])
 
     def test_two_logs_end_points_as_a_share_of_the_distance(self):
-        rec = write_log([message(k, 0.02 * k, 0, 0.5, 0.0) for k in range(0, 101)])
-        got = write_log([message(k, 0.02 * k, 0, 0.5, 0.0) for k in range(0, 100)] +
+        rec = self.write_log([message(k, 0.02 * k, 0, 0.5, 0.0) for k in range(0, 101)])
+        got = self.write_log([message(k, 0.02 * k, 0, 0.5, 0.0) for k in range(0, 100)] +
                         [message(100, 2.1, 0.0, 0.1, 0.0)])
-        out = os.path.join(tempfile.mkdtemp(), "r.json")
+        out = os.path.join(self.dir, "r.json")
         sys.argv = ["path.py", rec, got, "--json", out]
         with redirect_stdout(io.StringIO()) as printed:
             path.main()
@@ -77,7 +80,7 @@ class Path(unittest.TestCase):
 
     def test_a_log_without_ground_truth_is_a_clear_error(self):
         with self.assertRaises(SystemExit) as e:
-            path.read_path(write_log(["(time (now 0.02))(GYR (n torso) (rt 0 0 0))"]))
+            path.read_path(self.write_log(["(time (now 0.02))(GYR (n torso) (rt 0 0 0))"]))
         self.assertIn("no (mypos", str(e.exception))
         with self.assertRaises(SystemExit) as e:
             path.read_path("/nonexistent/log.txt")
@@ -91,20 +94,15 @@ def listener():
     return s, s.getsockname()[1]
 
 
-def free_port():
-    s, p = listener()
-    s.close()
-    return p
-
-
 class BeamShim(unittest.TestCase):
     """A fake server and trainer port, the shim between them and a fake agent."""
 
     def test_ball_placed_relative_to_the_robot_logged_and_stopped(self):
         server_lis, server_port = listener()
         trainer_lis, trainer_port = listener()
-        shim_port = free_port()
-        log = os.path.join(tempfile.mkdtemp(), "log.txt")
+        scratch = tempfile.TemporaryDirectory(prefix="rc3d-fidelity-test-")
+        self.addCleanup(scratch.cleanup)
+        log = os.path.join(scratch.name, "log.txt")
         trainer_got, server_got = [], []
 
         def trainer():
@@ -129,19 +127,17 @@ class BeamShim(unittest.TestCase):
         threads = [threading.Thread(target=f, daemon=True) for f in (trainer, server)]
         for t in threads:
             t.start()
-        shim = subprocess.Popen([sys.executable, os.path.join(FIDELITY, "beam_shim.py"),
-                                 "--listen", str(shim_port), "--server-port", str(server_port),
-                                 "--trainer-port", str(trainer_port), "--ball", "2:0.5:-1",
-                                 "--kickoff-after", "3", "--log", log, "--count", "4"],
-                                stderr=subprocess.PIPE, text=True)
-        agent = None
-        for _ in range(100):
-            try:
-                agent = socket.create_connection(("127.0.0.1", shim_port))
-                break
-            except OSError:
-                threading.Event().wait(0.05)
-        self.assertIsNotNone(agent, "the shim never listened")
+        # --listen 0: the kernel picks the shim's port, which it prints once it listens.
+        shim = subprocess.Popen(module_command("rc3d.fidelity.beam_shim", "--listen", 0,
+                                               "--server-port", server_port,
+                                               "--trainer-port", trainer_port, "--ball",
+                                               "2:0.5:-1", "--kickoff-after", 3, "--log", log,
+                                               "--count", 4),
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                env=python_env())
+        said = shim.stdout.readline()
+        self.assertTrue(said.startswith("beam_shim.py: listening on port "), said)
+        agent = socket.create_connection(("127.0.0.1", int(said.split()[-1])))
         send_frame(agent, "(scene rsg/agent/nao/nao_hetero.rsg 0)")
         got = []
         try:
@@ -168,9 +164,10 @@ class BeamShim(unittest.TestCase):
             self.assertEqual(f.read().splitlines(), got)
 
     def test_a_bad_ball_option_is_a_usage_error(self):
-        r = subprocess.run([sys.executable, os.path.join(FIDELITY, "beam_shim.py"), "--listen",
-                            "1", "--server-port", "2", "--trainer-port", "3", "--ball", "3:x:1"],
-                           capture_output=True, text=True, timeout=30)
+        r = subprocess.run(module_command("rc3d.fidelity.beam_shim", "--listen", 1,
+                                          "--server-port", 2, "--trainer-port", 3, "--ball",
+                                          "3:x:1"),
+                           capture_output=True, text=True, timeout=30, env=python_env())
         self.assertEqual(r.returncode, 2)
         self.assertIn("--ball", r.stderr)
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Two robots at once against the stock rcssserver3d 0.7.3: simserver-lite/fidelity/
-two_agents.py (two scripted agents side by side, pushing into each other and falling;
+"""Two robots at once against the stock rcssserver3d 0.7.3: rc3d.fidelity.two_agents
+(two scripted agents side by side, pushing into each other and falling;
 the second connects while the first is running) against the executable, compared with
 the stock server's messages for the same session (tests/data/rcssserver3d-0.7.3/
 two_agents_A.txt, two_agents_B.txt, README there): every message of both agents, time
@@ -13,12 +13,10 @@ import subprocess
 import sys
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.join(HERE, "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "simserver-lite", "fidelity"))
-import two_agents  # noqa: E402
+from rc3d.fidelity import two_agents
+from rc3d.paths import repo_path
 
-DATA = os.path.join(ROOT, "tests", "data", "rcssserver3d-0.7.3")
+DATA = repo_path("tests", "data", "rcssserver3d-0.7.3")
 EXE = None
 
 

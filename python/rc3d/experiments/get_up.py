@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """./run experiment get-up: induced falls to the front and back, got up from.
 
 Runs scenarios/files/get-up-{front,back}.yaml (six `fall` entries each, 10 s
@@ -29,12 +28,19 @@ import statistics
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
-from rc3d_runner import parse_seeds  # noqa: E402
+from rc3d.paths import module_command, python_env, repo_path
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.localisation import CYCLE_S
+from rc3d.runner.processes import load_scenario
+from rc3d.seeds import parse_seeds
+
 STAND_Z_M = 0.28  # walk stance: torso about 0.33 m up; a squat or kneel is below 0.25
 STAND_TILT_DEG = 25.0
 CHECK_S = 1.0
+
+
+class ExperimentError(Exception):
+    """A run that cannot go on, with the reason for the user."""
 
 
 def tilt_deg(row):
@@ -66,13 +72,14 @@ def read_server_run(out_dir):
     with open(os.path.join(out_dir, "scene_graph.csv")) as f:
         for r in csv.DictReader(f):
             if r.get("tilt_deg") not in (None, ""):
-                truth[round(float(r["t_s"]) / 0.02)] = (float(r["torso_z_m"]), float(r["tilt_deg"]))
+                truth[round(float(r["t_s"]) / CYCLE_S)] = (float(r["torso_z_m"]),
+                                                           float(r["tilt_deg"]))
     rows = []
     with open(os.path.join(out_dir, "agent.csv")) as f:
         for r in csv.DictReader(f):
             t = float(r["t_s"])
             if t > 0:
-                k = round(t / 0.02)
+                k = round(t / CYCLE_S)
                 gt = next((truth[j] for j in (k, k - 1, k + 1) if j in truth), None)
                 rows.append({"t_s": t, "fall_state": int(r["fall_state"]), "motion": r["motion"],
                              "gt": gt})
@@ -119,7 +126,7 @@ def measure_fall(window):
     # A row without a truth sample (after the run, or a gap) is not a fall.
     rec["fell_again"] = any(r["gt"] is not None and not is_up(r) for r in walked)
     check = [r for r in walked if r["t_s"] <= walking["t_s"] + CHECK_S]
-    if len(check) < int(CHECK_S / 0.02) - 1 or not all(is_up(r) for r in check):
+    if len(check) < int(CHECK_S / CYCLE_S) - 1 or not all(is_up(r) for r in check):
         rec["reason"] = "walking but not up (ground truth) for the second after"
     else:
         rec["success"] = True
@@ -138,9 +145,8 @@ def measure_falls(rows, fall_times_s):
 
 
 def scenario_fall_times(build, scenario):
-    tool = os.path.join(build, "scenarios", "rc3d-scenario")
-    text = subprocess.run([tool, "json", scenario], check=True, capture_output=True, text=True).stdout
-    scn = json.loads(text)
+    """The times of the scenario's `fall` entries, and the scenario."""
+    scn = load_scenario(build, scenario)
     return [e["t_s"] for e in scn["timeline"] if e["action"] == "fall"], scn
 
 
@@ -152,27 +158,27 @@ def run_in_process(args, scenario, seed, out):
         cmd += ["--type", str(args.robot_type)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if not os.path.exists(os.path.join(out, "agent.csv")):
-        sys.exit(f"get-up: {' '.join(cmd)} failed ({proc.returncode}): {proc.stderr[-400:]}")
+        raise ExperimentError(f"{' '.join(cmd)} failed ({proc.returncode}): {proc.stderr[-400:]}")
     return read_episode(out)
 
 
 def run_on_server(args, scenario, out):
     """One run against --server through the scenario runner (it resets the game)."""
-    cmd = [sys.executable, os.path.join(ROOT, "scenarios", "runner", "run_scenario.py"),
-           "--build", args.build, "--results", out, "--no-plots", "--quiet",
-           "--server", args.server, "--monitor-port", str(args.monitor_port), scenario]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    cmd = module_command("rc3d.runner", "--build", args.build, "--results", out, "--no-plots",
+                         "--quiet", "--server", args.server, "--monitor-port", args.monitor_port,
+                         scenario)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=python_env())
     run_dir = os.path.join(out, scenario)
     if not os.path.exists(os.path.join(run_dir, "scene_graph.csv")):
-        sys.exit(f"get-up: {' '.join(cmd)} failed ({proc.returncode}): "
-                 f"{(proc.stderr or proc.stdout)[-400:]}")
+        raise ExperimentError(f"{' '.join(cmd)} failed ({proc.returncode}): "
+                              f"{(proc.stderr or proc.stdout)[-400:]}")
     return read_server_run(run_dir)
 
 
 def run(args):
     episode = os.path.join(args.build, "optimize", "rc3d-episode")
     if not args.server and not os.access(episode, os.X_OK):
-        sys.exit(f"get-up: {episode} is missing: build first (./run build)")
+        raise ExperimentError(f"{episode} is missing: build first (./run build)")
     os.makedirs(args.results, exist_ok=True)
     report = {"robot_type": args.robot_type, "seeds": args.seeds, "directions": {},
               "where": (f"{args.server}, {len(args.seeds)} runs per direction in a row"
@@ -249,10 +255,10 @@ def write(results, report):
     print(text)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="./run experiment get-up", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build/release", help="build folder (default build/release)")
-    ap.add_argument("--results", default=os.path.join(ROOT, "results", "get-up"))
+    ap.add_argument("--results", default=repo_path("results", "get-up"))
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-10"),
                     help="e.g. 1-10 or 1,4,7 (default 1-10: 60 falls per direction)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
@@ -260,15 +266,20 @@ def main():
                     "the runs go to it one after another, the truth is its scene graph")
     ap.add_argument("--monitor-port", type=int, default=3200, help="its monitor port (default 3200)")
     ap.add_argument("--runs", type=int, default=5, help="with --server: runs per direction (default 5)")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     if args.server:
         if args.runs < 1:
             ap.error("--runs must be at least 1")
         if args.robot_type is not None:
             ap.error("--robot-type: the scenario's type is used against --server")
         args.seeds = list(range(1, args.runs + 1))  # run numbers: the server has its own seed
-    run(args)
+    try:
+        run(args)
+    except (ExperimentError, RunnerError) as e:
+        print(f"get-up: {e}", file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -1,8 +1,7 @@
-#!/usr/bin/python3
 """./run experiment localisation: how far the agent's own pose is from the truth.
 
 Runs scenario 1 and the Table 2 set with the agent localising from vision (no
-mypos), and reads each run's `localisation` block (scenarios/runner/rc3d_runner.py
+mypos), and reads each run's `localisation` block (rc3d.runner.localisation,
 localisation_metrics): per run the RMS and max of the position and heading errors
 while walking, and the walk odometry's RMS alone; for scenario 1 also how far from
 its start the robot ended (it walks back by its own estimate).
@@ -22,15 +21,11 @@ import statistics
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
-from rc3d_runner import parse_seeds  # noqa: E402
+from rc3d.paths import module_command, python_env, repo_path
+from rc3d.seeds import parse_seeds
+
 SCENARIOS = ["paper-scenario-1", "table2-forward", "table2-backward", "table2-side",
              "table2-diagonal", "table2-turn"]
-
-
-class ExperimentError(Exception):
-    pass
 
 
 def run_record(report):
@@ -92,13 +87,13 @@ def table(summary, where):
 
 def run_scenario(args, name, seed, out_dir):
     """One run through the project's runner; returns its report (or an error record)."""
-    cmd = [sys.executable, os.path.join(ROOT, "scenarios", "runner", "run_scenario.py"),
-           "--build", args.build, "--results", out_dir, "--no-plots", "--quiet", name]
+    cmd = module_command("rc3d.runner", "--build", args.build, "--results", out_dir,
+                         "--no-plots", "--quiet", name)
     if args.server:
         cmd += ["--server", args.server, "--monitor-port", str(args.monitor_port)]
     else:
         cmd += ["--in-process", "--seed", str(seed)]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=python_env())
     report_path = os.path.join(out_dir, name, "report.json")
     if not os.path.exists(report_path):
         tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
@@ -110,8 +105,8 @@ def run_scenario(args, name, seed, out_dir):
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="./run experiment localisation", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
-    ap.add_argument("--results", default=os.path.join(ROOT, "results", "localisation"))
+    ap.add_argument("--build", default=repo_path("build", "release"))
+    ap.add_argument("--results", default=repo_path("results", "localisation"))
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-5"),
                     help="simserver-lite seeds, in process (default 1-5)")
     ap.add_argument("--server", help="HOST:PORT of a running server (e.g. a stock rcssserver3d)")

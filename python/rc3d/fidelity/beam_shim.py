@@ -1,13 +1,13 @@
-#!/usr/bin/env python3
 """A relay between one agent and a server (or record.py) that gives the agent the
 common habit of beaming in every cycle before kick-off, and kicks off.
 
-    beam_shim.py --listen LP --server-port SP [--trainer-port TP]
+    ./run fidelity beam_shim --listen LP --server-port SP [--trainer-port TP]
                  [--kickoff-after K] [--kickoff '(kickOff Left)'] [--no-repeat]
                  [--ball K:DX:DY ...] [--log FILE] [--count N]
 
-The agent connects to 127.0.0.1:LP; the shim connects to SP (the agent port of a
-server, or record.py's --listen port) and forwards 4-byte length-prefixed frames
+The agent connects to 127.0.0.1:LP (--listen 0: a port the kernel picks; once
+listening the shim prints `beam_shim.py: listening on port LP` on stdout). The shim
+connects to SP (the agent port of a server, or record.py's --listen port) and forwards 4-byte length-prefixed frames
 both ways, one agent frame per server message (agents in sync mode). Once the
 agent has sent a (beam x y rot), every later reply before message K gets that
 same beam in front. After message K the trainer command goes to TP (a monitor
@@ -27,7 +27,7 @@ import sys
 import threading
 import time
 
-from frames import connect, recv_frame, send_frame
+from rc3d.wire import connect, recv_frame, send_frame
 
 BEAM = re.compile(rb"\(beam [^()]*\)")
 MYPOS = re.compile(rb"\(mypos ([-\d.e]+) ([-\d.e]+) [-\d.e]+\)")
@@ -51,7 +51,7 @@ def drain(sock):
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--listen", type=int, required=True)
+    ap.add_argument("--listen", type=int, required=True, help="agent port (0: the kernel picks)")
     ap.add_argument("--server-port", type=int, required=True)
     ap.add_argument("--trainer-port", type=int, default=0)
     ap.add_argument("--kickoff-after", type=int, default=0, help="0 = never")
@@ -69,6 +69,7 @@ def main():
     lis.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     lis.bind(("127.0.0.1", a.listen))
     lis.listen(1)
+    print(f"beam_shim.py: listening on port {lis.getsockname()[1]}", flush=True)
     trainer = None
     if a.trainer_port:
         trainer = connect(a.trainer_port)

@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
 """One agent, live, on the stock rcssserver3d and on simserver-lite, run after run: does it
 walk as far, turn as much and fall as often on both?
 
-    closed_loop.py --out DIR (--ut REF | --agent 'CMD {port}') [--stock REF] [--lite EXE]
-                   [--runs N] [--count C] [--kickoff-after K] [--ball K:DX:DY ...]
+    ./run fidelity closed_loop --out DIR (--ut REF | --agent 'CMD {port}') [--stock REF]
+                   [--tools DIR] [--lite EXE] [--runs N] [--count C] [--kickoff-after K]
+                   [--ball K:DX:DY ...]
 
 A replay sends the recorded commands whatever the robot does, so a walk that is chaotic
 (a foot that lands a micrometre elsewhere) ends elsewhere even on the stock server itself.
@@ -13,10 +13,11 @@ Here the agent closes the loop as in a game. Each run starts a fresh server with
 after message K, the ball placed relative to the robot, every server message logged),
 stops after C messages and measures the path with `path.py` (camera ground truth in See).
 
-`--ut REF` runs the UT Austin Villa base agent built by the shared refserver `build.sh`
+`--ut REF` runs the UT Austin Villa base agent built by the refserver `build.sh`
 through its `run_ut_agent.sh` (unum 1, type 0, its stock behaviour: beams in every cycle
 for 2.25 s, then goes for the ball). `--agent` runs any command, `{port}` standing for
-the agent port.
+the agent port. The refserver scripts (start_server.sh, stop_server.sh,
+run_ut_agent.sh) are in --tools DIR or $RC3D_STOCK_TOOLS_DIR.
 
 Writes DIR/SERVER-i.txt (the logs), DIR/runs.json and DIR/table.md.
 """
@@ -24,78 +25,47 @@ import argparse
 import json
 import os
 import shlex
-import signal
 import statistics
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent.parent
-sys.path.insert(0, str(HERE))
-import path as log_path  # noqa: E402  (this folder's path.py)
+from rc3d.fidelity import path as log_path
+from rc3d.fidelity.stock import LITE_EXE, LiteServer, StockServer, tools_dir
+from rc3d.paths import module_command, python_env
 
 DEFAULT_BALLS = ["150:2.5:0", "400:-0.7:0", "550:0:0.7", "700:0:-0.7", "850:-2:1", "1100:1.5:-1.5"]
 
 
 def ut_command(ref, tools):
-    """The shared refserver's run_ut_agent.sh (unum 1, type 0, the stock behaviour)."""
+    """The refserver's run_ut_agent.sh (unum 1, type 0, the stock behaviour)."""
     exe = Path(ref) / "src" / "utaustinvilla3d" / "build" / "agentspark"
     if not exe.exists():
-        raise SystemExit(f"closed_loop.py: no UT agent at {exe} (build it with the shared "
-                         "tools/refserver/build.sh)")
-    script = Path(tools) / "run_ut_agent.sh"
-    if not script.exists():
-        raise SystemExit(f"closed_loop.py: no run_ut_agent.sh in {tools} (--tools)")
-    return f"{script} {{port}}", None, {"REF": str(ref)}
+        raise SystemExit(f"closed_loop.py: no UT agent at {exe} (build it with the refserver "
+                         "build.sh)")
+    return f"{tools / 'run_ut_agent.sh'} {{port}}", None, {"REF": str(ref)}
 
 
-class StockServer:
-    """start_server.sh / stop_server.sh of the shared refserver tools."""
-
-    def __init__(self, ref, tools, seed, agent_port, monitor_port):
-        self.tools, self.env = tools, dict(os.environ, REF=ref)
-        env = dict(self.env, REF_GROUND_TRUTH="1", REF_SEED=str(seed))
-        out = subprocess.run([str(tools / "start_server.sh"), str(agent_port), str(monitor_port)],
-                             env=env, capture_output=True, text=True, timeout=120)
-        if out.returncode != 0 or not out.stdout.strip().isdigit():
-            raise SystemExit(f"closed_loop.py: the stock server did not start: {out.stderr.strip()}")
-        self.pid = out.stdout.strip()
-        self.ports = (agent_port, monitor_port)
-
-    def stop(self):
-        subprocess.run([str(self.tools / "stop_server.sh"), self.pid], env=self.env,
-                       capture_output=True, timeout=60)
+def start_shim(shim_args):
+    """beam_shim on a port the kernel picks -> (process, its port)."""
+    shim = subprocess.Popen(module_command("rc3d.fidelity.beam_shim", "--listen", "0",
+                                           *shim_args),
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                            env=python_env())
+    words = shim.stdout.readline().split()
+    if words[-1:] and words[-1].isdigit():
+        return shim, int(words[-1])
+    shim.kill()
+    shim.wait()
+    raise SystemExit("closed_loop.py: beam_shim did not say its port")
 
 
-class LiteServer:
-    """The simserver-lite executable on ports it picks itself."""
-
-    def __init__(self, exe, seed):
-        self.proc = subprocess.Popen([exe, "--agent-port", "0", "--monitor-port", "0", "--sync",
-                                      "--ground-truth-in-see", "--seed", str(seed)],
-                                     stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-        line = self.proc.stdout.readline().split()
-        if len(line) < 7 or line[0] != "simserver-lite:":
-            self.stop()
-            raise SystemExit(f"closed_loop.py: {exe} did not start (printed {' '.join(line)!r})")
-        self.ports = (int(line[3]), int(line[6]))
-
-    def stop(self):
-        self.proc.send_signal(signal.SIGINT)
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-
-
-def one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env, shim_port):
+def one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env):
     log = Path(a.out) / f"{kind}-{seed}.txt"
-    server = (StockServer(a.stock, Path(a.tools), seed, a.stock_port, a.stock_port + 100)
+    server = (StockServer(a.stock, a.tools, seed, a.stock_port, a.stock_port + 100)
               if kind == "stock" else LiteServer(a.lite, seed))
-    shim_args = [sys.executable, str(HERE / "beam_shim.py"), "--listen", str(shim_port),
-                 "--server-port", str(server.ports[0]), "--trainer-port", str(server.ports[1]),
+    shim_args = ["--server-port", str(server.ports[0]), "--trainer-port", str(server.ports[1]),
                  "--no-repeat", "--kickoff-after", str(a.kickoff_after),
                  "--kickoff", "(playMode PlayOn)", "--log", str(log), "--count", str(a.count)]
     for b in a.ball:
@@ -103,8 +73,7 @@ def one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env, shim_port):
     t0 = time.monotonic()
     shim = agent = None
     try:
-        shim = subprocess.Popen(shim_args, stderr=subprocess.DEVNULL)
-        time.sleep(0.3)
+        shim, shim_port = start_shim(shim_args)
         agent = subprocess.Popen(shlex.split(agent_cmd.format(port=shim_port)), cwd=agent_cwd,
                                  env=dict(os.environ, **agent_env), stdout=subprocess.DEVNULL,
                                  stderr=subprocess.DEVNULL)
@@ -159,18 +128,17 @@ def main():
     who.add_argument("--agent", help="agent command line, {port} = the agent port")
     ap.add_argument("--agent-cwd", default=None)
     ap.add_argument("--stock", metavar="REF", help="also run the stock server of this build")
-    ap.add_argument("--tools", default=str(REPO.parent / "shared" / "tools" / "refserver"),
-                    help="the refserver scripts (start_server.sh, stop_server.sh)")
-    ap.add_argument("--lite", default=str(REPO / "build" / "release" / "simserver-lite" /
-                                          "simserver-lite"))
+    ap.add_argument("--tools", help="the refserver scripts (start_server.sh, stop_server.sh, "
+                    "run_ut_agent.sh); default $RC3D_STOCK_TOOLS_DIR")
+    ap.add_argument("--lite", default=LITE_EXE)
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--count", type=int, default=1300, help="messages per run")
     ap.add_argument("--kickoff-after", type=int, default=150)
     ap.add_argument("--ball", action="append", default=None, metavar="K:DX:DY",
                     help=f"ball placements (default {' '.join(DEFAULT_BALLS)})")
-    ap.add_argument("--stock-port", type=int, default=3740)
-    ap.add_argument("--shim-port", type=int, default=3750)
+    ap.add_argument("--stock-port", type=int, default=3740,
+                    help="the stock server's agent port (its monitor port: +100)")
     ap.add_argument("--timeout", type=float, default=300.0, help="seconds per run at most")
     a = ap.parse_args()
     a.ball = a.ball or DEFAULT_BALLS
@@ -178,8 +146,10 @@ def main():
         raise SystemExit("closed_loop.py: --runs must be at least 1 and --count at least 2")
     if not Path(a.lite).exists():
         raise SystemExit(f"closed_loop.py: no simserver-lite at {a.lite} (./run build)")
-    if a.stock and not (Path(a.tools) / "start_server.sh").exists():
-        raise SystemExit(f"closed_loop.py: no start_server.sh in {a.tools} (--tools)")
+    if a.stock or a.ut:
+        a.tools = tools_dir(a.tools, "closed_loop.py",
+                            (("start_server.sh", "stop_server.sh") if a.stock else ()) +
+                            (("run_ut_agent.sh",) if a.ut else ()))
     if a.ut:
         agent_cmd, agent_cwd, agent_env = ut_command(a.ut, a.tools)
     else:
@@ -191,7 +161,7 @@ def main():
     runs = []
     for seed in range(a.first_seed, a.first_seed + a.runs):
         for kind in kinds:
-            r = one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env, a.shim_port)
+            r = one_run(a, kind, seed, agent_cmd, agent_cwd, agent_env)
             runs.append(r)
             if r:
                 m = r["motion"]

@@ -1,13 +1,12 @@
-#!/usr/bin/env python3
-"""lost_command_agent.py PORT K [SCENE [OUT]]: an agent that sends init after message 1
-and (he1 1.0) after message K only, (syn) in every reply; prints whether hj1 moved in
+"""./run fidelity lost_command_agent PORT K [SCENE [OUT]]: an agent that sends init
+after message 1 and (he1 1.0) after message K only, (syn) in every reply; prints whether hj1 moved in
 messages K..K+5 and writes every message to OUT. Made the stock recording
 tests/data/rcssserver3d-0.7.3/lost_command.txt (K = 20, SCENE rsg/agent/nao/nao.rsg):
 the command arrives in the step in which the idle robot falls asleep and is lost."""
 import re
 import sys
 
-from frames import connect, recv_frame, send_frame
+from rc3d.wire import connect, recv_frame, send_frame
 
 HJ1 = re.compile(r"\(HJ \(n hj1\) \(ax ([-\d.]+)\)\)")
 

@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """Compare two ode_trace files (libode_trace.so) number for number.
 
-    ode_trace_diff.py A.trace B.trace [--step N] [--max 20] [--ulps]
+    ./run fidelity ode_trace_diff A.trace B.trace [--step N] [--max 20] [--ulps]
 
 Prints, for every record kind (world, mass, joint, contact, pre/post body), the
 first step in which A and B differ and the first differing fields there, with

@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """The robot's path in a percept log with ground truth in See, and how two logs' paths agree.
 
-    path.py REC.txt [GOT.txt] [--walk-from K] [--every N] [--json OUT.json]
+    ./run fidelity path REC.txt [GOT.txt] [--walk-from K] [--every N] [--json OUT.json]
 
 A log is one server message per line (a recording of tests/data/rcssserver3d-0.7.3, or
 what replay.py received). The stock server's ground truth in See is the camera's: `(mypos
@@ -10,7 +9,8 @@ position, with the torso's heading = myorien - hj1 (the head yaw of the same mes
 of the horizontal steps between every 8th See, about a gait cycle, from message K on), and how the robot moved in its
 own frame (forward, backward, sideways, turning). For two it also prints the end points,
 their distance as a share of the distance walked in REC, and whether each ended upright
-(torso above 0.25 m) or fallen: the held-out criterion of issue 10.
+(torso above 0.25 m) or fallen: what a replay of the held-out recording
+(simserver-lite/fidelity/heldout) must keep.
 """
 import argparse
 import json

@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """An agent that sends a fixed script, one frame per server message.
 
-    script_agent.py --port P --first FIRST.txt --script SENT.txt [--count N]
+    ./run fidelity script_agent --port P --first FIRST.txt --script SENT.txt [--count N]
 
 FIRST.txt (one line) is sent on connect (the scene); line k of SENT.txt is sent
 after server message k (an empty line sends nothing). Used to run the command
@@ -11,7 +10,7 @@ against the stock server through record.py.
 import argparse
 import sys
 
-from frames import connect, recv_frame, send_frame
+from rc3d.wire import connect, recv_frame, send_frame
 
 
 def main():

@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """simserver-lite's speed as a multiple of the stock rcssserver3d's, side by side.
 
-    speed.py --stock REF [--tools DIR] [--runs 3] [--exe EXE] [NAME ...]
+    ./run fidelity speed --stock REF [--tools DIR] [--runs 3] [--exe EXE] [NAME ...]
 
 For each stock recording NAME (default: fall beam_walk beam_repeat) and each run, replays
 its command stream through timed_agent.py (an instant client: it answers every message at
@@ -9,7 +8,8 @@ once) into a fresh stock server (`REF_SEED=7 REF_GROUND_TRUTH=1 start_server.sh`
 a fresh `simserver-lite --sync --ground-truth-in-see --seed 7`, alternating (both started
 as closed_loop.py starts them), and prints a markdown
 table: wall ms per cycle (median of the runs) on each, real-time factors, and the ratio.
-The agent's round trip is included on both sides, as an agent sees it.
+The agent's round trip is included on both sides, as an agent sees it. The refserver
+scripts (start_server.sh, stop_server.sh) are in --tools DIR or $RC3D_STOCK_TOOLS_DIR.
 """
 import argparse
 import os
@@ -18,20 +18,18 @@ import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-DATA = os.path.join(ROOT, "tests", "data", "rcssserver3d-0.7.3")
-sys.path.insert(0, HERE)
-from closed_loop import LiteServer, StockServer  # noqa: E402  (the same servers, started the same way)
+from rc3d.fidelity.stock import LITE_EXE, LiteServer, StockServer, tools_dir
+from rc3d.paths import module_command, python_env, repo_path
+
+DATA = repo_path("tests", "data", "rcssserver3d-0.7.3")
 
 
 def timed(port, name):
-    out = subprocess.run([sys.executable, os.path.join(HERE, "timed_agent.py"), str(port),
-                          os.path.join(DATA, name + ".first.txt"),
-                          os.path.join(DATA, name + ".sent.txt")],
-                         capture_output=True, text=True, timeout=600)
+    out = subprocess.run(module_command("rc3d.fidelity.timed_agent", port,
+                                        os.path.join(DATA, name + ".first.txt"),
+                                        os.path.join(DATA, name + ".sent.txt")),
+                         capture_output=True, text=True, timeout=600, env=python_env())
     m = re.search(r"([0-9.]+) ms per cycle", out.stdout)
     if out.returncode != 0 or not m:
         raise SystemExit(f"speed.py: timed_agent.py failed on {name}: {out.stderr.strip()}")
@@ -39,7 +37,7 @@ def timed(port, name):
 
 
 def stock_run(ref, tools, name):
-    server = StockServer(ref, Path(tools), 7, 3760, 3860)
+    server = StockServer(ref, tools, 7, 3760, 3860)
     try:
         return timed(server.ports[0], name)
     finally:
@@ -58,15 +56,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stock", required=True, metavar="REF", help="the refserver build dir")
-    ap.add_argument("--tools", default=os.path.join(ROOT, "..", "shared", "tools", "refserver"))
+    ap.add_argument("--tools", help="the refserver scripts (start_server.sh, stop_server.sh); "
+                    "default $RC3D_STOCK_TOOLS_DIR")
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "release", "simserver-lite",
-                                                  "simserver-lite"))
+    ap.add_argument("--exe", default=LITE_EXE)
     ap.add_argument("names", nargs="*", default=["fall", "beam_walk", "beam_repeat"])
     a = ap.parse_args()
-    for path in (a.exe, os.path.join(a.tools, "start_server.sh")):
-        if not os.path.exists(path):
-            raise SystemExit(f"speed.py: missing {path}")
+    a.tools = tools_dir(a.tools, "speed.py")
+    if not os.path.exists(a.exe):
+        raise SystemExit(f"speed.py: missing {a.exe} (./run build)")
     print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load "
           f"{os.getloadavg()[0]:.2f}, {a.runs} runs each, medians")
     print("| stream | stock ms per cycle | simserver-lite ms per cycle | stock × real time | "

@@ -1,12 +1,12 @@
-#!/usr/bin/env python3
-"""timed_agent.py PORT FIRST.txt SENT.txt: replays a recording's command stream (the first
-frame, then line k of SENT.txt after message k) against a sync-mode server and prints
+"""./run fidelity timed_agent PORT FIRST.txt SENT.txt: replays a recording's command
+stream (the first frame, then line k of SENT.txt after message k) against a sync-mode
+server and prints
 the wall time per cycle from message 10 to the last: the side-by-side speed of
 simserver-lite and the stock rcssserver3d (FIDELITY.md, "Speed")."""
 import sys
 import time
 
-from frames import connect, recv_frame, send_frame
+from rc3d.wire import connect, recv_frame, send_frame
 
 
 def main():

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Two scripted agents on one server, in a fixed order, for comparing servers with
 several robots (the ODE trace of ode_trace/, FIDELITY.md "Several robots").
 
-    two_agents.py --port P --count N [--out DIR] [--gap X]
+    ./run fidelity two_agents --port P --count N [--out DIR] [--gap X]
 
 Agent A connects and sends its scene; after A's 12th message (A beamed away from the
 place where robots are built) agent B connects and sends its scene, and 0.05 s later
@@ -21,7 +20,7 @@ import select
 import sys
 import time
 
-from frames import connect, recv_frame, send_frame
+from rc3d.wire import connect, recv_frame, send_frame
 
 JOINTS = ["he1", "he2", "lae1", "lae2", "lae3", "lae4", "rae1", "rae2", "rae3", "rae4",
           "lle1", "lle2", "lle3", "lle4", "lle5", "lle6", "rle1", "rle2", "rle3", "rle4",

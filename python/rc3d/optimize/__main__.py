@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """./run optimize MOTION: CMA-ES over the walk parameters, evaluations on Dask.
 
 Each candidate is a walk parameter file (the base file plus the searched keys of
@@ -9,6 +8,8 @@ types): history.csv (every candidate), best.yaml (a walk parameter file),
 fitness.png, checkpoint.pkl (each generation; --resume DIR continues from it
 bit for bit), remeasure.json (the winner by the Table 2 protocol on seeds the
 search never used).
+
+(python3 -m rc3d.optimize with PYTHONPATH=python.)
 """
 
 import argparse
@@ -21,18 +22,13 @@ import statistics
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(ROOT, "scenarios", "runner"))
+import cmaes
+import numpy as np
+import yaml
 
-import cmaes  # noqa: E402
-import numpy as np  # noqa: E402
-import yaml  # noqa: E402
-
-import evaluate  # noqa: E402
-import objectives  # noqa: E402
-import space  # noqa: E402
+from rc3d.optimize import evaluate, objectives, space
+from rc3d.optimize.workers import connect
+from rc3d.paths import REPO_ROOT, repo_path
 
 CHECKPOINT = "checkpoint.pkl"
 # Seeds the search never uses: the winner is re-measured on these.
@@ -61,14 +57,15 @@ def parse_args(argv):
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                     help="LocalCluster workers (default: one per core)")
     ap.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler "
-                    "(its workers need this repository built at the same path)")
+                    "(its workers need this repository built at the same path; the package "
+                    "is uploaded to them)")
     ap.add_argument("--scheduler-timeout", type=float, default=30.0, metavar="S",
                     help="how long to try to reach --scheduler (default 30 s)")
     ap.add_argument("--resume", metavar="DIR", help="continue the run whose checkpoint is in DIR")
     ap.add_argument("--params", help="base walk parameter file (default: the tuned set of "
                     "this robot type)")
     ap.add_argument("--results", default="results", help="results folder (default results/)")
-    ap.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
+    ap.add_argument("--build", default=repo_path("build", "release"))
     ap.add_argument("--remeasure-seeds", type=int, default=len(REMEASURE_SEEDS),
                     help="how many unseen seeds the winner is re-measured on (0 = none)")
     ap.add_argument("--finalists", type=int, default=5,
@@ -90,9 +87,8 @@ def parse_args(argv):
 
 
 def default_params(robot_type):
-    typed = os.path.join(ROOT, "walk", "config", f"type{robot_type}", "simserver-lite.yaml")
-    return typed if os.path.exists(typed) else os.path.join(ROOT, "walk", "config",
-                                                             "simserver-lite.yaml")
+    typed = repo_path("walk", "config", f"type{robot_type}", "simserver-lite.yaml")
+    return typed if os.path.exists(typed) else repo_path("walk", "config", "simserver-lite.yaml")
 
 
 def out_dir(args):
@@ -114,7 +110,7 @@ def table2_top_speeds(motion, base):
                                 ("planner.max_omega_radps", "table2-turn", "omega_dps")):
         if key in flat or key not in space.MOTION_KEYS[motion]:
             continue
-        with open(os.path.join(ROOT, "scenarios", "files", f"{scenario}.yaml")) as f:
+        with open(repo_path("scenarios", "files", f"{scenario}.yaml")) as f:
             v = abs(float(yaml.safe_load(f)["timeline"][1].get(axis, 0.0)))
         start[key] = math.radians(v) if axis == "omega_dps" else v
     return start
@@ -212,7 +208,7 @@ def write_history(state, directory):
 def shown_path(path):
     """A path inside the repository relative to it, any other as it is."""
     full = os.path.abspath(path)
-    return os.path.relpath(full, ROOT) if full.startswith(ROOT + os.sep) else full
+    return os.path.relpath(full, REPO_ROOT) if full.startswith(REPO_ROOT + os.sep) else full
 
 
 def best_header(state):
@@ -286,25 +282,6 @@ def write_plot(state, directory):
 # ----------------------------------------------------------------- Dask
 
 
-def _extend_path(paths):
-    for p in paths:
-        if p not in sys.path:
-            sys.path.insert(0, p)
-    return True
-
-
-def connect(args):
-    from distributed import Client, LocalCluster
-    if args.scheduler:
-        client = Client(args.scheduler, timeout=f"{args.scheduler_timeout}s")
-    else:
-        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=":0")
-        client = Client(cluster)
-    client.run(_extend_path, [HERE, os.path.join(ROOT, "scenarios", "runner")])
-    return client
-
-
 def run_generation(client, state, build, progress):
     from distributed import as_completed
     opt = state["optimizer"]
@@ -353,7 +330,7 @@ def run_generation(client, state, build, progress):
 
 def table2_scenario_text(name, cmd):
     """The Table 2 scenario file with the walk vector replaced by `cmd`."""
-    with open(os.path.join(ROOT, "scenarios", "files", f"{name}.yaml")) as f:
+    with open(repo_path("scenarios", "files", f"{name}.yaml")) as f:
         scn = yaml.safe_load(f)
     walk = scn["timeline"][1]
     for k in ("vx_mps", "vy_mps", "omega_dps"):

@@ -9,16 +9,14 @@ import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scenarios", "runner"))
-
-import objectives  # noqa: E402
-import rc3d_runner  # noqa: E402
+from rc3d.optimize import objectives
+from rc3d.runner.agent_log import read_agent_log
+from rc3d.runner.episode import run_episode
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.ground_truth import read_ground_truth_file, truth_rows_of
 
 EPISODE_TIMEOUT_S = 300
 
@@ -58,10 +56,9 @@ def evaluate(task):
             out.update(score=None, fell=True, fell_at_s=0.0, done=0.0, speeds={},
                        error=episode.get("error") or proc.stderr.strip()[-300:])
             return out
-        samples = rc3d_runner.read_ground_truth_file(os.path.join(scratch, "run",
-                                                                  "ground_truth.txt"))
-        agent_rows = rc3d_runner.read_csv(os.path.join(scratch, "run", "agent.csv"))
-        truth = rc3d_runner.truth_rows_of(samples, agent_rows)
+        samples = read_ground_truth_file(os.path.join(scratch, "run", "ground_truth.txt"))
+        agent_rows = read_agent_log(os.path.join(scratch, "run", "agent.csv"))
+        truth = truth_rows_of(samples, agent_rows)
         out.update(objectives.score_run(task["motion"], truth, task["windows"]))
         out["error"] = episode.get("error", "")
         out["episode_wall_s"] = episode.get("wall_s")
@@ -73,6 +70,8 @@ def evaluate(task):
         # Not the candidate's fault (no binary, a rebuild under way): the run stops
         # with the reason and can be resumed from its last checkpoint.
         out.update(score=None, fell=True, speeds={}, infra_error=f"{cmd[0]}: {e}")
+    except RunnerError as e:  # an agent log this package cannot read: not the candidate's
+        out.update(score=None, fell=True, speeds={}, infra_error=str(e))
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     out["wall_s"] = time.time() - t0
@@ -91,10 +90,10 @@ def remeasure(task):
         with open(scenario, "w") as f:
             f.write(task["scenario_yaml"])
         try:
-            r = rc3d_runner.run_episode(scenario, task["build"], scratch, seed=task["seed"],
-                                        walk_params=params, plots=False, quiet=True,
-                                        robot_type=task.get("robot_type"))
-        except rc3d_runner.RunnerError as e:
+            r = run_episode(scenario, task["build"], scratch, seed=task["seed"],
+                            walk_params=params, plots=False, quiet=True,
+                            robot_type=task.get("robot_type"))
+        except RunnerError as e:
             r = {"agent_error": str(e), "falls": None}
         keep = ("speed_mps", "speed_along_command_mps", "turn_dps", "falls", "completed",
                 "agent_error", "trunk_pitch_rms_deg_ground_truth",

@@ -23,13 +23,10 @@ score when no run fell, else the fall score above.
 """
 
 import math
-import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                "scenarios", "runner"))
 # The runner's fall height and angle unwrapping: one definition for both.
-from rc3d_runner import FALL_TORSO_Z_M, unwrap  # noqa: E402
+from rc3d.runner.falls import FALL_TORSO_Z_M
+from rc3d.runner.geometry import unwrap
 
 UPRIGHT_FLOOR = -0.5
 

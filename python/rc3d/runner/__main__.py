@@ -1,12 +1,15 @@
-#!/usr/bin/python3
-"""./run scenario NAME [--server HOST:PORT]: one scenario, results in results/<name>/."""
+"""./run scenario NAME [--server HOST:PORT]: one scenario, results in results/<name>/.
+
+(python3 -m rc3d.runner with PYTHONPATH=python.)"""
 
 import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import rc3d_runner  # noqa: E402
+from rc3d.runner.episode import run_episode
+from rc3d.runner.errors import RunnerError
+from rc3d.runner.report import print_report
+from rc3d.runner.sockets import run_scenario
 
 
 def main():
@@ -38,24 +41,22 @@ def main():
     for name in args.names:
         try:
             if args.in_process and args.server:
-                raise rc3d_runner.RunnerError("--in-process runs its own simserver-lite: "
-                                              "drop --server")
+                raise RunnerError("--in-process runs its own simserver-lite: drop --server")
             if args.in_process:
-                r = rc3d_runner.run_episode(name, args.build, args.results, seed=args.seed,
-                                            walk_params=args.walk_params,
-                                            plots=not args.no_plots, quiet=args.quiet)
+                r = run_episode(name, args.build, args.results, seed=args.seed,
+                                walk_params=args.walk_params, plots=not args.no_plots,
+                                quiet=args.quiet)
             else:
-                r = rc3d_runner.run_scenario(name, args.build, args.results, server=args.server,
-                                             monitor_port=args.monitor_port, quiet=args.quiet,
-                                             seed=args.seed, plots=not args.no_plots,
-                                             vision_ground_truth=args.vision_ground_truth,
-                                             walk_params=args.walk_params,
-                                             push_method=args.push_method)
-        except rc3d_runner.RunnerError as e:
+                r = run_scenario(name, args.build, args.results, server=args.server,
+                                 monitor_port=args.monitor_port, quiet=args.quiet,
+                                 seed=args.seed, plots=not args.no_plots,
+                                 vision_ground_truth=args.vision_ground_truth,
+                                 walk_params=args.walk_params, push_method=args.push_method)
+        except RunnerError as e:
             print(f"run scenario: {e}", file=sys.stderr)
             failed += 1
             continue
-        rc3d_runner.print_report(r)
+        print_report(r)
         print(f"    -> {os.path.join(args.results, r['scenario'], 'report.json')}")
         if r["agent_exit_code"] != 0 or not r["completed"]:
             failed += 1

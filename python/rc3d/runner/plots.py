@@ -9,8 +9,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
+from rc3d.runner.agent_log import has_walk_command  # noqa: E402
+
 FOOT_LENGTH_M = 0.16  # foot box y size (nao-model.md §2)
 FOOT_WIDTH_M = 0.08   # foot box x size
+
+
+def save(fig, out_dir, name):
+    """The figure as out_dir/name (110 dpi), closed; its path."""
+    path = os.path.join(out_dir, name)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
 
 
 def _finite(v):
@@ -66,8 +76,7 @@ def zmp(out_dir, scn, agent_rows):
                     ha="center", va="center", transform=ax.transAxes)
     else:
         # The first 5 steps after the first non-zero command (paper Fig. 9: 5 steps).
-        moving = [r for r in have if abs(r["cmd_vx_mps"]) + abs(r["cmd_vy_mps"]) +
-                  abs(r["cmd_omega_rps"]) > 0]
+        moving = [r for r in have if has_walk_command(r)]
         t0 = moving[0]["t_s"] if moving else have[0]["t_s"]
         win = [r for r in have if t0 - 0.1 <= r["t_s"] <= t0 + 1.2]
         t = [r["t_s"] for r in win]
@@ -80,10 +89,7 @@ def zmp(out_dir, scn, agent_rows):
         axes[0].legend(fontsize=8)
     axes[-1].set_xlabel("t since PlayOn (s)")
     axes[0].set_title(f"{scn['name']}: planned vs followed ZMP, first steps (cf. paper Fig. 9)")
-    path = os.path.join(out_dir, "zmp.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, "zmp.png")
 
 
 def attitude(out_dir, scn, truth, agent_rows):
@@ -101,10 +107,7 @@ def attitude(out_dir, scn, truth, agent_rows):
     axes[0].legend(fontsize=8)
     axes[-1].set_xlabel("t since PlayOn (s)")
     axes[0].set_title(f"{scn['name']}: trunk attitude")
-    path = os.path.join(out_dir, "trunk_attitude.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, "trunk_attitude.png")
 
 
 def preview_gains(out_dir, gains_csv):
@@ -124,10 +127,7 @@ def preview_gains(out_dir, gains_csv):
     ax.set_ylabel("G_p")
     ax.set_title("Preview gains (cf. paper Fig. 5)")
     ax.grid(True, alpha=0.3)
-    path = os.path.join(out_dir, "preview_gains.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, "preview_gains.png")
 
 
 def save_field_plot(fig, ax, title, out_dir):
@@ -138,10 +138,7 @@ def save_field_plot(fig, ax, title, out_dir):
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    path = os.path.join(out_dir, "com_footprints.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, "com_footprints.png")
 
 
 def torso_path(out_dir, scn, scene_rows):
@@ -192,7 +189,4 @@ def bench_plot(out_dir, rows):
     axes[0].legend(fontsize=7)
     axes[0].set_title("Table 2: walk speeds")
     axes[1].set_title("Table 2: turn in place")
-    path = os.path.join(out_dir, "table2.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, "table2.png")

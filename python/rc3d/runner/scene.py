@@ -10,6 +10,7 @@ it); its pose is the product of the transforms above that mesh.
 import math
 import re
 
+PLAY_ON = 3  # monitor play_mode index of PlayOn (protocol.md §9.1)
 _TOKEN = re.compile(r"\(|\)|[^\s()]+")
 
 
@@ -167,3 +168,23 @@ class SceneTracker:
                 m = _mul(m, node.slt)
         # Column 1 is the torso's +y (forward) axis in the field frame, column 2 its up.
         return m
+
+
+def scene_track(samples):
+    """Scene-graph samples [(game time, play mode, x, y, z, yaw, tilt deg)] -> rows
+    with t_s = game time since PlayOn (the game clock starts at the kick-off; the
+    first PlayOn sample marks t = 0)."""
+    on = [s for s in samples if s[1] == PLAY_ON]
+    if not on:
+        return []
+    t0 = on[0][0]
+    rows, seen = [], set()
+    for gt, mode, x, y, z, yaw, *tilt in samples:
+        if gt < t0 or gt in seen:
+            continue  # BeforeKickOff (clock frozen) or a repeated time stamp
+        seen.add(gt)
+        row = {"t_s": gt - t0, "torso_x_m": x, "torso_y_m": y, "torso_z_m": z, "yaw_rad": yaw}
+        if tilt and tilt[0] is not None:
+            row["tilt_deg"] = tilt[0]
+        rows.append(row)
+    return rows

@@ -2,15 +2,15 @@
 # trace_replay.sh [--stock REF] [--tools DIR] [--steps N] [--out DIR] NAME
 #
 # Replays the stock capture tests/data/rcssserver3d-0.7.3/NAME into simserver-lite
-# (and, with --stock, into a fresh stock rcssserver3d 0.7.3 of the shared refserver
-# build REF) with libode_trace.so preloaded, then compares the two ODE traces with
-# ode_trace_diff.py: the first step in which the physics inputs or state differ,
-# number for number.
+# (and, with --stock, into a fresh stock rcssserver3d 0.7.3 of the refserver build
+# REF) with libode_trace.so preloaded, then compares the two ODE traces with
+# ./run fidelity ode_trace_diff: the first step in which the physics inputs or state
+# differ, number for number.
 #
-#   --stock REF   the refserver build dir (shared tools/refserver/build.sh); without
-#                 it an existing OUT/stock_NAME.trace is reused
-#   --tools DIR   the shared tools/refserver folder (default ../shared/tools/refserver
-#                 beside the repository)
+#   --stock REF   the refserver build dir (the refserver build.sh); without it an
+#                 existing OUT/stock_NAME.trace is reused
+#   --tools DIR   the refserver scripts folder (replay.py, start_server.sh,
+#                 stop_server.sh); default $RC3D_STOCK_TOOLS_DIR
 #   --steps N     steps to trace (default 900)
 #   --out DIR     where the traces and replies go (default /tmp/ode_trace)
 #
@@ -19,7 +19,7 @@ set -euo pipefail
 
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../../.." && pwd)
-REF="" TOOLS="$ROOT/../shared/tools/refserver" STEPS=900 OUT=/tmp/ode_trace
+REF="" TOOLS=${RC3D_STOCK_TOOLS_DIR:-} STEPS=900 OUT=/tmp/ode_trace
 while [ $# -gt 1 ]; do
     case "$1" in
         --stock) REF=$2; shift 2 ;;
@@ -30,6 +30,11 @@ while [ $# -gt 1 ]; do
     esac
 done
 NAME=${1:?usage: trace_replay.sh [--stock REF] [--tools DIR] [--steps N] [--out DIR] NAME}
+if [ -z "$TOOLS" ]; then
+    echo "trace_replay.sh: where are the refserver scripts (replay.py, start_server.sh)?" \
+         "Give --tools DIR or set RC3D_STOCK_TOOLS_DIR" >&2
+    exit 2
+fi
 CAPTURE="$ROOT/tests/data/rcssserver3d-0.7.3/$NAME"
 LIB="$ROOT/build/release/simserver-lite/fidelity/ode_trace/libode_trace.so"
 LITE="$ROOT/build/release/simserver-lite/simserver-lite"
@@ -66,4 +71,5 @@ wait $LITE_PID 2> /dev/null || true
 trap - EXIT
 
 [ -f "$OUT/stock_$NAME.trace" ] || { echo "trace_replay.sh: no $OUT/stock_$NAME.trace (--stock REF)" >&2; exit 2; }
-"$HERE/ode_trace_diff.py" "$OUT/stock_$NAME.trace" "$OUT/lite_$NAME.trace"
+PYTHONPATH="$ROOT/python" /usr/bin/python3 -m rc3d.fidelity.ode_trace_diff \
+    "$OUT/stock_$NAME.trace" "$OUT/lite_$NAME.trace"
