@@ -9,8 +9,10 @@ stamps and the noisy See polar values aside, identical.
     two_agents_test.py SIMSERVER_LITE_EXECUTABLE
 """
 import os
+import queue
 import subprocess
 import sys
+import threading
 import unittest
 
 from rc3d.fidelity import two_agents
@@ -24,19 +26,33 @@ class TwoAgents(unittest.TestCase):
     def setUp(self):
         self.server = subprocess.Popen(
             [EXE, "--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
-             "--ground-truth-in-see"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+             "--ground-truth-in-see"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
             text=True)
         line = self.server.stdout.readline()  # "simserver-lite: agent port N monitor port M"
         words = line.split()
         self.assertIn("port", words, line)
         self.port = int(words[words.index("port") + 1])
+        # The server's log, read as it comes (so it never blocks on a full pipe).
+        self.log = queue.Queue()
+        threading.Thread(target=lambda: [self.log.put(l) for l in self.server.stderr],
+                         daemon=True).start()
 
     def tearDown(self):
         self.server.terminate()
         self.server.wait(timeout=30)
 
+    def agents_accepted(self, n, timeout_s=30):
+        """Returns once the server has logged n agent connections (its accept)."""
+        seen = 0
+        while seen < n:
+            line = self.log.get(timeout=timeout_s)
+            seen += line.startswith("simserver-lite: agent ") and line.rstrip().endswith(
+                " connected")
+
     def test_both_agents_see_what_they_saw_on_the_stock_server(self):
-        got_a, got_b = two_agents.run(self.port, 300)
+        # A answers its 12th message only once the server has accepted B, as the stock
+        # session had it; a wait on the wall clock would leave that to the scheduler.
+        got_a, got_b = two_agents.run(self.port, 300, b_accepted=lambda: self.agents_accepted(2))
         for name, got in (("A", got_a), ("B", got_b)):
             with open(os.path.join(DATA, f"two_agents_{name}.txt")) as f:
                 stock = f.read().splitlines()

@@ -4,9 +4,10 @@ several robots (the ODE trace of ode_trace/, FIDELITY.md "Several robots").
     ./run fidelity two_agents --port P --count N [--out DIR] [--gap X]
 
 Agent A connects and sends its scene; after A's 12th message (A beamed away from the
-place where robots are built) agent B connects and sends its scene, and 0.05 s later
-A answers, so that both servers create B in the same cycle relative to A (the stock
-server reads a connection's first message in the cycle after it accepts it). Each agent then answers every message of its own with the next
+place where robots are built) agent B connects and sends its scene, and once the server
+has accepted B (0.05 s later; run() can be told when) A answers, so that both servers
+create B in the same cycle relative to A (the stock server reads a connection's first
+message in the cycle after it accepts it). Each agent then answers every message of its own with the next
 line of its script (sync mode: `(syn)` ends each reply). The scripts are made here:
 both robots beamed side by side `--gap` m apart (0.2 m: their arms touch), both facing
 +x, then sine velocities on every joint (B half a period later), so they push into
@@ -48,12 +49,17 @@ def script(unum, x, y, phase, count):
     return lines
 
 
-def run(port, count, gap=0.2, b_joins_after=12):
+B_ACCEPT_WAIT_S = 0.05  # without word from the server: time enough for it to accept B
+
+
+def run(port, count, gap=0.2, b_joins_after=12, b_accepted=None):
     """The session against the server on `port`: (A's messages, B's messages), str.
 
     B connects after A's message `b_joins_after`, when A has been beamed away from the
     place where every robot is built (two robots built on top of each other explode in
-    the stock server; simserver-lite moves the second one aside, a deviation)."""
+    the stock server; simserver-lite moves the second one aside, a deviation). A
+    answers once the server has accepted B: b_accepted() returns when it has (a test
+    reads simserver-lite's "connected" log line); without it, B_ACCEPT_WAIT_S."""
     sa = script(1, -2.0, 0.0, 0.0, count)
     sb = script(2, -2.0, gap, math.pi, count)
     scene = "(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)"
@@ -66,7 +72,10 @@ def run(port, count, gap=0.2, b_joins_after=12):
             send_frame(A, sa[len(got_a) - 1])
     B = connect(port)
     send_frame(B, scene)
-    time.sleep(0.05)
+    if b_accepted is None:
+        time.sleep(B_ACCEPT_WAIT_S)
+    else:
+        b_accepted()
     send_frame(A, sa[len(got_a) - 1])
     script_of = {A: (sa, got_a), B: (sb, got_b)}
     try:
