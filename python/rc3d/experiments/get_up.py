@@ -65,7 +65,7 @@ def read_episode(out_dir):
 
 
 def read_server_run(out_dir):
-    """The same rows from a run against another server (scenarios/runner): the truth
+    """The same rows from a run against another server (rc3d.runner): the truth
     is the monitor's scene graph (every other cycle, time since PlayOn), paired
     with the agent's row of the same or a neighbouring cycle."""
     truth = {}
