@@ -1,4 +1,4 @@
-# optimize/: the walk optimizer (issue 8). rc3d_episode runs one headless walk
+# optimize/: the walk optimizer. rc3d_episode runs one headless walk
 # episode (simserver-lite's Simulation and the agent's AgentCycle in one process);
 # rc3d-episode is its command line, which the Python optimizer (optimizer/) runs
 # on Dask workers.

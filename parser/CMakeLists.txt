@@ -1,4 +1,4 @@
-# parser/: the SimSpark wire format in both directions (issue 2). Standard library
+# parser/: the SimSpark wire format in both directions. Standard library
 # and the header-only joint table only: no Eigen, no Boost, no ODE.
 add_library(rc3d_parser
   src/framing.cpp

@@ -43,7 +43,7 @@ std::vector<server::TrainerCommand> due_pushes(const scenario::Scenario& s, doub
   return commands;
 }
 
-/// The runner's kick-off rule (scenarios/runner/rc3d_runner.py): once the torso has
+/// The runner's kick-off rule (python/rc3d/runner/kickoff.py): once the torso has
 /// been within this distance of the start point for this long, kick off.
 constexpr double kAtStartRadius_m = 0.3;
 constexpr double kSettleAfterBeam_s = 1.0;

@@ -16,7 +16,7 @@ from rc3d.runner.report import print_report
 from rc3d.runner.sockets import run_scenario
 from rc3d.seeds import parse_seeds
 
-# walk-paper.txt Table 2 (RoboCup 2012 final round); None = not reported.
+# the paper's Table 2 (Shafii et al.) (RoboCup 2012 final round); None = not reported.
 TABLE2 = [
     # motion, scenario, metric, unit, paper, UT Austin Villa, RoboCanes, Bold Hearts, magma
     ("Forward walk", "table2-forward", "speed_mps", "m/s", 0.66, 0.7, 0.69, 0.59, 0.54),
@@ -185,7 +185,7 @@ def table_text(args, rows, reports):
     lines.append(f"motion generator: {motion_gen}; positions from "
                  f"{next((r.get('position_source') for r in reports.values()), '-')}")
     lines.append("speeds: distance between the recorded positions at 2 s and 22 s after "
-                 "PlayOn / 20 s; turn: time for 10 full turns (walk-paper.txt §3)")
+                 "PlayOn / 20 s; turn: time for 10 full turns (the paper, §3)")
     word = args.repeat_word
     lines.append(f"median over {word} {args.seeds[0]}-{args.seeds[-1]}" if len(args.seeds) > 1
                  and args.seeds == list(range(args.seeds[0], args.seeds[-1] + 1))

@@ -1,4 +1,4 @@
-# walk-paper.txt §3, Fig. 7: forward, side, diagonal back, then stop at the start.
+# The paper (Shafii et al.), §3, Fig. 7: forward, side, diagonal back, then stop at the start.
 # The text's "0.3 cm/s" side speed is read as 0.3 m/s (Table 1).
 description: the paper's scenario 1 - forward 0.5 m/s 10 s, side 0.3 m/s 10 s, diagonal back (-0.5, -0.3) m/s 10 s, back to the start point and stop
 start: {x_m: -10.0, y_m: -3.0, rot_deg: 0}

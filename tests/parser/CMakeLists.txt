@@ -1,4 +1,4 @@
-# Tests of parser/ (issue 2). Labels: protocol = wire format, unit = pure functions.
+# Tests of parser/. Labels: protocol = wire format, unit = pure functions.
 rc3d_add_gtest(parser_numbers_test SOURCES numbers_test.cpp LIBS rc3d_parser LABELS unit)
 rc3d_add_gtest(parser_framing_test SOURCES framing_test.cpp LIBS rc3d_parser LABELS protocol)
 rc3d_add_gtest(parser_sexp_test SOURCES sexp_test.cpp LIBS rc3d_parser LABELS protocol)

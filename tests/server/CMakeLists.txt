@@ -29,7 +29,7 @@ rc3d_add_gtest(sim_server_ball_contacts_test
   SOURCES world_ball_contacts_test.cpp
   LIBS rc3d_sim_world
   LABELS sim)
-# Issue 10: the executable against the stock rcssserver3d 0.7.3 recordings
+# The executable against the stock rcssserver3d 0.7.3 recordings
 # (tests/data/rcssserver3d-0.7.3), quantity by quantity.
 rc3d_add_gtest(sim_server_stock_replay_test
   SOURCES stock_replay_test.cpp

@@ -30,7 +30,7 @@ from rc3d.runner.geometry import unwrap
 
 UPRIGHT_FLOOR = -0.5
 
-# Best Table 2 figure per direction (walk-paper.txt; m/s, turn rad/s): the omni
+# Best Table 2 figure per direction (the paper by Shafii et al.; m/s, turn rad/s): the omni
 # objective's unit for each segment.
 TABLE2_BEST = {"forward": 0.70, "backward": 0.61, "side": 0.51, "turn": math.radians(125),
                "diagonal": 0.51}

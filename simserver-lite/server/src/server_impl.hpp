@@ -81,7 +81,7 @@ struct AgentSession : Connection, Player {
   /// StartCycle reads the existing clients first (waiting for them in sync mode) and
   /// accepts new ones after (NetControl::StartCycle), so a connection accepted while a
   /// cycle waits for other agents has its messages read from the cycle after that one
-  /// (measured with two agents, fidelity/two_agents.py: the second robot is built in
+  /// (measured with two agents, python/rc3d/fidelity/two_agents.py: the second robot is built in
   /// the stock server's ODE trace one cycle after the first agent's init that arrived
   /// with its scene). The first agent's start-up is calibrated as a whole against the
   /// recordings (percept and monitor phases): 0, no wait.

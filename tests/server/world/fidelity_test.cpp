@@ -1,6 +1,6 @@
 // Fidelity of rc3d::sim::World against the real rcssserver3d: the captures in
 // tests/data/rcssserver3d/ are replayed with the same commands and timing and the
-// percepts are compared message by message (issue 4, "Fidelity"). The measured
+// percepts are compared message by message. The measured
 // differences are printed; FIDELITY.md tables them.
 
 #include "replay.hpp"
