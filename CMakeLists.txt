@@ -27,8 +27,10 @@ include(cmake/Flags.cmake)
 
 enable_testing()
 
-# The link graph is the layering: parser/ needs the standard library only,
-# walk/ (and its NAO model in walk/nao/) needs Eigen only.
+# The link graph is the layering: nao/ is the robot and field kernel that every
+# other folder uses (its header-only part needs the standard library, the rest
+# Eigen); parser/ needs the standard library only; walk/ needs Eigen only.
+add_subdirectory(nao)
 add_subdirectory(parser)
 add_subdirectory(walk)
 add_subdirectory(simserver-lite)

@@ -45,7 +45,7 @@ add_library(rc3d_agent
   src/agent.cpp)
 target_include_directories(rc3d_agent PUBLIC include)
 target_link_libraries(rc3d_agent
-  PUBLIC rc3d_parser rc3d_scenario rc3d_nao_joints rc3d_walk Eigen3::Eigen
+  PUBLIC rc3d_parser rc3d_scenario rc3d_nao_core rc3d_walk Eigen3::Eigen
   PRIVATE rc3d_walk_params Boost::boost Threads::Threads rc3d_flags)
 
 add_executable(rc3d-agent src/main.cpp)

@@ -8,7 +8,7 @@ add_library(rc3d_parser
   src/effectors.cpp
   src/server.cpp)
 target_include_directories(rc3d_parser PUBLIC include)
-target_link_libraries(rc3d_parser PUBLIC rc3d_nao_joints PRIVATE rc3d_flags)
+target_link_libraries(rc3d_parser PUBLIC rc3d_nao_core PRIVATE rc3d_flags)
 
 # rc3d-parse FILE...: summary and errors of a message log (one message per line).
 add_executable(rc3d-parse tools/rc3d_parse_main.cpp)

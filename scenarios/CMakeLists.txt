@@ -3,7 +3,7 @@
 # (run_scenario.py, bench.py) that ./run scenario and ./run bench call.
 add_library(rc3d_scenario src/scenario.cpp)
 target_include_directories(rc3d_scenario PUBLIC include)
-target_link_libraries(rc3d_scenario PUBLIC rc3d_nao_joints PRIVATE yaml-cpp rc3d_flags)
+target_link_libraries(rc3d_scenario PUBLIC rc3d_nao_core PRIVATE yaml-cpp rc3d_flags)
 target_compile_definitions(rc3d_scenario PRIVATE
   RC3D_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/files")
 

@@ -1,5 +1,3 @@
-add_subdirectory(nao)
-
 # rc3d_walk: the paper's walk engine as a pipeline of value stages (Eigen and
 # the NAO model only; never Boost, ODE or the parser).
 add_library(rc3d_walk

@@ -1,7 +1,7 @@
 #pragma once
 // The world of rcssserver3d 0.7.3 around the NAO, as data: contact surfaces,
 // ODE world settings, field, goals, walls, ball and the vision perceptor's
-// constants. Source: shared/docs/nao-model.md §5.5-§8 and protocol.md §5.8, §6.2;
+// constants. Source: docs/nao-model.md §5.5-§8 and protocol.md §5.8, §6.2;
 // section numbers below refer to nao-model.md unless marked "protocol".
 //
 // Frame: world/field frame (§1.2): origin at the centre spot on the ground,

@@ -1,6 +1,6 @@
 #pragma once
 // The simulated NAO of rcssserver3d 0.7.3 (nao_hetero.rsg, naorobottypes.rb), as
-// data. Source: shared/docs/nao-model.md; section numbers below refer to it.
+// data. Source: docs/nao-model.md; section numbers below refer to it.
 //
 // Frame: every vector here is in the torso frame at zero joint angles, with the
 // origin at the torso centre: x = robot's right, y = forward, z = up (§1.1).
