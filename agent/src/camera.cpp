@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "rc3d/nao/frames.hpp"
+
 namespace rc3d::agent {
 
 Eigen::Vector3d camera_point(const parser::Polar& p) {
   const double horizontal = p.distance_m * std::cos(p.phi_rad);
   return {-horizontal * std::sin(p.theta_rad), horizontal * std::cos(p.theta_rad),
           p.distance_m * std::sin(p.phi_rad)};
-}
-
-double heading_of(const Eigen::Quaterniond& q_world_torso) {
-  const Eigen::Vector3d forward_world = q_world_torso * Eigen::Vector3d::UnitY();
-  return std::atan2(forward_world.y(), forward_world.x());
 }
 
 CameraPose camera_pose(const nao::RobotModel& model, const nao::JointAngles& q,
@@ -22,7 +19,8 @@ CameraPose camera_pose(const nao::RobotModel& model, const nao::JointAngles& q,
   // Level axes from torso axes: the torso's rotation in the world, then the
   // heading taken out, so level x is the heading and y its left.
   const Eigen::Matrix3d R_level_world =
-      Eigen::AngleAxisd(-heading_of(q_world_torso), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(-nao::heading_of(q_world_torso), Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   const Eigen::Matrix3d R_level_torso = R_level_world * q_world_torso.toRotationMatrix();
   CameraPose pose;
   pose.R_level_camera = R_level_torso * head.R_torso_body;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rc3d/nao/frames.hpp"
+
 namespace rc3d::agent {
 namespace {
 
@@ -27,8 +29,8 @@ AccelerometerTilt tilt_from_accelerometer(const Eigen::Vector3d& acc) {
   const double n = acc.norm();
   if (n < 1e-9) return {0.0, 0.0, 0.0};
   const Eigen::Vector3d u = acc / n;
-  return {std::atan2(-u.y(), u.z()), std::atan2(-u.x(), u.z()),
-          std::acos(std::clamp(u.z(), -1.0, 1.0))};
+  const nao::TrunkTilt tilt = nao::tilt_from_up_in_torso(u);
+  return {tilt.pitch_rad, tilt.roll_rad, std::acos(std::clamp(u.z(), -1.0, 1.0))};
 }
 
 OrientationFilter::OrientationFilter(const Params& params) : params_(params) {
@@ -96,11 +98,11 @@ void OrientationFilter::refresh_output() {
   out_.q_world_torso = q_;
   out_.up_torso = q_.conjugate() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d& u = out_.up_torso;
-  out_.pitch_rad = std::atan2(-u.y(), u.z());
-  out_.roll_rad = std::atan2(-u.x(), u.z());
+  const nao::TrunkTilt tilt = nao::tilt_from_up_in_torso(u);
+  out_.pitch_rad = tilt.pitch_rad;
+  out_.roll_rad = tilt.roll_rad;
   out_.tilt_rad = std::acos(std::clamp(u.z(), -1.0, 1.0));
-  const Eigen::Vector3d forward_world = q_ * Eigen::Vector3d::UnitY();
-  out_.yaw_rad = std::atan2(forward_world.y(), forward_world.x());
+  out_.yaw_rad = nao::heading_of(q_);
   out_.gyro_bias_radps = bias_;
 }
 

@@ -36,9 +36,9 @@ TEST(Camera, CameraPointInvertsTheServersPolar) {
 TEST(Camera, HeadingIsTheTorsoForwardAxis) {
   // Torso forward (+y) along world +x: heading 0. Rotating by a about z turns it.
   const Eigen::Quaterniond facing_x(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()));
-  EXPECT_NEAR(heading_of(facing_x), 0.0, 1e-12);
+  EXPECT_NEAR(nao::heading_of(facing_x), 0.0, 1e-12);
   const Eigen::Quaterniond turned = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * facing_x;
-  EXPECT_NEAR(heading_of(turned), 0.7, 1e-12);
+  EXPECT_NEAR(nao::heading_of(turned), 0.7, 1e-12);
 }
 
 TEST(Camera, StraightAheadAtTheZeroPoseIsAlongTheHeadingAtHeadHeight) {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rc3d/walk/frames.hpp"
+#include "rc3d/nao/frames.hpp"
 #include "rc3d/walk/motion_sets.hpp"
 #include "walk_test_util.hpp"
 

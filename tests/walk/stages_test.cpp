@@ -1,6 +1,6 @@
 #include "rc3d/walk/active_balance.hpp"
 #include "rc3d/walk/foot_planner.hpp"
-#include "rc3d/walk/frames.hpp"
+#include "rc3d/nao/frames.hpp"
 #include "rc3d/walk/joint_controller.hpp"
 #include "rc3d/walk/pose_solver.hpp"
 #include "rc3d/walk/swing_foot.hpp"
@@ -223,7 +223,7 @@ TEST(ActiveBalance, WithoutAValidTiltTheCorrectionFadesAndDisabledGivesNone) {
 /// Feet of joint angles q with the torso at T_ground_body, walk axes.
 Eigen::Isometry3d fk_sole_ground(const nao::LegGeometry& g, const Eigen::Isometry3d& T_ground_body,
                                  const nao::JointAngles& q, Side side) {
-  return T_ground_body * to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side)));
+  return T_ground_body * nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side)));
 }
 
 Eigen::Isometry3d sole(double x, double y, double z, double yaw) {
@@ -257,7 +257,7 @@ TEST(PoseSolver, PutsTheFeetWhereAskedAndTheCentreOfMassOverTheTarget) {
                 1e-9);
     }
     // CoM of the returned joint angles, from whole-body FK, is over the target.
-    const Eigen::Vector3d com = out.T_ground_body * to_walk(nao::com_torso(m, out.q_rad));
+    const Eigen::Vector3d com = out.T_ground_body * nao::to_walk(nao::com_torso(m, out.q_rad));
     EXPECT_LT((com.head<2>() - in.com_m).norm(), 1e-5) << "type " << type;
     EXPECT_NEAR(out.T_ground_body.translation().z(), m.standing_torso_height_m - pp.torso_drop_m,
                 1e-12);
@@ -283,7 +283,7 @@ TEST(PoseSolver, BalanceRotationKeepsTheFeetPlannedWhenTheTorsoLeansByIt) {
   Eigen::Isometry3d T_ground_com = Eigen::Isometry3d::Identity();
   T_ground_com.translation() = out.com_m;
   Eigen::Isometry3d lean = Eigen::Isometry3d::Identity();
-  lean.linear() = tilt_rotation(in.balance_roll_rad, in.balance_pitch_rad);
+  lean.linear() = nao::tilt_rotation(in.balance_roll_rad, in.balance_pitch_rad);
   const Eigen::Isometry3d T_actual =
       T_ground_com * lean * T_ground_com.inverse() * out.T_ground_body;
   for (Side side : {Side::kLeft, Side::kRight}) {

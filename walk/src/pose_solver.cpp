@@ -1,6 +1,6 @@
 #include "rc3d/walk/pose_solver.hpp"
 
-#include "rc3d/walk/frames.hpp"
+#include "rc3d/nao/frames.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +92,7 @@ PoseSolver::Output PoseSolver::solve(const Input& in, int iterations) {
       Eigen::AngleAxisd(torso_pitch_rad_, Eigen::Vector3d::UnitY()).toRotationMatrix();
   // Active balance, paper §2.3 eq. (11): the feet rotate about the CoM frame C.
   const Eigen::Matrix3d R_corr_t =
-      tilt_rotation(in.balance_roll_rad, in.balance_pitch_rad).transpose();
+      nao::tilt_rotation(in.balance_roll_rad, in.balance_pitch_rad).transpose();
   for (int it = 0; it < iterations; ++it) {
     const Eigen::Vector3d p_torso(in.com_m.x() - com_offset_m_.x(),
                                   in.com_m.y() - com_offset_m_.y(), torso_height_m_);
@@ -109,10 +109,10 @@ PoseSolver::Output PoseSolver::solve(const Input& in, int iterations) {
     for (Side side : {Side::kLeft, Side::kRight}) {
       const std::size_t si = static_cast<std::size_t>(nao::side_index(side));
       const Eigen::Isometry3d T_body_sole = T_body_ground * about_com * in.T_ground_sole[si];
-      out.ik[si] = nao::leg_ik(legs_, side, to_model(T_body_sole));
+      out.ik[si] = nao::leg_ik(legs_, side, nao::to_model(T_body_sole));
       nao::set_leg_angles(out.q_rad, side, out.ik[si].angles);
     }
-    const Eigen::Vector3d offset = R_ground_body * to_walk(nao::com_torso(model_, out.q_rad));
+    const Eigen::Vector3d offset = R_ground_body * nao::to_walk(nao::com_torso(model_, out.q_rad));
     out.T_ground_body = T_ground_body;
     out.com_m = p_torso + offset;
     com_offset_m_ = offset;

@@ -1,6 +1,6 @@
 #include "rc3d/walk/walk_engine.hpp"
 
-#include "rc3d/walk/frames.hpp"
+#include "rc3d/nao/frames.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -161,11 +161,11 @@ Pose2 WalkEngine::legged_odometry(const MeasuredState& m, Support planned_suppor
   // heading along x), from the measured leg angles and trunk tilt.
   const Eigen::Matrix3d R_level_body =
       m.trunk_valid && std::isfinite(m.trunk_roll_rad) && std::isfinite(m.trunk_pitch_rad)
-          ? tilt_rotation(m.trunk_roll_rad, m.trunk_pitch_rad)
+          ? nao::tilt_rotation(m.trunk_roll_rad, m.trunk_pitch_rad)
           : Eigen::Matrix3d::Identity();
   auto sole_in_torso = [&](Side side) {
     const Eigen::Isometry3d T_body_sole =
-        to_walk(nao::leg_fk(legs_, side, nao::leg_angles(m.joint_angle_rad, side)));
+        nao::to_walk(nao::leg_fk(legs_, side, nao::leg_angles(m.joint_angle_rad, side)));
     const Eigen::Vector3d p = R_level_body * T_body_sole.translation();
     const Eigen::Matrix3d R = R_level_body * T_body_sole.linear();
     return Pose2{p.x(), p.y(), std::atan2(R(1, 0), R(0, 0))};

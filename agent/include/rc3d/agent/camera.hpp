@@ -3,13 +3,9 @@
 // orientation, so that what See reports (polar coordinates in the camera frame,
 // protocol.md §5.8) becomes positions around the robot.
 //
-// Frames:
-//   camera  the head body frame: origin at the head centre, x = robot's right,
-//           y = forward, z = up at the zero pose (nao-model.md §1.1, §5.8)
-//   torso   the torso body frame, same axes
-//   level   origin at the torso centre, z = world up, x = the robot's heading
-//           (the torso's forward axis projected on the ground), y = to its left.
-//           A level-frame point turns into a world point by the robot's 2D pose.
+// Frames (rc3d/nao/frames.hpp): camera K (the head body frame), torso T and
+// level L (torso centre, z up, x along the heading); a level-frame point turns
+// into a field point by the robot's planar pose.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -23,9 +19,6 @@ namespace rc3d::agent {
 /// horizontal plane) as a camera-frame point, m. Inverse of the server's
 /// theta = atan2(-x, y), phi = atan2(z, hypot(x, y)).
 Eigen::Vector3d camera_point(const parser::Polar& polar);
-
-/// Heading of the torso's forward axis (torso y) in the world, rad, CCW from +x.
-double heading_of(const Eigen::Quaterniond& q_world_torso);
 
 struct CameraPose {
   Eigen::Matrix3d R_level_camera = Eigen::Matrix3d::Identity();

@@ -25,7 +25,7 @@
 namespace rc3d::agent {
 
 /// One named landmark seen: where it is in the world and where the camera put it
-/// in the robot's level frame (camera.hpp), m.
+/// in the robot's level frame L (rc3d/nao/frames.hpp), m.
 struct LandmarkSighting {
   Eigen::Vector3d world_m;
   Eigen::Vector3d level_m;

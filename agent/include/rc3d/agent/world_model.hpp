@@ -1,7 +1,7 @@
 #pragma once
 // The agent's picture of itself and the game, updated from one typed
 // Perception per cycle. A separate layer from the parser: it never sees text,
-// only SI values in the frames of frames.hpp.
+// only SI values in the frames of rc3d/nao/frames.hpp.
 
 #include <Eigen/Core>
 #include <array>

@@ -3,13 +3,10 @@
 // every body (and so the whole-body centre of mass), and forward and analytic
 // inverse kinematics of each leg from the torso to the sole.
 //
-// Frames (the walk library lists every frame in rc3d/walk/frames.hpp):
-//   torso  origin at the torso centre, x = robot's right, y = forward, z = up
-//          (nao-model.md §1.1); every vector in this header is in it.
-//   sole   fixed to a foot, origin at the centre of the sole rectangle (the
-//          bottom face of foot + toe when the toe is flat), axes parallel to
-//          the torso axes at the zero pose. `T_torso_sole` is its pose.
-// Units: SI (m, rad).
+// Frames (rc3d/nao/frames.hpp): every vector in this header is in the torso
+// frame T; `T_torso_sole` is the pose of the sole frame S with T's axes at the
+// zero pose (its origin is the centre of the bottom face of foot + toe when the
+// toe is flat). Units: SI (m, rad).
 //
 // Joint convention (nao-model.md §1.3): a hinge angle q rotates the child body
 // by +q about the joint axis (right-hand rule) relative to its parent, with the

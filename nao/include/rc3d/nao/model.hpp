@@ -2,8 +2,8 @@
 // The simulated NAO of rcssserver3d 0.7.3 (nao_hetero.rsg, naorobottypes.rb), as
 // data. Source: docs/nao-model.md; section numbers below refer to it.
 //
-// Frame: every vector here is in the torso frame at zero joint angles, with the
-// origin at the torso centre: x = robot's right, y = forward, z = up (§1.1).
+// Frame: every vector here is in the torso frame T (rc3d/nao/frames.hpp: x =
+// robot's right, y = forward, z = up) at zero joint angles.
 // Units: SI (m, kg, rad, rad/s, N·m).
 
 #include <Eigen/Core>

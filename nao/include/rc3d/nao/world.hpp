@@ -4,8 +4,8 @@
 // constants. Source: docs/nao-model.md §5.5-§8 and protocol.md §5.8, §6.2;
 // section numbers below refer to nao-model.md unless marked "protocol".
 //
-// Frame: world/field frame (§1.2): origin at the centre spot on the ground,
-// x towards the right goal, y towards F1L, z up. Units: SI (m, kg, s, N).
+// Frame: the world frame W of rc3d/nao/frames.hpp (x towards the right goal).
+// Units: SI (m, kg, s, N).
 // Standard library only: constexpr values (and the field lines, computed).
 
 #include <array>

@@ -42,7 +42,7 @@ struct ActiveBalanceParams {
 class ActiveBalance {
  public:
   struct Input {
-    double roll_rad = 0.0;   ///< measured lean to the right, rad (frames.hpp TrunkTilt)
+    double roll_rad = 0.0;   ///< measured lean to the right, rad (rc3d/nao/frames.hpp TrunkTilt)
     double pitch_rad = 0.0;  ///< measured lean forward, rad
     bool valid = false;      ///< false: hold the integrators, decay to zero correction
     double target_roll_rad = 0.0;

@@ -9,7 +9,7 @@
 // foot spacing (the model's hip offset) at 90° from the support foot; the target
 // is rotated about the CoM frame. Then the reachability / self-collision limits
 // A < Δx < B, C < Δy < D are enforced in the support-foot frame (frame "support"
-// of frames.hpp), so they hold while turning.
+// of rc3d/nao/frames.hpp), so they hold while turning.
 //
 // Refinement over the paper (documented choice): the lateral and turning parts
 // of the walk vector are taken by the leading leg only (a left step takes 2·vy·T

@@ -1,5 +1,5 @@
 #pragma once
-// Planar poses and support polygons on the ground plane (frame G of frames.hpp).
+// Planar poses and support polygons on the ground plane (frame G of rc3d/nao/frames.hpp).
 
 #include <Eigen/Core>
 

@@ -2,8 +2,8 @@
 // The omnidirectional walk engine of Shafii et al. as one call per agent cycle:
 //   foot planner -> ZMP reference -> preview controller -> swing foot ->
 //   active balance -> leg IK -> joint controller -> hinge velocities.
-// Eigen only; no socket, no simulator. Frames: frames.hpp (debug signals are in
-// the ground frame G; the engine's G origin is the midpoint of the soles at reset).
+// Eigen only; no socket, no simulator. Frames: rc3d/nao/frames.hpp (debug
+// signals are in the ground frame G).
 
 #include <Eigen/Geometry>
 
@@ -22,7 +22,7 @@ namespace rc3d::walk {
 struct MeasuredState {
   nao::JointAngles joint_angle_rad{};  ///< HJ angles, rad, indexed by nao::index(JointId)
   bool joints_valid = false;           ///< false until the agent has seen every joint
-  double trunk_roll_rad = 0.0;         ///< lean to the right (frames.hpp TrunkTilt), rad
+  double trunk_roll_rad = 0.0;         ///< lean to the right (rc3d/nao/frames.hpp TrunkTilt), rad
   double trunk_pitch_rad = 0.0;        ///< lean forward, rad
   bool trunk_valid = false;            ///< orientation filter initialised
   /// Trunk heading, rad, CCW, in any frame fixed to the field (only its changes
