@@ -55,7 +55,7 @@ void BM_AgentCycle(benchmark::State& state) {
     return;
   }
   rc3d::parser::CommandWriter writer;
-  const rc3d::scenario::WalkCommand walk{state.range(0) / 10.0, 0.0, 0.0};
+  const rc3d::nao::WalkCommand walk{state.range(0) / 10.0, 0.0, 0.0};
   std::size_t i = 0;
   for (auto _ : state) {
     if (rc3d::parser::parse_perception(lines[i++ % lines.size()], p)) world.update(p, 0.02);

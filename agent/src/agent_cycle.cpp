@@ -48,13 +48,6 @@ bool play_started(const GameInfo& g) {
          (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
 }
 
-/// Compose start pose (world) with odometry (start frame).
-Pose2 compose(const Pose2& start, const Pose2& odo) {
-  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
-  return {start.x_m + c * odo.x_m - s * odo.y_m, start.y_m + s * odo.x_m + c * odo.y_m,
-          std::remainder(start.yaw_rad + odo.yaw_rad, 2.0 * std::numbers::pi)};
-}
-
 class CycleLog {
  public:
   bool open(const std::string& path) {
@@ -75,7 +68,7 @@ class CycleLog {
     Pose2 used, odometry;
     const Localizer::Output* localizer;
   };
-  void row(const WorldState& w, double t_s, const scenario::WalkCommand& cmd, const Poses& p,
+  void row(const WorldState& w, double t_s, const nao::WalkCommand& cmd, const Poses& p,
            const MotionDebug& d, double think_ms, ActiveMotion active) {
     const Pose2& est = p.used;
     const Localizer::Output& loc = *p.localizer;
@@ -88,7 +81,7 @@ class CycleLog {
         w.server_time_s, t_s, std::string(parser::to_string(w.game.play_mode)).c_str(),
         w.trunk.roll_rad, w.trunk.pitch_rad, w.trunk.yaw_rad, w.trunk.tilt_rad, w.gyro_radps.x(),
         w.gyro_radps.y(), w.gyro_radps.z(), w.acc_mps2.x(), w.acc_mps2.y(), w.acc_mps2.z(),
-        cmd.vx_mps, cmd.vy_mps, cmd.omega_rps, w.foot(parser::FootSensor::kLeftFoot).in_contact,
+        cmd.vx_mps, cmd.vy_mps, cmd.omega_radps, w.foot(parser::FootSensor::kLeftFoot).in_contact,
         w.foot(parser::FootSensor::kRightFoot).in_contact, static_cast<int>(w.fall.state), est.x_m,
         est.y_m, est.yaw_rad, d.com_m.x(), d.com_m.y(), d.zmp_ref_m.x(), d.zmp_ref_m.y(),
         d.zmp_model_m.x(), d.zmp_model_m.y(), d.left_foot_m.x(), d.left_foot_m.y(),
@@ -136,7 +129,7 @@ struct AgentCycle::Impl {
   Localizer localizer;
   HeadScan head;
   std::optional<Sightings> sightings;  ///< from the last See, until the localiser took it
-  scenario::WalkCommand command;
+  nao::WalkCommand command;
   std::optional<scenario::FallDirection> fall_request;  ///< a scenario `fall` entry started
   MotionOutput motion_out;
 
@@ -274,7 +267,7 @@ struct AgentCycle::Impl {
       last_progress_s = t_s;
       err << "rc3d-agent: t " << std::fixed << std::setprecision(1) << t_s << "/"
           << scenario.duration_s << " s  cmd (" << std::setprecision(2) << command.vx_mps << ", "
-          << command.vy_mps << ", " << command.omega_rps * 180 / std::numbers::pi
+          << command.vy_mps << ", " << command.omega_radps * 180 / std::numbers::pi
           << " deg/s)  roll " << w.trunk.roll_rad * 180 / std::numbers::pi << " pitch "
           << w.trunk.pitch_rad * 180 / std::numbers::pi << " deg" << std::defaultfloat << "\n";
     }
@@ -283,7 +276,7 @@ struct AgentCycle::Impl {
   /// Motion, odometry and the hinge commands of this cycle.
   void run_motion(const WorldState& w) {
     motion_out = motion->update({command, &w, fall_request}, kCycleS);
-    if (motion_out.odometry) odometry_pose = compose(start_pose, *motion_out.odometry);
+    if (motion_out.odometry) odometry_pose = place_odometry(start_pose, *motion_out.odometry);
     if (!motion_out.odometry && phase == Phase::kRunning) {
       // Dead reckoning from the command and the IMU heading.
       odometry_pose.yaw_rad = w.trunk.yaw_rad;

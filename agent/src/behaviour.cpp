@@ -25,7 +25,7 @@ Pose2 ScenarioBehaviour::start_pose() const {
   return {scenario_.start.x_m, scenario_.start.y_m, scenario_.start.rot_rad};
 }
 
-scenario::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
+nao::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
   const Pose2 goal = home();
   const double ex_w = goal.x_m - pose.x_m;
   const double ey_w = goal.y_m - pose.y_m;
@@ -38,15 +38,15 @@ scenario::WalkCommand ScenarioBehaviour::go_to_start(const Pose2& pose) {
   const double ex = c * ex_w + s * ey_w;
   const double ey = -s * ex_w + c * ey_w;
   // Straight at the goal, with a speed proportional to the distance (within limits).
-  scenario::WalkCommand cmd;
+  nao::WalkCommand cmd;
   const double speed = std::clamp(params_.goto_gain_per_s * dist, params_.goto_min_speed_mps,
                                   params_.goto_max_speed_mps);
   cmd.vx_mps = speed * ex / dist;
   cmd.vy_mps = speed * ey / dist;
   const double heading_error = wrap(goal.yaw_rad - pose.yaw_rad);
-  const double w = params_.goto_max_turn_rps;
+  const double w = params_.goto_max_turn_radps;
   if (std::abs(heading_error) > params_.goto_heading_deadband_rad)
-    cmd.omega_rps = std::clamp(params_.goto_heading_gain_per_s * heading_error, -w, w);
+    cmd.omega_radps = std::clamp(params_.goto_heading_gain_per_s * heading_error, -w, w);
   return cmd;
 }
 

@@ -6,17 +6,6 @@
 #include "rc3d/agent/get_up_keyframes.hpp"
 
 namespace rc3d::agent {
-namespace {
-
-/// `odo` (a frame that started at `base`) seen from the frame `base` lives in.
-Pose2 compose(const Pose2& base, const Pose2& odo) {
-  const double c = std::cos(base.yaw_rad), s = std::sin(base.yaw_rad);
-  return {base.x_m + c * odo.x_m - s * odo.y_m, base.y_m + s * odo.x_m + c * odo.y_m,
-          std::remainder(base.yaw_rad + odo.yaw_rad, 2.0 * std::numbers::pi)};
-}
-
-}  // namespace
-
 std::string_view to_string(ActiveMotion motion) {
   switch (motion) {
     case ActiveMotion::kWalk: return "walk";
@@ -83,7 +72,7 @@ Eigen::Vector3d MotionSelector::up_torso() const {
 
 MotionOutput MotionSelector::walk_cycle(const MotionInput& in, double dt_s) {
   MotionOutput out = walk_->update(in, dt_s);
-  if (out.odometry) odometry_ = compose(odometry_base_, *out.odometry);
+  if (out.odometry) odometry_ = place_odometry(odometry_base_, *out.odometry);
   return out;
 }
 

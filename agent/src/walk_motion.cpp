@@ -34,8 +34,8 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
     // The walk vector asked for picks the sets, except for a stop while walking:
     // then the one the planner still walks (rate-limited, slowing down), so that
     // a stop from a sprint hands over to the base set, which stops well.
-    const walk::WalkCommand asked{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
-    const walk::WalkCommand basis = asked.is_zero() && !standing_ ? walking_vector_ : asked;
+    const walk::WalkCommand basis =
+        in.command.is_zero() && !standing_ ? walking_vector_ : in.command;
     const walk::MotionSets::Output blend = sets_->update({basis, standing_}, dt_s);
     // Every set is valid; a blend of them is too (the checks are convex), so a
     // refused blend only keeps the previous one.
@@ -57,8 +57,7 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   m.left_foot_contact = w.foot(parser::FootSensor::kLeftFoot).in_contact;
   m.right_foot_contact = w.foot(parser::FootSensor::kRightFoot).in_contact;
 
-  const walk::WalkCommand command{in.command.vx_mps, in.command.vy_mps, in.command.omega_rps};
-  const walk::WalkEngine::Output r = engine_.update(command, m, dt_s);
+  const walk::WalkEngine::Output r = engine_.update(in.command, m, dt_s);
   standing_ = r.phase == walk::WalkPhase::kStanding || r.phase == walk::WalkPhase::kInitialising;
   walking_vector_ = r.debug.walk_vector;
   for (int j = 0; j < joint_count_; ++j) {
@@ -80,7 +79,7 @@ MotionOutput WalkMotion::update(const MotionInput& in, double dt_s) {
   out.debug.support = r.support == walk::Support::kDouble ? 0
                       : r.support == walk::Support::kLeft ? 1
                                                           : 2;
-  out.odometry = Pose2{d.odometry.x_m, d.odometry.y_m, d.odometry.yaw_rad};
+  out.odometry = d.odometry;
   return out;
 }
 

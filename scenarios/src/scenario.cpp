@@ -132,7 +132,7 @@ TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
     fail(node["direction"], "'direction' belongs to action 'fall' only");
   entry.command.vx_mps = optional_number(node, "vx_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
   entry.command.vy_mps = optional_number(node, "vy_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
-  entry.command.omega_rps =
+  entry.command.omega_radps =
       optional_number(node, "omega_dps", 0.0, -kMaxTurnDps, kMaxTurnDps) * kDegToRad;
   return entry;
 }
@@ -350,8 +350,8 @@ std::string to_json(const Scenario& s) {
       os << "\"direction\": \"" << (e.fall_direction == FallDirection::kBack ? "back" : "front")
          << "\", ";
     os << "\"vx_mps\": " << e.command.vx_mps << ", \"vy_mps\": " << e.command.vy_mps
-       << ", \"omega_rps\": " << e.command.omega_rps
-       << ", \"omega_dps\": " << e.command.omega_rps / kDegToRad << "}";
+       << ", \"omega_rps\": " << e.command.omega_radps
+       << ", \"omega_dps\": " << e.command.omega_radps / kDegToRad << "}";
   }
   os << "], \"pushes\": [";
   for (std::size_t i = 0; i < s.pushes.size(); ++i) {

@@ -154,7 +154,7 @@ scenario::Scenario make_scenario() {
 TEST(Behaviour, FollowsTheTimelineAndStopsAtDuration) {
   const scenario::Scenario s = make_scenario();
   ScenarioBehaviour b(s);
-  EXPECT_EQ(b.update({0.5, std::nullopt, false}, 0.02).command, scenario::WalkCommand{});
+  EXPECT_EQ(b.update({0.5, std::nullopt, false}, 0.02).command, nao::WalkCommand{});
   EXPECT_DOUBLE_EQ(b.update({1.5, std::nullopt, false}, 0.02).command.vx_mps, 0.5);
   EXPECT_FALSE(b.update({9.9, std::nullopt, false}, 0.02).finished);
   EXPECT_TRUE(b.update({10.0, std::nullopt, false}, 0.02).finished);
@@ -171,11 +171,11 @@ TEST(Behaviour, GoToStartWalksTowardsTheStartInTheRobotFrame) {
   out = b.update({6.0, Pose2{-3.0, 1.0, std::numbers::pi / 2}, false}, 0.02);
   EXPECT_NEAR(out.command.vx_mps, 0, 1e-9);
   EXPECT_GT(out.command.vy_mps, 0);
-  EXPECT_LT(out.command.omega_rps, 0);  // turn back to heading 0
+  EXPECT_LT(out.command.omega_radps, 0);  // turn back to heading 0
   // At the start: stop.
   out = b.update({6.0, Pose2{-5.01, 1.0, 0.0}, false}, 0.02);
   EXPECT_TRUE(out.arrived);
-  EXPECT_EQ(out.command, scenario::WalkCommand{});
+  EXPECT_EQ(out.command, nao::WalkCommand{});
 }
 
 TEST(Behaviour, GoToStartReturnsToWhereTheRobotReallyStarted) {
@@ -196,17 +196,17 @@ TEST(Behaviour, GoToStartReturnsToWhereTheRobotReallyStarted) {
   EXPECT_NEAR(std::hypot(out.command.vx_mps, out.command.vy_mps),
               ScenarioBehaviour::Params{}.goto_min_speed_mps, 1e-12);
   // A heading error inside the dead band is not turned away.
-  EXPECT_EQ(out.command.omega_rps, 0.0);
-  EXPECT_NE(c.update({6.0, Pose2{-5.0, 1.0, 0.2}, false}, 0.02).command.omega_rps, 0.0);
+  EXPECT_EQ(out.command.omega_radps, 0.0);
+  EXPECT_NE(c.update({6.0, Pose2{-5.0, 1.0, 0.2}, false}, 0.02).command.omega_radps, 0.0);
 }
 
 TEST(Behaviour, WithOnFallStopAFallStopsTheWalkAndEndsTheScenario) {
   scenario::Scenario s = make_scenario();
   s.on_fall = scenario::OnFall::kStop;
   ScenarioBehaviour b(s);
-  EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, scenario::WalkCommand{});
+  EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, nao::WalkCommand{});
   // Even when upright again, it stays stopped and ends 1 s after the fall.
-  EXPECT_EQ(b.update({2.5, std::nullopt, false}, 0.02).command, scenario::WalkCommand{});
+  EXPECT_EQ(b.update({2.5, std::nullopt, false}, 0.02).command, nao::WalkCommand{});
   EXPECT_FALSE(b.update({2.9, std::nullopt, false}, 0.02).finished);
   EXPECT_TRUE(b.update({3.0, std::nullopt, false}, 0.02).finished);
 }
@@ -215,7 +215,7 @@ TEST(Behaviour, ByDefaultAFallOnlyPausesTheTimeline) {
   const scenario::Scenario s = make_scenario();
   ASSERT_EQ(s.on_fall, scenario::OnFall::kGetUp);
   ScenarioBehaviour b(s);
-  EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, scenario::WalkCommand{});
+  EXPECT_EQ(b.update({2.0, std::nullopt, true}, 0.02).command, nao::WalkCommand{});
   EXPECT_FALSE(b.update({4.0, std::nullopt, true}, 0.02).finished);
   // Upright again: the current entry's command, and the run goes on to its duration.
   const auto out = b.update({4.5, std::nullopt, false}, 0.02);

@@ -51,10 +51,10 @@ TEST(ScenarioFile, GoodFileGivesSiValues) {
   EXPECT_NEAR(s.start.rot_rad, std::numbers::pi / 2, 1e-12);
   EXPECT_DOUBLE_EQ(s.duration_s, 12);
   ASSERT_EQ(s.timeline.size(), 3u);
-  EXPECT_EQ(s.timeline[0].command, WalkCommand{});
+  EXPECT_EQ(s.timeline[0].command, nao::WalkCommand{});
   EXPECT_DOUBLE_EQ(s.timeline[1].command.vx_mps, 0.4);
   EXPECT_DOUBLE_EQ(s.timeline[1].command.vy_mps, -0.1);
-  EXPECT_NEAR(s.timeline[1].command.omega_rps, 45 * std::numbers::pi / 180, 1e-12);
+  EXPECT_NEAR(s.timeline[1].command.omega_radps, 45 * std::numbers::pi / 180, 1e-12);
   EXPECT_EQ(s.timeline[1].line, 7);
   EXPECT_EQ(s.timeline[2].action, Action::kGoToStart);
   ASSERT_TRUE(s.measure.speed_window_s);

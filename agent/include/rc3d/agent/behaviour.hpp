@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "rc3d/agent/world_model.hpp"
+#include "rc3d/nao/walk_command.hpp"
 #include "rc3d/scenario/scenario.hpp"
 
 namespace rc3d::agent {
@@ -17,7 +18,7 @@ class ScenarioBehaviour {
     /// centimetres would take forever (or never come) at the P law's speed.
     double goto_min_speed_mps = 0.1;
     double goto_heading_gain_per_s = 1.0;  ///< yaw rate per rad of heading error, 1/s
-    double goto_max_turn_rps = 0.5;        ///< go_to_start yaw rate limit, rad/s
+    double goto_max_turn_radps = 0.5;        ///< go_to_start yaw rate limit, rad/s
     /// Heading errors below this are left alone: turning in small corrections
     /// while stepping in place makes the heading swing (a limit cycle of +-20 deg).
     double goto_heading_deadband_rad = 0.05;
@@ -34,7 +35,7 @@ class ScenarioBehaviour {
     bool fallen = false;  ///< the fall detector's state: stand (zero command) while fallen
   };
   struct Output {
-    scenario::WalkCommand command;  ///< robot frame, SI
+    nao::WalkCommand command;  ///< robot frame, SI
     bool finished = false;          ///< duration reached (or fall timeout): end the run
     bool arrived = false;           ///< go_to_start reached the start point
     const scenario::TimelineEntry* entry = nullptr;  ///< active entry
@@ -57,7 +58,7 @@ class ScenarioBehaviour {
   Pose2 home() const { return home_.value_or(start_pose()); }
 
  private:
-  scenario::WalkCommand go_to_start(const Pose2& pose);
+  nao::WalkCommand go_to_start(const Pose2& pose);
 
   const scenario::Scenario& scenario_;
   Params params_;

@@ -13,12 +13,13 @@
 
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/nao/joints.hpp"
+#include "rc3d/nao/walk_command.hpp"
 #include "rc3d/scenario/scenario.hpp"
 
 namespace rc3d::agent {
 
 struct MotionInput {
-  scenario::WalkCommand command;  ///< robot frame, SI
+  nao::WalkCommand command;  ///< robot frame, SI
   const WorldState* world = nullptr;
   /// Tip over this way now (a scenario `fall` entry starting); only MotionSelector acts on it.
   std::optional<scenario::FallDirection> fall_request;

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "rc3d/agent/fall_detector.hpp"
+#include "rc3d/agent/field_pose.hpp"
 #include "rc3d/agent/orientation_filter.hpp"
 #include "rc3d/nao/joints.hpp"
 #include "rc3d/parser/perception.hpp"
@@ -19,13 +20,6 @@ struct FootContact {
   bool in_contact = false;  ///< force z above WorldModel::Params::contact_force_n
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  ///< centre of pressure, foot frame
-};
-
-/// A position and heading on the field, world (own team) frame.
-struct Pose2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;  ///< heading of the robot's forward axis, CCW from +x
 };
 
 struct GameInfo {

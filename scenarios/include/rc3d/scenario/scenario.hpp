@@ -11,17 +11,9 @@
 #include <vector>
 
 #include "rc3d/nao/joints.hpp"
+#include "rc3d/nao/walk_command.hpp"
 
 namespace rc3d::scenario {
-
-/// A walk request in the robot's own frame: x forward, y to the robot's
-/// left, yaw counter-clockwise (the paper's (vx, vy, ω)).
-struct WalkCommand {
-  double vx_mps = 0.0;     ///< forward speed, m/s
-  double vy_mps = 0.0;     ///< leftward speed, m/s
-  double omega_rps = 0.0;  ///< yaw rate, rad/s, counter-clockwise
-  bool operator==(const WalkCommand&) const = default;
-};
 
 /// What the behaviour does from `t_s` on.
 enum class Action {
@@ -43,7 +35,7 @@ enum class OnFall {
 struct TimelineEntry {
   double t_s = 0.0;  ///< time since PlayOn, s
   Action action = Action::kWalk;
-  WalkCommand command;
+  nao::WalkCommand command;  ///< the walk vector (vx, vy, omega), body frame B
   int line = 0;  ///< 1-based line in the file (for messages)
   FallDirection fall_direction = FallDirection::kFront;  ///< Action::kFall only
 };

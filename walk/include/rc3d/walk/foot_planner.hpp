@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "rc3d/nao/joints.hpp"
+#include "rc3d/nao/walk_command.hpp"
 #include "rc3d/walk/geometry.hpp"
 #include "rc3d/walk/param_spec.hpp"
 
@@ -29,18 +30,9 @@
 
 namespace rc3d::walk {
 
-/// The walk vector, body frame B (x forward, y left): m/s, m/s, rad/s (CCW).
-struct WalkCommand {
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double omega_radps = 0.0;
-
-  bool is_zero() const { return vx_mps == 0.0 && vy_mps == 0.0 && omega_radps == 0.0; }
-  bool is_finite() const {
-    return std::isfinite(vx_mps) && std::isfinite(vy_mps) && std::isfinite(omega_radps);
-  }
-  bool operator==(const WalkCommand&) const = default;
-};
+/// The walk vector, body frame B: the kernel's type, named here because every
+/// stage of the walk takes it.
+using nao::WalkCommand;
 
 struct FootPlannerParams {
   double step_period_s = 0.2;          ///< one step (double + single support), s (Table 1)

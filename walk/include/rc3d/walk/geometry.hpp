@@ -16,7 +16,9 @@ inline double wrap_angle(double a_rad) {
   return a_rad - std::numbers::pi;
 }
 
-/// A pose on the ground plane: position (m) and heading (rad, CCW from x).
+/// A pose on the ground plane of a z-up frame (G in the walk, the field F in
+/// the agent): position (m) and heading of the forward axis (rad, CCW from x).
+/// The project's one planar pose type.
 struct Pose2 {
   double x_m = 0.0;
   double y_m = 0.0;
