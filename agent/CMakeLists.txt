@@ -1,5 +1,7 @@
 # rc3d_agent: world model (orientation filter, fall detector), behaviour,
-# motion (the walk engine), Boost.Asio client and the agent loop.
+# motion (the walk engine), the agent's cycle without a transport
+# (agent_cycle.hpp, with its options.hpp and run_summary.hpp) and the
+# Boost.Asio runner around it (agent.hpp).
 # rc3d-agent: the thin executable.
 # The tuned walk parameters are compiled into the agent (make_motion.cpp).
 set(RC3D_TUNED_WALK_FILE ${PROJECT_SOURCE_DIR}/walk/config/simserver-lite.yaml)
@@ -41,6 +43,8 @@ add_library(rc3d_agent
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_walk_sets.cpp
   src/think_time.cpp
   src/tcp_client.cpp
+  src/options.cpp
+  src/run_summary.cpp
   src/agent_cycle.cpp
   src/agent.cpp)
 target_include_directories(rc3d_agent PUBLIC include)

@@ -10,8 +10,8 @@
 #include <string>
 #include <variant>
 
-#include "rc3d/agent/agent.hpp"
 #include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/options.hpp"
 #include "rc3d/agent/think_time.hpp"
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/parser/perception.hpp"

@@ -11,7 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "rc3d/agent/agent.hpp"
+#include "rc3d/agent/options.hpp"
+#include "rc3d/agent/run_summary.hpp"
 #include "rc3d/scenario/scenario.hpp"
 
 namespace rc3d::agent {
