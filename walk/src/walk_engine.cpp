@@ -210,13 +210,7 @@ Pose2 WalkEngine::legged_odometry(const MeasuredState& m, Support planned_suppor
 }
 
 WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
-    Output out = last_;
-    out.velocity_radps.fill(0.0);  // hold every joint where it is
-    out.dt_rejected = true;
-    out.dt_clamped = false;
-    return out;
-  }
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) return rejected_dt();
   Output out;
   out.joint_count = model_.joint_count;
   if (dt_s > params_.engine.max_dt_s) {
@@ -233,34 +227,84 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
   if (!in.command.is_finite()) out.command_rejected = true;
   const WalkCommand command = initialising || out.command_rejected ? WalkCommand{} : in.command;
 
-  // 0. Heading hold (beyond the paper): the measured heading follows the
-  // integral of the commanded turn rate; the yaw the feet slip is turned back.
-  const bool yaw_usable = m.yaw_valid && std::isfinite(m.trunk_yaw_rad) && have_yaw_;
-  const double measured_yaw = yaw_usable ? wrap_angle(m.trunk_yaw_rad - yaw_offset_rad_) : 0.0;
-  WalkCommand planner_command = command;
-  double heading_error = 0.0, heading_correction = 0.0;
-  if (yaw_usable) {
-    if (command.is_zero()) {
-      yaw_ref_rad_ = measured_yaw;  // standing: hold nothing
-    } else {
-      yaw_ref_rad_ = wrap_angle(yaw_ref_rad_ + command.omega_radps * dt_s);
-      heading_error = wrap_angle(yaw_ref_rad_ - measured_yaw);
-      const double cap = params_.engine.heading_max_radps;
-      // Quantised so that the planner re-plans only when the correction moved.
-      constexpr double kQuantum_radps = 0.02;
-      heading_correction =
-          kQuantum_radps *
-          std::round(std::clamp(params_.engine.heading_gain_per_s * heading_error, -cap, cap) /
-                     kQuantum_radps);
-      planner_command.omega_radps += heading_correction;
-    }
-  }
-
-  // 1. Foot planner (once per cycle; re-plans only what changed).
-  const FootPlanner::Output planned = planner_.update({planner_command, tick_}, dt_s);
+  // The pipeline of the paper (§2), with the heading hold in front of it.
+  const HeadingHold heading = hold_heading(command, m, dt_s);
+  const FootPlanner::Output planned = planner_.update({heading.planner_command, tick_}, dt_s);
   const FootstepPlan& plan = *planned.plan;
+  const PreviewController::Output& cart = run_preview(plan, dt_s);
+  const FeetAtTick feet = feet_at_tick(plan, initialising, dt_s);
+  out.phase = feet.phase;
+  out.support = feet.support;
+  const ActiveBalance::Output bal = balance_.update(  // §2.3, on the measured trunk tilt
+      {m.trunk_roll_rad, m.trunk_pitch_rad, m.trunk_valid, 0.0, pose_.torso_pitch_rad()},
+      dt_s);
+  const PoseSolver::Output pose = solve_pose(cart, feet, bal, dt_s);
+  nao::JointAngles target = pose.q_rad;
+  if (initialising) blend_from_measured(target, dt_s);
+  const JointController::Output cmd =
+      joints_.update({target, m.joint_angle_rad, m.joints_valid}, dt_s);
+  out.velocity_radps = cmd.velocity_radps;
+  out.target_rad = cmd.target_rad;
+  out.ik_limited = !pose.ik[0].reachable() || !pose.ik[1].reachable();
+  track_odometry(m, pose.T_ground_body, feet.torso_yaw_rad, out.support, initialising);
 
-  // 2.-3. ZMP window and preview controller at the preview rate.
+  WalkDebug& d = out.debug;
+  d.tick = tick_;
+  d.time_s = static_cast<double>(tick_) * params_.preview.dt_s;
+  d.walk_vector = planned.velocity;
+  d.zmp_ref_m = cart.zmp_ref_m;
+  d.zmp_model_m = cart.zmp_model_m;
+  d.com_m = cart.com_m;
+  d.com_vel_mps = cart.com_vel_mps;
+  d.com_pose_m = pose.com_m;
+  d.T_ground_sole = feet.T_ground_sole;
+  d.T_ground_body = pose.T_ground_body;
+  d.odometry = odometry_;
+  d.heading_error_rad = heading.error_rad;
+  d.heading_correction_radps = heading.correction_radps;
+  d.balance = bal;
+  d.ik = pose.ik;
+  d.plan = plan;
+  last_ = out;
+  return out;
+}
+
+WalkEngine::Output WalkEngine::rejected_dt() const {
+  Output out = last_;
+  out.velocity_radps.fill(0.0);  // hold every joint where it is
+  out.dt_rejected = true;
+  out.dt_clamped = false;
+  return out;
+}
+
+WalkEngine::HeadingHold WalkEngine::hold_heading(const WalkCommand& command,
+                                                 const MeasuredState& m, double dt_s) {
+  // Beyond the paper: the measured heading follows the integral of the
+  // commanded turn rate; the yaw the feet slip is turned back.
+  HeadingHold hold{command, 0.0, 0.0};
+  const bool yaw_usable = m.yaw_valid && std::isfinite(m.trunk_yaw_rad) && have_yaw_;
+  if (!yaw_usable) return hold;
+  const double measured_yaw = wrap_angle(m.trunk_yaw_rad - yaw_offset_rad_);
+  if (command.is_zero()) {
+    yaw_ref_rad_ = measured_yaw;  // standing: hold nothing
+    return hold;
+  }
+  yaw_ref_rad_ = wrap_angle(yaw_ref_rad_ + command.omega_radps * dt_s);
+  hold.error_rad = wrap_angle(yaw_ref_rad_ - measured_yaw);
+  const double cap = params_.engine.heading_max_radps;
+  // Quantised so that the planner re-plans only when the correction moved.
+  constexpr double kQuantum_radps = 0.02;
+  hold.correction_radps =
+      kQuantum_radps *
+      std::round(std::clamp(params_.engine.heading_gain_per_s * hold.error_rad, -cap, cap) /
+                 kQuantum_radps);
+  hold.planner_command.omega_radps += hold.correction_radps;
+  return hold;
+}
+
+const PreviewController::Output& WalkEngine::run_preview(const FootstepPlan& plan, double dt_s) {
+  // The ZMP reference window (§2.2) and the cart-table preview controller
+  // (§2.2.1, eqs. (4)-(11)) run at the preview rate, several ticks per cycle.
   const double tick_s = params_.preview.dt_s;
   tick_remainder_s_ += dt_s;
   const auto n = static_cast<std::int64_t>(std::floor(tick_remainder_s_ / tick_s + 1e-6));
@@ -270,95 +314,93 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
     preview_.update({window.x_m, window.y_m}, tick_s);
     ++tick_;
   }
-  const PreviewController::Output& cart = preview_.output();
+  return preview_.output();
+}
 
-  // 4. Feet at the current tick: support fixed, the other one on its Bézier.
-  std::array<Eigen::Isometry3d, 2> soles;
+WalkEngine::FeetAtTick WalkEngine::feet_at_tick(const FootstepPlan& plan, bool initialising,
+                                                double dt_s) {
   const Footstep* step = plan.step_at(tick_);
-  double torso_yaw = 0.0;
-  if (step == nullptr) {
-    Pose2 left = plan.left_sole, right = plan.right_sole;
-    if (plan.count > 0 && tick_ >= plan.steps[0].start_tick) {
-      const Footstep& last = plan.steps[static_cast<std::size_t>(plan.count - 1)];
-      const Pose2 landed = last.kind == StepKind::kWalk ? last.swing_to : last.swing_from;
-      (last.support == Side::kLeft ? left : right) = last.support_sole;
-      (last.support == Side::kLeft ? right : left) = landed;
-    }
-    soles[0] = sole_transform(left);
-    soles[1] = sole_transform(right);
-    torso_yaw = left.yaw_rad + 0.5 * wrap_angle(right.yaw_rad - left.yaw_rad);
-    out.phase = initialising ? WalkPhase::kInitialising : WalkPhase::kStanding;
-    out.support = Support::kDouble;
+  if (step == nullptr) return standing_feet(plan, tick_, initialising);
+  // Stepping: the support sole fixed, the other one still in double support
+  // or on its swing Bézier.
+  FeetAtTick feet;
+  const std::size_t sup = static_cast<std::size_t>(nao::side_index(step->support));
+  const std::size_t oth = 1 - sup;
+  feet.T_ground_sole[sup] = sole_transform(step->support_sole);
+  double other_yaw = step->swing_from.yaw_rad;
+  if (tick_ < step->lift_tick || step->kind == StepKind::kStop) {
+    feet.T_ground_sole[oth] = sole_transform(step->swing_from);
+    feet.support = Support::kDouble;
   } else {
-    const std::size_t sup = static_cast<std::size_t>(nao::side_index(step->support));
-    const std::size_t oth = 1 - sup;
-    soles[sup] = sole_transform(step->support_sole);
-    double other_yaw = step->swing_from.yaw_rad;
-    if (tick_ < step->lift_tick || step->kind == StepKind::kStop) {
-      soles[oth] = sole_transform(step->swing_from);
-      out.support = Support::kDouble;
-    } else {
-      const double ssp = static_cast<double>(step->end_tick - step->lift_tick);
-      const SwingFoot::Output sw =
-          swing_.update({step->swing_from, step->swing_to,
-                         static_cast<double>(tick_ - step->lift_tick) / ssp, ssp * tick_s},
-                        dt_s);
-      soles[oth] = sole_transform(sw.p_ground_m, sw.yaw_rad);
-      other_yaw = sw.yaw_rad;
-      out.support = step->support == Side::kLeft ? Support::kLeft : Support::kRight;
-    }
-    torso_yaw =
-        step->support_sole.yaw_rad + 0.5 * wrap_angle(other_yaw - step->support_sole.yaw_rad);
-    out.phase = step->kind == StepKind::kStop ? WalkPhase::kStopping : WalkPhase::kWalking;
+    const double ssp = static_cast<double>(step->end_tick - step->lift_tick);
+    const SwingFoot::Output sw =
+        swing_.update({step->swing_from, step->swing_to,
+                       static_cast<double>(tick_ - step->lift_tick) / ssp,
+                       ssp * params_.preview.dt_s},
+                      dt_s);
+    feet.T_ground_sole[oth] = sole_transform(sw.p_ground_m, sw.yaw_rad);
+    other_yaw = sw.yaw_rad;
+    feet.support = step->support == Side::kLeft ? Support::kLeft : Support::kRight;
   }
+  feet.torso_yaw_rad =
+      step->support_sole.yaw_rad + 0.5 * wrap_angle(other_yaw - step->support_sole.yaw_rad);
+  feet.phase = step->kind == StepKind::kStop ? WalkPhase::kStopping : WalkPhase::kWalking;
+  return feet;
+}
 
-  // 5. Active balance on the measured trunk tilt.
-  const ActiveBalance::Output bal = balance_.update(
-      {m.trunk_roll_rad, m.trunk_pitch_rad, m.trunk_valid, 0.0, pose_.torso_pitch_rad()},
-      dt_s);
+WalkEngine::FeetAtTick WalkEngine::standing_feet(const FootstepPlan& plan, std::int64_t tick,
+                                                 bool initialising) {
+  // The plan's feet, or where the last planned step left them once the plan
+  // has started.
+  Pose2 left = plan.left_sole, right = plan.right_sole;
+  if (plan.count > 0 && tick >= plan.steps[0].start_tick) {
+    const Footstep& last = plan.steps[static_cast<std::size_t>(plan.count - 1)];
+    const Pose2 landed = last.kind == StepKind::kWalk ? last.swing_to : last.swing_from;
+    (last.support == Side::kLeft ? left : right) = last.support_sole;
+    (last.support == Side::kLeft ? right : left) = landed;
+  }
+  FeetAtTick feet;
+  feet.T_ground_sole[0] = sole_transform(left);
+  feet.T_ground_sole[1] = sole_transform(right);
+  feet.torso_yaw_rad = left.yaw_rad + 0.5 * wrap_angle(right.yaw_rad - left.yaw_rad);
+  feet.phase = initialising ? WalkPhase::kInitialising : WalkPhase::kStanding;
+  feet.support = Support::kDouble;
+  return feet;
+}
 
-  // 6. Whole-body pose and leg IK.
+PoseSolver::Output WalkEngine::solve_pose(const PreviewController::Output& cart,
+                                          const FeetAtTick& feet, const ActiveBalance::Output& bal,
+                                          double dt_s) {
+  // The whole-body pose that puts the CoM where the cart is, the soles where
+  // the planner wants them, turned by active balance (§2.3), and its leg IK.
   PoseSolver::Input pin;
   pin.com_m = cart.com_m;
-  pin.T_ground_sole = soles;
-  pin.torso_yaw_rad = torso_yaw;
+  pin.T_ground_sole = feet.T_ground_sole;
+  pin.torso_yaw_rad = feet.torso_yaw_rad;
   pin.balance_roll_rad = bal.roll_correction_rad;
   pin.balance_pitch_rad = bal.pitch_correction_rad;
-  const PoseSolver::Output pose = pose_.update(pin, dt_s);
-  nao::JointAngles target = pose.q_rad;
-  if (initialising) {
-    blend_elapsed_s_ += dt_s;
-    const double a =
-        std::clamp(blend_elapsed_s_ / std::max(params_.engine.init_blend_s, 1e-9), 0.0, 1.0);
-    const double s = a * a * (3.0 - 2.0 * a);
-    for (int j = 0; j < model_.joint_count; ++j) {
-      const std::size_t i = static_cast<std::size_t>(j);
-      target[i] = blend_from_[i] + s * (target[i] - blend_from_[i]);
-    }
+  return pose_.update(pin, dt_s);
+}
+
+void WalkEngine::blend_from_measured(nao::JointAngles& target, double dt_s) {
+  // After a reset: from the joints measured at the first update to the stand,
+  // along a smoothstep over engine.init_blend_s.
+  blend_elapsed_s_ += dt_s;
+  const double a =
+      std::clamp(blend_elapsed_s_ / std::max(params_.engine.init_blend_s, 1e-9), 0.0, 1.0);
+  const double s = a * a * (3.0 - 2.0 * a);
+  for (int j = 0; j < model_.joint_count; ++j) {
+    const std::size_t i = static_cast<std::size_t>(j);
+    target[i] = blend_from_[i] + s * (target[i] - blend_from_[i]);
   }
+}
 
-  // 7. Hinge velocities.
-  const JointController::Output cmd =
-      joints_.update({target, m.joint_angle_rad, m.joints_valid}, dt_s);
-  out.velocity_radps = cmd.velocity_radps;
-  out.target_rad = cmd.target_rad;
-  out.ik_limited = !pose.ik[0].reachable() || !pose.ik[1].reachable();
-
-  WalkDebug& d = out.debug;
-  d.tick = tick_;
-  d.time_s = static_cast<double>(tick_) * tick_s;
-  d.walk_vector = planned.velocity;
-  d.zmp_ref_m = cart.zmp_ref_m;
-  d.zmp_model_m = cart.zmp_model_m;
-  d.com_m = cart.com_m;
-  d.com_vel_mps = cart.com_vel_mps;
-  d.com_pose_m = pose.com_m;
-  d.T_ground_sole = soles;
-  d.T_ground_body = pose.T_ground_body;
-  // Odometry: the planned torso motion of this cycle, in the torso's frame,
-  // composed onto the measured heading when there is one.
-  const Pose2 plan_pose{pose.T_ground_body.translation().x(), pose.T_ground_body.translation().y(),
-                        wrap_angle(torso_yaw)};
+void WalkEngine::track_odometry(const MeasuredState& m, const Eigen::Isometry3d& T_ground_body,
+                                double torso_yaw_rad, Support support, bool initialising) {
+  // The planned torso motion of this cycle, in the torso's frame, composed
+  // onto the measured heading when there is one.
+  const Pose2 plan_pose{T_ground_body.translation().x(), T_ground_body.translation().y(),
+                        wrap_angle(torso_yaw_rad)};
   if (!have_plan_pose_) {
     odometry_ = plan_pose;
     have_plan_pose_ = true;
@@ -375,15 +417,7 @@ WalkEngine::Output WalkEngine::update(const Input& in, double dt_s) {
     odometry_.yaw_rad = wrap_angle(m.trunk_yaw_rad - yaw_offset_rad_);
   }
   if (params_.engine.kinematic_odometry && m.joints_valid && !initialising)
-    odometry_ = legged_odometry(m, out.support, odometry_);
-  d.odometry = odometry_;
-  d.heading_error_rad = heading_error;
-  d.heading_correction_radps = heading_correction;
-  d.balance = bal;
-  d.ik = pose.ik;
-  d.plan = plan;
-  last_ = out;
-  return out;
+    odometry_ = legged_odometry(m, support, odometry_);
 }
 
 }  // namespace rc3d::walk

@@ -121,7 +121,41 @@ class WalkEngine {
   double tick_s() const { return params_.preview.dt_s; }
 
  private:
+  /// Both soles and the torso heading at the current preview tick, G.
+  struct FeetAtTick {
+    std::array<Eigen::Isometry3d, 2> T_ground_sole{Eigen::Isometry3d::Identity(),
+                                                   Eigen::Isometry3d::Identity()};
+    double torso_yaw_rad = 0.0;  ///< halfway between the two soles' headings
+    WalkPhase phase = WalkPhase::kStanding;
+    Support support = Support::kDouble;
+  };
+  /// The heading hold's output: the walk vector for the planner and why.
+  struct HeadingHold {
+    WalkCommand planner_command;    ///< the command with the correction added
+    double error_rad = 0.0;         ///< commanded-turn integral minus measured yaw
+    double correction_radps = 0.0;  ///< turn rate added to the command
+  };
+
   WalkEngine(const WalkParams& params, PreviewGains gains);
+  /// The last output with every velocity zero (a bad dt holds the joints).
+  Output rejected_dt() const;
+  /// Adds the heading hold's turn rate (EngineParams::heading_gain_per_s).
+  HeadingHold hold_heading(const WalkCommand& command, const MeasuredState& m, double dt_s);
+  /// ZMP reference and preview controller over the preview ticks that dt_s covers.
+  const PreviewController::Output& run_preview(const FootstepPlan& plan, double dt_s);
+  /// Feet at the current tick: support fixed, the other one on its Bézier.
+  FeetAtTick feet_at_tick(const FootstepPlan& plan, bool initialising, double dt_s);
+  /// Both soles where they stand when no step is under way at `tick`.
+  static FeetAtTick standing_feet(const FootstepPlan& plan, std::int64_t tick, bool initialising);
+  /// Whole-body pose and leg IK for the cart's CoM, the feet and the balance.
+  PoseSolver::Output solve_pose(const PreviewController::Output& cart, const FeetAtTick& feet,
+                                const ActiveBalance::Output& balance, double dt_s);
+  /// The start-up blend from the measured joints to the stand, applied to `target`.
+  void blend_from_measured(nao::JointAngles& target, double dt_s);
+  /// odometry_ from the planned torso motion, the measured heading and (when
+  /// EngineParams::kinematic_odometry) the measured legs.
+  void track_odometry(const MeasuredState& m, const Eigen::Isometry3d& T_ground_body,
+                      double torso_yaw_rad, Support support, bool initialising);
   /// Torso pose from the measured legs and the sole on the ground, G.
   Pose2 legged_odometry(const MeasuredState& m, Support planned_support,
                         const Pose2& heading_source);
