@@ -44,6 +44,7 @@ add_library(rc3d_agent
   src/think_time.cpp
   src/tcp_client.cpp
   src/options.cpp
+  src/cycle_log.cpp
   src/run_summary.cpp
   src/agent_cycle.cpp
   src/agent.cpp)

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <numbers>
 #include <optional>
@@ -13,6 +11,7 @@
 
 #include "rc3d/agent/behaviour.hpp"
 #include "rc3d/agent/camera.hpp"
+#include "rc3d/agent/cycle_log.hpp"
 #include "rc3d/agent/head_scan.hpp"
 #include "rc3d/agent/localizer.hpp"
 #include "rc3d/agent/motion.hpp"
@@ -47,55 +46,6 @@ bool play_started(const GameInfo& g) {
   return (g.play_mode == PlayMode::kKickOffLeft && *g.side == parser::TeamSide::kLeft) ||
          (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
 }
-
-class CycleLog {
- public:
-  bool open(const std::string& path) {
-    out_.open(path);
-    if (!out_) return false;
-    out_ << "server_time_s,t_s,play_mode,roll_rad,pitch_rad,yaw_rad,tilt_rad,gyro_x_radps,"
-            "gyro_y_radps,gyro_z_radps,acc_x_mps2,acc_y_mps2,acc_z_mps2,cmd_vx_mps,cmd_vy_mps,"
-            "cmd_omega_rps,contact_left,contact_right,fall_state,est_x_m,est_y_m,est_yaw_rad,"
-            "com_x_m,com_y_m,zmp_ref_x_m,zmp_ref_y_m,zmp_x_m,zmp_y_m,left_foot_x_m,"
-            "left_foot_y_m,right_foot_x_m,right_foot_y_m,support,think_ms,odo_x_m,odo_y_m,"
-            "odo_yaw_rad,loc_x_m,loc_y_m,loc_yaw_rad,loc_sigma_xy_m,loc_landmarks,"
-            "loc_line_points,head_yaw_rad,motion\n";
-    return true;
-  }
-  bool is_open() const { return out_.is_open(); }
-  /// Where the agent thinks it is: the pose it uses, its walk odometry and the localiser.
-  struct Poses {
-    Pose2 used, odometry;
-    const Localizer::Output* localizer;
-  };
-  void row(const WorldState& w, double t_s, const nao::WalkCommand& cmd, const Poses& p,
-           const MotionDebug& d, double think_ms, ActiveMotion active) {
-    const Pose2& est = p.used;
-    const Localizer::Output& loc = *p.localizer;
-    char buf[1024];
-    const int n = std::snprintf(
-        buf, sizeof buf,
-        "%.3f,%.3f,%s,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%d,%d,%d,"
-        "%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.4f,%.4f,%.4f,%.4f,"
-        "%.4f,%.4f,%.4f,%.4f,%d,%d,%.4f,%s\n",
-        w.server_time_s, t_s, std::string(parser::to_string(w.game.play_mode)).c_str(),
-        w.trunk.roll_rad, w.trunk.pitch_rad, w.trunk.yaw_rad, w.trunk.tilt_rad, w.gyro_radps.x(),
-        w.gyro_radps.y(), w.gyro_radps.z(), w.acc_mps2.x(), w.acc_mps2.y(), w.acc_mps2.z(),
-        cmd.vx_mps, cmd.vy_mps, cmd.omega_radps, w.foot(parser::FootSensor::kLeftFoot).in_contact,
-        w.foot(parser::FootSensor::kRightFoot).in_contact, static_cast<int>(w.fall.state), est.x_m,
-        est.y_m, est.yaw_rad, d.com_m.x(), d.com_m.y(), d.zmp_ref_m.x(), d.zmp_ref_m.y(),
-        d.zmp_model_m.x(), d.zmp_model_m.y(), d.left_foot_m.x(), d.left_foot_m.y(),
-        d.right_foot_m.x(), d.right_foot_m.y(), d.support, think_ms, p.odometry.x_m,
-        p.odometry.y_m, p.odometry.yaw_rad, loc.pose.x_m, loc.pose.y_m, loc.pose.yaw_rad,
-        std::sqrt(std::max(0.0, 0.5 * (loc.covariance(0, 0) + loc.covariance(1, 1)))),
-        loc.landmarks_used, loc.line_points_used, w.joint(nao::JointId::kHeadYaw),
-        std::string(to_string(active)).c_str());
-    if (n > 0) out_.write(buf, std::min<int>(n, static_cast<int>(sizeof buf) - 1));
-  }
-
- private:
-  std::ofstream out_;
-};
 
 enum class Phase { kWaitBody, kWaitInit, kWaitKickOff, kRunning, kDone };
 
@@ -335,8 +285,8 @@ struct AgentCycle::Impl {
     const double think_ms = std::chrono::duration<double, std::milli>(Clock::now() - arrived).count();
     think.add(think_ms);
     if (log.is_open() && phase != Phase::kWaitBody)
-      log.row(w, t_s, command, {estimate, odometry_pose, &localizer.output()}, motion_out.debug,
-              think_ms, motion_out.active);
+      log.row({w, t_s, command, estimate, odometry_pose, localizer.output(), motion_out.debug,
+               think_ms, motion_out.active});
     if (phase == Phase::kDone) finish();
     return take_reply();
   }
