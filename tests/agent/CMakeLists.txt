@@ -1,4 +1,4 @@
-# Agent: world model, filters, behaviour, options (unit); TCP client over loopback (protocol).
+# Agent: world model, filters, behaviour, options, the cycle (unit); TCP client over loopback (protocol).
 rc3d_add_gtest(agent_world_model_test
   SOURCES orientation_filter_test.cpp world_model_test.cpp
   LIBS rc3d_agent
@@ -13,5 +13,10 @@ rc3d_add_gtest(agent_tcp_client_test
   LABELS protocol)
 rc3d_add_gtest(agent_get_up_test
   SOURCES get_up_test.cpp
+  LIBS rc3d_agent
+  LABELS unit)
+# AgentCycle as bytes in, bytes out: the stock server's recorded percepts, no socket.
+rc3d_add_gtest(agent_cycle_test
+  SOURCES agent_cycle_test.cpp
   LIBS rc3d_agent
   LABELS unit)
