@@ -42,8 +42,9 @@
 //   camera K   the head body frame: origin at the head centre, axes of T at the
 //              zero pose (x right, y forward = the camera axis, z up). See's polar
 //              coordinates are in it (protocol.md §5.8).
-//   foot       each foot body (and toe, type 4) frame, axes of T at the zero pose;
-//              FRP's force and centre of pressure are in it.
+//   foot       each foot body (and toe, type 4) frame: origin at the body's box
+//              centre, axes of T at the zero pose; FRP's force and centre of
+//              pressure are in it.
 //   hip    H   origin at the hip joint centre of one leg (where the three hip
 //              axes meet), axes parallel to T. Only inside leg IK.
 //   ankle  A   origin on the ankle pitch axis of one leg, attached to the shank

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "rc3d/agent/agent.hpp"
+#include "rc3d/agent/options.hpp"
 
 namespace rc3d::optimize {
 

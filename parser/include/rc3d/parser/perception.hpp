@@ -3,7 +3,7 @@
 // §5). Degrees and deg/s are converted to radians and rad/s here and nowhere else.
 //
 // Frames: "torso frame" / "foot frame" / "camera frame" are the body frames of
-// protocol.md §5.1 and nao-model.md §1: x to the robot's right, y forward, z up.
+// rc3d/nao/frames.hpp (protocol.md §5.1): x to the robot's right, y forward, z up.
 
 #include <array>
 #include <cstddef>

@@ -3,9 +3,9 @@
 // about the physics, never sent to agents: poses, a robot's ground truth, the ball, and
 // boxes in the world frame (nao-model.md §1.2). Included by rc3d/sim/world.hpp.
 //
-// Frames: world is the field frame (origin at the centre spot on the ground, x towards
-// the right goal, y towards F1L, z up); a body frame is nao-model.md §1.1's (x = the
-// robot's right, y = forward, z = up).
+// Frames (rc3d/nao/frames.hpp): world is the world frame W (x towards the right goal);
+// a body frame has the torso frame's axes at the zero pose (x = the robot's right,
+// y = forward, z = up).
 
 #include <Eigen/Core>
 

@@ -11,12 +11,9 @@
 //   rc3d/sim/ground_truth.hpp   - Pose, GroundTruth, BallTruth, Aabb
 //   rc3d/sim/self_collision.hpp - the referee's box test and frozen effectors
 //
-// Frames used in this header:
-//   world  - the field frame (nao-model.md §1.2): origin at the centre spot on
-//            the ground, x towards the right goal (+15), y towards F1L, z up.
-//   torso/body - a NAO body frame (§1.1): x = robot's right, y = forward, z = up.
-//   head   - the camera frame = head body frame (same axes).
-//   foot   - the foot (toe) body frame, origin at the box centre.
+// Frames (rc3d/nao/frames.hpp lists them all): the world frame W (x towards the
+// right goal), the torso and other body frames (x = robot's right, y = forward,
+// z = up), the camera (= head body) frame and the foot (toe) body frames.
 //
 // Heading ("yaw") convention of this API: rc3d/sim/placement.hpp (yaw 0 = facing
 // world +x, counter-clockwise, R_world_torso = Rz(yaw_rad - pi/2)).
