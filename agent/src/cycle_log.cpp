@@ -56,7 +56,7 @@ constexpr std::array kColumns{
     real("cmd_vx_mps", 4, [](R r) { return r.command.vx_mps; }),
     real("cmd_vy_mps", 4, [](R r) { return r.command.vy_mps; }),
     // The Python side reads this name; the value is rad/s (omega_radps).
-    real("cmd_omega_rps", 4, [](R r) { return r.command.omega_radps; }),
+    real("cmd_omega_radps", 4, [](R r) { return r.command.omega_radps; }),
     whole("contact_left",
           [](R r) -> int { return r.world.foot(parser::FootSensor::kLeftFoot).in_contact; }),
     whole("contact_right",

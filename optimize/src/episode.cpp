@@ -43,10 +43,7 @@ std::vector<server::TrainerCommand> due_pushes(const scenario::Scenario& s, doub
   return commands;
 }
 
-/// The runner's kick-off rule (python/rc3d/runner/kickoff.py): once the torso has
-/// been within this distance of the start point for this long, kick off.
-constexpr double kAtStartRadius_m = 0.3;
-constexpr double kSettleAfterBeam_s = 1.0;
+using scenario::KickoffRule;
 
 /// The files of EpisodeOptions::out_dir, named as the scenario runner names them.
 struct EpisodeFiles {
@@ -187,10 +184,10 @@ class ServerSide {
     const auto& start = scenario_.start;
     const double now_s = sim_.world.time_s();
     if (std::hypot(p_torso_world_m.x() - start.x_m, p_torso_world_m.y() - start.y_m) >=
-        kAtStartRadius_m)
+        KickoffRule::kAtStartRadius_m)
       return;
     if (!at_start_since_s_) at_start_since_s_ = now_s;
-    if (now_s - *at_start_since_s_ >= kSettleAfterBeam_s - 1e-9) kickoff_due_ = cycle + 1;
+    if (now_s - *at_start_since_s_ >= KickoffRule::kSettle_s - 1e-9) kickoff_due_ = cycle + 1;
   }
 
   server::Simulation sim_;

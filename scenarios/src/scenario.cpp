@@ -350,10 +350,11 @@ std::string to_json(const Scenario& s) {
       os << "\"direction\": \"" << (e.fall_direction == FallDirection::kBack ? "back" : "front")
          << "\", ";
     os << "\"vx_mps\": " << e.command.vx_mps << ", \"vy_mps\": " << e.command.vy_mps
-       << ", \"omega_rps\": " << e.command.omega_radps
+       << ", \"omega_radps\": " << e.command.omega_radps
        << ", \"omega_dps\": " << e.command.omega_radps / kDegToRad << "}";
   }
-  os << "], \"pushes\": [";
+  os << "], \"kickoff\": {\"at_start_radius_m\": " << KickoffRule::kAtStartRadius_m
+     << ", \"settle_s\": " << KickoffRule::kSettle_s << "}, \"pushes\": [";
   for (std::size_t i = 0; i < s.pushes.size(); ++i) {
     const auto& p = s.pushes[i];
     os << (i ? ", " : "") << "{\"t_s\": " << p.t_s << ", \"dir_rad\": " << p.dir_rad

@@ -293,6 +293,29 @@ class Pieces(unittest.TestCase):
             s.feed(k * 0.02, (0.0, 0.0, 0.35, 0.0))
         self.assertEqual(len(sent), 1)
 
+    def test_a_thrown_ball_is_reset_only_after_ground_truth_shows_it_thrown(self):
+        # Over sockets in sync mode the server runs ahead of the monitor reader: the
+        # samples after the one that sent the throw were made before the server ran
+        # it. Timed from them, the reset would reach the same trainer cycle as the
+        # throw and cancel it (the robot never hit).
+        sent = []
+        pushes = [{"t_s": 2.0, "dir_rad": 0.0, "impulse_ns": 1.0, "frame": "robot"}]
+        s = push_rule.PushSender(pushes, "ball", lambda *c: sent.extend(c))
+        t = 0.0
+        for _ in range(101):  # the ball on the centre spot up to and past 2.0 + 0.1 s
+            s.feed(t, (-5.0, 0.0, 0.35, 0.0), (0.0, 0.0))
+            t += 0.02
+        self.assertEqual(len(sent), 1)
+        self.assertTrue(sent[0].startswith("(ball (pos "))
+        for _ in range(5):  # now the server ran the throw: the ball is at the robot
+            s.feed(t, (-5.0, 0.0, 0.35, 0.0), (-5.1, 0.0))
+            t += 0.02
+        self.assertEqual(len(sent), 1, "reset before 0.1 s since the throw was seen")
+        for _ in range(2):
+            s.feed(t, (-5.0, 0.0, 0.35, 0.0), (-4.0, 0.0))
+            t += 0.02
+        self.assertEqual(sent[1:], [push_rule.BALL_RESET])
+
 
 # ----------------------------------------------------------------- with a build
 

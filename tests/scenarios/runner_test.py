@@ -99,7 +99,7 @@ class Localisation(unittest.TestCase):
                          "est_x_m": x + est_offset_m, "est_y_m": y, "est_yaw_rad": yaw,
                          "odo_x_m": x, "odo_y_m": y + odo_offset_m, "odo_yaw_rad": yaw + 0.1,
                          "cmd_vx_mps": 0.5 if t >= 1 else 0.0, "cmd_vy_mps": 0.0,
-                         "cmd_omega_rps": 0.0})
+                         "cmd_omega_radps": 0.0})
         return rows
 
     def test_errors_of_the_estimate_and_the_odometry(self):
@@ -133,7 +133,7 @@ class Localisation(unittest.TestCase):
             return 1.6 * math.sin(0.5 * t)
         rows = [{"t_s": i * 0.02, "yaw_rad": heading(i * 0.02) + 0.7, "est_x_m": 0.0,
                  "est_y_m": 0.0, "est_yaw_rad": heading(i * 0.02), "cmd_vx_mps": 0.0,
-                 "cmd_vy_mps": 0.0, "cmd_omega_rps": 0.8} for i in range(1, 1000)]
+                 "cmd_vy_mps": 0.0, "cmd_omega_radps": 0.8} for i in range(1, 1000)]
         truth_rows = [{"t_s": k * 0.04, "torso_x_m": 0.0, "torso_y_m": 0.0,
                        "yaw_rad": heading(k * 0.04 + 0.03)} for k in range(1, 490)]
         shift = clock_shift_s(truth_rows, rows)
@@ -308,7 +308,9 @@ class Kickoff(unittest.TestCase):
         self.mon = FakeMonitor()
 
     def rule(self, scene_only):
-        return kickoff.KickoffRule((-5.0, 0.0), scene_only, agent_started_s=100.0,
+        return kickoff.KickoffRule(
+            {"start": {"x_m": -5.0, "y_m": 0.0}, "kickoff": {"at_start_radius_m": 0.3, "settle_s": 1.0}},
+            scene_only, agent_started_s=100.0,
                                    clock=lambda: self.now)
 
     def test_ground_truth_a_server_second_at_the_start_pose(self):

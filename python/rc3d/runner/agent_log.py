@@ -8,7 +8,7 @@ from rc3d.runner.errors import RunnerError
 # The walk command of the cycle (the scenario's, clamped by the walk).
 CMD_VX = "cmd_vx_mps"
 CMD_VY = "cmd_vy_mps"
-CMD_OMEGA = "cmd_omega_rps"
+CMD_OMEGA = "cmd_omega_radps"
 
 AGENT_COLUMNS = (
     "server_time_s", "t_s",                      # server clock; scenario time since PlayOn

@@ -43,7 +43,7 @@ def quat_rotate(q, v):
 
 def torso_angles(q):
     """(yaw, roll, pitch) of the torso from its world quaternion, rad; the torso frame
-    of agent/frames.hpp (x right, y forward, z up), yaw 0 = facing field +x."""
+    of nao/include/rc3d/nao/frames.hpp (x right, y forward, z up), yaw 0 = facing field +x."""
     fwd = quat_rotate(q, (0, 1, 0))
     yaw = math.atan2(fwd[1], fwd[0])
     # world up in the torso frame = R^T z: rotate by the conjugate

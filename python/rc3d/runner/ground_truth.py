@@ -28,6 +28,12 @@ def parse_gt(msg):
     return t, agents
 
 
+def parse_gt_ball(msg):
+    """The ball's (x, y) in an (rc3dGT ...) message, or None."""
+    m = re.search(r"\(ball " + _NUM + " " + _NUM + " ", msg)
+    return (float(m.group(1)), float(m.group(2))) if m else None
+
+
 def read_ground_truth_file(path, key=ROBOT):
     """rc3d-episode's ground_truth.txt (one rc3dGT message a line) -> [(t, agent dict)],
     the samples the monitor port would have delivered."""

@@ -1,14 +1,11 @@
-"""The kick-off settle rule on the Python side: when the runner, over sockets, sends
-(kickOff Left)(playMode PlayOn) after the agent has beamed to its start pose.
-rc3d-episode applies the rule's ground-truth half in process (its C++ constants
-kAtStartRadius_m and kSettleAfterBeam_s must equal AT_START_RADIUS_M and
-SETTLE_AFTER_BEAM_S, or the in-process and socket runs stop matching)."""
+"""The kick-off settle rule over sockets: when the runner sends (kickOff Left)(playMode
+PlayOn) after the agent has beamed to its start pose. Its numbers are the scenario
+library's (scenario::KickoffRule, in `rc3d-scenario json` as "kickoff"), which
+rc3d-episode applies in process, so in-process and socket runs kick off alike."""
 
 import math
 import time
 
-AT_START_RADIUS_M = 0.3  # the torso this close to the scenario's start point ...
-SETTLE_AFTER_BEAM_S = 1.0  # ... for this much server time (rc3dGT), then kick off
 KICKOFF_COMMANDS = ("(kickOff Left)", "(playMode PlayOn)")
 
 # A server without rc3dGT (the stock rcssserver3d): kick off once the scene graph
@@ -27,11 +24,14 @@ KICKOFF_ANYWAY_S = 10.0
 class KickoffRule:
     """Asked every few milliseconds while the agent waits for the kick-off: is it time?"""
 
-    def __init__(self, start_xy, scene_only, agent_started_s, clock=time.time):
-        """start_xy: the scenario's start point (m, field); scene_only: the server may
-        send no rc3dGT (a running --server) so the scene graph can decide;
-        agent_started_s: clock() when the agent was started."""
-        self.start_xy = start_xy
+    def __init__(self, scenario, scene_only, agent_started_s, clock=time.time):
+        """scenario: `rc3d-scenario json` (its start point and "kickoff" numbers: the
+        torso within at_start_radius_m of the start for settle_s of server time);
+        scene_only: the server may send no rc3dGT (a running --server) so the scene
+        graph can decide; agent_started_s: clock() when the agent was started."""
+        self.start_xy = (scenario["start"]["x_m"], scenario["start"]["y_m"])
+        self.radius_m = scenario["kickoff"]["at_start_radius_m"]
+        self.settle_s = scenario["kickoff"]["settle_s"]
         self.scene_only = scene_only
         self.agent_started_s = agent_started_s
         self.clock = clock
@@ -40,7 +40,7 @@ class KickoffRule:
         self.scene_beamed_n = 0
 
     def _at_start(self, x, y):
-        return math.hypot(x - self.start_xy[0], y - self.start_xy[1]) < AT_START_RADIUS_M
+        return math.hypot(x - self.start_xy[0], y - self.start_xy[1]) < self.radius_m
 
     def due(self, monitor):
         """True once the monitor's samples say the robot has settled at its start."""
@@ -49,7 +49,7 @@ class KickoffRule:
         if s and self._at_start(s[1]["torso"][0], s[1]["torso"][1]):
             if self.beamed_at is None:
                 self.beamed_at = s[0]
-            return s[0] - self.beamed_at >= SETTLE_AFTER_BEAM_S
+            return s[0] - self.beamed_at >= self.settle_s
         if not (self.scene_only and monitor.gt_messages == 0 and
                 (monitor.messages >= SETTLE_SCENE_SAMPLES or
                  now - self.agent_started_s > SCENE_WAIT_S)):

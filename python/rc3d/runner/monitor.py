@@ -7,7 +7,7 @@ import threading
 
 from rc3d.runner.errors import RunnerError
 from rc3d.runner.geometry import torso_angles
-from rc3d.runner.ground_truth import ROBOT, parse_gt
+from rc3d.runner.ground_truth import ROBOT, parse_gt, parse_gt_ball
 from rc3d.runner.scene import PLAY_ON, SceneTracker
 from rc3d.wire import FrameDecoder, frame
 
@@ -71,7 +71,7 @@ class Monitor:
             if parsed and self.key in parsed[1]:
                 with self.lock:
                     self.samples.append((parsed[0], parsed[1][self.key]))
-                self._feed_pushes_gt(parsed[0], parsed[1][self.key])
+                self._feed_pushes_gt(parsed[0], parsed[1][self.key], parse_gt_ball(msg))
         elif self.track_scene or (self.track_scene is None and self.gt_messages == 0):
             if self.scene.feed(msg):
                 pose = self.scene.torso_with_tilt()
@@ -82,12 +82,12 @@ class Monitor:
                     if self.gt_messages == 0:
                         self._feed_pushes_scene(pose[:4])
 
-    def _feed_pushes_gt(self, t, a):
+    def _feed_pushes_gt(self, t, a, ball_xy):
         if self.pushes is None or not self.kicked_off:
             return
         if self.gt_t0 is None:
             self.gt_t0 = t
-        self.pushes.feed(t - self.gt_t0, (*a["torso"], torso_angles(a["q"])[0]))
+        self.pushes.feed(t - self.gt_t0, (*a["torso"], torso_angles(a["q"])[0]), ball_xy)
 
     def _feed_pushes_scene(self, pose):
         # The game clock is 0 at the kick-off (the runner reset it), frozen before.

@@ -18,6 +18,7 @@ BALL_START_SIDE_M = 0.17
 BALL_TRANSFER = 1.8
 BALL_RESET_AFTER_S = 0.1  # the thrown ball is put back on the centre spot after this
 BALL_RESET = "(ball (pos 0 0 0.042) (vel 0 0 0))"
+THROW_SEEN_M = 0.05  # the ball this far from where it lay: the server ran the throw
 
 
 def push_impulse(push, yaw_rad):
@@ -66,11 +67,27 @@ class PushSender:
         self.send = send
         self.sent = []  # (scenario time sent, push, commands)
         self.ball_reset_at = None
+        # A thrown ball sent but not yet seen moved (ground-truth samples only): where
+        # the ball was in the last sample before the throw.
+        self.throw_from_xy = None
 
-    def feed(self, t_s, pose):
-        """One sample at scenario time t_s, torso pose (x, y, z, yaw): sends what is due
-        (and the thrown ball's reset) and returns those commands."""
+    def _throw_seen(self, t_s, ball_xy):
+        """With ground truth, the reset's clock starts at the first sample that shows the
+        thrown ball placed. Samples already on their way when the throw was sent were
+        made before the server ran it: timed from those, the reset could reach the
+        server in the same trainer cycle as the throw and cancel it."""
+        if self.throw_from_xy is None or ball_xy is None:
+            return
+        if math.dist(ball_xy, self.throw_from_xy) > THROW_SEEN_M:
+            self.throw_from_xy = None
+            self.ball_reset_at = t_s + BALL_RESET_AFTER_S
+
+    def feed(self, t_s, pose, ball_xy=None):
+        """One sample at scenario time t_s, torso pose (x, y, z, yaw) and, from ground
+        truth, the ball's (x, y): sends what is due (and the thrown ball's reset) and
+        returns those commands."""
         out = []
+        self._throw_seen(t_s, ball_xy)
         while self.pending and self.pending[0]["t_s"] <= t_s + 1e-9:
             push = self.pending.pop(0)
             if self.method is None:
@@ -78,7 +95,10 @@ class PushSender:
             cmds = push_commands(push, pose, self.method)
             self.sent.append((round(t_s, 3), push, cmds))
             out += cmds
-            if self.method == "ball":
+            if self.method == "ball" and ball_xy is not None:
+                self.throw_from_xy = ball_xy
+                self.ball_reset_at = None
+            elif self.method == "ball":
                 self.ball_reset_at = t_s + BALL_RESET_AFTER_S
         if self.ball_reset_at is not None and t_s >= self.ball_reset_at and \
                 not (self.pending and self.pending[0]["t_s"] <= t_s):

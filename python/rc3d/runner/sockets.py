@@ -157,7 +157,7 @@ def run_scenario(name, build, results_root, server=None, monitor_port=None, quie
             agent = subprocess.Popen(agent_command(build, scn, host, agent_port, out_dir,
                                                    walk_params, vision_ground_truth),
                                      stdout=agent_err, stderr=subprocess.STDOUT)
-        rule = KickoffRule((scn["start"]["x_m"], scn["start"]["y_m"]), scene_only=bool(server),
+        rule = KickoffRule(scn, scene_only=bool(server),
                            agent_started_s=time.time())
         kick_off_when_settled(monitor, agent, rule)
         agent_rc = watch_agent(agent, scn, monitor, agent_csv, wall0, quiet)

@@ -86,6 +86,16 @@ struct Scenario {
   OnFall on_fall = OnFall::kGetUp;  ///< `on_fall: get_up | stop`
 };
 
+/// How a run is kicked off, the one rule of both runners: rc3d-episode applies it in
+/// process, the Python runner over sockets reads these numbers from to_json()'s
+/// "kickoff". Once the torso (ground truth) has been within `kAtStartRadius_m` of the
+/// scenario's start point for `kSettle_s` of server time, the trainer sends
+/// (kickOff Left)(playMode PlayOn).
+struct KickoffRule {
+  static constexpr double kAtStartRadius_m = 0.3;
+  static constexpr double kSettle_s = 1.0;
+};
+
 /// A validation error: `file:line: reason`.
 struct ScenarioError {
   std::string file;
