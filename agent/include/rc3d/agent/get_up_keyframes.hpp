@@ -3,7 +3,7 @@
 // §3.1; angles in radians): tipping over on purpose, the lying pose, getting up
 // from the front and from the back, rolling off a side. Tuned in simserver-lite
 // for robot type 0; type 4 has its own rise, the longer-limbed types 1 and
-// 3 their own front fold and rise (README "Getting up" gives what was measured
+// 3 their own front fold and rise (docs/results/get-up.md gives what was measured
 // for each type).
 
 #include "rc3d/agent/keyframe_motion.hpp"
