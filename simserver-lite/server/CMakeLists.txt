@@ -7,6 +7,7 @@ add_library(rc3d_sim_server
   src/options.cpp
   src/game_state.cpp
   src/monitor.cpp
+  src/game_log.cpp
   src/trainer.cpp
   src/simulation.cpp
   src/simulation_trainer.cpp

@@ -1,5 +1,5 @@
 // The simserver-lite executable: the ports line on stdout with port 0, --duration,
-// SIGTERM, --help, bad flags, and the --log CSV.
+// SIGTERM, --help, bad flags, the --log CSV and the --record game log.
 #include <gtest/gtest.h>
 
 #include "../temp_dir.hpp"
@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace rc3d::sim::server::test {
 namespace {
@@ -53,6 +54,39 @@ TEST(Executable, PrintsEphemeralPortsRunsForDurationAndWritesTheLog) {
   }
   EXPECT_GE(rows, 45);
   EXPECT_NE(last_row.find(",left,5,"), std::string::npos) << last_row;
+}
+
+TEST(Executable, RecordsTheGameLogALineEvery10Cycles) {
+  const rc3d::test::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const std::string record = (dir.path() / "sparkmonitor.log").string();
+  Process server({"--agent-port", "0", "--monitor-port", "0", "--sync", "--noise", "off",
+                  "--duration", "1", "--record", record});
+  const auto ports = ports_of(server.line());
+  ASSERT_TRUE(ports);
+  Client agent(static_cast<std::uint16_t>(ports->first));
+  ASSERT_TRUE(agent.connected());
+  agent.send("(scene rsg/agent/nao/nao.rsg)(syn)");
+  int percepts = 0;
+  while (agent.receive(10s)) agent.send(++percepts == 1 ? "(init (unum 5)(teamname Rec))(syn)"
+                                                        : "(syn)");
+  ASSERT_EQ(server.wait(10s), 0);
+  std::ifstream in(record);
+  ASSERT_TRUE(in) << "no --record file";
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // 1 s = 50 cycles: lines at cycles 10, 20, 30, 40, 50.
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("((FieldLength 30)", 0), 0u);
+  EXPECT_NE(lines[0].find("(RSG 0 1)"), std::string::npos);
+  EXPECT_NE(lines[0].find("(team_left Rec)"), std::string::npos);
+  EXPECT_NE(lines[0].find("matNum5"), std::string::npos);
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    EXPECT_NE(lines[i].find("(RDS 0 1)"), std::string::npos) << "line " << i + 1;
+
+  Process unwritable({"--agent-port", "0", "--monitor-port", "0", "--record",
+                      (dir.path() / "no-such-dir" / "x.log").string()});
+  EXPECT_EQ(unwritable.wait(10s), 1);
 }
 
 TEST(Executable, StopsCleanlyOnSigterm) {

@@ -60,6 +60,7 @@ void Server::Impl::shutdown() {
   agents.clear();
   monitors.clear();
   if (log_file.is_open()) log_file.flush();
+  if (record_file.is_open()) record_file.flush();
 }
 
 void Server::Impl::post_shutdown() {

@@ -28,6 +28,7 @@ void Server::Impl::run_cycle() {
   const auto entries = ground_truth_entries();
   send_monitor_output(monitor_cycle, entries);
   write_log_row(entries);
+  write_record_line(cycle);
 
   if (options.duration_s && world.time_s() >= *options.duration_s - 1e-9) {
     log("simserver-lite: --duration " + format_seconds(*options.duration_s) + " s reached after " +

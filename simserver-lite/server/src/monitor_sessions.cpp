@@ -74,21 +74,9 @@ MonitorScene Server::Impl::monitor_scene() const {
 }
 
 std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full) {
-  const auto scene = monitor_scene();
-  const auto info = game_info();
-  const bool full = force_full || monitor.full_requested || !monitor.scene.same_structure(scene);
+  const bool full = force_full || monitor.full_requested;
   monitor.full_requested = false;
-  std::string payload;
-  if (full) {
-    payload = monitor_game_full(info, monitor.game_sent);
-    payload += "(RSG 0 1)";
-    payload += monitor.scene.full(scene);
-  } else {
-    payload = monitor_game_update(info, monitor.game_sent);
-    payload += "(RDS 0 1)";
-    payload += monitor.scene.update(scene);
-  }
-  return parser::encode_frame(payload);
+  return parser::encode_frame(monitor.stream.message(game_info(), monitor_scene(), full).text);
 }
 
 std::vector<GroundTruthEntry> Server::Impl::ground_truth_entries() const {

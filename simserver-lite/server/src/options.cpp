@@ -56,6 +56,9 @@ std::string set_option(std::string_view flag, std::string_view value, ServerOpti
   } else if (flag == "--log") {
     if (value.empty()) return bad;
     opt.log_path = std::string(value);
+  } else if (flag == "--record") {
+    if (value.empty()) return bad;
+    opt.record_path = std::string(value);
   } else if (flag == "--decimals") {
     if (value != "2" && value != "3") return bad + " (2|3)";
     opt.percept_decimals = value == "2" ? 2 : 3;
@@ -77,8 +80,9 @@ std::string set_option(std::string_view flag, std::string_view value, ServerOpti
 /// The flags that set_option() takes, each with a value.
 constexpr std::string_view kValueFlags[] = {
     "--agent-port", "--monitor-port", "--bind",         "--noise",
-    "--seed",       "--duration",     "--log",          "--decimals",
-    "--first-see",  "--sync-timeout", "--sync-grace-wait", "--sync-start-agents"};
+    "--seed",       "--duration",     "--log",          "--record",
+    "--decimals",   "--first-see",    "--sync-timeout", "--sync-grace-wait",
+    "--sync-start-agents"};
 
 }  // namespace
 
@@ -140,6 +144,10 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
   --seed N                seed of all random draws (default 0)
   --duration SECONDS      stop after this many simulated seconds
   --log FILE              write the ground truth of every cycle to FILE (CSV)
+  --record FILE           write the game log to FILE in the stock sparkmonitor.log
+                          format (a monitor message per line every 0.2 s, a full
+                          state every 3 s), which rcssmonitor3d --logfile, RoboViz
+                          --logMode and ./run render replay
   --ground-truth-in-see   add (mypos)(myorien)(ballpos) to See, as the real server can
   --decimals 2|3          decimals of the numbers in agent percepts (default 2 as the
                           release server; 3 as the build of the reference captures)

@@ -34,6 +34,13 @@ std::unique_ptr<Server> Server::create(asio::io_context& io, const ServerOptions
     }
     impl->log_file << ground_truth_log_header();
   }
+  if (!options.record_path.empty()) {
+    impl->record_file.open(options.record_path, std::ios::out | std::ios::trunc);
+    if (!impl->record_file) {
+      error = "cannot write --record file '" + options.record_path + "'";
+      return nullptr;
+    }
+  }
   return std::unique_ptr<Server>(new Server(std::move(impl)));
 }
 

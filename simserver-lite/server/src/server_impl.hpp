@@ -4,7 +4,7 @@
 //   connections.cpp      listeners, accept, reads, write queues, closing
 //   agent_sessions.cpp   an agent's messages in, its percepts out
 //   monitor_sessions.cpp trainer commands in, monitor messages and rc3dGT out
-//   server_log.cpp       log lines and the --log CSV
+//   server_log.cpp       log lines, the --log CSV and the --record game log
 //   sync_schedule.cpp    when the next cycle runs (real-time timer, sync readiness)
 //   cycle.cpp            one cycle in the order of server.hpp
 //   server.cpp           the public Server
@@ -12,6 +12,7 @@
 
 #include "rc3d/parser/framing.hpp"
 #include "rc3d/parser/server.hpp"
+#include "rc3d/sim/server/game_log.hpp"
 #include "rc3d/sim/server/monitor.hpp"
 #include "rc3d/sim/server/simulation.hpp"
 
@@ -94,8 +95,7 @@ struct AgentSession : Connection, Player {
 struct MonitorSession : Connection {
   explicit MonitorSession(tcp::socket s) : Connection(std::move(s), Kind::kMonitor) {}
   std::vector<TrainerCommand> pending;
-  MonitorGameSent game_sent;
-  MonitorSceneWriter scene;
+  MonitorStream stream;
   bool full_requested = false;
   bool ground_truth = false;
   bool ground_truth_once = false;
@@ -117,6 +117,8 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   std::map<std::uint64_t, std::shared_ptr<MonitorSession>> monitors;
   std::uint64_t next_connection_id = 1;
   std::ofstream log_file;
+  std::ofstream record_file;  ///< --record: the game log, when open
+  GameLog game_log;
   ServerStats counters;
   bool finished = false;
   bool cycle_posted = false;
@@ -128,6 +130,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   void log_freeze(const SelfCollisionFreeze& f);
   void log_client(Connection& c, std::string_view kind, std::string_view reason);
   void write_log_row(const std::vector<GroundTruthEntry>& entries);
+  void write_record_line(std::uint64_t cycle);
 
   // connections.cpp
   bool bind(tcp::acceptor& acceptor, std::uint16_t port, std::string& error);

@@ -1,4 +1,5 @@
-// The Server's log lines (to the LogSink) and the --log CSV of ground truth.
+// The Server's log lines (to the LogSink), the --log CSV of ground truth and the
+// --record game log.
 #include "server_impl.hpp"
 
 #include "rc3d/nao/model.hpp"
@@ -52,6 +53,13 @@ void Server::Impl::write_log_row(const std::vector<GroundTruthEntry>& entries) {
   if (!log_file.is_open()) return;
   log_file << ground_truth_log_rows(counters.cycles, world.time_s(), sim.game.game_time_s(),
                                     sim.game.play_mode(), entries, world.ball().p_world_m);
+}
+
+void Server::Impl::write_record_line(std::uint64_t cycle) {
+  if (!record_file.is_open() || !GameLog::logs(cycle)) return;
+  // Flushed per line, as the stock logger (std::endl): a server that is killed
+  // leaves whole lines, which the players replay.
+  record_file << game_log.line(game_info(), monitor_scene()) << std::flush;
 }
 
 }  // namespace rc3d::sim::server

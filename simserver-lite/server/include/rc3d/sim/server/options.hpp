@@ -22,6 +22,7 @@ struct ServerOptions {
   std::uint64_t seed = 0;            ///< seed of every random draw of the server and world
   std::optional<double> duration_s;  ///< stop after this many simulated seconds
   std::string log_path;              ///< ground truth per cycle as CSV; empty = none
+  std::string record_path;           ///< the game log (stock sparkmonitor.log); empty = none
   bool ground_truth_in_see = false;  ///< (mypos)(myorien)(ballpos) in See (protocol §5.8)
   /// Decimals of every number in the agent percepts: 2 as the release rcssserver3d,
   /// 3 as the build that made tests/data/rcssserver3d's captures.

@@ -12,7 +12,8 @@
 //   3. Physics: World::step() (one dWorldStep of 0.02 s).
 //   4. Game control (clock, play mode, ball on the centre spot before kick-off).
 //   5. EndCycle: the percepts of cycle k are made (sent in step 2 of cycle k+1);
-//      monitor messages (every 2nd cycle), rc3dGT (every cycle), the --log row.
+//      monitor messages (every 2nd cycle), rc3dGT (every cycle), the --log row,
+//      the --record line (every 10th cycle, game_log.hpp).
 // So a command sent after percept k first shows in percept k+2, as upstream.
 //
 // Sync mode (--sync): cycle k+1 starts once every agent has sent (syn) after the
