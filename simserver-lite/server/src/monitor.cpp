@@ -119,11 +119,11 @@ constexpr std::string_view kStaticFull =
     "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -15.3 0 0.4 1)(nd TRF (SLT -4.37114e-08 1 "
     "4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 1)(nd StaticMesh "
     "(setVisible 1) (setTransparent) (load models/leftsoccergoal.obj) (sSc 2.18 0.88 0.68)"
-    "(resetMaterials naogoalnet white))))"
+    "(resetMaterials naogoalnet yellow))))"
     "(nd TRF (SLT -1 -8.74228e-08 -0 -0 8.74228e-08 -1 0 0 0 0 1 0 15.3 0 0.4 1)(nd TRF (SLT "
     "-4.37114e-08 1 4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 "
     "1)(nd StaticMesh (setVisible 1) (setTransparent) (load models/rightsoccergoal.obj) (sSc "
-    "2.18 0.88 0.68)(resetMaterials naogoalnet white))))";
+    "2.18 0.88 0.68)(resetMaterials naogoalnet sky-blue))))";
 constexpr std::string_view kStaticUpdate =
     "(nd(nd))(nd(nd))(nd(nd StaticMesh))(nd(nd StaticMesh))(nd(nd(nd StaticMesh)))"
     "(nd(nd(nd StaticMesh)))";
