@@ -5,6 +5,8 @@ add_library(rc3d_parser
   src/sexp.cpp
   src/numbers.cpp
   src/perception.cpp
+  src/perception_sensors.cpp
+  src/perception_see.cpp
   src/effectors.cpp
   src/server.cpp)
 target_include_directories(rc3d_parser PUBLIC include)

@@ -73,97 +73,105 @@ command::Init read_init(Tokenizer& tokens) {
   }
 }
 
+void add_error(EffectorMessage& out, std::size_t offset, std::string reason) {
+  out.errors.push_back(ParseError{offset, std::move(reason)});
+}
+
+/// `(<effector> v)`: a hinge velocity, deg/s as the wire has it.
+void read_hinge_command(std::string_view name, nao::JointId joint, const Token& open,
+                        Tokenizer& tokens, EffectorMessage& out) {
+  const Arguments args = read_arguments(tokens);
+  if (args.count != 1 || args.lists != 0) {
+    add_error(out, open.offset, std::string(name) + " takes exactly one value");
+    return;
+  }
+  const double v = atof_prefix(args.atoms[0].text);
+  if (!std::isfinite(v)) {
+    add_error(out, args.atoms[0].offset, std::string(name) + " velocity is not finite");
+    return;
+  }
+  out.commands.emplace_back(command::Hinge{joint, v});
+}
+
+/// `(beam x y rot)`, rot in degrees on the wire.
+void read_beam(const Token& open, Tokenizer& tokens, EffectorMessage& out) {
+  const Arguments args = read_arguments(tokens);
+  if (args.count != 3 || args.lists != 0) {
+    add_error(out, open.offset, "beam takes exactly three values (x y rot)");
+    return;
+  }
+  double v[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    v[i] = atof_prefix(args.atoms[i].text);
+    if (!std::isfinite(v[i])) {
+      add_error(out, args.atoms[i].offset, "beam value is not finite");
+      return;
+    }
+  }
+  out.commands.emplace_back(command::Beam{v[0], v[1], v[2] * kDegToRad});
+}
+
+/// `(say message)`: only the first token is used (§6.3).
+void read_say(const Token& open, Tokenizer& tokens, EffectorMessage& out) {
+  const Arguments args = read_arguments(tokens);
+  if (args.count == 0 || args.lists != 0) {
+    add_error(out, open.offset, "say takes one message token");
+    return;
+  }
+  const Token& message = args.atoms[0];
+  if (Status valid = validate_say_message(message.text); !valid) {
+    add_error(out, message.offset + valid.error().offset, valid.error().reason);
+    return;
+  }
+  out.commands.emplace_back(command::Say{std::string(message.text)});
+}
+
+/// The robot type of `(scene nao.rsg)` / `(scene nao_hetero.rsg N)`, or why not.
+Expected<nao::RobotType> scene_robot_type(const Arguments& args) {
+  const Token& file = args.atoms[0];
+  if (file.text == kNaoScene) return nao::RobotType::kType0;
+  if (file.text != kNaoHeteroScene) return ParseError{file.offset, "unknown scene file"};
+  const auto type = args.count >= 2 ? parse_integer(args.atoms[1].text) : std::nullopt;
+  const auto robot = type && *type >= 0 && *type < nao::kRobotTypeCount
+                         ? nao::robot_type_from_int(static_cast<int>(*type))
+                         : std::nullopt;
+  if (robot) return *robot;
+  if (args.count < 2) return ParseError{file.offset, "nao_hetero.rsg needs a robot type"};
+  return ParseError{args.atoms[1].offset, "robot type must be an integer 0-4"};
+}
+
+/// `(scene file [params])`
+void read_scene(const Token& open, Tokenizer& tokens, EffectorMessage& out) {
+  const Arguments args = read_arguments(tokens);
+  if (args.count == 0 || args.lists != 0) {
+    add_error(out, open.offset, "scene takes a file name and optional parameters");
+    return;
+  }
+  command::Scene scene;
+  scene.path.assign(args.atoms[0].text);
+  scene.robot_type = scene_robot_type(args);
+  out.commands.emplace_back(std::move(scene));
+}
+
 void parse_command(std::string_view name, const Token& open, Tokenizer tokens,
                    EffectorMessage& out) {
-  auto error = [&](std::size_t offset, std::string reason) {
-    out.errors.push_back(ParseError{offset, std::move(reason)});
-  };
   if (const auto joint = nao::joint_from_effector(name)) {
-    const Arguments args = read_arguments(tokens);
-    if (args.count != 1 || args.lists != 0) {
-      error(open.offset, std::string(name) + " takes exactly one value");
-      return;
-    }
-    const double v = atof_prefix(args.atoms[0].text);
-    if (!std::isfinite(v)) {
-      error(args.atoms[0].offset, std::string(name) + " velocity is not finite");
-      return;
-    }
-    out.commands.emplace_back(command::Hinge{*joint, v});
-    return;
-  }
-  if (name == "syn") {
+    read_hinge_command(name, *joint, open, tokens, out);
+  } else if (name == "syn") {
     out.commands.emplace_back(command::Syn{});
-    return;
-  }
-  if (name == "beam") {
-    const Arguments args = read_arguments(tokens);
-    if (args.count != 3 || args.lists != 0) {
-      error(open.offset, "beam takes exactly three values (x y rot)");
-      return;
-    }
-    double v[3];
-    for (std::size_t i = 0; i < 3; ++i) {
-      v[i] = atof_prefix(args.atoms[i].text);
-      if (!std::isfinite(v[i])) {
-        error(args.atoms[i].offset, "beam value is not finite");
-        return;
-      }
-    }
-    out.commands.emplace_back(command::Beam{v[0], v[1], v[2] * kDegToRad});
-    return;
-  }
-  if (name == "say") {
-    const Arguments args = read_arguments(tokens);
-    if (args.count == 0 || args.lists != 0) {
-      error(open.offset, "say takes one message token");
-      return;
-    }
-    const Token& message = args.atoms[0];  // only the first token is used (§6.3)
-    if (Status valid = validate_say_message(message.text); !valid) {
-      error(message.offset + valid.error().offset, valid.error().reason);
-      return;
-    }
-    out.commands.emplace_back(command::Say{std::string(message.text)});
-    return;
-  }
-  if (name == "init") {
+  } else if (name == "beam") {
+    read_beam(open, tokens, out);
+  } else if (name == "say") {
+    read_say(open, tokens, out);
+  } else if (name == "init") {
     out.commands.emplace_back(read_init(tokens));
-    return;
-  }
-  if (name == "scene") {
-    const Arguments args = read_arguments(tokens);
-    if (args.count == 0 || args.lists != 0) {
-      error(open.offset, "scene takes a file name and optional parameters");
-      return;
-    }
-    command::Scene scene;
-    scene.path.assign(args.atoms[0].text);
-    if (args.atoms[0].text == kNaoScene) {
-      scene.robot_type = nao::RobotType::kType0;
-    } else if (args.atoms[0].text == kNaoHeteroScene) {
-      const auto type = args.count >= 2 ? parse_integer(args.atoms[1].text) : std::nullopt;
-      const auto robot = type && *type >= 0 && *type < nao::kRobotTypeCount
-                             ? nao::robot_type_from_int(static_cast<int>(*type))
-                             : std::nullopt;
-      if (robot) {
-        scene.robot_type = *robot;
-      } else if (args.count < 2) {
-        scene.robot_type = ParseError{args.atoms[0].offset, "nao_hetero.rsg needs a robot type"};
-      } else {
-        scene.robot_type = ParseError{args.atoms[1].offset, "robot type must be an integer 0-4"};
-      }
-    } else {
-      scene.robot_type = ParseError{args.atoms[0].offset, "unknown scene file"};
-    }
-    out.commands.emplace_back(std::move(scene));
-    return;
-  }
-  if (name == "pass") {
+  } else if (name == "scene") {
+    read_scene(open, tokens, out);
+  } else if (name == "pass") {
     out.commands.emplace_back(command::Pass{});
-    return;
+  } else {
+    out.commands.emplace_back(command::Unknown{std::string(name), open.offset});
   }
-  out.commands.emplace_back(command::Unknown{std::string(name), open.offset});
 }
 
 // ---- writing percepts -------------------------------------------------------
@@ -299,6 +307,79 @@ class PerceptWriter {
     ch(')');
   }
 
+  /// `(GS ...)`, the unum and team only when the game state has them
+  void game_state(const GameState& gs) {
+    text("(GS ");
+    if (gs.unum) {
+      text("(unum ");
+      integer(*gs.unum);
+      text(") ");
+    }
+    if (gs.team) {
+      text(*gs.team == TeamSide::kLeft ? "(team left) " : "(team right) ");
+    }
+    text("(sl ");
+    integer(gs.score_left);
+    text(") (sr ");
+    integer(gs.score_right);
+    text(") (t ");
+    real(gs.game_time_s);
+    text(") (pm ");
+    text(gs.play_mode_name());
+    text("))");
+  }
+
+  /// `(hear [team] time self|direction message)`
+  void hear(const Hear& h) {
+    text("(hear ");
+    if (!h.team.empty()) {
+      text(h.team);
+      ch(' ');
+    }
+    real(h.game_time_s);
+    ch(' ');
+    if (h.self) {
+      text("self");
+    } else {
+      real(h.direction_rad * kRadToDeg);
+    }
+    ch(' ');
+    text(h.message);
+    ch(')');
+  }
+
+  /// `(TCH (n name) (val 0|1))`
+  void touch(const Touch& t) {
+    text("(TCH (n ");
+    text(t.name);
+    text(") (val ");
+    integer(t.value);
+    text("))");
+  }
+
+  /// `(AgentState [(pan_tilt p t)] [(battery b)] [(temp c)])`
+  void agent_state(const AgentState& s) {
+    text("(AgentState");
+    if (s.pan_rad || s.tilt_rad) {
+      text(" (pan_tilt ");
+      integer(std::lround(s.pan_rad.value_or(0.0) * kRadToDeg));
+      ch(' ');
+      integer(std::lround(s.tilt_rad.value_or(0.0) * kRadToDeg));
+      ch(')');
+    }
+    if (s.battery) {
+      text(" (battery ");
+      real(*s.battery);
+      ch(')');
+    }
+    if (s.temperature_degc) {
+      text(" (temp ");
+      real(*s.temperature_degc);
+      ch(')');
+    }
+    ch(')');
+  }
+
  private:
   std::string& out_;
   int decimals_;
@@ -350,44 +431,8 @@ void write_perception(const Perception& p, std::string& out, int decimals) {
     w.real(*p.time_s);
     w.text("))");
   }
-  if (p.game_state) {
-    const GameState& gs = *p.game_state;
-    w.text("(GS ");
-    if (gs.unum) {
-      w.text("(unum ");
-      w.integer(*gs.unum);
-      w.text(") ");
-    }
-    if (gs.team) {
-      w.text(*gs.team == TeamSide::kLeft ? "(team left) " : "(team right) ");
-    }
-    w.text("(sl ");
-    w.integer(gs.score_left);
-    w.text(") (sr ");
-    w.integer(gs.score_right);
-    w.text(") (t ");
-    w.real(gs.game_time_s);
-    w.text(") (pm ");
-    w.text(gs.play_mode_name());
-    w.text("))");
-  }
-  for (const Hear& h : p.hear) {
-    w.text("(hear ");
-    if (!h.team.empty()) {
-      w.text(h.team);
-      w.ch(' ');
-    }
-    w.real(h.game_time_s);
-    w.ch(' ');
-    if (h.self) {
-      w.text("self");
-    } else {
-      w.real(h.direction_rad * kRadToDeg);
-    }
-    w.ch(' ');
-    w.text(h.message);
-    w.ch(')');
-  }
+  if (p.game_state) w.game_state(*p.game_state);
+  for (const Hear& h : p.hear) w.hear(h);
   if (p.gyro_radps) {
     w.text("(GYR (n torso) (rt ");
     w.vec3(Vec3{p.gyro_radps->x * kRadToDeg, p.gyro_radps->y * kRadToDeg,
@@ -413,35 +458,8 @@ void write_perception(const Perception& p, std::string& out, int decimals) {
   w.hinge(p, JointId::kLAnkleRoll);
   w.frp(p, FootSensor::kLeftToe);
   w.hinge(p, JointId::kLToePitch);
-  for (const Touch& t : p.touch) {
-    w.text("(TCH (n ");
-    w.text(t.name);
-    w.text(") (val ");
-    w.integer(t.value);
-    w.text("))");
-  }
-  if (p.agent_state) {
-    const AgentState& s = *p.agent_state;
-    w.text("(AgentState");
-    if (s.pan_rad || s.tilt_rad) {
-      w.text(" (pan_tilt ");
-      w.integer(std::lround(s.pan_rad.value_or(0.0) * kRadToDeg));
-      w.ch(' ');
-      w.integer(std::lround(s.tilt_rad.value_or(0.0) * kRadToDeg));
-      w.ch(')');
-    }
-    if (s.battery) {
-      w.text(" (battery ");
-      w.real(*s.battery);
-      w.ch(')');
-    }
-    if (s.temperature_degc) {
-      w.text(" (temp ");
-      w.real(*s.temperature_degc);
-      w.ch(')');
-    }
-    w.ch(')');
-  }
+  for (const Touch& t : p.touch) w.touch(t);
+  if (p.agent_state) w.agent_state(*p.agent_state);
 }
 
 std::string write_perception(const Perception& perception, int decimals) {
