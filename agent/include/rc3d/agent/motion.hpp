@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "rc3d/agent/kick_request.hpp"
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/nao/joints.hpp"
 #include "rc3d/nao/walk_command.hpp"
@@ -23,6 +24,8 @@ struct MotionInput {
   const WorldState* world = nullptr;
   /// Tip over this way now (a scenario `fall` entry starting); only MotionSelector acts on it.
   std::optional<scenario::FallDirection> fall_request;
+  /// Kick now (from a stop). No motion plays kicks yet: the walk ignores it.
+  std::optional<KickRequest> kick;
 };
 
 /// Which motion drove the joints this cycle (MotionSelector; anything else walks).
