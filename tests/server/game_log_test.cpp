@@ -111,5 +111,23 @@ TEST(MonitorStreamValue, FirstMessageIsFullAndUpdatesFollowTheSameTree) {
   EXPECT_TRUE(stream.message(info, scene_with_robots(1, 1), false).full);
 }
 
+TEST(MonitorStreamValue, ARobotBeforeItsInitKeepsTheStockPlaceholderMaterials) {
+  // Connected, its scene built, no init yet: no team, unum 0. The stock tree shows
+  // the meshes' own matTeam and matNum until its init effector replaces them; a
+  // matNum0 (no such material) crashed RoboViz's renderer, and a matLeft made log
+  // players count it in the left team.
+  MonitorStream stream;
+  auto scene = scene_with_robots(2, 1);
+  scene.robots[1].team = Team::kNone;
+  scene.robots[1].unum = 0;
+  const auto text = stream.message(MonitorGameInfo{}, scene, true).text;
+  EXPECT_EQ(count(text, "(resetMaterials matNum matTeam matType0 naowhite)"), 1);
+  EXPECT_EQ(count(text, "(resetMaterials matTeam naoblack naogrey naowhite)"), 1);
+  EXPECT_EQ(count(text, "matNum0"), 0);
+  EXPECT_EQ(count(text, "(resetMaterials matNum1 matLeft matType0 naowhite)"), 1);
+  EXPECT_EQ(count(text, "matLeft"), 12);  // robot 1's meshes only
+  EXPECT_EQ(count(text, "matTeam"), 12);
+}
+
 }  // namespace
 }  // namespace rc3d::sim::server

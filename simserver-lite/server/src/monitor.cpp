@@ -132,8 +132,17 @@ constexpr std::string_view kMeshTurn =
     "(SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 "
     "1)";
 
+/// The team material of a robot's meshes. Before its init (no team yet) the stock
+/// tree keeps the meshes' own placeholders matTeam and matNum (its init effector
+/// replaces them), which log players skip; RoboViz crashes on a matNum0.
 std::string side_material(Team team) {
+  if (team == Team::kNone) return "matTeam";
   return team == Team::kRight ? "matRight" : "matLeft";
+}
+
+std::string number_material(const MonitorRobot& robot) {
+  if (robot.team == Team::kNone) return "matNum";
+  return "matNum" + std::to_string(robot.unum);
 }
 
 /// The visual of one body: (nd ...) nodes appended after its SLT. `update` says
@@ -143,7 +152,7 @@ void append_body_visual(std::string& out, const MonitorRobot& robot, nao::BodyId
   using B = nao::BodyId;
   const std::string type = std::to_string(static_cast<int>(robot.type));
   const std::string side = side_material(robot.team);
-  const std::string num = "matNum" + std::to_string(robot.unum);
+  const std::string num = number_material(robot);
   auto mesh = [&](std::string_view file, std::string_view scale, const std::string& materials,
                   bool turned) {
     if (update) {
