@@ -133,6 +133,9 @@ class RecordAndRender(unittest.TestCase):
             self.assertEqual((live[t]["score"], live[t]["play_mode"]), (score, mode), t)
         self.assertEqual((float(live["6.000"]["ball_x_m"]), float(live["6.000"]["ball_y_m"])),
                          (3.0, 2.0))
+        # The trainer's second ball move (to x 14.2, rolling into the goal) reaches a
+        # monitor connection as an update too: the ball is behind the goal line.
+        self.assertGreater(float(live["8.000"]["ball_x_m"]), 15.0)
 
 
 if __name__ == "__main__":
