@@ -13,6 +13,8 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
+
 from rc3d.render import draw
 from rc3d.render.sources import (RenderError, Report, live_snapshots, log_snapshots,
                                  parse_source)
@@ -87,9 +89,12 @@ class PngSink:
         self.folder = folder
 
     def add(self, k, pixels):
-        import matplotlib.image
+        from PIL import Image  # matplotlib's own image library
         name = f"frame_{k:05d}.png"
-        matplotlib.image.imsave(os.path.join(self.folder, name), pixels[:, :, :3])
+        # The fastest zlib level: a frame is mostly flat colour, and the default level
+        # took longer than drawing it.
+        Image.fromarray(np.ascontiguousarray(pixels[:, :, :3])).save(
+            os.path.join(self.folder, name), compress_level=1)
         return name
 
     def close(self):
