@@ -14,7 +14,9 @@ from rc3d.runner.episode import run_episode
 from rc3d.runner.errors import RunnerError
 from rc3d.runner.report import print_report
 from rc3d.runner.sockets import run_scenario
-from rc3d.seeds import parse_seeds
+from rc3d import seeds as seed_sets
+from rc3d.held_out import held_out_text, run_held_out
+from rc3d.seeds import parse_seeds, seeds_text
 
 # the paper's Table 2 (Shafii et al.) (RoboCup 2012 final round); None = not reported.
 TABLE2 = [
@@ -85,8 +87,14 @@ def parse_args(argv=None):
     ap = argparse.ArgumentParser(prog="./run bench", description=__doc__)
     ap.add_argument("--build", default="build/release")
     ap.add_argument("--results", default="results")
-    ap.add_argument("--seeds", default=None, help="simserver-lite seeds, e.g. 1-5 or 1,4 "
-                    "(default 1-5; each motion runs once per seed, the table shows the median)")
+    ap.add_argument("--seeds", default=None, help="simserver-lite seeds, e.g. 201-205 or 1,4 "
+                    f"(default {seeds_text(seed_sets.BENCH)}, the bench's own, see rc3d/seeds.py; "
+                    "each motion runs once per seed, the table shows the median)")
+    ap.add_argument("--held-out", type=int, default=None, metavar="N",
+                    help="also count falls in N in-process runs per motion on held-out seeds "
+                    "(default 100; 0 = skip; default 0 with --server)")
+    ap.add_argument("--jobs", type=int, default=None,
+                    help="held-out runs at a time (default: one per core)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None,
                     help="robot type 0-4 (default: the scenarios' type 0, Table 2's robot); "
                     "types 1-4 walk each direction at their own sets' top speed")
@@ -113,9 +121,15 @@ def parse_args(argv=None):
     try:
         # Against a running server the "seeds" are run numbers 1..N.
         args.seeds = (list(range(1, (args.runs or 1) + 1)) if args.server
-                      else parse_seeds(args.seeds or "1-5"))
+                      else parse_seeds(args.seeds or seeds_text(seed_sets.BENCH)))
     except argparse.ArgumentTypeError as e:
         ap.error(f"--seeds: {e}")
+    if args.held_out is None:
+        args.held_out = 0 if args.server else 100
+    if not 0 <= args.held_out <= len(seed_sets.HELD_OUT):
+        ap.error(f"--held-out: between 0 and {len(seed_sets.HELD_OUT)}")
+    if args.jobs is not None and args.jobs < 1:
+        ap.error("--jobs must be at least 1")
     args.repeat_word = "runs" if args.server else "seeds"
     return args
 
@@ -166,7 +180,7 @@ def table_row(args, motion, name, metric, unit, others, runs):
                           ours >= BAR[name] and falls == 0)}
 
 
-def table_text(args, rows, reports):
+def table_text(args, rows, reports, held_out):
     header = (f"{'motion':<34} {'unit':<6} {'command':>7} {'this project':>12} {'paper':>6} {'UT':>5} "
               f"{'RoboCanes':>9} {'BoldH':>6} {'magma':>6} {'falls':>5} "
               f"{'think p50/p99/max ms':>22}")
@@ -194,6 +208,7 @@ def table_text(args, rows, reports):
     lines.append(f"falls: summed over the {word}; robot type "
                  f"{args.robot_type if args.robot_type is not None else 0}; "
                  f"{'in process (rc3d-episode)' if args.in_process else 'agent over TCP'}")
+    lines += held_out_text(held_out, args.held_out, args.robot_type)
     return "\n".join(lines)
 
 
@@ -211,10 +226,22 @@ def main(argv=None):
         rows.append(table_row(args, motion, name, metric, unit, others, runs))
     out_dir = os.path.join(args.results, "bench")
     os.makedirs(out_dir, exist_ok=True)
-    table = table_text(args, rows, reports)
+    held_out = {}
+    if args.held_out:
+        scenarios = {row["scenario"]: top_speed_scenario(
+            row["scenario"], args.robot_type, os.path.join(out_dir, "scenarios"))
+            for row in rows}
+        print(f"\nheld-out seeds: {args.held_out} runs per motion, in process")
+        held_out = run_held_out(args.build, scenarios, args.held_out, args.walk_params,
+                                args.robot_type, args.jobs)
+        failed += sum(len(v["errors"]) for v in held_out.values())
+    table = table_text(args, rows, reports, held_out)
     print()
     print(table)
     bench = {"table": rows, "scenarios": reports, "table_text": table,
+             "held_out": {"runs_per_motion": args.held_out,
+                          "seeds": seeds_text(seed_sets.HELD_OUT[:args.held_out]),
+                          "motions": held_out},
              "bar": {"falls": 0, "min": BAR, "think_p99_ms": 2.0}}
     try:
         from rc3d.runner import plots  # matplotlib only here

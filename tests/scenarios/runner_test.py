@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Unit tests of the runner (ctest label unit; PYTHONPATH=python): speeds, turns,
 return to start, falls and stand checks on synthetic tracks, the rc3dGT parser,
-the scene-graph tracker on a hand-written tree, the framing, the seed lists, the
+the scene-graph tracker on a hand-written tree, the framing, the seed lists and their
+uses, the bench's held-out count, the
 agent log's columns and the kick-off rule."""
 
 import argparse
@@ -10,7 +11,7 @@ import os
 import tempfile
 import unittest
 
-from rc3d import seeds, wire
+from rc3d import held_out, seeds, wire
 from rc3d.runner import agent_log, falls, kickoff
 from rc3d.runner.errors import RunnerError
 from rc3d.runner.geometry import torso_angles, unwrap
@@ -256,6 +257,40 @@ class Seeds(unittest.TestCase):
             with self.assertRaises(argparse.ArgumentTypeError) as e:
                 seeds.parse_seeds(bad)
             self.assertIn(repr(bad), str(e.exception))
+
+    def test_the_uses_never_share_a_seed(self):
+        sets = {"tuning": seeds.TUNING, "remeasure": seeds.REMEASURE,
+                "bench": seeds.BENCH, "held-out": seeds.HELD_OUT}
+        for a, ra in sets.items():
+            for b, rb in sets.items():
+                if a < b:
+                    self.assertFalse(set(ra) & set(rb), f"{a} and {b} share seeds")
+        self.assertGreaterEqual(len(seeds.HELD_OUT), 100)
+
+    def test_a_seed_outside_its_use_is_refused_by_name(self):
+        seeds.check_within([1, 2, 3], seeds.TUNING, "tuning")
+        with self.assertRaises(ValueError) as e:
+            seeds.check_within([98, 99, 100], seeds.TUNING, "tuning")
+        self.assertIn("seed 100", str(e.exception))
+        with self.assertRaises(ValueError):
+            seeds.check_within([1001], seeds.BENCH, "bench")
+
+
+class HeldOut(unittest.TestCase):
+    def test_falls_and_failed_runs_counted_apart(self):
+        line = held_out.count_falls("table2-side", {1001: 0, 1002: 2, 1003: "no result",
+                                                    1004: 1, 1005: 0})
+        self.assertEqual((line["runs"], line["falls"], line["runs_with_falls"]), (4, 3, 2))
+        self.assertEqual(line["fell_seeds"], [1002, 1004])
+        self.assertEqual(line["errors"], {"1003": "no result"})
+        text = held_out.held_out_text({"table2-side": line}, 5, None)[0]
+        self.assertIn("seeds 1001-1005", text)
+        self.assertIn("side 3 (1 failed)", text)
+
+    def test_more_runs_than_held_out_seeds_is_an_error(self):
+        self.assertEqual(held_out.held_out_seeds(3), [1001, 1002, 1003])
+        with self.assertRaises(ValueError):
+            held_out.held_out_seeds(len(seeds.HELD_OUT) + 1)
 
 
 class AgentLog(unittest.TestCase):

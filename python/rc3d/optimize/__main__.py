@@ -29,10 +29,11 @@ import yaml
 from rc3d.optimize import evaluate, objectives, space
 from rc3d.optimize.workers import connect
 from rc3d.paths import REPO_ROOT, repo_path
+from rc3d import seeds as seed_sets
 
 CHECKPOINT = "checkpoint.pkl"
-# Seeds the search never uses: the winner is re-measured on these.
-REMEASURE_SEEDS = tuple(range(101, 111))
+# Seeds the search never uses: the winner is re-measured on these (rc3d/seeds.py).
+REMEASURE_SEEDS = tuple(seed_sets.REMEASURE[:10])
 TABLE2_SCENARIO = {"forward": ["table2-forward"], "backward": ["table2-backward"],
                    "side": ["table2-side"], "diagonal": ["table2-diagonal"],
                    "turn": ["table2-turn"],
@@ -75,6 +76,12 @@ def parse_args(argv):
     for name in ("generations", "population", "seeds"):
         if getattr(args, name) < 1:
             ap.error(f"--{name} must be at least 1")
+    try:
+        seed_sets.check_within(range(1, args.seeds + 1), seed_sets.TUNING, "--seeds (tuning)")
+        seed_sets.check_within(REMEASURE_SEEDS[:args.remeasure_seeds], seed_sets.REMEASURE,
+                           "--remeasure-seeds")
+    except ValueError as e:
+        ap.error(str(e))
     if args.population < 2:
         ap.error("--population must be at least 2 (CMA-ES)")
     if args.finalists < 1:
