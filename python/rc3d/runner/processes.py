@@ -31,14 +31,21 @@ def load_scenario(build, name):
     return json.loads(proc.stdout)
 
 
-def start_server(build, out_dir, seed=1, vision_ground_truth=False):
-    """simserver-lite in sync mode on ports of its own (port 0: the kernel picks),
-    logging into out_dir -> (process, agent port, monitor port, command line)."""
+def start_server(build, out_dir, seed=1, vision_ground_truth=False, sync=True,
+                 ground_truth_log=True, extra_args=()):
+    """simserver-lite on ports of its own (port 0: the kernel picks), in sync mode
+    unless sync is False (real time), logging into out_dir (server.log, and the
+    ground truth of every cycle in server_log.csv unless ground_truth_log is False;
+    extra_args go last) -> (process, agent port, monitor port, command line)."""
     exe = tool(build, "simserver-lite", "simserver-lite")
-    cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--sync", "--seed", str(seed),
-           "--sync-timeout", "10", "--log", os.path.join(out_dir, "server_log.csv")]
+    cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--seed", str(seed)]
+    if sync:
+        cmd += ["--sync", "--sync-timeout", "10"]
+    if ground_truth_log:
+        cmd += ["--log", os.path.join(out_dir, "server_log.csv")]
     if vision_ground_truth:
         cmd.append("--ground-truth-in-see")
+    cmd += list(extra_args)
     with open(os.path.join(out_dir, "server.log"), "w") as log:  # the server keeps its copy
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
     lines = queue.Queue()
