@@ -1,9 +1,11 @@
 # ./run match and ./run tournament against simserver-lite with scripted stand-in
 # teams: a short two-half match (score, goals, play modes, falls), a server that dies
-# mid-match (scenario), and a tournament on a real two-worker Dask cluster (optimize).
+# mid-match, a match stopped by SIGTERM (scenario), and a tournament on a real two-worker Dask cluster (optimize).
 rc3d_add_python_test(match_short_halves SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} match
                      LABELS scenario TIMEOUT 300)
 rc3d_add_python_test(match_server_dies SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} server-dies
+                     LABELS scenario TIMEOUT 300)
+rc3d_add_python_test(match_interrupted SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} interrupted
                      LABELS scenario TIMEOUT 300)
 rc3d_add_python_test(match_tournament SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} tournament
                      LABELS optimize TIMEOUT 600)

@@ -3,7 +3,7 @@ teams (rc3d.match.standin: players that init, beam and answer (syn), and whose
 trainer puts the ball into a goal, pushes a player over or kills the server at a
 game time). No stock server, no UT agent.
 
-    match_test.py BUILD_DIR match|server-dies|tournament
+    match_test.py BUILD_DIR match|server-dies|interrupted|tournament
 """
 
 import csv
@@ -12,6 +12,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 from rc3d.paths import python_env
 
@@ -104,6 +105,26 @@ def test_server_dies(build, tmp):
     check(not left_behind(s), f"left behind: {left_behind(s)}")
 
 
+def test_interrupted(build, tmp):
+    """SIGTERM to a running match: the teams and the server stopped, the results so
+    far written (ended "interrupted")."""
+    cmd = [PY, "-m", "rc3d.match", "--build", build, "--left", standin("--goal-at 1"),
+           "--right", standin(), "--players", "1", "--half-time", "300", "--results", tmp,
+           "--id", "i", "--no-video"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=python_env())
+    for line in proc.stdout:  # the first progress line after the kick-off
+        if "kick-off" in line:
+            break
+    time.sleep(2.0)
+    proc.terminate()
+    proc.wait(timeout=60)
+    check(proc.returncode == 1, f"exit {proc.returncode}")
+    s = load(os.path.join(tmp, "i"), "score.json")
+    check(s["ended"] == "interrupted", s["ended"])
+    check(s["score"]["left"] == 1, s["score"])
+    check(not left_behind(s), f"left behind: {left_behind(s)}")
+
+
 def test_tournament(build, tmp):
     """Two one-half games on two Dask workers; ours scores once a game, on the right
     side in the second game (--alternate-sides)."""
@@ -130,7 +151,7 @@ def test_tournament(build, tmp):
 def main():
     build, which = sys.argv[1], sys.argv[2]
     test = {"match": test_match, "server-dies": test_server_dies,
-            "tournament": test_tournament}[which]
+            "interrupted": test_interrupted, "tournament": test_tournament}[which]
     with tempfile.TemporaryDirectory(prefix="rc3d-match-test-") as tmp:
         test(build, tmp)
     print(f"{which}: OK")

@@ -18,7 +18,7 @@ import time
 from types import SimpleNamespace
 
 from rc3d.match.match import RULE_HALF_TIME_S, run_match
-from rc3d.match.teams import OURS
+from rc3d.match.teams import OURS, stop_on_signals
 
 DEFAULT_MONITOR_PORT = 3200
 EXIT_SERVER_GONE = 3
@@ -97,6 +97,7 @@ def parse_args(argv):
 
 def main(argv=None):
     args = parse_args(argv)
+    stop_on_signals()
     match_id = args.id or time.strftime("%Y%m%d-%H%M%S") + f"-seed{args.seed}"
     out_dir = os.path.join(args.results, match_id)
     cfg = match_config(args, out_dir, match_id, args.seed, args.left, args.right,

@@ -13,6 +13,7 @@ modes, fouls and clock, and no positions.
 """
 
 import math
+import re
 
 from rc3d.runner.falls import FALL_TORSO_Z_M, GET_UP_MARGIN_M
 from rc3d.runner.geometry import torso_angles
@@ -31,13 +32,15 @@ TELEPORT_STEP_M = 0.25
 BALL_TRACK_PERIOD_S = 0.2  # one ball sample per this much game time
 # Play modes in which the game clock stands (protocol.md §9.1).
 CLOCK_STOPPED = ("BeforeKickOff", "GameOver")
+_MATERIALS = re.compile(r"\(resetMaterials ([^)]*)\)")
 
 
 def predicate_list(msg):
-    """The first list of a monitor message, parsed (a list of predicates), or None
-    when the message does not open with one. Only that prefix is read."""
+    """(the first list of a monitor message parsed as a list of predicates, the index
+    just after it), or (None, 0) when the message does not open with one. Only that
+    prefix is read."""
     if not msg.startswith("("):
-        return None
+        return None, 0
     depth = 0
     for i, c in enumerate(msg):
         if c == "(":
@@ -46,10 +49,24 @@ def predicate_list(msg):
             depth -= 1
             if depth == 0:
                 try:
-                    return parse_sexp(msg[:i + 1])[0]
+                    return parse_sexp(msg[:i + 1])[0], i + 1
                 except (ValueError, IndexError):
-                    return None
-    return None
+                    return None, 0
+    return None, 0
+
+
+def scene_robots(msg):
+    """{(side, unum)} of the robots in a full state's scene graph: every mesh whose
+    materials name a team (matLeft/matRight) and a number (matNum<n>), as RoboViz
+    finds robots (protocol.md §10.3)."""
+    robots = set()
+    for m in _MATERIALS.finditer(msg):
+        names = m.group(1).split()
+        side = "left" if "matLeft" in names else "right" if "matRight" in names else None
+        nums = [n[6:] for n in names if n.startswith("matNum") and n[6:].isdigit()]
+        if side and nums:
+            robots.add((side, int(nums[0])))
+    return robots
 
 
 class PlayerStats:
@@ -99,16 +116,19 @@ class GameRecord:
         self.players = {}  # (side, unum) -> PlayerStats
         self.ball = None  # (x, y)
         self.present = set()  # (side, unum) of the robots in the last rc3dGT sample
+        self.scene = set()  # (side, unum) of the robots in the last full state
         self.ball_track = []  # (half, game t, x, y)
         self.last_touch = None  # {"side", "unum", "time_s", "half"}
         self._baseline = False  # the first message sets the score without goals
 
     # --- monitor messages -------------------------------------------------------
     def apply_message(self, msg):
-        preds = predicate_list(msg)
+        preds, end = predicate_list(msg)
         if preds is None:
             return
         self.messages += 1
+        if msg[end:end + 8].lstrip().startswith("(RSG"):
+            self.scene = scene_robots(msg)
         values = {}
         for p in preds:
             if not isinstance(p, list) or len(p) < 2 or not isinstance(p[0], str):
@@ -225,5 +245,7 @@ class GameRecord:
             self.ball_track.append((self.half, self.time_s, ball[0], ball[1]))
 
     def on_field(self, side):
-        """How many robots of a side the last rc3dGT sample showed."""
-        return sum(1 for (s, _) in self.present if s == side)
+        """How many robots of a side the last rc3dGT sample showed (without rc3dGT:
+        the last full state of the scene graph)."""
+        return sum(1 for (s, _) in (self.present if self.gt_messages else self.scene)
+                   if s == side)

@@ -15,7 +15,7 @@ import time
 
 from rc3d.match import results
 from rc3d.match.game import CLOCK_STOPPED, SIDES, GameRecord
-from rc3d.match.teams import Team, expand
+from rc3d.match.teams import Team, die_with_parent, expand
 from rc3d.runner.errors import RunnerError
 from rc3d.runner.ground_truth import parse_gt, parse_gt_ball
 from rc3d.runner.monitor import Monitor
@@ -88,7 +88,7 @@ class Match:
             extra += ["--record", self.game_log]
         self.server_proc, port, mport, self.server_cmd = start_server(
             cfg.build, self.out_dir, cfg.seed, sync=cfg.sync, ground_truth_log=False,
-            extra_args=extra)
+            extra_args=extra, preexec_fn=die_with_parent)
         return "127.0.0.1", port, mport
 
     def start_team(self, side, host, port, mport):
@@ -127,10 +127,6 @@ class Match:
             "the players", lambda: all(rec.on_field(s) >= n for s in SIDES) or
             self.team_failed("right"), self.cfg.connect_timeout_s)
         self.check_team_started("right")
-        if rec.gt_messages == 0:
-            self.wait_for("the teams", lambda: rec.teams["right"], self.cfg.connect_timeout_s)
-            time.sleep(SETTLE_WALL_S)
-            return
         counts = {s: rec.on_field(s) for s in SIDES}
         if not everyone:
             if min(counts.values()) == 0:
@@ -149,7 +145,11 @@ class Match:
                               f"kick-off (see {self.teams[side].log_path})")
 
     def settle(self):
-        """Wait SETTLE_SIM_S of simulated time (the players beam and stand)."""
+        """Wait SETTLE_SIM_S of simulated time (the players beam and stand), or
+        SETTLE_WALL_S of wall time on a server without rc3dGT."""
+        if self.monitor.state()[5] == 0:
+            time.sleep(SETTLE_WALL_S)
+            return
         t0 = self.monitor.state()[4]
         self.wait_for("the players to settle",
                       lambda: (self.monitor.state()[4] or 0) - (t0 or 0) >= SETTLE_SIM_S, 30.0)

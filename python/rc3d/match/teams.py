@@ -9,6 +9,7 @@ side) and {players}. `rc3d` stands for our own launcher (`./run team`). Examples
     'python3 -m rc3d.match.standin --port {port} --team {team} --players {players}'
 """
 
+import ctypes
 import os
 import signal
 import subprocess
@@ -23,6 +24,24 @@ OURS = "rc3d"
 OURS_TEMPLATE = "{run} team --host {host} --port {port} --team {team} --players {players} " \
                 "--log-dir {log_dir}"
 STOP_GRACE_S = 5.0
+_PR_SET_PDEATHSIG = 1  # prctl(2)
+
+
+def die_with_parent():
+    """In a child before its exec: SIGTERM it when the process that started it dies
+    (a harness killed without its clean-up, a Dask worker shut down mid-match), so a
+    team or server in a session of its own is not left behind."""
+    ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
+def stop_on_signals():
+    """SIGTERM and SIGINT raise KeyboardInterrupt in the main thread, so the harness
+    stops what it started and writes its results (also when started in the background,
+    where SIGINT comes in ignored)."""
+    def interrupt(signum, _frame):
+        raise KeyboardInterrupt(f"signal {signum}")
+    signal.signal(signal.SIGTERM, interrupt)
+    signal.signal(signal.SIGINT, interrupt)
 
 
 def ours_available():
@@ -58,7 +77,7 @@ class Team:
             self.proc = subprocess.Popen(["bash", "-c", command], stdout=log,
                                          stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                          start_new_session=True, env=python_env(),
-                                         cwd=repo_path())
+                                         cwd=repo_path(), preexec_fn=die_with_parent)
         self.exit_seen = False
 
     def exited(self):

@@ -22,6 +22,7 @@ import time
 
 from rc3d.match.__main__ import add_match_options, check_match_options, match_config
 from rc3d.match.match import run_match
+from rc3d.match.teams import stop_on_signals
 from rc3d.optimize.workers import connect
 
 COMPLETE = ("game over", "half over")
@@ -148,6 +149,7 @@ def write(out_dir, rows, summary, args):
 
 def main(argv=None):
     args = parse_args(argv)
+    stop_on_signals()
     out_dir = os.path.abspath(os.path.join(args.results,
                                            args.id or time.strftime("%Y%m%d-%H%M%S")))
     os.makedirs(out_dir, exist_ok=True)

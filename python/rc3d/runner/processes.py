@@ -32,11 +32,12 @@ def load_scenario(build, name):
 
 
 def start_server(build, out_dir, seed=1, vision_ground_truth=False, sync=True,
-                 ground_truth_log=True, extra_args=()):
+                 ground_truth_log=True, extra_args=(), preexec_fn=None):
     """simserver-lite on ports of its own (port 0: the kernel picks), in sync mode
     unless sync is False (real time), logging into out_dir (server.log, and the
     ground truth of every cycle in server_log.csv unless ground_truth_log is False;
-    extra_args go last) -> (process, agent port, monitor port, command line)."""
+    extra_args go last; preexec_fn runs in the child before the exec) -> (process,
+    agent port, monitor port, command line)."""
     exe = tool(build, "simserver-lite", "simserver-lite")
     cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--seed", str(seed)]
     if sync:
@@ -47,7 +48,8 @@ def start_server(build, out_dir, seed=1, vision_ground_truth=False, sync=True,
         cmd.append("--ground-truth-in-see")
     cmd += list(extra_args)
     with open(os.path.join(out_dir, "server.log"), "w") as log:  # the server keeps its copy
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True,
+                                preexec_fn=preexec_fn)
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
     deadline = time.time() + SERVER_START_TIMEOUT_S
