@@ -112,6 +112,8 @@ def main(argv=None):
               f"{who.get('side', '?')} {who.get('unum', '?')} ({who.get('method', '-')})")
     if summary["message"]:
         print(f"    {summary['message']}", file=sys.stderr)
+    if summary.get("video"):
+        print(f"    video: {summary['video']}")
     print(f"    results in {out_dir}/ (score.json, events.json, players.csv, summary.png)")
     if summary["ended"] == "server went away":
         return EXIT_SERVER_GONE

@@ -259,10 +259,10 @@ class Match:
 
     def finish(self):
         rec = self.monitor.record if self.monitor else GameRecord()
-        summary = results.write_all(self.out_dir, rec, self.describe())
-        if self.game_log and os.path.exists(self.game_log) and self.cfg.video:
-            summary["video"] = results.render_video(self.game_log, self.out_dir, self.log)
-        return summary
+        info = self.describe()
+        if info["game_log"] and self.cfg.video:
+            info["video"] = results.render_video(self.game_log, self.out_dir, self.log)
+        return results.write_all(self.out_dir, rec, info)
 
     def describe(self):
         cfg = self.cfg
