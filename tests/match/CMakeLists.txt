@@ -1,4 +1,4 @@
-# ./run match and ./run tournament against simserver-lite with scripted stand-in
+# The game record on literal monitor messages (unit); ./run match and ./run tournament against simserver-lite with scripted stand-in
 # teams: a short two-half match (score, goals, play modes, falls), a server that dies
 # mid-match, a match stopped by SIGTERM (scenario), and a tournament on a real two-worker Dask cluster (optimize).
 rc3d_add_python_test(match_short_halves SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} match
@@ -9,3 +9,5 @@ rc3d_add_python_test(match_interrupted SCRIPT match_test.py ARGS ${CMAKE_BINARY_
                      LABELS scenario TIMEOUT 300)
 rc3d_add_python_test(match_tournament SCRIPT match_test.py ARGS ${CMAKE_BINARY_DIR} tournament
                      LABELS optimize TIMEOUT 600)
+rc3d_add_python_test(match_game_record SCRIPT game_test.py ARGS ${PROJECT_SOURCE_DIR}
+                     LABELS unit TIMEOUT 60)

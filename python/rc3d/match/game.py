@@ -129,17 +129,19 @@ class GameRecord:
         self.messages += 1
         if msg[end:end + 8].lstrip().startswith("(RSG"):
             self.scene = scene_robots(msg)
-        values = {}
+        values, fouls = {}, []
         for p in preds:
             if not isinstance(p, list) or len(p) < 2 or not isinstance(p[0], str):
                 continue
             if p[0] == "play_modes":
                 self.play_modes = [v for v in p[1:] if isinstance(v, str)]
             elif p[0] == "foul":
-                self._foul(p[1:])
+                fouls.append(p[1:])
             elif isinstance(p[1], str):
                 values[p[0]] = p[1]
         self._apply_values(values)
+        for f in fouls:  # at this message's time
+            self._foul(f)
 
     def _apply_values(self, v):
         try:
