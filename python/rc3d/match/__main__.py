@@ -41,6 +41,9 @@ def add_match_options(p):
                       help="simserver-lite in sync mode (default): as fast as the agents")
     mode.add_argument("--real-time", dest="sync", action="store_false",
                       help="simserver-lite in real time (20 ms a cycle)")
+    p.add_argument("--sync-timeout", type=float, default=60.0, metavar="S",
+                   help="sync mode: simserver-lite drops an agent silent this long (default "
+                        "60: 22 agents on a busy machine can wait seconds for the CPU)")
     p.add_argument("--players", type=int, default=11, help="players per team (default 11)")
     p.add_argument("--connect-timeout", type=float, default=120.0, metavar="S",
                    help="wall seconds for every player to appear (default 120)")
@@ -74,6 +77,7 @@ def match_config(args, out_dir, match_id, seed, left, right, quiet=False, video=
         monitor_port=args.monitor_port, halves=args.halves, half_time_s=args.half_time,
         sync=args.sync, seed=seed, players=args.players, team_names=team_names(left, right),
         connect_timeout_s=args.connect_timeout, wall_limit_s=args.wall_limit,
+        sync_timeout_s=args.sync_timeout,
         out_dir=out_dir, match_id=match_id, video=video,
         progress_s=1e9 if quiet else 5.0)
 

@@ -88,7 +88,7 @@ class Match:
             extra += ["--record", self.game_log]
         self.server_proc, port, mport, self.server_cmd = start_server(
             cfg.build, self.out_dir, cfg.seed, sync=cfg.sync, ground_truth_log=False,
-            extra_args=extra, preexec_fn=die_with_parent)
+            extra_args=extra, preexec_fn=die_with_parent, sync_timeout_s=cfg.sync_timeout_s)
         return "127.0.0.1", port, mport
 
     def start_team(self, side, host, port, mport):

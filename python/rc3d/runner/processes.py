@@ -32,16 +32,17 @@ def load_scenario(build, name):
 
 
 def start_server(build, out_dir, seed=1, vision_ground_truth=False, sync=True,
-                 ground_truth_log=True, extra_args=(), preexec_fn=None):
+                 ground_truth_log=True, extra_args=(), preexec_fn=None, sync_timeout_s=10):
     """simserver-lite on ports of its own (port 0: the kernel picks), in sync mode
-    unless sync is False (real time), logging into out_dir (server.log, and the
+    unless sync is False (real time; sync mode closes an agent silent for
+    sync_timeout_s), logging into out_dir (server.log, and the
     ground truth of every cycle in server_log.csv unless ground_truth_log is False;
     extra_args go last; preexec_fn runs in the child before the exec) -> (process,
     agent port, monitor port, command line)."""
     exe = tool(build, "simserver-lite", "simserver-lite")
     cmd = [exe, "--agent-port", "0", "--monitor-port", "0", "--seed", str(seed)]
     if sync:
-        cmd += ["--sync", "--sync-timeout", "10"]
+        cmd += ["--sync", "--sync-timeout", f"{sync_timeout_s:g}"]
     if ground_truth_log:
         cmd += ["--log", os.path.join(out_dir, "server_log.csv")]
     if vision_ground_truth:
