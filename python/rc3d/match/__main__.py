@@ -1,4 +1,4 @@
-"""./run match [--left rc3d|CMD] [--right rc3d|CMD] [--server lite|HOST:PORT]
+"""./run match [--left rc3d|CMD] [--right rc3d|CMD] [--server lite|stock|HOST:PORT]
              [--halves 1|2] [--half-time S] [--results DIR] [--sync|--real-time] [--seed N]
 
 Plays one match and writes results/match/<id>/ (score.json, events.json,
@@ -29,8 +29,10 @@ def add_match_options(p):
     p.add_argument("--build", default="build/release", help=argparse.SUPPRESS)
     p.add_argument("--left", default=OURS, metavar="rc3d|CMD",
                    help="the left team (default rc3d: ./run team)")
-    p.add_argument("--server", default="lite", metavar="lite|HOST:PORT",
-                   help="simserver-lite started here (default) or a running server")
+    p.add_argument("--server", default="lite", metavar="lite|stock|HOST:PORT",
+                   help="simserver-lite started here (default), a stock rcssserver3d started "
+                        "here (REF and RC3D_STOCK_TOOLS_DIR: the refserver build and scripts) "
+                        "or a running server")
     p.add_argument("--monitor-port", type=int, default=DEFAULT_MONITOR_PORT,
                    help="with --server HOST:PORT: its monitor port (default 3200)")
     p.add_argument("--halves", type=int, choices=(1, 2), default=2)
@@ -111,9 +113,10 @@ def main(argv=None):
           f"{summary['score']['right']} {summary['teams']['right'] or 'right'}  "
           f"({summary['ended']}, {summary['wall_s']:.0f} s wall)")
     for g in summary["goals"]:
-        who = g["scorer"] or {}
-        print(f"    goal {g['side']:5s} half {g['half']} t {g['time_s']:.1f} s  scorer "
-              f"{who.get('side', '?')} {who.get('unum', '?')} ({who.get('method', '-')})")
+        who = g["scorer"]
+        scorer = f"{who['side']} {who['unum']} ({who['method']})" if who else \
+            "unknown (no positions from this server)"
+        print(f"    goal {g['side']:5s} half {g['half']} t {g['time_s']:.1f} s  scorer {scorer}")
     if summary["message"]:
         print(f"    {summary['message']}", file=sys.stderr)
     if summary.get("video"):

@@ -15,6 +15,7 @@ import time
 
 from rc3d.match import results
 from rc3d.match.game import CLOCK_STOPPED, SIDES, GameRecord
+from rc3d.match.stock_server import StockServer
 from rc3d.match.teams import Team, die_with_parent, expand
 from rc3d.runner.errors import RunnerError
 from rc3d.runner.ground_truth import parse_gt, parse_gt_ball
@@ -65,7 +66,7 @@ class Match:
     def __init__(self, cfg, log):
         self.cfg, self.log = cfg, log
         self.out_dir = cfg.out_dir
-        self.server_proc = self.server_cmd = None
+        self.server_proc = self.server_cmd = self.stock = None
         self.monitor = None
         self.teams = {}
         self.ended, self.message = None, ""
@@ -76,10 +77,14 @@ class Match:
     # --- start ------------------------------------------------------------------
     def start_server(self):
         cfg = self.cfg
+        if cfg.server == "stock":
+            self.stock = StockServer(self.out_dir, cfg.seed, real_time=not cfg.sync)
+            self.server_cmd = self.stock.command
+            return "127.0.0.1", self.stock.port, self.stock.mport
         if cfg.server != "lite":
             host, _, port = cfg.server.rpartition(":")
             if not host or not port.isdigit():
-                raise RunnerError(f"--server {cfg.server}: expected lite or HOST:PORT")
+                raise RunnerError(f"--server {cfg.server}: expected lite, stock or HOST:PORT")
             self.server_cmd = f"running server {cfg.server} (monitor port {cfg.monitor_port})"
             return host, int(port), cfg.monitor_port
         extra = []
@@ -157,7 +162,8 @@ class Match:
     # --- the game -----------------------------------------------------------------
     def server_gone(self):
         return self.monitor.closed or (self.server_proc is not None and
-                                       self.server_proc.poll() is not None)
+                                       self.server_proc.poll() is not None) or \
+            (self.stock is not None and not self.stock.alive())
 
     def trainer_once(self, key, *commands):
         if key not in self.sent:
@@ -256,6 +262,9 @@ class Match:
         for tm in self.teams.values():
             tm.stop()
         shut_down(None, self.monitor, False, self.server_proc)
+        if self.stock is not None:
+            self.stock.stop()
+            self.game_log = self.stock.game_log(os.path.join(self.out_dir, "game.log"))
 
     def finish(self):
         rec = self.monitor.record if self.monitor else GameRecord()

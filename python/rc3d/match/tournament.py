@@ -1,9 +1,10 @@
-"""./run tournament --games N [--left rc3d|CMD] --opponent CMD [--server lite]
+"""./run tournament --games N [--left rc3d|CMD] --opponent CMD [--server lite|stock]
                   [--workers K | --scheduler tcp://HOST:PORT] [match options]
 
 N matches of one team (--left, "ours") against an opponent, on Dask workers (a
 LocalCluster of K single-threaded workers by default), each match with its own
-simserver-lite on ports it picks and seed --seed + i. Writes
+server (simserver-lite, or the stock one with --server stock) on free ports and seed
+--seed + i. Writes
 results/tournament/<id>/: a folder per game (what ./run match writes), games.csv and
 games.json (a row per game), summary.json (wins, draws, losses, goals for and
 against, the mean goal difference per game and per half with its standard error)
@@ -51,8 +52,8 @@ def parse_args(argv):
     check_match_options(p, args)
     if args.games < 1:
         p.error("--games must be >= 1")
-    if args.server != "lite":
-        p.error("a tournament starts its own servers: --server lite only")
+    if args.server not in ("lite", "stock"):
+        p.error("a tournament starts its own servers: --server lite or stock")
     args.build = os.path.abspath(args.build)
     return args
 
