@@ -41,7 +41,7 @@ def summary_of(rec, info):
             "goal_difference": rec.score["left"] - rec.score["right"],
             "goals_by_half": goals_by_half(rec.goals), "half_reached": rec.half,
             "last_game_time_s": rec.time_s, "last_play_mode": rec.play_mode,
-            "goals": rec.goals, "fouls": len(rec.fouls),
+            "goals": rec.goals, "fouls": fouls_by_side_and_type(rec.fouls),
             "monitor_messages": rec.messages, "ground_truth_messages": rec.gt_messages}
 
 
@@ -50,6 +50,15 @@ def goals_by_half(goals):
     out = {str(h): {"left": 0, "right": 0} for h in (1, 2)}
     for g in goals:
         out.setdefault(str(g["half"]), {"left": 0, "right": 0})[g["side"]] += 1
+    return out
+
+
+def fouls_by_side_and_type(fouls):
+    """{"left": {type: n}, "right": {type: n}} of the monitor's foul records."""
+    out = {"left": {}, "right": {}}
+    for f in fouls:
+        per_side = out.setdefault(str(f["side"]), {})
+        per_side[f["type"]] = per_side.get(f["type"], 0) + 1
     return out
 
 
