@@ -4,7 +4,7 @@
 Plays one match and writes results/match/<id>/ (score.json, events.json,
 players.csv, ball_track.csv, summary.png; game.log and a video when the server
 records and ./run render exists). CMD is a shell command template with {host},
-{port}, {mport}, {team} and {players}, e.g.
+{port}, {mport}, {team}, {players} and {log_dir}, e.g.
   'UT_TEAM={team} $RC3D_STOCK_TOOLS_DIR/run_ut_team.sh {port} {mport}'
 (the UT Austin Villa base team; REF must name the refserver build); `rc3d` is our
 own team (./run team). Exit status: 0 when the match was played to its end, 3 when
