@@ -257,6 +257,13 @@ class MonitorView:
                 return _pose(key, _torso_matrix(path))
         return None
 
+    def robot_path(self, team, unum):
+        """Nodes from the scene root to one robot's torso mesh, or None."""
+        for key, path in self._robot_paths.items():
+            if key[:2] == (team, unum):
+                return path
+        return None
+
 
 class SceneTracker:
     """Feed every monitor message; `torso()` gives (x, y, z, yaw) of one robot."""
@@ -287,10 +294,7 @@ class SceneTracker:
     @property
     def path(self):
         """Nodes from the scene root to the robot's torso mesh, or None."""
-        for key, path in self.view._robot_paths.items():
-            if key[:2] == (self.team, self.unum):
-                return path
-        return None
+        return self.view.robot_path(self.team, self.unum)
 
     def feed(self, msg):
         try:
