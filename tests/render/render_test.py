@@ -5,6 +5,7 @@ position, a frame count per time range), and bad input gets a clear error.
 
 Run by ctest (label unit) with python/ on PYTHONPATH."""
 
+import bz2
 import csv
 import os
 import socket
@@ -18,7 +19,7 @@ import numpy as np
 
 from rc3d.render import draw
 from rc3d.render.sources import Snapshot
-from rc3d.runner.scene import RobotPose
+from rc3d.runner.scene import MonitorView, RobotPose
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LOGS = os.path.join(HERE, "..", "data", "game-logs")
@@ -127,7 +128,6 @@ class KeptLogs(unittest.TestCase):
 
 class BadInput(unittest.TestCase):
     def lines(self, n):
-        import bz2
         with bz2.open(LITE, "rt") as f:
             return [next(f) for _ in range(n)]
 
@@ -181,6 +181,22 @@ class BadInput(unittest.TestCase):
         code, err, _, _ = render(LITE, "--from", "5", "--to", "2")
         self.assertEqual(code, 2)
         self.assertIn("--to 2 is before --from 5", err)
+
+
+class Reader(unittest.TestCase):
+    def test_a_robot_before_its_init_is_not_drawn(self):
+        # The full state of line 30 (both robots in their teams), with the right robot
+        # as the server shows one between its scene and its init: the meshes' own
+        # placeholders matTeam and matNum instead of matRight and matNum1.
+        with bz2.open(LITE, "rt") as f:
+            line = [next(f) for _ in range(30)][-1]
+        self.assertIn("(RSG 0 1)", line)
+        view = MonitorView()
+        view.feed(line)
+        self.assertEqual([(r.team, r.unum) for r in view.robots()], [("left", 1), ("right", 1)])
+        view.feed(line.replace("matNum1 matRight", "matNum matTeam").replace("matRight",
+                                                                             "matTeam"))
+        self.assertEqual([(r.team, r.unum) for r in view.robots()], [("left", 1)])
 
 
 class Drawing(unittest.TestCase):
