@@ -11,6 +11,7 @@ the live stream's frames do.
 import csv
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -85,6 +86,10 @@ class RecordAndRender(unittest.TestCase):
             server.send_signal(signal.SIGINT)
             server.wait(timeout=20)
             server.stdout.close()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
 
     def test_session_ran(self):
         self.assertEqual(self.session.returncode, 0, self.session.stdout + self.session.stderr)

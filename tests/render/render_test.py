@@ -27,9 +27,13 @@ LITE = os.path.join(LOGS, "simserver-lite.log.bz2")
 STOCK = os.path.join(LOGS, "rcssserver3d-0.7.3.log.bz2")
 
 
+# Every file the tests write goes here; removed when the tests end.
+SCRATCH = tempfile.TemporaryDirectory(prefix="render-test-")
+
+
 def render(*args):
     """Runs the command; (exit code, stderr, frames.csv rows or [])."""
-    out = tempfile.mkdtemp(prefix="render-test-")
+    out = tempfile.mkdtemp(dir=SCRATCH.name)
     proc = subprocess.run([sys.executable, "-m", "rc3d.render", *args, "--out", out],
                           capture_output=True, text=True, timeout=120)
     rows = []
@@ -132,7 +136,7 @@ class BadInput(unittest.TestCase):
             return [next(f) for _ in range(n)]
 
     def write(self, text):
-        f = tempfile.NamedTemporaryFile("w", suffix=".log", delete=False)
+        f = tempfile.NamedTemporaryFile("w", suffix=".log", dir=SCRATCH.name, delete=False)
         f.write(text)
         f.close()
         return f.name
@@ -225,4 +229,7 @@ class Drawing(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(verbosity=2)
+    try:
+        unittest.main(verbosity=2)
+    finally:
+        SCRATCH.cleanup()
