@@ -93,7 +93,7 @@ class KeptLogs(unittest.TestCase):
         return rows
 
     def test_simserver_lite_record_log(self):
-        self.check_session(LITE, 7.6, 7.8)  # the goal shows at 7.62 s
+        self.check_session(LITE, 7.4, 7.8)  # the goal shows at 7.58 s
 
     def test_stock_server_log(self):
         # The stock logger shares its change memory with the monitor connections: with
@@ -108,15 +108,16 @@ class KeptLogs(unittest.TestCase):
     def test_frames_per_time_range(self):
         code, err, rows, _ = render(LITE, "--png", "--fps", "2", "--from", "0", "--to", "12")
         self.assertEqual(code, 0, err)
-        self.assertEqual(len(rows), 25)
+        # 0, 0.5, ... 11.5: the log ends at 11.98 s, before the range does.
+        self.assertEqual(len(rows), 24)
         self.assertEqual([float(r["game_time_s"]) for r in rows[:3]], [0.0, 0.5, 1.0])
         # The clock shows the state drawn: the last log line (every 0.2 s) at or before.
-        self.assertEqual(row_at(rows, 1.0)["clock"], "00:00.82")
-        self.assertEqual(row_at(rows, 12.0)["play_mode"], "KickOff_Right")
-        # Without --to, up to the log's last line (line 98, game time 12.22 s).
+        self.assertEqual(row_at(rows, 1.0)["clock"], "00:00.98")
+        self.assertEqual(row_at(rows, 11.5)["play_mode"], "KickOff_Right")
+        # Without --to, up to the log's last line (line 83, game time 11.98 s).
         _, _, rows, _ = render(LITE, "--png", "--fps", "1", "--from", "10")
-        self.assertEqual([r["game_time_s"] for r in rows], ["10.000", "11.000", "12.000"])
-        self.assertEqual(rows[-1]["source"], "line 96")
+        self.assertEqual([r["game_time_s"] for r in rows], ["10.000", "11.000"])
+        self.assertEqual(rows[-1]["source"], "line 78")
 
     def test_video(self):
         code, err, rows, out = render(LITE, "--video", "--from", "5", "--to", "7")
@@ -151,22 +152,22 @@ class BadInput(unittest.TestCase):
         self.assertIn("is empty", err)
 
     def test_truncated_log_is_drawn_up_to_where_it_stops(self):
-        lines = self.lines(61)
-        log = self.write("".join(lines[:60]) + lines[60][:len(lines[60]) // 2])
-        code, err, rows, _ = render(log, "--png", "--from", "4.02", "--to", "6")
+        lines = self.lines(47)  # line 47 is a full state (4.78 s), cut in its middle
+        log = self.write("".join(lines[:46]) + lines[46][:len(lines[46]) // 2])
+        code, err, rows, _ = render(log, "--png", "--from", "3.98", "--to", "6")
         self.assertEqual(code, 0, err)
-        self.assertIn("cut off in its last line 61 (no line end)", err)
-        self.assertEqual(len(rows), 4)  # 4.02 ... 4.62, where the log stops
-        self.assertEqual(rows[-1]["source"], "line 60")
-        self.assertEqual(rows[-1]["clock"], "00:04.62")  # line 60's game time
+        self.assertIn("cut off in its last line 47 (no line end)", err)
+        self.assertEqual(len(rows), 4)  # 3.98 ... 4.58, where the log stops
+        self.assertEqual(rows[-1]["source"], "line 46")
+        self.assertEqual(rows[-1]["clock"], "00:04.58")  # line 46's game time
 
     def test_log_that_starts_mid_stream(self):
-        # From line 47 (an update at 2.02 s); the first full state is line 60 (4.62 s).
-        log = self.write("".join(self.lines(70)[46:]))
+        # From line 34 (an update at 2.18 s); the first full state is line 47 (4.78 s).
+        log = self.write("".join(self.lines(57)[33:]))
         code, err, rows, _ = render(log, "--png", "--fps", "5")
         self.assertEqual(code, 0, err)
         self.assertIn("13 update(s) before the first full state skipped", err)
-        self.assertEqual(rows[0]["clock"], "00:04.62")
+        self.assertEqual(rows[0]["clock"], "00:04.78")
         self.assertEqual((rows[0]["team_left"], rows[0]["score"]), ("UTLeft", "0 : 0"))
 
     def test_unreachable_port(self):
@@ -189,11 +190,11 @@ class BadInput(unittest.TestCase):
 
 class Reader(unittest.TestCase):
     def test_a_robot_before_its_init_is_not_drawn(self):
-        # The full state of line 30 (both robots in their teams), with the right robot
+        # The full state of line 17 (both robots in their teams), with the right robot
         # as the server shows one between its scene and its init: the meshes' own
         # placeholders matTeam and matNum instead of matRight and matNum1.
         with bz2.open(LITE, "rt") as f:
-            line = [next(f) for _ in range(30)][-1]
+            line = [next(f) for _ in range(17)][-1]
         self.assertIn("(RSG 0 1)", line)
         view = MonitorView()
         view.feed(line)
