@@ -341,12 +341,13 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_EQ(parsed.options->first_see_message, 1) << "the stock server's first See";
   EXPECT_DOUBLE_EQ(parsed.options->sync_grace_wait_s, 0.1);
   EXPECT_EQ(parsed.options->sync_start_agents, 0u) << "no start hold unless asked";
+  EXPECT_EQ(parsed.options->physics_threads, 1) << "the stock server steps in one thread";
 
   parsed = parse_command_line({"--agent-port", "0", "--monitor-port=41235", "--sync", "--noise",
                                "off", "--seed", "42", "--duration", "2.5", "--log", "gt.csv",
                                "--ground-truth-in-see", "--bind", "0.0.0.0", "--sync-timeout", "3",
                                "--decimals", "3", "--first-see", "2", "--sync-grace-wait", "30",
-                               "--sync-start-agents=22"});
+                               "--sync-start-agents=22", "--physics-threads", "2"});
   ASSERT_TRUE(parsed.options) << parsed.error;
   const auto& o = *parsed.options;
   EXPECT_EQ(o.agent_port, 0);
@@ -364,6 +365,7 @@ TEST(Options, DefaultsFlagsAndErrors) {
   EXPECT_EQ(o.first_see_message, 2);
   EXPECT_DOUBLE_EQ(o.sync_grace_wait_s, 30.0);
   EXPECT_EQ(o.sync_start_agents, 22u);
+  EXPECT_EQ(o.physics_threads, 2);
 
   EXPECT_TRUE(parse_command_line({"--help"}).options->help);
   for (const auto& bad : std::vector<std::vector<std::string_view>>{{"--agent-port", "70000"},
@@ -379,7 +381,9 @@ TEST(Options, DefaultsFlagsAndErrors) {
                                                                     {"--first-see", "0"},
                                                                     {"--sync-grace-wait", "-1"},
                                                                     {"--sync-start-agents", "23"},
-                                                                    {"--sync-start-agents", "x"}}) {
+                                                                    {"--sync-start-agents", "x"},
+                                                                    {"--physics-threads", "0"},
+                                                                    {"--physics-threads", "17"}}) {
     const auto r = parse_command_line(bad);
     EXPECT_FALSE(r.options) << bad[0];
     EXPECT_FALSE(r.error.empty());

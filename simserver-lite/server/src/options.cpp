@@ -11,6 +11,8 @@ namespace {
 
 /// --sync-start-agents: two full teams at most.
 constexpr std::uint64_t kMaxStartAgents = 22;
+/// --physics-threads: more than the islands of 22 robots and a ball buys nothing.
+constexpr std::uint64_t kMaxPhysicsThreads = 16;
 
 bool parse_port(std::string_view text, std::uint16_t& out) {
   unsigned value = 0;
@@ -73,6 +75,10 @@ std::string set_option(std::string_view flag, std::string_view value, ServerOpti
     std::uint64_t n = 0;
     if (!parse_u64(value, n) || n > kMaxStartAgents) return bad + " (0-22)";
     opt.sync_start_agents = static_cast<std::size_t>(n);
+  } else if (flag == "--physics-threads") {
+    std::uint64_t n = 0;
+    if (!parse_u64(value, n) || n < 1 || n > kMaxPhysicsThreads) return bad + " (1-16)";
+    opt.physics_threads = static_cast<int>(n);
   }
   return {};
 }
@@ -82,7 +88,7 @@ constexpr std::string_view kValueFlags[] = {
     "--agent-port", "--monitor-port", "--bind",         "--noise",
     "--seed",       "--duration",     "--log",          "--record",
     "--decimals",   "--first-see",    "--sync-timeout", "--sync-grace-wait",
-    "--sync-start-agents"};
+    "--sync-start-agents", "--physics-threads"};
 
 }  // namespace
 
@@ -140,6 +146,8 @@ A stand-in for rcssserver3d 0.7.3 (RoboCup 3D Soccer Simulation, NAO robots).
   --sync-start-agents N   sync mode: no first cycle before N agents have each sent a
                           message, so that agents started together start in the same
                           cycles (default 0 = start with the first agent)
+  --physics-threads N     threads for ODE's island processing in each step, 1-16
+                          (default 1, as the stock server); results are the same
   --noise on|off          vision and beam noise (default on)
   --seed N                seed of all random draws (default 0)
   --duration SECONDS      stop after this many simulated seconds

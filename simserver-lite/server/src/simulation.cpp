@@ -13,7 +13,10 @@
 namespace rc3d::sim::server {
 
 Simulation::Simulation(const ServerOptions& options)
-    : world(WorldParams{options.noise, options.seed, options.ground_truth_in_see}),
+    : world(WorldParams{.vision_noise = options.noise,
+                         .seed = options.seed,
+                         .ground_truth_in_see = options.ground_truth_in_see,
+                         .physics_threads = options.physics_threads}),
       rng(options.seed ^ 0x5eedULL),
       noise_(options.noise),
       percept_decimals_(options.percept_decimals),

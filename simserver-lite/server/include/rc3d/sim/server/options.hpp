@@ -45,6 +45,9 @@ struct ServerOptions {
   /// Sync mode only: hold the first cycle until this many agent connections have
   /// each sent a message; 0 = start with the first agent's message.
   std::size_t sync_start_agents = 0;
+  /// Threads for ODE's island processing in each physics step (WorldParams); 1 =
+  /// the caller's thread only, as the stock server.
+  int physics_threads = 1;
   bool help = false;  ///< --help was given: print usage() and exit 0
 };
 
