@@ -222,7 +222,11 @@ std::string joint_reply(const char* velocity) {
 /// N connected agents that answer each percept they get.
 class Team {
  public:
-  Team(const BenchOptions& o, unsigned short port) : options_(o) {
+  /// `one_at_a_time`: each agent connects once the one before it has its first
+  /// percept. The stock server in sync mode sends nothing, to any agent, when a few
+  /// connect in the same cycle (seen with 4); its own team scripts start one agent a
+  /// second. simserver-lite holds its first cycle for all (--sync-start-agents).
+  Team(const BenchOptions& o, unsigned short port, bool one_at_a_time) : options_(o) {
     for (int a = 0; a < o.agents_now; ++a) {
       auto agent = std::make_unique<MiniAgent>(io_);
       boost::system::error_code ec;
@@ -241,8 +245,12 @@ class Team {
                                                        std::to_string(type) + ")(syn)"));
       fds_.push_back(pollfd{agent->socket.native_handle(), POLLIN, 0});
       agents_.push_back(std::move(agent));
+      received_.push_back(0);
+      if (one_at_a_time && !pump_until(1)) {
+        error_ = "agent " + std::to_string(a + 1) + " got no percept";
+        return;
+      }
     }
-    received_.assign(agents_.size(), 0);
   }
   const std::string& error() const { return error_; }
   int least_received() const { return *std::min_element(received_.begin(), received_.end()); }
@@ -406,7 +414,7 @@ struct RunResult {
 std::optional<RunResult> run_once(const BenchOptions& o, bool stock, int run) {
   const auto server = stock ? start_stock(o, run) : start_lite(o, run);
   if (!server) return std::nullopt;
-  Team team(o, server->agent_port);
+  Team team(o, server->agent_port, stock);
   if (!team.error().empty()) {
     std::cerr << "rc3d-server-bench: " << team.error() << '\n';
     return std::nullopt;
