@@ -77,7 +77,7 @@ class PlayerStats:
         self.falls = []  # game times (s) of each fall
         self.down = False
         self.last_xy = None
-        self.pose = None  # (x, y, z, yaw) of the last sample
+        self.pose = None  # (x, y, z, yaw) of the last sample while the clock ran
 
     def add(self, game_t, torso_xyz, q, counting):
         x, y, z = torso_xyz
@@ -86,7 +86,8 @@ class PlayerStats:
             if step < TELEPORT_STEP_M:
                 self.distance_m += step
         self.last_xy = (x, y)
-        self.pose = (x, y, z, torso_angles(q)[0])
+        if counting or self.pose is None:  # the last pose in play, not the half-time beam
+            self.pose = (x, y, z, torso_angles(q)[0])
         if not self.down and z < FALL_TORSO_Z_M:
             self.down = True
             if counting:
