@@ -12,7 +12,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 from rc3d.paths import python_env
 
@@ -112,10 +111,9 @@ def test_interrupted(build, tmp):
            "--right", standin(), "--players", "1", "--half-time", "300", "--results", tmp,
            "--id", "i", "--no-video"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=python_env())
-    for line in proc.stdout:  # the first progress line after the kick-off
-        if "kick-off" in line:
+    for line in proc.stdout:  # the harness tells the goal as it sees it
+        if line.strip().startswith("goal left"):
             break
-    time.sleep(2.0)
     proc.terminate()
     proc.wait(timeout=60)
     check(proc.returncode == 1, f"exit {proc.returncode}")

@@ -72,6 +72,7 @@ class Match:
         self.ended, self.message = None, ""
         self.game_log = None
         self.sent = set()  # the one-off trainer commands already sent
+        self.goals_told = 0
         self.wall0 = time.time()
 
     # --- start ------------------------------------------------------------------
@@ -215,6 +216,7 @@ class Match:
                 self.ended = "wall time limit"
                 return
             self.note_team_exits()
+            self.note_goals()
             if all(tm.exited() is not None for tm in self.teams.values()):
                 self.ended = "both teams exited"
                 return
@@ -223,6 +225,14 @@ class Match:
                 self.log(progress_line(self.monitor.record.teams, half, t, mode, score,
                                        now - self.wall0))
             time.sleep(POLL_S)
+
+    def note_goals(self):
+        """A line for every goal the record has that was not told yet."""
+        with self.monitor.record_lock:
+            goals = self.monitor.record.goals[self.goals_told:]
+        for g in goals:
+            self.goals_told += 1
+            self.log(f"    goal {g['side']} at {g['time_s']} s (half {g['half']})")
 
     def note_team_exits(self):
         for side, tm in self.teams.items():
