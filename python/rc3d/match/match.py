@@ -31,6 +31,10 @@ LEFT_INIT_TIMEOUT_S = 60.0  # the left team's first init, before the right team 
 POLL_S = 0.05
 
 
+class ServerGone(RunnerError):
+    """The server closed the monitor connection or exited."""
+
+
 class MatchMonitor(Monitor):
     """The monitor connection, feeding every message into a GameRecord."""
 
@@ -113,7 +117,7 @@ class Match:
             if done():
                 return True
             if self.server_gone():
-                raise RunnerError(f"the server went away while waiting for {what}")
+                raise ServerGone(f"the server went away while waiting for {what}")
             time.sleep(POLL_S)
         return False
 
@@ -252,10 +256,13 @@ class Match:
             self.sent.add("kickoff1")
             self.log("    kick-off (left)")
             self.follow()
+        except ServerGone:
+            self.ended = "server went away"
         except RunnerError as e:
             self.ended, self.message = "error", str(e)
         except OSError as e:  # a trainer command to a server that has gone
-            self.ended = "server went away" if self.server_gone() else "error"
+            gone = self.monitor is not None and self.server_gone()
+            self.ended = "server went away" if gone else "error"
             self.message = str(e)
         except KeyboardInterrupt:
             self.ended, self.message = "interrupted", "stopped by the user"
