@@ -276,12 +276,15 @@ class Match:
         return self.finish()
 
     def stop_all(self):
-        for tm in self.teams.values():
-            tm.stop()
+        # The server first: its game log then ends with every robot on the field (the
+        # teams leaving one by one would be its last full states); the players see
+        # their connections close, and what is left of them is stopped next.
         shut_down(None, self.monitor, False, self.server_proc)
         if self.stock is not None:
             self.stock.stop()
             self.game_log = self.stock.game_log(os.path.join(self.out_dir, "game.log"))
+        for tm in self.teams.values():
+            tm.stop()
 
     def finish(self):
         rec = self.monitor.record if self.monitor else GameRecord()
