@@ -10,6 +10,7 @@ import sys
 
 from rc3d.match.game import GameRecord, predicate_list, scene_robots
 from rc3d.runner.ground_truth import parse_gt, parse_gt_ball
+from rc3d.runner.scene import RobotPose
 
 
 def check(cond, what):
@@ -95,10 +96,27 @@ def test_distance_and_falls():
     check(rec.on_field("right") == 1 and rec.last_touch is None, rec.last_touch)
 
 
+def test_scene_positions():
+    """A server without rc3dGT: the scene graph's torsos; one within 0.3 m of the ball
+    is its toucher, and a fall counts from the torso height alone."""
+    rec = GameRecord()
+    rec.apply_message("((play_modes BeforeKickOff KickOff_Left KickOff_Right PlayOn)"
+                      "(time 0)(play_mode 3))(RSG 0 1)()")
+    near = RobotPose("right", 4, 2, 1.25, 0.0, 0.35, 3.1, 0.0)
+    far = RobotPose("left", 9, 4, -3.0, 0.0, 0.35, 0.0, 0.0)
+    rec.apply_scene([near, far], (1.0, 0.0, 0.042))
+    rec.apply_scene([near._replace(x=1.35, z=0.1), far], (2.0, 0.0, 0.042))
+    check(rec.last_touch["side"] == "right" and rec.last_touch["unum"] == 4, rec.last_touch)
+    check(len(rec.players[("right", 4)].falls) == 1, "a fall from the torso height")
+    check(abs(rec.players[("right", 4)].distance_m - 0.1) < 1e-9, "distance")
+    check(rec.ball_track[-1][2:] == (1.0, 0.0) and rec.gt_messages == 0, rec.ball_track)
+
+
 def main():
     test_stock_full_state(sys.argv[1])
     test_goals_fouls_falls()
     test_distance_and_falls()
+    test_scene_positions()
     print("game record: OK")
 
 

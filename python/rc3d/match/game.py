@@ -8,8 +8,8 @@ Two inputs, in arrival order:
   cycle), from which come each player's distance walked and falls, the ball track,
   the final positions and the players near the ball (the scorer of a goal).
 
-A server without rc3dGT (the stock rcssserver3d) gives the game only: score, play
-modes, fouls and clock, and no positions.
+A server without rc3dGT (the stock rcssserver3d) gives the positions through its
+scene graph instead (`apply_scene`: torsos and the ball, no feet).
 """
 
 import math
@@ -26,6 +26,9 @@ FOUL_TYPES = ("crowding", "touching", "illegal_defence", "illegal_attack", "inca
 # A foot within this of the ball centre (horizontal, m) counts as a touch: the ball's
 # radius and half a foot length with a margin. The monitor stream names no toucher.
 TOUCH_RADIUS_M = 0.2
+# The same from the scene graph, which gives the torso only: the feet reach about
+# 0.15 m ahead of the torso centre.
+SCENE_TOUCH_RADIUS_M = 0.3
 # A torso that moves more than this between two samples was placed (beam, referee,
 # trainer), not walked: the NAO walks below 1 m/s, 0.02 m a cycle.
 TELEPORT_STEP_M = 0.25
@@ -79,15 +82,15 @@ class PlayerStats:
         self.last_xy = None
         self.pose = None  # (x, y, z, yaw) of the last sample while the clock ran
 
-    def add(self, game_t, torso_xyz, q, counting):
-        x, y, z = torso_xyz
+    def add(self, game_t, x, y, z, yaw, counting):
+        """One sample of the torso centre (m, field frame) and heading (rad)."""
         if counting and self.last_xy is not None:
             step = math.hypot(x - self.last_xy[0], y - self.last_xy[1])
             if step < TELEPORT_STEP_M:
                 self.distance_m += step
         self.last_xy = (x, y)
         if counting or self.pose is None:  # the last pose in play, not the half-time beam
-            self.pose = (x, y, z, torso_angles(q)[0])
+            self.pose = (x, y, z, yaw)
         if not self.down and z < FALL_TORSO_Z_M:
             self.down = True
             if counting:
@@ -216,17 +219,33 @@ class GameRecord:
     def apply_gt(self, t, agents, ball):
         """One rc3dGT sample: (sim time, {(team, unum): agent dict}, ball (x, y))."""
         self.gt_messages += 1
-        self.present = {k for k in agents if k[0] in SIDES}
         self.sim_time_s = t
+        self.present = {k for k in agents if k[0] in SIDES}
+        samples = [(team, unum, (*a["torso"], torso_angles(a["q"])[0]),
+                    ball is not None and self._at_ball(a, ball))
+                   for (team, unum), a in agents.items()]
+        self._players_sample(samples, ball)
+
+    def apply_scene(self, robots, ball):
+        """The scene graph's robots (rc3d.runner.scene.RobotPose) and ball (x, y, z),
+        for a server without rc3dGT: no feet there, so a torso within
+        SCENE_TOUCH_RADIUS_M of the ball counts as a touch."""
+        ball_xy = None if ball is None else (ball[0], ball[1])
+        samples = [(r.team, r.unum, (r.x, r.y, r.z, r.yaw), ball_xy is not None and
+                    math.hypot(r.x - ball_xy[0], r.y - ball_xy[1]) < SCENE_TOUCH_RADIUS_M)
+                   for r in robots]
+        self._players_sample(samples, ball_xy)
+
+    def _players_sample(self, samples, ball):
+        """samples: (team, unum, (x, y, z, yaw), at the ball) of every robot."""
         counting = self.play_mode is not None and self.play_mode not in CLOCK_STOPPED
-        game_t = self.time_s
-        for (team, unum), a in agents.items():
+        for team, unum, pose, at_ball in samples:
             if team not in SIDES:
                 continue
-            p = self.players.setdefault((team, unum), PlayerStats())
-            p.add(game_t, a["torso"], a["q"], counting)
-            if counting and ball is not None and self._at_ball(a, ball):
-                self.last_touch = {"side": team, "unum": unum, "time_s": game_t,
+            self.players.setdefault((team, unum), PlayerStats()).add(self.time_s, *pose,
+                                                                     counting)
+            if counting and at_ball:
+                self.last_touch = {"side": team, "unum": unum, "time_s": self.time_s,
                                    "half": self.half}
         if ball is not None:
             self._ball_sample(ball)

@@ -21,6 +21,7 @@ from rc3d.runner.errors import RunnerError
 from rc3d.runner.ground_truth import parse_gt, parse_gt_ball
 from rc3d.runner.monitor import Monitor
 from rc3d.runner.processes import start_server, tool
+from rc3d.runner.scene import MonitorView
 from rc3d.runner.sockets import shut_down
 
 RULE_HALF_TIME_S = 300.0  # RuleHalfTime (protocol.md §8)
@@ -40,6 +41,7 @@ class MatchMonitor(Monitor):
 
     def __init__(self, host, port):
         self.record = GameRecord()
+        self.view = MonitorView()  # the scene graph, read until rc3dGT comes
         self.record_lock = threading.Lock()
         self.closed = False
         super().__init__(host, port, track_scene=False)
@@ -56,6 +58,17 @@ class MatchMonitor(Monitor):
                     self.record.apply_gt(parsed[0], parsed[1], parse_gt_ball(msg))
             else:
                 self.record.apply_message(msg)
+                if self.record.gt_messages == 0:
+                    self._scene(msg)
+
+    def _scene(self, msg):
+        """Positions from the scene graph, for a server that sends no rc3dGT."""
+        try:
+            self.view.feed(msg)
+        except ValueError:
+            return
+        if self.view.full_states:
+            self.record.apply_scene(self.view.robots(), self.view.ball())
 
     def state(self):
         """(half, game time, play mode, score copy, sim time, gt messages)."""
