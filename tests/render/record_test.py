@@ -11,6 +11,7 @@ the live stream's frames do.
 import csv
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -86,6 +87,10 @@ class RecordAndRender(unittest.TestCase):
             server.wait(timeout=20)
             server.stdout.close()
 
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
     def test_session_ran(self):
         self.assertEqual(self.session.returncode, 0, self.session.stdout + self.session.stderr)
 
@@ -133,6 +138,9 @@ class RecordAndRender(unittest.TestCase):
             self.assertEqual((live[t]["score"], live[t]["play_mode"]), (score, mode), t)
         self.assertEqual((float(live["6.000"]["ball_x_m"]), float(live["6.000"]["ball_y_m"])),
                          (3.0, 2.0))
+        # The trainer's second ball move (to x 14.2, rolling into the goal) reaches a
+        # monitor connection as an update too: the ball is behind the goal line.
+        self.assertGreater(float(live["8.000"]["ball_x_m"]), 15.0)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ position, a frame count per time range), and bad input gets a clear error.
 
 Run by ctest (label unit) with python/ on PYTHONPATH."""
 
+import bz2
 import csv
 import os
 import socket
@@ -18,7 +19,7 @@ import numpy as np
 
 from rc3d.render import draw
 from rc3d.render.sources import Snapshot
-from rc3d.runner.scene import RobotPose
+from rc3d.runner.scene import MonitorView, RobotPose
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LOGS = os.path.join(HERE, "..", "data", "game-logs")
@@ -26,9 +27,13 @@ LITE = os.path.join(LOGS, "simserver-lite.log.bz2")
 STOCK = os.path.join(LOGS, "rcssserver3d-0.7.3.log.bz2")
 
 
+# Every file the tests write goes here; removed when the tests end.
+SCRATCH = tempfile.TemporaryDirectory(prefix="render-test-")
+
+
 def render(*args):
     """Runs the command; (exit code, stderr, frames.csv rows or [])."""
-    out = tempfile.mkdtemp(prefix="render-test-")
+    out = tempfile.mkdtemp(dir=SCRATCH.name)
     proc = subprocess.run([sys.executable, "-m", "rc3d.render", *args, "--out", out],
                           capture_output=True, text=True, timeout=120)
     rows = []
@@ -88,7 +93,7 @@ class KeptLogs(unittest.TestCase):
         return rows
 
     def test_simserver_lite_record_log(self):
-        self.check_session(LITE, 7.6, 7.8)  # the goal shows at 7.62 s
+        self.check_session(LITE, 7.4, 7.8)  # the goal shows at 7.58 s
 
     def test_stock_server_log(self):
         # The stock logger shares its change memory with the monitor connections: with
@@ -103,15 +108,16 @@ class KeptLogs(unittest.TestCase):
     def test_frames_per_time_range(self):
         code, err, rows, _ = render(LITE, "--png", "--fps", "2", "--from", "0", "--to", "12")
         self.assertEqual(code, 0, err)
-        self.assertEqual(len(rows), 25)
+        # 0, 0.5, ... 11.5: the log ends at 11.98 s, before the range does.
+        self.assertEqual(len(rows), 24)
         self.assertEqual([float(r["game_time_s"]) for r in rows[:3]], [0.0, 0.5, 1.0])
         # The clock shows the state drawn: the last log line (every 0.2 s) at or before.
-        self.assertEqual(row_at(rows, 1.0)["clock"], "00:00.82")
-        self.assertEqual(row_at(rows, 12.0)["play_mode"], "KickOff_Right")
-        # Without --to, up to the log's last line (line 98, game time 12.22 s).
+        self.assertEqual(row_at(rows, 1.0)["clock"], "00:00.98")
+        self.assertEqual(row_at(rows, 11.5)["play_mode"], "KickOff_Right")
+        # Without --to, up to the log's last line (line 83, game time 11.98 s).
         _, _, rows, _ = render(LITE, "--png", "--fps", "1", "--from", "10")
-        self.assertEqual([r["game_time_s"] for r in rows], ["10.000", "11.000", "12.000"])
-        self.assertEqual(rows[-1]["source"], "line 96")
+        self.assertEqual([r["game_time_s"] for r in rows], ["10.000", "11.000"])
+        self.assertEqual(rows[-1]["source"], "line 78")
 
     def test_video(self):
         code, err, rows, out = render(LITE, "--video", "--from", "5", "--to", "7")
@@ -127,12 +133,11 @@ class KeptLogs(unittest.TestCase):
 
 class BadInput(unittest.TestCase):
     def lines(self, n):
-        import bz2
         with bz2.open(LITE, "rt") as f:
             return [next(f) for _ in range(n)]
 
     def write(self, text):
-        f = tempfile.NamedTemporaryFile("w", suffix=".log", delete=False)
+        f = tempfile.NamedTemporaryFile("w", suffix=".log", dir=SCRATCH.name, delete=False)
         f.write(text)
         f.close()
         return f.name
@@ -147,22 +152,22 @@ class BadInput(unittest.TestCase):
         self.assertIn("is empty", err)
 
     def test_truncated_log_is_drawn_up_to_where_it_stops(self):
-        lines = self.lines(61)
-        log = self.write("".join(lines[:60]) + lines[60][:len(lines[60]) // 2])
-        code, err, rows, _ = render(log, "--png", "--from", "4.02", "--to", "6")
+        lines = self.lines(47)  # line 47 is a full state (4.78 s), cut in its middle
+        log = self.write("".join(lines[:46]) + lines[46][:len(lines[46]) // 2])
+        code, err, rows, _ = render(log, "--png", "--from", "3.98", "--to", "6")
         self.assertEqual(code, 0, err)
-        self.assertIn("cut off in its last line 61 (no line end)", err)
-        self.assertEqual(len(rows), 4)  # 4.02 ... 4.62, where the log stops
-        self.assertEqual(rows[-1]["source"], "line 60")
-        self.assertEqual(rows[-1]["clock"], "00:04.62")  # line 60's game time
+        self.assertIn("cut off in its last line 47 (no line end)", err)
+        self.assertEqual(len(rows), 4)  # 3.98 ... 4.58, where the log stops
+        self.assertEqual(rows[-1]["source"], "line 46")
+        self.assertEqual(rows[-1]["clock"], "00:04.58")  # line 46's game time
 
     def test_log_that_starts_mid_stream(self):
-        # From line 47 (an update at 2.02 s); the first full state is line 60 (4.62 s).
-        log = self.write("".join(self.lines(70)[46:]))
+        # From line 34 (an update at 2.18 s); the first full state is line 47 (4.78 s).
+        log = self.write("".join(self.lines(57)[33:]))
         code, err, rows, _ = render(log, "--png", "--fps", "5")
         self.assertEqual(code, 0, err)
         self.assertIn("13 update(s) before the first full state skipped", err)
-        self.assertEqual(rows[0]["clock"], "00:04.62")
+        self.assertEqual(rows[0]["clock"], "00:04.78")
         self.assertEqual((rows[0]["team_left"], rows[0]["score"]), ("UTLeft", "0 : 0"))
 
     def test_unreachable_port(self):
@@ -181,6 +186,22 @@ class BadInput(unittest.TestCase):
         code, err, _, _ = render(LITE, "--from", "5", "--to", "2")
         self.assertEqual(code, 2)
         self.assertIn("--to 2 is before --from 5", err)
+
+
+class Reader(unittest.TestCase):
+    def test_a_robot_before_its_init_is_not_drawn(self):
+        # The full state of line 17 (both robots in their teams), with the right robot
+        # as the server shows one between its scene and its init: the meshes' own
+        # placeholders matTeam and matNum instead of matRight and matNum1.
+        with bz2.open(LITE, "rt") as f:
+            line = [next(f) for _ in range(17)][-1]
+        self.assertIn("(RSG 0 1)", line)
+        view = MonitorView()
+        view.feed(line)
+        self.assertEqual([(r.team, r.unum) for r in view.robots()], [("left", 1), ("right", 1)])
+        view.feed(line.replace("matNum1 matRight", "matNum matTeam").replace("matRight",
+                                                                             "matTeam"))
+        self.assertEqual([(r.team, r.unum) for r in view.robots()], [("left", 1)])
 
 
 class Drawing(unittest.TestCase):
@@ -209,4 +230,7 @@ class Drawing(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(verbosity=2)
+    try:
+        unittest.main(verbosity=2)
+    finally:
+        SCRATCH.cleanup()
