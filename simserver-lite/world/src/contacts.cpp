@@ -105,6 +105,13 @@ void World::Impl::collide_pair(dGeomID g1, dGeomID g2) {
     if (std::find(ball_contacts.begin(), ball_contacts.end(), b->robot->id) == ball_contacts.end())
       ball_contacts.push_back(b->robot->id);
   }
+  // Two robots: the referee's touch groups and charging records. Feet and toes carry no
+  // AgentCollisionHandler in the stock robot (their FRP sensor index is set).
+  const bool robots = t1->kind == GeomKind::kRobot && t2->kind == GeomKind::kRobot &&
+                      t1->robot != nullptr && t2->robot != nullptr && t1->robot != t2->robot;
+  for (int i = 0; robots && i < n; ++i)
+    robot_contacts.push_back({t1->robot->id, t2->robot->id, t1->sensor < 0, t2->sensor < 0,
+                              detail::to_eigen(cg[static_cast<std::size_t>(i)].pos)});
   for (int i = 0; i < n; ++i) {
     dContact c{};
     c.surface = surface;

@@ -79,6 +79,12 @@ GroundTruth World::ground_truth(RobotId id) const {
   return gt;
 }
 
+Vector3d World::scene_position(RobotId id, BodyId body) const {
+  const Impl::Robot& r = impl_->get(id);
+  assert(r.body(body) != nullptr);
+  return r.scene_p_world[static_cast<std::size_t>(nao::index(body))];
+}
+
 Pose World::body_pose(RobotId id, BodyId body) const {
   const Impl::Robot& r = impl_->get(id);
   dBodyID b = r.body(body);

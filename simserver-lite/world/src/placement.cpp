@@ -95,11 +95,13 @@ bool World::place_robot(RobotId id, double x_m, double y_m, double z_m, double y
 bool World::translate_robot(RobotId id, double x_m, double y_m, double z_m, BodyWake wake) {
   Impl::Robot* r = impl_->find(id);
   if (r == nullptr || !all_finite({x_m, y_m, z_m})) return false;
-  // SoccerBase::MoveAgent, in salt's float Vector3f: pos + (body − torso).
+  // SoccerBase::MoveAgent, in salt's float Vector3f: pos + (body − torso), the torso
+  // position taken from the scene graph (the AgentAspect's world transform).
   const std::array<float, 3> target{static_cast<float>(x_m), static_cast<float>(y_m),
                                     static_cast<float>(z_m)};
-  const std::array<float, 3> agent =
-      detail::float_vector(dBodyGetPosition(r->body(BodyId::kTorso)));
+  const Vector3d& torso = r->scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kTorso))];
+  const std::array<float, 3> agent{static_cast<float>(torso.x()), static_cast<float>(torso.y()),
+                                   static_cast<float>(torso.z())};
   for (BodyId body : kCreationOrder) {
     dBodyID b = r->body(body);
     if (b == nullptr) continue;

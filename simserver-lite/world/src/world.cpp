@@ -189,6 +189,7 @@ void World::step() {
   dAllocateODEDataForThread(dAllocateMaskAll);
   w.pre_physics();
   w.ball_contacts.clear();
+  w.robot_contacts.clear();
   dSpaceCollide(w.space, &w, &Impl::near_callback);
   // The step length reaches ODE as SimSpark's float 0.02 (Simulation's step).
   dWorldStep(w.world, as_float(kStep_s));
@@ -201,6 +202,13 @@ std::vector<RobotId> World::ball_contacts() const {
   std::vector<RobotId> out;
   for (const RobotId id : impl_->ball_contacts)
     if (impl_->find(id) != nullptr) out.push_back(id);  // removed since the step: gone
+  return out;
+}
+
+std::vector<RobotContact> World::robot_contacts() const {
+  std::vector<RobotContact> out;
+  for (const RobotContact& c : impl_->robot_contacts)
+    if (impl_->find(c.a) != nullptr && impl_->find(c.b) != nullptr) out.push_back(c);
   return out;
 }
 

@@ -143,6 +143,8 @@ struct World::Impl {
   std::vector<detail::SensorContact> sensor_contacts;
   /// Robots with a contact against the ball in the last step, in first-contact order.
   std::vector<RobotId> ball_contacts;
+  /// Robot-against-robot contact points of the last step, in contact order.
+  std::vector<RobotContact> robot_contacts;
   std::vector<detail::Segment> lines = detail::make_field_lines();
   dThreadingImplementationID threading = nullptr;
   dThreadingThreadPoolID thread_pool = nullptr;

@@ -93,6 +93,18 @@ struct WorldParams {
   int physics_threads = 1;
 };
 
+/// One contact point between colliders of two different robots in the last step(),
+/// for the referee's touch groups and charging (docs/referee.md §4.2, §4.3). The
+/// stock server calls a collider's AgentCollisionHandler for it; every collider of
+/// the NAO carries one except the feet and toes.
+struct RobotContact {
+  RobotId a;                   ///< the robot of the pair's first geom
+  RobotId b;                   ///< the robot of the second geom
+  bool a_has_handler = false;  ///< a's collider is not a foot or toe
+  bool b_has_handler = false;
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  ///< ODE contact position
+};
+
 /// What set_joint_velocity() did with a command.
 enum class JointCommandResult : std::uint8_t {
   kApplied,         ///< written to the motor as given
@@ -150,9 +162,11 @@ class World {
   bool place_robot(RobotId id, double x_m, double y_m, double z_m, double yaw_rad,
                    PlacementTiming timing = PlacementTiming::kBeforeAccelerometerSample,
                    BodyWake wake = BodyWake::kWake);
-  /// Trainer `(agent ... (pos x y z))` and the BeforeKickOff clearing: translate the
-  /// whole robot so the torso centre is at world (x, y, z), in float as
-  /// SoccerBase::MoveAgent; orientation and joint pose kept, velocities zeroed (the
+  /// Trainer `(agent ... (pos x y z))` and the referee's moves: SoccerBase::MoveAgent,
+  /// in float: every body goes to (x, y, z) + (body − torso), the torso read from the
+  /// scene graph (scene_position), so a second move of a robot before the next step
+  /// adds the first one's displacement, as in the stock server (docs/referee.md §7.1);
+  /// orientation and joint pose kept, velocities zeroed (the
   /// next ACC shows the spike, as kBeforeAccelerometerSample), bodies woken if
   /// `wake`. Vision sees it from the next step() on (the scene graph), the gyro at
   /// once. False (and nothing done) if no robot or a coordinate is not finite.
@@ -200,6 +214,12 @@ class World {
   /// has_robot(id).
   std::vector<SelfCollision> self_collisions(RobotId id, double tolerance_m = 0.04) const;
 
+  /// Position of one body in the scene graph: the pose the last step() (or init and
+  /// beam, see place_robot) copied from ODE, which moves made since do not change,
+  /// as SimSpark's world transforms (docs/referee.md §7.1). Precondition:
+  /// has_robot(id) and the robot type has that body.
+  Eigen::Vector3d scene_position(RobotId id, nao::BodyId body) const;
+
   /// Pose of one body of a robot (for the monitor's scene graph). Precondition:
   /// has_robot(id) and the robot type has that body.
   Pose body_pose(RobotId id, nao::BodyId body) const;
@@ -213,6 +233,10 @@ class World {
                   const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero(),
                   SceneGraph scene = SceneGraph::kUpdateNow);
   BallTruth ball() const;
+  /// Every contact point between two robots in the last step(), in the order of the
+  /// collision pass (pairs as ODE reports them, up to 4 points each). Robots removed
+  /// since that step are left out.
+  std::vector<RobotContact> robot_contacts() const;
   /// Robots of which at least one body had a contact with the ball in the last
   /// step() (recorded by the collision callback; the referee's "ball touched",
   /// protocol.md §9.2), each once, in the order the collision pass met them.
