@@ -1,5 +1,7 @@
-# simserver-lite: the world, the server layer, the executable and its benchmark.
+# simserver-lite: the world, the referee, the server layer, the executable and its
+# benchmark.
 add_subdirectory(world)
+add_subdirectory(referee)
 add_subdirectory(server)
 # The executable: a thin main() over rc3d_sim_server.
 add_executable(simserver-lite src/main.cpp)

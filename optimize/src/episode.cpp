@@ -151,8 +151,8 @@ class ServerSide {
                                                          sim_.world.ball().p_world_m)
                          << '\n';
       files.server_log << server::ground_truth_log_rows(cycle, sim_.world.time_s(),
-                                                        sim_.game.game_time_s(),
-                                                        sim_.game.play_mode(), entries,
+                                                        sim_.game().game_time_s(),
+                                                        sim_.game().play_mode(), entries,
                                                         sim_.world.ball().p_world_m);
     }
     if (!kickoff_due_) settle_rule(cycle, entries.front().truth.torso.p_world_m);

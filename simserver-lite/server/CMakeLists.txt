@@ -19,5 +19,5 @@ add_library(rc3d_sim_server
   src/cycle.cpp)
 target_include_directories(rc3d_sim_server PUBLIC include)
 target_link_libraries(rc3d_sim_server
-  PUBLIC rc3d_sim_world rc3d_parser rc3d_nao Eigen3::Eigen Boost::system Threads::Threads
+  PUBLIC rc3d_sim_referee rc3d_sim_world rc3d_parser rc3d_nao Eigen3::Eigen Boost::system Threads::Threads
   PRIVATE rc3d_flags)

@@ -1,5 +1,6 @@
 // Pure rules of simserver-lite's game layer: init/team/quota rules, default
-// places, beam, game control, say/hear, command line. protocol.md sections.
+// places, beam, say/hear, command line (the referee's rules: tests/referee/).
+// protocol.md sections.
 #include <gtest/gtest.h>
 
 #include "rc3d/sim/server/game_state.hpp"
@@ -175,85 +176,6 @@ TEST(Beam, RulesFrameClampAndNoise) {
       beam_target(Team::kLeft, PlayMode::kBeforeKickOff, {-1, INFINITY, 0}, no_noise).place);
 }
 
-TEST(GameControl, ClockFrozenBeforeKickOffRunsAfterKickOffPlayOnOnTouch) {
-  GameControl game;
-  const Eigen::Vector3d centre(0, 0, 0.042);
-  for (int i = 0; i < 10; ++i) {
-    const auto out = game.update(0.02, centre, false);
-    ASSERT_TRUE(out.place_ball_m);  // ball held on the centre spot
-  }
-  EXPECT_EQ(game.game_time_s(), 0.0);
-  game.kick_off(Team::kLeft, Team::kRight);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffLeft);
-  for (int i = 0; i < 5; ++i) game.update(0.02, centre, false);
-  EXPECT_NEAR(game.game_time_s(), 0.1, 1e-9);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffLeft);
-  game.update(0.02, centre, true);
-  EXPECT_EQ(game.play_mode(), PlayMode::kPlayOn);
-}
-
-TEST(GameControl, KickOffTimesOutAfterFifteenSeconds) {
-  GameControl game;
-  game.kick_off(Team::kRight, Team::kLeft);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffRight);
-  for (int i = 0; i < 749; ++i) game.update(0.02, Eigen::Vector3d(0, 0, 0.042), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffRight);
-  game.update(0.02, Eigen::Vector3d(0, 0, 0.042), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kPlayOn);
-}
-
-TEST(GameControl, KickOffNoneAlternatesByHalfThenCoinToss) {
-  GameControl game;
-  game.kick_off(Team::kNone, Team::kRight);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffLeft);  // first None of half 1: Left
-  game.kick_off(Team::kNone, Team::kRight);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffRight);  // later: the coin
-  game.kick_off(Team::kNone, Team::kLeft);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffLeft);
-}
-
-TEST(GameControl, GoalScoresPausesAndRestartsWithTheConcedingTeam) {
-  GameControl game;
-  game.set_play_mode(PlayMode::kPlayOn);
-  game.update(0.02, Eigen::Vector3d(15.1, 0.3, 0.042), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kGoalLeft);
-  EXPECT_EQ(game.score_left(), 1);
-  GameControl::Output out;
-  int cycles = 0;
-  while (game.play_mode() == PlayMode::kGoalLeft && cycles < 1000) {
-    out = game.update(0.02, Eigen::Vector3d(15.1, 0.3, 0.042), false);
-    ++cycles;
-  }
-  EXPECT_NEAR(cycles * 0.02, 3.0, 0.021);
-  EXPECT_EQ(game.play_mode(), PlayMode::kKickOffRight);
-  ASSERT_TRUE(out.place_ball_m);
-  EXPECT_EQ(*out.place_ball_m, Eigen::Vector3d(0, 0, 0.042));
-  // Beside the goal or above the bar is not a goal.
-  game.set_play_mode(PlayMode::kPlayOn);
-  game.update(0.02, Eigen::Vector3d(-15.1, 1.2, 0.042), false);
-  game.update(0.02, Eigen::Vector3d(-15.1, 0.0, 0.9), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kPlayOn);
-  game.update(0.02, Eigen::Vector3d(-15.1, 0.0, 0.5), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kGoalRight);
-  EXPECT_EQ(game.score_right(), 1);
-}
-
-TEST(GameControl, HalfTimeAndGameOver) {
-  GameControl game;
-  game.set_play_mode(PlayMode::kPlayOn);
-  game.set_time(299.99);
-  game.update(0.02, Eigen::Vector3d(0, 0, 0.042), false);
-  EXPECT_EQ(game.half(), 2);
-  EXPECT_EQ(game.play_mode(), PlayMode::kBeforeKickOff);
-  const double frozen = game.game_time_s();
-  game.update(0.02, Eigen::Vector3d(0, 0, 0.042), false);
-  EXPECT_EQ(game.game_time_s(), frozen);
-  game.set_play_mode(PlayMode::kPlayOn);
-  game.set_time(599.99);
-  game.update(0.02, Eigen::Vector3d(0, 0, 0.042), false);
-  EXPECT_EQ(game.play_mode(), PlayMode::kGameOver);
-}
-
 TEST(Hear, BudgetOneMessagePerTwoCyclesPerKind) {
   HearBudget budget;
   EXPECT_TRUE(budget.try_accept(true));
@@ -272,61 +194,6 @@ TEST(Hear, DirectionInTheListenersTeamFrame) {
   EXPECT_NEAR(hear_direction_rad(Team::kRight, speaker, listener), -std::numbers::pi / 2, 1e-12);
   EXPECT_TRUE(in_hear_range(Eigen::Vector3d(49.9, 0, 0), Eigen::Vector3d::Zero()));
   EXPECT_FALSE(in_hear_range(Eigen::Vector3d(50.1, 0, 0), Eigen::Vector3d::Zero()));
-}
-
-TEST(JointFreeze, FrozenOneSecondThenNoRefreezeForTwo) {
-  JointFreeze freeze;
-  const auto j = nao::JointId::kLElbowRoll;
-  EXPECT_FALSE(freeze.frozen(j));
-  EXPECT_TRUE(freeze.freeze(j, 10.0));
-  EXPECT_TRUE(freeze.frozen(j));
-  EXPECT_FALSE(freeze.frozen(nao::JointId::kRElbowRoll));  // per joint
-  freeze.update(10.98);
-  EXPECT_TRUE(freeze.frozen(j));
-  freeze.update(11.0);  // UpdateSelfCollisions: >= 1 s thaws
-  EXPECT_FALSE(freeze.frozen(j));
-  EXPECT_FALSE(freeze.freeze(j, 12.9));  // 2 s more before it can freeze again
-  EXPECT_FALSE(freeze.freeze(j, 13.0));  // AnalyseSelfCollisionFouls: only once > 3 s
-  EXPECT_FALSE(freeze.frozen(j));
-  freeze.update(13.0);  // ... and the update of that cycle forgets it
-  EXPECT_TRUE(freeze.freeze(j, 13.02));
-  EXPECT_TRUE(freeze.frozen(j));
-}
-
-TEST(JointFreeze, ResetThawsAndForgets) {
-  JointFreeze freeze;
-  const auto j = nao::JointId::kRKneePitch;
-  ASSERT_TRUE(freeze.freeze(j, 5.0));
-  freeze.reset();
-  EXPECT_FALSE(freeze.frozen(j));
-  EXPECT_TRUE(freeze.freeze(j, 5.02));
-}
-
-TEST(GameControl, PausedUntilAKickOffNotByATrainersPlayOn) {
-  GameControl game;
-  const Eigen::Vector3d ball(0, 0, nao::Ball::kRadius_m);
-  EXPECT_TRUE(game.paused());
-  game.update(0.02, ball, false);
-  EXPECT_TRUE(game.paused());
-  // (playMode PlayOn) straight from BeforeKickOff: the game clock runs, the fouls
-  // and the self-collision rule stay off (upstream's UpdatePlayOn does not unpause).
-  game.set_play_mode(PlayMode::kPlayOn);
-  game.update(0.02, ball, false);
-  EXPECT_TRUE(game.paused());
-  EXPECT_GT(game.game_time_s(), 0.0);
-  // A kick-off unpauses in its first cycle, and PlayOn after it stays unpaused.
-  game.set_play_mode(PlayMode::kKickOffLeft);
-  game.update(0.02, ball, true);
-  EXPECT_FALSE(game.paused());
-  EXPECT_EQ(game.play_mode(), PlayMode::kPlayOn);
-  game.update(0.02, ball, false);
-  EXPECT_FALSE(game.paused());
-  game.set_play_mode(PlayMode::kBeforeKickOff);
-  game.update(0.02, ball, false);
-  EXPECT_TRUE(game.paused());
-  game.set_play_mode(PlayMode::kCornerKickRight);
-  game.update(0.02, ball, false);
-  EXPECT_FALSE(game.paused());
 }
 
 TEST(Options, DefaultsFlagsAndErrors) {

@@ -63,16 +63,16 @@ class TrainerInterpreter : public ::testing::Test {
 };
 
 TEST_F(TrainerInterpreter, KickOffAndPlayModeDriveTheReferee) {
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kBeforeKickOff);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kBeforeKickOff);
   trainer("(kickOff Right)");
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kKickOffRight);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kKickOffRight);
   trainer("(playMode PlayOn)");
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kPlayOn);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kPlayOn);
   trainer("(time 42.5)");
-  EXPECT_DOUBLE_EQ(sim_.game.game_time_s(), 42.5);
+  EXPECT_DOUBLE_EQ(sim_.game().game_time_s(), 42.5);
   trainer("(score (left 2) (right 3))");
-  EXPECT_EQ(sim_.game.score_left(), 2);
-  EXPECT_EQ(sim_.game.score_right(), 3);
+  EXPECT_EQ(sim_.game().score_left(), 2);
+  EXPECT_EQ(sim_.game().score_right(), 3);
   EXPECT_TRUE(complaints_.empty());
 }
 

@@ -21,7 +21,9 @@ void Server::Impl::run_cycle() {
   sense_agents();
 
   // 3. Physics, 4. game control.
-  for (const auto& f : sim.physics_and_referee(cycle_players)) log_freeze(f);
+  const RefereeReport report = sim.physics_and_referee(cycle_players);
+  for (const auto& f : report.freezes) log_freeze(f);
+  for (const auto& line : report.log) log("simserver-lite: " + line);
 
   // 5. EndCycle.
   for (auto& [id, agent] : agents) make_percept(*agent);

@@ -46,13 +46,14 @@ void Server::Impl::apply(MonitorSession& monitor, const TrainerOutcome& outcome)
 
 MonitorGameInfo Server::Impl::game_info() const {
   MonitorGameInfo info;
-  info.game_time_s = sim.game.game_time_s();
+  const referee::MatchState& game = sim.game();
+  info.game_time_s = game.game_time_s();
   info.team_left = sim.teams.name(Team::kLeft);
   info.team_right = sim.teams.name(Team::kRight);
-  info.half = sim.game.half();
-  info.score_left = sim.game.score_left();
-  info.score_right = sim.game.score_right();
-  info.play_mode = sim.game.play_mode();
+  info.half = game.half();
+  info.score_left = game.score_left();
+  info.score_right = game.score_right();
+  info.play_mode = game.play_mode();
   return info;
 }
 

@@ -50,8 +50,8 @@ void Server::Impl::log_client(Connection& c, std::string_view kind, std::string_
 
 void Server::Impl::write_log_row(const std::vector<GroundTruthEntry>& entries) {
   if (!log_file.is_open()) return;
-  log_file << ground_truth_log_rows(counters.cycles, world.time_s(), sim.game.game_time_s(),
-                                    sim.game.play_mode(), entries, world.ball().p_world_m);
+  log_file << ground_truth_log_rows(counters.cycles, world.time_s(), sim.game().game_time_s(),
+                                    sim.game().play_mode(), entries, world.ball().p_world_m);
 }
 
 }  // namespace rc3d::sim::server

@@ -148,7 +148,7 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
     for (auto& n : noise) n = unit(rng);
   }
   const auto result =
-      beam_target(p.team, game.play_mode(),
+      beam_target(p.team, referee.state().play_mode(),
                   BeamRequest{beam.x_m, beam.y_m, beam.rot_rad * 180.0 / std::numbers::pi}, noise);
   if (!result.place) {
     complain("beam ignored: " + result.error);
@@ -161,7 +161,7 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
 
 void Simulation::execute(Player& p, const Complaint& complain, parser::command::Hinge& hinge) {
   if (!p.robot) return warn_no_effector(complain, nao::joint_names(hinge.joint).effector);
-  const bool frozen = p.freeze.frozen(hinge.joint);
+  const bool frozen = referee.joint_frozen(*p.robot, hinge.joint);
   const auto r =
       world.set_joint_velocity(*p.robot, hinge.joint, frozen ? 0.0 : hinge.velocity_radps);
   if (r == JointCommandResult::kNoSuchJoint)
@@ -233,65 +233,32 @@ void Simulation::deliver_says(const std::vector<Player*>& players) {
 
 // ------------------------------------------------------------------ physics and referee
 
-std::vector<SelfCollisionFreeze> Simulation::physics_and_referee(
-    const std::vector<Player*>& players) {
-  world.step();
-  // "Touched" = a robot body had a contact with the ball in this step (the
-  // World's collision callback records them), as upstream's referee.
-  const bool touched = !world.ball_contacts().empty();
-  const auto control = game.update(kStep_s, world.ball().p_world_m, touched);
-  if (control.place_ball_m)
-    world.place_ball(*control.place_ball_m, Eigen::Vector3d::Zero(), SceneGraph::kAtNextStep);
-  if (game.play_mode() == PlayMode::kBeforeKickOff) clear_opponent_half(players);
-  return check_self_collisions(players);
-}
-
-/// §6.2 BeforeKickOff rule: a robot with a collider centre in the opponent half
-/// (World::robot_collider_centres, as the stock referee behaves) is moved to x = -2.5
-/// (own frame), y and z kept. SimSpark's SoccerRuleAspect does it in the game
-/// control update after the step, before the percepts: the gyro, read from ODE,
-/// shows the move's zeroed velocities (0.00 in stock recordings beam_half and
-/// beam_half2), while vision reads the scene graph of the step (World::see) and
-/// still shows the beamed position. An init places a robot that has no team yet.
-void Simulation::clear_opponent_half(const std::vector<Player*>& players) {
+std::vector<referee::AgentEntry> Simulation::referee_agents(const std::vector<Player*>& players) {
+  std::vector<referee::AgentEntry> agents;
+  agents.reserve(players.size());
   for (const Player* p : players) {
-    if (!p->robot || p->team == Team::kNone) continue;
-    const Aabb box = world.robot_collider_centres(*p->robot);
-    const bool over =
-        p->team == Team::kRight ? box.min_world_m.x() < 0.0 : box.max_world_m.x() > 0.0;
-    if (!over) continue;
-    const auto t = world.ground_truth(*p->robot);
-    const double x = p->team == Team::kRight ? RefereeRules::kFreeKickMoveDist_m
-                                             : -RefereeRules::kFreeKickMoveDist_m;
-    world.translate_robot(*p->robot, x, t.torso.p_world_m.y(), t.torso.p_world_m.z(),
-                          BodyWake::kKeep);
+    if (p->killed) continue;  // the trainer's kill removed the agent
+    agents.push_back({p->robot, p->team, p->unum, p->type});
   }
+  return agents;
 }
 
-/// nao-model.md §6.4 as SoccerRuleAspect runs it after the mode's update: while the
-/// game is paused every frozen joint thaws; otherwise two of a robot's boxes that
-/// collide by the stock test (World::self_collisions) disable the effectors of both
-/// for 1 s (JointFreeze). Returns the collisions that froze a joint.
-std::vector<SelfCollisionFreeze> Simulation::check_self_collisions(
-    const std::vector<Player*>& players) {
-  std::vector<SelfCollisionFreeze> freezes;
-  if (game.paused()) {
-    for (Player* p : players) p->freeze.reset();
-    return freezes;
+RefereeReport Simulation::physics_and_referee(const std::vector<Player*>& players) {
+  // The goal sensor boxes record the ball in the collision pass, before the step moves it.
+  const Eigen::Vector3d ball_before_step = world.ball().p_world_m;
+  world.step();
+  // SimSpark's game control update after the step: the referee reads the world of the
+  // step and moves robots and the ball before the percepts are made.
+  auto out = referee.update(world, {referee_agents(players), ball_before_step},
+                            static_cast<float>(kStep_s));
+  RefereeReport report;
+  report.log = std::move(out.log);
+  for (const auto& f : out.freezes) {
+    const auto it = std::find_if(players.begin(), players.end(),
+                                 [&](const Player* p) { return p->robot == f.robot; });
+    if (it != players.end()) report.freezes.push_back({*it, f.a, f.b, f.game_time_s});
   }
-  const double now = game.game_time_s();
-  for (Player* p : players) {
-    if (!p->robot) continue;
-    for (const auto& hit : world.self_collisions(*p->robot)) {
-      bool froze = false;
-      for (const auto body : {hit.a, hit.b})
-        for (const auto joint : self_collision_joints(body, p->type))
-          froze = p->freeze.freeze(joint, now) || froze;
-      if (froze) freezes.push_back({p, hit.a, hit.b, now});
-    }
-    p->freeze.update(now);
-  }
-  return freezes;
+  return report;
 }
 
 // ------------------------------------------------------------------ EndCycle
@@ -311,6 +278,7 @@ std::string Simulation::make_percept(Player& p) {
     gs.team = to_parser_side(p.team);
     p.announce = false;
   }
+  const referee::MatchState& game = referee.state();
   gs.score_left = game.score_left();
   gs.score_right = game.score_right();
   gs.game_time_s = game.game_time_s();
@@ -333,7 +301,7 @@ std::string Simulation::make_percept(Player& p) {
 
 void Simulation::kick_off(Team team) {
   std::bernoulli_distribution coin(0.5);
-  game.kick_off(team, coin(rng) ? Team::kLeft : Team::kRight);
+  referee.kick_off(team, coin(rng) ? Team::kLeft : Team::kRight);
 }
 
 void Simulation::remove_player(Player& p) {

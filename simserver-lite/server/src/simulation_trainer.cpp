@@ -6,6 +6,8 @@
 #include "rc3d/nao/world.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 #include <variant>
 
 namespace rc3d::sim::server {
@@ -46,22 +48,17 @@ void Simulation::select_next(const std::vector<Player*>& players) {
 }
 
 void Simulation::trainer_command(const trainer::SetPlayMode& c, TrainerCall&) {
-  game.set_play_mode(c.mode);
+  referee.set_play_mode(c.mode);
 }
 
 void Simulation::trainer_command(const trainer::KickOff& c, TrainerCall&) {
   kick_off(c.team);
 }
 
-void Simulation::trainer_command(const trainer::DropBall&, TrainerCall&) {
-  // Simplified: the ball is put on the ground inside the field at rest and play
-  // goes on; players are not cleared and penalty areas not avoided.
-  auto ball = world.ball().p_world_m;
-  ball.x() = std::clamp(ball.x(), -nao::Field::kHalfLength_m, nao::Field::kHalfLength_m);
-  ball.y() = std::clamp(ball.y(), -nao::Field::kHalfWidth_m, nao::Field::kHalfWidth_m);
-  ball.z() = nao::Ball::kRadius_m;
-  world.place_ball(ball);
-  game.set_play_mode(PlayMode::kPlayOn);
+void Simulation::trainer_command(const trainer::DropBall&, TrainerCall& call) {
+  // DropBall at the ball's place: out of the penalty areas, onto the field, both teams
+  // cleared 2 m around it, PlayOn (docs/referee.md §3.2).
+  referee.drop_ball(world, referee_agents(call.players));
 }
 
 void Simulation::trainer_command(const trainer::Ball& c, TrainerCall&) {
@@ -72,15 +69,28 @@ void Simulation::trainer_command(const trainer::Ball& c, TrainerCall&) {
 
 void Simulation::trainer_command(const trainer::Agent& c, TrainerCall& call) {
   if (!c.player.complete()) {
-    selected_.reset();  // upstream: agent without both only clears the selection
+    // Without team and unum: the selected robot is moved 2.5 m towards its own side
+    // (ClearSelectedPlayers).
+    std::vector<RobotId> selected;
+    if (selected_)
+      if (const Player* p = find_player(call.players, selected_->first, selected_->second))
+        selected.push_back(*p->robot);
+    referee.clear_selected(world, referee_agents(call.players), selected);
     return;
   }
   Player* p = find_player(call.players, *c.player.team, *c.player.unum);
   if (!p) return call.complain("agent: no such player");
+  const auto outside = [&](double x, double y) {
+    if (std::abs(x) > nao::Field::kHalfLength_m || std::abs(y) > nao::Field::kHalfWidth_m)
+      call.complain("agent: robot placed outside the field at (" + std::to_string(x) + ", " +
+                    std::to_string(y) + "), as asked");
+  };
   if (c.move) {
     const auto& m = *c.move;
+    outside(m[0], m[1]);
     world.place_robot(*p->robot, m[0], m[1], m[2], world_yaw_from_trainer_move(m[3]));
   } else if (c.p_world_m) {
+    outside(c.p_world_m->x(), c.p_world_m->y());
     world.translate_robot(*p->robot, c.p_world_m->x(), c.p_world_m->y(), c.p_world_m->z());
   }
 }
@@ -106,21 +116,16 @@ void Simulation::trainer_command(const trainer::Kill& c, TrainerCall& call) {
 void Simulation::trainer_command(const trainer::Repos& c, TrainerCall& call) {
   Player* p = resolve(call.players, c.player);
   if (!p) return call.complain("repos: no such player");
-  // A safe place outside the field near the ball: beside the touch line on the
-  // robot's side of the field, level with the ball.
-  const auto ball = world.ball().p_world_m;
-  const auto truth = world.ground_truth(*p->robot);
-  const double y =
-      (truth.torso.p_world_m.y() >= 0 ? 1.0 : -1.0) * (nao::Field::kHalfWidth_m + 0.5);
-  world.place_robot(*p->robot, ball.x(), y, nao::Placement::kAgentRadius_m, truth.yaw_rad);
+  // RepositionOutsidePos at 1 m height: beside the touch line away from the ball.
+  referee.reposition_outside(world, {p->robot, p->team, p->unum, p->type});
 }
 
 void Simulation::trainer_command(const trainer::Time& c, TrainerCall&) {
-  game.set_time(c.game_time_s);
+  referee.set_time(static_cast<float>(c.game_time_s));
 }
 
 void Simulation::trainer_command(const trainer::Score& c, TrainerCall&) {
-  game.set_score(c.left, c.right);
+  referee.set_score(c.left, c.right);
 }
 
 void Simulation::trainer_command(const trainer::ReqFullState&, TrainerCall& call) {

@@ -13,6 +13,7 @@
 #include "rc3d/sim/server/hear.hpp"
 #include "rc3d/sim/server/options.hpp"
 #include "rc3d/sim/server/trainer.hpp"
+#include "rc3d/sim/referee/referee.hpp"
 #include "rc3d/sim/world.hpp"
 
 #include <Eigen/Core>
@@ -42,7 +43,6 @@ struct Player {
   std::uint64_t percepts_made = 0;
   HearBudget hear_budget;
   std::vector<parser::Hear> hear;
-  JointFreeze freeze;  ///< self-collision rule (nao-model.md §6.4)
 };
 
 /// Receives a complaint about one player's input (the server logs it with the peer).
@@ -54,6 +54,12 @@ struct SelfCollisionFreeze {
   const Player* player;
   nao::BodyId a, b;
   double game_time_s;
+};
+
+/// What the referee of one cycle leaves for the log.
+struct RefereeReport {
+  std::vector<SelfCollisionFreeze> freezes;
+  std::vector<std::string> log;  ///< the referee's complaints (stock: error lines)
 };
 
 /// What a trainer command leaves to the transport; the Simulation did the rest.
@@ -75,7 +81,10 @@ class Simulation {
   World world;
   std::mt19937_64 rng;  ///< beam noise and the kick-off coin
   TeamRegistry teams;
-  GameControl game;
+  referee::Referee referee;
+
+  /// The game state: play mode, clock, score, half (the referee's).
+  const referee::MatchState& game() const { return referee.state(); }
 
   /// StartCycle for one player: its pending commands in arrival order (`syn` is
   /// the transport's business and never reaches here). Say events are kept for
@@ -84,10 +93,9 @@ class Simulation {
   /// Say events of this StartCycle -> hear entries of every listener, in the
   /// order self, teammate, opponent. `players` in connection order.
   void deliver_says(const std::vector<Player*>& players);
-  /// Steps 3 and 4 of the cycle: World::step(), the referee (clock, play mode,
-  /// ball, the BeforeKickOff rule of §6.2), the self-collision freeze.
-  /// Returns the self-collisions that froze joints, for the log.
-  std::vector<SelfCollisionFreeze> physics_and_referee(const std::vector<Player*>& players);
+  /// Steps 3 and 4 of the cycle: World::step(), then the referee (clock, play modes,
+  /// fouls, self-collision freezes; docs/referee.md). Returns what it logs.
+  RefereeReport physics_and_referee(const std::vector<Player*>& players);
   /// EndCycle for one player: the framed percept to send at the next SenseAgent,
   /// or an empty string (no robot, or before its first percept).
   std::string make_percept(Player& player);
@@ -154,8 +162,8 @@ class Simulation {
   /// The player a PlayerRef names, or the selected one when it is incomplete.
   Player* resolve(const std::vector<Player*>& players, const trainer::PlayerRef& ref) const;
   void select_next(const std::vector<Player*>& players);
-  void clear_opponent_half(const std::vector<Player*>& players);
-  std::vector<SelfCollisionFreeze> check_self_collisions(const std::vector<Player*>& players);
+  /// The referee's view of the agent list (killed players are gone).
+  static std::vector<referee::AgentEntry> referee_agents(const std::vector<Player*>& players);
 
   bool noise_;
   int percept_decimals_;

@@ -1,0 +1,10 @@
+# Tests of rc3d_sim_referee (simserver-lite's referee): the rand() stream and the clock
+# alone (unit), and every rule on scripted World states (sim).
+rc3d_add_gtest(sim_referee_unit_test
+  SOURCES glibc_rand_test.cpp match_state_test.cpp
+  LIBS rc3d_sim_referee
+  LABELS unit)
+rc3d_add_gtest(sim_referee_rules_test
+  SOURCES play_modes_test.cpp ball_out_test.cpp kick_rules_test.cpp
+  LIBS rc3d_sim_referee
+  LABELS sim)
