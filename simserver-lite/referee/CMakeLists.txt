@@ -14,6 +14,9 @@ add_library(rc3d_sim_referee
   src/clearing.cpp
   src/safe_reposition.cpp
   src/fouls.cpp
+  src/foul_analysis.cpp
+  src/touch_groups.cpp
+  src/charging.cpp
   src/self_collision.cpp)
 target_include_directories(rc3d_sim_referee PUBLIC include)
 target_link_libraries(rc3d_sim_referee

@@ -34,6 +34,36 @@ void Referee::Impl::add_foul(FoulType type, const Agent& a) {
   fouls.push_back({static_cast<int>(fouls.size()) + 1, type, a.robot, a.team, a.unum});
 }
 
+void Referee::Impl::clear_players_automatic(Pitch& p, Team team) {
+  if (team == Team::kNone) return;
+  std::vector<Agent> list = p.team(team);
+  random_shuffle(list, rand);
+  const salt::Vec3f ball_pos = p.ball_body();
+  for (const Agent& a : list) {
+    if (!has_enforceable_foul(a.unum, team)) continue;
+    PlayerRecord& rec = player(a);
+    add_foul(rec.last_foul, a);  // every update the foul is enforced
+    // Illegal defence and touching moved the robot already: one record, counters reset.
+    if (rec.last_foul == FoulType::kIllegalDefence || rec.last_foul == FoulType::kTouching) {
+      reset_foul_counter(a.unum, team);
+      continue;
+    }
+    salt::Vec3f pos = p.torso_body(a);
+    if (rec.foul_time <= params.foul_hold_time_s / 0.02) {
+      // Held in the air for FoulHoldTime, a little higher every update.
+      ++rec.foul_time;
+      pos.z = static_cast<float>(1.0 + rec.foul_time * 0.01);
+      move_agent(p, a, pos, false);
+    } else {
+      // Then off the field, beside the touch line away from the ball.
+      salt::Vec3f outside = reposition_outside_pos(ball_pos, a.unum, team);
+      if (params.foul_hold_time_s > 0) outside.z = params.agent_radius_m;
+      move_agent(p, a, outside);
+      reset_foul_counter(a.unum, team);
+    }
+  }
+}
+
 salt::Vec3f Referee::Impl::reposition_outside_pos(salt::Vec3f ball_pos, int unum,
                                                   Team team) const {
   // Beside the touch line on the far side from the ball, spread along x by number.

@@ -62,6 +62,8 @@ void Referee::Impl::forget_gone_robots(const Pitch& p) {
 
 void Referee::Impl::update(Pitch& p, const RefereeInput& in, float dt_s, RefereeOutput& out) {
   forget_gone_robots(p);
+  // The collision pass of the step called the AgentCollisionHandlers.
+  record_robot_contacts(p);
   // GameControlServer::Update: GameStateAspect, BallStateAspect, SoccerRuleAspect.
   state.update_time(dt_s);
   update_ball_state(p, in);
@@ -83,14 +85,29 @@ void Referee::Impl::record_velocities(Pitch& p) {
 
 void Referee::Impl::automatic_referee(Pitch& p, RefereeOutput& out) {
   // No fouls while the game is paused (robots may beam): counters reset, joints thawed.
+  // Touch groups and contact records are kept: they are judged in the next unpaused one.
   if (state.paused()) {
     reset_foul_counters(Team::kLeft);
     reset_foul_counters(Team::kRight);
     update_self_collisions(p, true);
     return;
   }
+  calculate_distance_arrays(p, Team::kLeft);
+  calculate_distance_arrays(p, Team::kRight);
+  update_times_since_ball_touch(p);
+  analyse_charging_fouls(p);
   analyse_self_collisions(p, Team::kLeft, out);
   analyse_self_collisions(p, Team::kRight, out);
+  analyse_fouls(p, Team::kLeft);
+  analyse_fouls(p, Team::kRight);
+  const bool left_first_touch = rand.next() % 2 == 0;
+  analyse_touch_groups(p, left_first_touch ? Team::kLeft : Team::kRight);
+  analyse_touch_groups(p, left_first_touch ? Team::kRight : Team::kLeft);
+  const bool left_first_clear = rand.next() % 2 == 0;
+  clear_players_automatic(p, left_first_clear ? Team::kLeft : Team::kRight);
+  clear_players_automatic(p, left_first_clear ? Team::kRight : Team::kLeft);
+  reset_touch_groups(p, Team::kLeft);
+  reset_touch_groups(p, Team::kRight);
   update_self_collisions(p, false);
 }
 

@@ -8,7 +8,8 @@
 //   kick_rules.cpp       kick-off scoring ban, indirect kicks, the taker's second touch
 //   clearing.cpp         clearing circles, boxes and halves, repelling, drop ball
 //   safe_reposition.cpp  GetSafeReposition
-//   fouls.cpp            distances, standing, illegal defence, what a foul does
+//   fouls.cpp            the counters, enforceable fouls, foul records, what a foul does
+//   foul_analysis.cpp    distances, standing, illegal defence: the positional fouls
 //   touch_groups.cpp     touching groups
 //   charging.cpp         charging
 //   self_collision.cpp   frozen joints and their foul records
@@ -99,6 +100,20 @@ struct BallState {
   Team goal = Team::kNone;  ///< the goal the ball is in (kLeft = the goal at x < 0)
 };
 
+/// One robot of a charging pair as AnalyseChargingFouls sees it.
+struct ChargingSide {
+  const Agent* agent = nullptr;
+  salt::Vec3f pos;                 ///< torso body
+  salt::Vec3f velocity;            ///< mean of the velocity history
+  float speed = 0;                 ///< of the mean velocity, horizontal
+  float to_ball = 0;               ///< horizontal distance to the ball
+  float heading_to_ball_deg = 0;   ///< aVB: velocity direction against the ball's
+  float heading_to_other_deg = 0;  ///< aVO: against the other robot's
+  bool goalie_in_area = false;
+};
+
+using PlayerTable = std::array<std::array<PlayerRecord, kTeamSlots>, kUnumSlots>;
+
 struct Referee::Impl {
   explicit Impl(RefereeParams p);
 
@@ -106,7 +121,7 @@ struct Referee::Impl {
   MatchState state;
   GlibcRand rand;
   BallState ball;
-  std::array<std::array<PlayerRecord, kTeamSlots>, kUnumSlots> players{};
+  PlayerTable players{};
   std::array<TeamRecord, kTeamSlots> teams{};
   std::map<RobotId, RobotRecord> robots;
   std::uint64_t next_group_serial = 1;
@@ -204,6 +219,11 @@ struct Referee::Impl {
   void reset_foul_counters(Team team);
   bool has_enforceable_foul(int unum, Team team) const;
   void calculate_distance_arrays(Pitch& p, Team team);
+  void process_agent_state(salt::Vec3f pos, int unum, Team team);
+  /// SimpleOrder: ranks of unums 1-11 by one of the distances (fouled ones -1).
+  void simple_order(Team team, float PlayerRecord::*dist, int PlayerRecord::*order);
+  /// The crowding rule for the `rank`-th closest player (off with the stock values).
+  bool crowding(Team team, const PlayerRecord& rec, int unum, float max_dist, int rank) const;
   void update_times_since_ball_touch(Pitch& p);
   void analyse_fouls(Pitch& p, Team team);
   void penalise_illegal_defence(Pitch& p, int unum, Team team);
@@ -213,11 +233,20 @@ struct Referee::Impl {
 
   // touch_groups.cpp
   void record_robot_contacts(Pitch& p);
+  /// AgentCollisionHandler::HandleCollision of `self`'s collider against `other`.
+  void handle_robot_contact(const Agent& self, const Agent& other, const Eigen::Vector3d& p_world_m);
+  /// `joined` made its group too large: who is pushed away.
+  void judge_touch_group(Pitch& p, Team team, const Agent& joined, TouchGroup& group);
+  void penalise_touching(Pitch& p, const Agent& a, salt::Vec3f centre);
   void analyse_touch_groups(Pitch& p, Team team, bool only_newly_joined = true);
   void reset_touch_groups(Pitch& p, Team team);
 
   // charging.cpp
   void analyse_charging_fouls(Pitch& p);
+  /// One left-right contact: the new counters and fouls go to `fresh`.
+  void judge_charging_pair(ChargingSide& a, ChargingSide& b, salt::Vec3f contact,
+                           salt::Vec3f ball_pos, PlayerTable& fresh);
+  std::array<bool, 2> charging_by_heading(const ChargingSide& a, const ChargingSide& b) const;
 
   // self_collision.cpp
   void analyse_self_collisions(Pitch& p, Team team, RefereeOutput& out);
