@@ -17,7 +17,8 @@ add_library(rc3d_sim_referee
   src/foul_analysis.cpp
   src/touch_groups.cpp
   src/charging.cpp
-  src/self_collision.cpp)
+  src/self_collision.cpp
+  src/pass_mode.cpp)
 target_include_directories(rc3d_sim_referee PUBLIC include)
 target_link_libraries(rc3d_sim_referee
   PUBLIC rc3d_sim_world rc3d_parser rc3d_nao Eigen3::Eigen

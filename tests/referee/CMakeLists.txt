@@ -6,6 +6,6 @@ rc3d_add_gtest(sim_referee_unit_test
   LABELS unit)
 rc3d_add_gtest(sim_referee_rules_test
   SOURCES play_modes_test.cpp ball_out_test.cpp kick_rules_test.cpp fouls_test.cpp
-          contact_fouls_test.cpp
+          contact_fouls_test.cpp pass_mode_test.cpp
   LIBS rc3d_sim_referee
   LABELS sim)

@@ -50,6 +50,10 @@ void Referee::Impl::update_mode(Pitch& p) {
       return update_corner_kick(p, Team::kLeft);
     case PlayMode::kCornerKickRight:
       return update_corner_kick(p, Team::kRight);
+    case PlayMode::kPassLeft:
+      return update_pass_mode(p, Team::kLeft);
+    case PlayMode::kPassRight:
+      return update_pass_mode(p, Team::kRight);
     case PlayMode::kGoalLeft:
       clear_before_kick_off(p, Team::kRight);
       return update_goal(p);
@@ -203,6 +207,7 @@ void Referee::Impl::update_game_over() {
 
 void Referee::Impl::update_play_on(Pitch& p) {
   state.set_paused(false);
+  update_pass_mode_scoring(p);
   if (check_free_kick_taker_foul(p)) return;
   if (check_goal(p)) return;
   check_ball_left_field(p);

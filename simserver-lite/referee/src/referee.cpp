@@ -180,6 +180,15 @@ void Referee::reposition_outside(World& world, const AgentEntry& agent) {
   p.move(p.all().front(), pos);
 }
 
+PassResult Referee::request_pass(World& world, const std::vector<AgentEntry>& agents,
+                                 const AgentEntry& agent) {
+  std::vector<std::string> log;
+  Pitch p(world, agents, log);
+  PassResult result = impl_->can_activate_pass_mode(p, agent.unum, agent.team);
+  if (result.accepted) impl_->start_pass_mode(p, agent.team);
+  return result;
+}
+
 const MatchState& Referee::state() const {
   return impl_->state;
 }

@@ -13,6 +13,7 @@
 //   touch_groups.cpp     touching groups
 //   charging.cpp         charging
 //   self_collision.cpp   frozen joints and their foul records
+//   pass_mode.cpp        (pass) and pass mode
 #include "pitch.hpp"
 #include "rc3d/sim/referee/referee.hpp"
 #include "salt.hpp"
@@ -251,6 +252,13 @@ struct Referee::Impl {
   // self_collision.cpp
   void analyse_self_collisions(Pitch& p, Team team, RefereeOutput& out);
   void update_self_collisions(Pitch& p, bool reset);
+
+  // pass_mode.cpp
+  PassResult can_activate_pass_mode(Pitch& p, int unum, Team team);
+  void start_pass_mode(Pitch& p, Team team);
+  void update_pass_mode(Pitch& p, Team team);
+  /// The pass-mode scoring window: the ball leaving the circle, a second teammate's touch.
+  void update_pass_mode_scoring(Pitch& p);
 
 };
 

@@ -181,7 +181,9 @@ void Simulation::execute(Player&, const Complaint&, parser::command::Syn&) {}
 
 void Simulation::execute(Player& p, const Complaint& complain, parser::command::Pass&) {
   if (!p.robot) return warn_no_effector(complain, "pass");
-  complain("pass mode is not implemented by simserver-lite (ignored)");
+  // The PassEffector acts in the pre-physics update, after every StartCycle command
+  // (the trainer's too): physics_and_referee() hands it to the referee.
+  pass_requests_.push_back(&p);
 }
 
 void Simulation::execute(Player&, const Complaint& complain, parser::command::Unknown& unknown) {
@@ -244,13 +246,20 @@ std::vector<referee::AgentEntry> Simulation::referee_agents(const std::vector<Pl
 }
 
 RefereeReport Simulation::physics_and_referee(const std::vector<Player*>& players) {
+  // (pass) requests in the order the agents' commands ran; a refusal is silent, as in
+  // the stock server (the first success changes the mode, so later ones fail).
+  const auto agents = referee_agents(players);
+  for (const Player* p : pass_requests_) {
+    if (std::find(players.begin(), players.end(), p) == players.end() || !p->robot) continue;
+    (void)referee.request_pass(world, agents, {p->robot, p->team, p->unum, p->type});
+  }
+  pass_requests_.clear();
   // The goal sensor boxes record the ball in the collision pass, before the step moves it.
   const Eigen::Vector3d ball_before_step = world.ball().p_world_m;
   world.step();
   // SimSpark's game control update after the step: the referee reads the world of the
   // step and moves robots and the ball before the percepts are made.
-  auto out = referee.update(world, {referee_agents(players), ball_before_step},
-                            static_cast<float>(kStep_s));
+  auto out = referee.update(world, {agents, ball_before_step}, static_cast<float>(kStep_s));
   RefereeReport report;
   report.log = std::move(out.log);
   for (const auto& f : out.freezes) {

@@ -56,6 +56,12 @@ struct RefereeOutput {
   std::vector<SelfCollisionFreeze> freezes;
 };
 
+/// The result of a `(pass)` request.
+struct PassResult {
+  bool accepted = false;
+  std::string reason;  ///< why not, when refused
+};
+
 class Referee {
  public:
   explicit Referee(RefereeParams params = {});
@@ -85,6 +91,12 @@ class Referee {
   /// (repos): the robot to the stock's place outside the field beside the ball
   /// (RepositionOutsidePos with z 1.0), an unsafe move.
   void reposition_outside(World& world, const AgentEntry& agent);
+
+  // ---- effectors (executed before the step) ----
+  /// (pass) of `agent` (docs/referee.md §4.7): starts pass mode if every condition
+  /// holds, else says which failed.
+  PassResult request_pass(World& world, const std::vector<AgentEntry>& agents,
+                          const AgentEntry& agent);
 
   // ---- state ----
   const MatchState& state() const;

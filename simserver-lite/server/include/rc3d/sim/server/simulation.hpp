@@ -169,6 +169,8 @@ class Simulation {
   int percept_decimals_;
   int first_see_message_;
   std::vector<SayEvent> says_;
+  /// Players whose (pass) ran at this StartCycle, for the pre-physics update.
+  std::vector<const Player*> pass_requests_;
   /// The trainer's selected player (team, unum), set by (select ..).
   std::optional<std::pair<Team, int>> selected_;
 };
