@@ -5,6 +5,7 @@
 add_library(rc3d_sim_referee
   src/glibc_rand.cpp
   src/match_state.cpp
+  src/team_registry.cpp
   src/pitch.cpp
   src/referee.cpp
   src/ball_state.cpp

@@ -1,6 +1,5 @@
-// Pure rules of simserver-lite's game layer: init/team/quota rules, default
-// places, beam, say/hear, command line (the referee's rules: tests/referee/).
-// protocol.md sections.
+// Pure rules of simserver-lite's game layer: beam, say/hear, command line (the
+// referee's and the init rules: tests/referee/). protocol.md sections.
 #include <gtest/gtest.h>
 
 #include "rc3d/sim/server/game_state.hpp"
@@ -12,133 +11,6 @@
 
 namespace rc3d::sim::server {
 namespace {
-
-using nao::RobotType;
-
-TEST(TeamRegistry, FirstTeamLeftSecondRightThirdRejected) {
-  TeamRegistry teams;
-  EXPECT_EQ(teams.try_init(1, "A", RobotType::kType0).team, Team::kLeft);
-  EXPECT_EQ(teams.try_init(1, "B", RobotType::kType0).team, Team::kRight);
-  EXPECT_EQ(teams.try_init(2, "A", RobotType::kType1).team, Team::kLeft);
-  const auto third = teams.try_init(1, "C", RobotType::kType0);
-  EXPECT_EQ(third.team, Team::kNone);
-  EXPECT_NE(third.error.find("third team"), std::string::npos) << third.error;
-  EXPECT_EQ(third.place.p_world_m, Eigen::Vector3d(0, 0, 10));
-  EXPECT_EQ(teams.name(Team::kLeft), "A");
-  EXPECT_EQ(teams.name(Team::kRight), "B");
-}
-
-TEST(TeamRegistry, UnumZeroPicksSmallestFreeAndDuplicatesAreRejected) {
-  TeamRegistry teams;
-  ASSERT_EQ(teams.try_init(2, "A", RobotType::kType0).unum, 2);
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType1).unum, 1);
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType2).unum, 3);
-  const auto dup = teams.try_init(2, "A", RobotType::kType0);
-  EXPECT_EQ(dup.team, Team::kNone);
-  EXPECT_NE(dup.error.find("taken"), std::string::npos) << dup.error;
-  teams.release(Team::kLeft, 2);
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType0).unum, 2);
-  EXPECT_EQ(teams.try_init(12, "A", RobotType::kType0).team, Team::kNone);
-  EXPECT_EQ(teams.try_init(-1, "A", RobotType::kType0).team, Team::kNone);
-}
-
-TEST(TeamRegistry, ElevenPlayersFillATeam) {
-  TeamRegistry teams;
-  // 4+4+3 over three types satisfies every quota rule.
-  const RobotType types[11] = {RobotType::kType0, RobotType::kType0, RobotType::kType0,
-                               RobotType::kType0, RobotType::kType1, RobotType::kType1,
-                               RobotType::kType1, RobotType::kType1, RobotType::kType2,
-                               RobotType::kType2, RobotType::kType2};
-  for (int i = 0; i < 11; ++i) {
-    const auto r = teams.try_init(0, "A", types[i]);
-    ASSERT_EQ(r.team, Team::kLeft) << i << ": " << r.error;
-    EXPECT_EQ(r.unum, i + 1);
-  }
-  const auto twelfth = teams.try_init(0, "A", RobotType::kType3);
-  EXPECT_EQ(twelfth.team, Team::kNone);
-  EXPECT_NE(twelfth.error.find("11 players"), std::string::npos) << twelfth.error;
-}
-
-TEST(TeamRegistry, TypeQuotaAtMostSevenOfOneType) {
-  TeamRegistry teams;
-  for (int i = 0; i < 7; ++i)
-    ASSERT_EQ(teams.try_init(0, "A", RobotType::kType0).team, Team::kLeft);
-  const auto eighth = teams.try_init(0, "A", RobotType::kType0);
-  EXPECT_EQ(eighth.team, Team::kNone);
-  EXPECT_NE(eighth.error.find("more than 7"), std::string::npos) << eighth.error;
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType1).team, Team::kLeft);
-}
-
-TEST(TeamRegistry, TypeQuotaAtMostNineInTheTwoMostUsedTypes) {
-  TeamRegistry teams;
-  for (int i = 0; i < 5; ++i)
-    ASSERT_EQ(teams.try_init(0, "A", RobotType::kType0).team, Team::kLeft);
-  for (int i = 0; i < 4; ++i)
-    ASSERT_EQ(teams.try_init(0, "A", RobotType::kType1).team, Team::kLeft);
-  const auto tenth = teams.try_init(0, "A", RobotType::kType1);
-  EXPECT_EQ(tenth.team, Team::kNone);
-  EXPECT_NE(tenth.error.find("two most used"), std::string::npos) << tenth.error;
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType2).team, Team::kLeft);
-}
-
-TEST(TeamRegistry, NineInTwoTypesForceTheThirdType) {
-  // With 11 slots and the 7/9 limits, the "at least 3 types" rule never decides
-  // alone (2 types hold at most 9 players, leaving 2 slots for 1 missing type); at
-  // 9 players in 2 types only a new type is accepted, by both rules.
-  TeamRegistry teams;
-  for (int i = 0; i < 5; ++i)
-    ASSERT_EQ(teams.try_init(0, "A", RobotType::kType0).team, Team::kLeft);
-  for (int i = 0; i < 4; ++i)
-    ASSERT_EQ(teams.try_init(0, "A", RobotType::kType1).team, Team::kLeft);
-  EXPECT_TRUE(teams.type_quota_violation(Team::kLeft, RobotType::kType0).has_value());
-  EXPECT_TRUE(teams.type_quota_violation(Team::kLeft, RobotType::kType1).has_value());
-  for (auto t : {RobotType::kType2, RobotType::kType3, RobotType::kType4}) {
-    EXPECT_FALSE(teams.type_quota_violation(Team::kLeft, t).has_value());
-  }
-  ASSERT_EQ(teams.try_init(0, "A", RobotType::kType3).team, Team::kLeft);
-  // 10 players in 3 types, 1 slot: a used type is fine again (not 0/1: sum rule).
-  EXPECT_FALSE(teams.type_quota_violation(Team::kLeft, RobotType::kType3).has_value());
-  EXPECT_EQ(teams.try_init(0, "A", RobotType::kType3).unum, 11);
-  // A small team may repeat a type.
-  TeamRegistry small;
-  ASSERT_EQ(small.try_init(0, "S", RobotType::kType0).team, Team::kLeft);
-  EXPECT_FALSE(small.type_quota_violation(Team::kLeft, RobotType::kType0).has_value());
-}
-
-TEST(TeamRegistry, DefaultPlacesWalkDownTheTouchLineAndMirrorForTheRightTeam) {
-  TeamRegistry teams;
-  const auto a1 = teams.try_init(1, "A", RobotType::kType0);
-  const auto a2 = teams.try_init(2, "A", RobotType::kType1);
-  const auto b1 = teams.try_init(1, "B", RobotType::kType0);
-  EXPECT_NEAR(a1.place.p_world_m.x(), -14.2, 1e-9);
-  EXPECT_NEAR(a1.place.p_world_m.y(), 9.2, 1e-9);
-  EXPECT_NEAR(a1.place.p_world_m.z(), 0.4, 1e-9);
-  EXPECT_NEAR(a2.place.p_world_m.y(), 8.0, 1e-9);
-  EXPECT_NEAR(a1.place.heading_rad, 0.0, 1e-9);
-  EXPECT_NEAR(b1.place.p_world_m.x(), 14.2, 1e-9);
-  EXPECT_NEAR(b1.place.p_world_m.y(), 9.2, 1e-9);
-  EXPECT_NEAR(std::abs(b1.place.heading_rad), std::numbers::pi, 1e-9);
-}
-
-TEST(TeamRegistry, DefaultPlacesWrapBelowMinusTenMetres) {
-  TeamRegistry teams;
-  // y = 9.2 - 1.2 k stays >= -10 for k <= 16: the 17th place wraps.
-  // A team holds 11, so release numbers to keep initialising.
-  double last_x = 0;
-  double last_y = 0;
-  for (int k = 0; k < 17; ++k) {
-    const auto r = teams.try_init(1, "A", RobotType::kType0);
-    ASSERT_EQ(r.team, Team::kLeft) << r.error;
-    last_x = r.place.p_world_m.x();
-    last_y = r.place.p_world_m.y();
-    if (k == 15) {
-      EXPECT_NEAR(last_y, 9.2 - 1.2 * 15, 1e-9);
-    }
-    teams.release(Team::kLeft, 1);
-  }
-  EXPECT_NEAR(last_y, 9.2, 1e-9);
-  EXPECT_NEAR(last_x, -14.2 + 0.8, 1e-9);
-}
 
 TEST(Beam, RulesFrameClampAndNoise) {
   const std::array<double, 3> no_noise{0, 0, 0};
@@ -169,7 +41,11 @@ TEST(Beam, RulesFrameClampAndNoise) {
 
   EXPECT_FALSE(beam_target(Team::kLeft, PlayMode::kPlayOn, {-5, 0, 0}, no_noise).place);
   EXPECT_FALSE(beam_target(Team::kLeft, PlayMode::kKickOffLeft, {-5, 0, 0}, no_noise).place);
-  EXPECT_FALSE(beam_target(Team::kNone, PlayMode::kBeforeKickOff, {-5, 0, 0}, no_noise).place);
+  // Before a successful init the stock server beams too: no flip, rot 0 faces +y.
+  auto teamless = beam_target(Team::kNone, PlayMode::kBeforeKickOff, {-5, 1, 0}, no_noise);
+  ASSERT_TRUE(teamless.place) << teamless.error;
+  EXPECT_EQ(teamless.place->p_world_m, Eigen::Vector3d(-5, 1, 0.4));
+  EXPECT_NEAR(teamless.place->heading_rad, std::numbers::pi / 2, 1e-12);
   EXPECT_FALSE(
       beam_target(Team::kLeft, PlayMode::kBeforeKickOff, {std::nan(""), 0, 0}, no_noise).place);
   EXPECT_FALSE(

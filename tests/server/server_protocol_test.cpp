@@ -130,7 +130,7 @@ TEST(ServerProtocol, TakenNumberIsRejectedAndARetryWithZeroWorks) {
       EXPECT_FALSE(unum_b) << "no identity after a rejected init";
     }
   }
-  EXPECT_TRUE(server.find_log({"init rejected", "already taken"}));
+  EXPECT_TRUE(server.find_log({"init refused", "is taken"}));
   ASSERT_TRUE(unum_b);
   EXPECT_EQ(*unum_b, 2);
 }

@@ -100,26 +100,27 @@ void Simulation::execute(Player& p, const Complaint& complain, parser::command::
 
 void Simulation::execute(Player& p, const Complaint& complain, parser::command::Init& init) {
   if (!p.robot) return warn_no_effector(complain, "init");
-  if (p.initialised) {
-    complain("second init ignored (already in a team)");
-    return;
-  }
-  auto result = teams.try_init(init.unum, init.team, p.type);
-  if (result.team == Team::kNone) {
-    // A rejected agent stays team-less and may try again (e.g. with unum 0).
-    complain("init rejected: " + result.error);
+  // InitEffector: RequestUniform, then always the next init place of the robot's team
+  // (a repeated init of a registered robot takes it to its team's next place; with a
+  // free number or unum 0 it even takes a second number, as in the stock server).
+  const auto uniform = teams.request_uniform(init.unum, init.team, p.type);
+  if (uniform.team == Team::kNone) {
+    complain("init refused: " + uniform.error + "; the robot keeps running" +
+             (p.team == Team::kNone ? " without a team" : " in its team"));
   } else {
+    // The GS names the team and number once, in the first percept after the first
+    // success (GameStatePerceptor's first-percept flag).
+    if (!p.initialised) p.announce = true;
     p.initialised = true;
-    p.team = result.team;
-    p.unum = result.unum;
-    p.announce = true;
-    world.set_robot_identity(*p.robot, init.team, result.unum, result.team);
+    p.team = uniform.team;
+    p.unum = uniform.unum;
+    world.set_robot_identity(*p.robot, init.team, uniform.unum, uniform.team);
   }
-  // A rejected init goes to (0, 0, 10); several of them would overlap (see
+  const auto place = teams.next_init_place(p.team);
+  // A robot without a team goes to (0, 0, 10); several of them would overlap (see
   // free_spot), so later ones are put beside it.
-  const auto place = result.team == Team::kNone ? free_spot(*p.robot, result.place.p_world_m)
-                                                : result.place.p_world_m;
-  world.place_robot(*p.robot, place.x(), place.y(), place.z(), result.place.heading_rad,
+  const auto at = p.team == Team::kNone ? free_spot(*p.robot, place.p_world_m) : place.p_world_m;
+  world.place_robot(*p.robot, at.x(), at.y(), at.z(), place.yaw_rad,
                     PlacementTiming::kBeforeAccelerometerSample, BodyWake::kKeep);
 }
 
@@ -316,7 +317,7 @@ void Simulation::kick_off(Team team) {
 void Simulation::remove_player(Player& p) {
   if (p.robot) world.remove_robot(*p.robot);
   p.robot.reset();
-  if (p.team != Team::kNone) teams.release(p.team, p.unum);
+  teams.release(p.team, p.unum, p.type);
   p.team = Team::kNone;
 }
 

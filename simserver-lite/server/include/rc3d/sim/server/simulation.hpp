@@ -14,6 +14,7 @@
 #include "rc3d/sim/server/options.hpp"
 #include "rc3d/sim/server/trainer.hpp"
 #include "rc3d/sim/referee/referee.hpp"
+#include "rc3d/sim/referee/team_registry.hpp"
 #include "rc3d/sim/world.hpp"
 
 #include <Eigen/Core>
@@ -37,7 +38,7 @@ struct Player {
   nao::RobotType type = nao::RobotType::kType0;
   Team team = Team::kNone;
   int unum = 0;
-  bool initialised = false;  ///< an init was accepted (a rejected one may be retried)
+  bool initialised = false;  ///< an init was accepted once (a refused one may be retried)
   bool announce = false;     ///< next GS carries unum/team
   bool killed = false;       ///< trainer kill: robot gone, last percept repeated
   std::uint64_t percepts_made = 0;
@@ -80,7 +81,7 @@ class Simulation {
 
   World world;
   std::mt19937_64 rng;  ///< beam noise and the kick-off coin
-  TeamRegistry teams;
+  referee::TeamRegistry teams;
   referee::Referee referee;
 
   /// The game state: play mode, clock, score, half (the referee's).
