@@ -13,3 +13,7 @@ rc3d_add_gtest(sim_referee_server_test
   SOURCES simulation_referee_test.cpp
   LIBS rc3d_sim_server
   LABELS sim)
+rc3d_add_gtest(sim_referee_protocol_test
+  SOURCES referee_protocol_test.cpp
+  LIBS rc3d_sim_server
+  LABELS protocol)

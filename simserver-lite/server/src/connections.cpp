@@ -102,7 +102,7 @@ void Server::Impl::accept_monitor() {
           self->log("simserver-lite: monitor " + monitor->peer + " (#" +
                     std::to_string(monitor->id) + ") connected");
           // §10.1: a full state right away.
-          self->send(*monitor, self->monitor_message(*monitor, true));
+          self->send(*monitor, self->monitor_message(*monitor, true, self->take_new_fouls()));
           self->read_monitor(monitor);
         } else if (ec != asio::error::operation_aborted) {
           self->log("simserver-lite: monitor accept failed: " + ec.message());

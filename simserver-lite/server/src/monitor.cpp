@@ -44,6 +44,16 @@ void append_changes(const MonitorGameInfo& info, MonitorGameSent& sent, std::str
     append_pred(out, "score_right", std::to_string(info.score_right));
   const int pm = static_cast<int>(info.play_mode);
   if (full || sent.play_mode != pm) append_pred(out, "play_mode", std::to_string(pm));
+  if (info.pass_mode_score_wait_left_s)
+    append_pred(out, "pass_mode_score_wait_left", monitor_number(*info.pass_mode_score_wait_left_s));
+  if (info.pass_mode_score_wait_right_s)
+    append_pred(out, "pass_mode_score_wait_right",
+                monitor_number(*info.pass_mode_score_wait_right_s));
+  // SoccerRuleItem's predicates follow GameStateItem's.
+  for (const MonitorFoul& f : info.fouls)
+    append_pred(out, "foul",
+                std::to_string(f.index) + ' ' + std::to_string(f.type) + ' ' +
+                    std::to_string(f.team) + ' ' + std::to_string(f.unum));
   sent.half = info.half;
   sent.score_left = info.score_left;
   sent.score_right = info.score_right;

@@ -54,7 +54,29 @@ MonitorGameInfo Server::Impl::game_info() const {
   info.score_left = game.score_left();
   info.score_right = game.score_right();
   info.play_mode = game.play_mode();
+  // GameStateItem: the pass-mode window of each team, while PlayOn runs.
+  const float wait = sim.referee.params().pass_mode_score_wait_time_s;
+  auto window = [&](Team team) -> std::optional<double> {
+    const float since = game.time_s() - game.last_time_in_pass_mode_s(team);
+    if (game.play_mode() != PlayMode::kPlayOn || !(since < wait) ||
+        game.pass_mode_cleared_to_score(team))
+      return std::nullopt;
+    return static_cast<float>(wait - since);
+  };
+  info.pass_mode_score_wait_left_s = window(Team::kLeft);
+  info.pass_mode_score_wait_right_s = window(Team::kRight);
   return info;
+}
+
+std::vector<MonitorFoul> Server::Impl::take_new_fouls() {
+  // SoccerRuleItem: every foul record once, to whichever monitors get the next message.
+  std::vector<MonitorFoul> fouls;
+  const auto& records = sim.referee.fouls();
+  for (; fouls_sent < records.size(); ++fouls_sent) {
+    const auto& r = records[fouls_sent];
+    fouls.push_back({r.index, static_cast<int>(r.type), static_cast<int>(r.team), r.unum});
+  }
+  return fouls;
 }
 
 MonitorScene Server::Impl::monitor_scene() const {
@@ -74,9 +96,11 @@ MonitorScene Server::Impl::monitor_scene() const {
   return scene;
 }
 
-std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full) {
+std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full,
+                                         const std::vector<MonitorFoul>& fouls) {
   const auto scene = monitor_scene();
-  const auto info = game_info();
+  auto info = game_info();
+  info.fouls = fouls;
   const bool full = force_full || monitor.full_requested || !monitor.scene.same_structure(scene);
   monitor.full_requested = false;
   std::string payload;
@@ -104,8 +128,9 @@ std::vector<GroundTruthEntry> Server::Impl::ground_truth_entries() const {
 
 void Server::Impl::send_monitor_output(bool monitor_cycle,
                                        const std::vector<GroundTruthEntry>& entries) {
-  if (monitor_cycle) {
-    for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false));
+  if (monitor_cycle && !monitors.empty()) {
+    const auto fouls = take_new_fouls();
+    for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false, fouls));
   }
   std::string gt;
   for (auto& [id, monitor] : monitors) {

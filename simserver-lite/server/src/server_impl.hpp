@@ -119,6 +119,7 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   std::ofstream log_file;
   ServerStats counters;
   bool finished = false;
+  std::size_t fouls_sent = 0;  ///< foul records already in a monitor message
   bool cycle_posted = false;
   bool waiting = false;
   Clock::time_point next_deadline{};
@@ -158,8 +159,11 @@ struct Server::Impl : std::enable_shared_from_this<Server::Impl> {
   void execute_trainer_commands();
   void apply(MonitorSession& monitor, const TrainerOutcome& outcome);
   MonitorGameInfo game_info() const;
+  /// The foul records no monitor message carried yet (and marks them sent).
+  std::vector<MonitorFoul> take_new_fouls();
   MonitorScene monitor_scene() const;
-  std::string monitor_message(MonitorSession& monitor, bool force_full);
+  std::string monitor_message(MonitorSession& monitor, bool force_full,
+                              const std::vector<MonitorFoul>& fouls);
   std::vector<GroundTruthEntry> ground_truth_entries() const;
   void send_monitor_output(bool monitor_cycle, const std::vector<GroundTruthEntry>& entries);
 

@@ -127,7 +127,8 @@ void Server::Impl::run_paused_trainer() {
   if (!any) return;
   execute_trainer_commands();
   if (finished) return;
-  for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false));
+  const auto fouls = take_new_fouls();
+  for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false, fouls));
 }
 
 }  // namespace rc3d::sim::server

@@ -23,6 +23,15 @@ namespace rc3d::sim::server {
 
 // ---------------------------------------------------------------- game predicates
 
+/// One `(foul <index> <type> <team> <unum>)` predicate (docs/referee.md §4.8, §6):
+/// the foul record's running number, its EFoulType, team index (1 left, 2 right).
+struct MonitorFoul {
+  int index = 0;
+  int type = 0;
+  int team = 0;
+  int unum = 0;
+};
+
 /// What the first list of a monitor message reports (§10.2).
 struct MonitorGameInfo {
   double game_time_s = 0;
@@ -32,6 +41,12 @@ struct MonitorGameInfo {
   int score_left = 0;
   int score_right = 0;
   PlayMode play_mode = PlayMode::kBeforeKickOff;
+  /// Seconds a team still may not score after its pass mode, sent in every message
+  /// while PlayOn runs and the team is in that window (docs/referee.md §4.7).
+  std::optional<double> pass_mode_score_wait_left_s;
+  std::optional<double> pass_mode_score_wait_right_s;
+  /// Foul records not yet sent to any monitor, in order.
+  std::vector<MonitorFoul> fouls;
 };
 
 /// Per-monitor memory of what was sent, so that updates carry only changes.
@@ -46,9 +61,10 @@ struct MonitorGameSent {
 
 /// The first list of a full state: the rule constants in the real server's order
 /// and spelling (compare line 1 of tests/data/rcssserver3d/monitor.txt), play_modes,
-/// time, teams, half, scores, play_mode. Updates `sent`.
+/// time, teams, half, scores, play_mode, pass-mode waits, fouls. Updates `sent`.
 std::string monitor_game_full(const MonitorGameInfo& info, MonitorGameSent& sent);
-/// The first list of an update: (time t), then what changed since `sent`.
+/// The first list of an update: (time t), then what changed since `sent`, the
+/// pass-mode waits and the fouls of `info`.
 std::string monitor_game_update(const MonitorGameInfo& info, MonitorGameSent& sent);
 
 /// A number in the monitor's format: default C++ stream format (6 significant
