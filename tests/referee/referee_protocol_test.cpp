@@ -64,6 +64,18 @@ class RefereeOnTheWire : public ::testing::Test {
   Agent agent_{server_.agent_port()};
 };
 
+TEST_F(RefereeOnTheWire, ATrainersModeChangeIsOnTheMonitorAtTheEndOfTheNextCycle) {
+  // The stock monitor node reads the trainer in one cycle and writes at the end of the
+  // next: the message shows the game time of the GS one cycle after the change.
+  ASSERT_TRUE(send_trainer(server_, monitor_, "(playMode PlayOn)"));
+  const auto play_on = until_gs(parser::PlayMode::kPlayOn, 10);
+  ASSERT_TRUE(play_on);
+  for (int k = 0; k < 3; ++k) cycle();
+  const auto m = monitor_with_mode(3);
+  ASSERT_TRUE(m) << "no (play_mode 3) on the monitor";
+  EXPECT_NEAR(std::stod(*predicate(*m, "time")), play_on->game_state->game_time_s + 0.02, 1e-4);
+}
+
 TEST_F(RefereeOnTheWire, AGoalShowsItsScoreWithItsPlayModeInGSAndOnTheMonitor) {
   ASSERT_TRUE(send_trainer(server_, monitor_, "(playMode PlayOn)"));
   ASSERT_TRUE(until_gs(parser::PlayMode::kPlayOn, 10));

@@ -7,12 +7,17 @@ void Server::Impl::run_cycle() {
   cycle_posted = false;
   if (finished) return;
   const std::uint64_t cycle = ++counters.cycles;
-  const bool monitor_cycle = cycle % 2 == 0;
+  // The stock MonitorControl (step 0.04 s) runs its StartCycle (the trainer's
+  // commands) in a cycle whose start its due time has reached; its EndCycle is checked
+  // again after the step moved the clock 0.02 s on, and runs one cycle later. So its
+  // message goes out at the end of the cycle after the one that read the trainer.
+  const bool trainer_cycle = cycle % 2 == 0;
+  const bool monitor_output_cycle = cycle > 1 && !trainer_cycle;
 
   // 1. StartCycle.
   for (auto& [id, agent] : agents)
     if (cycle >= agent->first_cycle) execute_agent_commands(*agent);
-  if (monitor_cycle) execute_trainer_commands();
+  if (trainer_cycle) execute_trainer_commands();
   if (finished) return;
   const std::vector<Player*> cycle_players = players();
   sim.deliver_says(cycle_players);
@@ -28,7 +33,7 @@ void Server::Impl::run_cycle() {
   // 5. EndCycle.
   for (auto& [id, agent] : agents) make_percept(*agent);
   const auto entries = ground_truth_entries();
-  send_monitor_output(monitor_cycle, entries);
+  send_monitor_output(monitor_output_cycle, entries);
   write_log_row(entries);
 
   if (options.duration_s && world.time_s() >= *options.duration_s - 1e-9) {
