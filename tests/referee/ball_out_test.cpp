@@ -96,6 +96,11 @@ TEST_F(BallOut, AGoalIsSeenByTheSensorBoxBeforeTheStepScoresAndRestartsAfterThre
   EXPECT_GE(pause, 150);
   EXPECT_LE(pause, 151);
   EXPECT_EQ(m_.ball(), Eigen::Vector3d(0, 0, 0.042f));
+  // The scene graph (what the monitor and vision show) has the ball in the goal until
+  // the next step copies ODE into it.
+  EXPECT_GT(m_.world.scene_ball_position().x(), 15.0);
+  m_.cycle();
+  EXPECT_LT(m_.world.scene_ball_position().norm(), 0.1);
 }
 
 TEST_F(BallOut, BesideTheGoalOrOverTheBarIsNoGoal) {

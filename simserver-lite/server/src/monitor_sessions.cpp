@@ -80,8 +80,12 @@ std::vector<MonitorFoul> Server::Impl::take_new_fouls() {
 }
 
 MonitorScene Server::Impl::monitor_scene() const {
+  // The stock monitor serialises the scene graph, which PostPhysicsUpdate copied from
+  // ODE: a move of the referee after the step shows from the next message on, as in
+  // vision. Between the step and here only translations happen (the referee's
+  // MoveAgent and MoveBall), so ODE's current orientation is the scene graph's.
   MonitorScene scene;
-  scene.ball_world_m = world.ball().p_world_m;
+  scene.ball_world_m = world.scene_ball_position();
   for (const auto& [id, agent] : agents) {
     if (!agent->robot) continue;
     MonitorRobot robot;
@@ -89,8 +93,12 @@ MonitorScene Server::Impl::monitor_scene() const {
     robot.unum = agent->unum;
     robot.type = agent->type;
     const auto& model = world.robot_model(*agent->robot);
-    for (int b = 0; b < model.body_count; ++b)
-      robot.bodies.push_back(world.body_pose(*agent->robot, static_cast<nao::BodyId>(b)));
+    for (int b = 0; b < model.body_count; ++b) {
+      const auto body = static_cast<nao::BodyId>(b);
+      Pose pose = world.body_pose(*agent->robot, body);
+      pose.p_world_m = world.scene_position(*agent->robot, body);
+      robot.bodies.push_back(pose);
+    }
     scene.robots.push_back(std::move(robot));
   }
   return scene;

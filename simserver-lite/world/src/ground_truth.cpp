@@ -97,6 +97,10 @@ BallTruth World::ball() const {
                    to_eigen(dBodyGetLinearVel(impl_->ball_body))};
 }
 
+Vector3d World::scene_ball_position() const {
+  return impl_->scene_ball_m;
+}
+
 Aabb World::robot_bounds(RobotId id) const {
   return enclose_geoms(impl_->get(id).geoms, [](dGeomID g) {
     dReal a[6];

@@ -233,6 +233,9 @@ class World {
                   const Eigen::Vector3d& v_world_mps = Eigen::Vector3d::Zero(),
                   SceneGraph scene = SceneGraph::kUpdateNow);
   BallTruth ball() const;
+  /// The ball centre in the scene graph: where the last step() (or a place_ball with
+  /// SceneGraph::kUpdateNow) left it; a referee's move since is not in it yet.
+  Eigen::Vector3d scene_ball_position() const;
   /// Every contact point between two robots in the last step(), in the order of the
   /// collision pass (pairs as ODE reports them, up to 4 points each). Robots removed
   /// since that step are left out.
