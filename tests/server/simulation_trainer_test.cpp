@@ -89,6 +89,23 @@ TEST_F(TrainerInterpreter, AgentMoveAndBallPlaceWhatTheyName) {
   EXPECT_EQ(complaints_[0], "agent: no such player");
 }
 
+TEST_F(TrainerInterpreter, AgentMoveAndPosLeaveASleepingRobotAsleep) {
+  // SoccerBase::MoveAndRotateAgent and MoveAgent set positions and velocities only:
+  // a robot ODE put to sleep (standing still, no motor command) floats where the
+  // trainer put it, 10 cm up, until something wakes it.
+  for (int k = 0; k < 60; ++k) cycle();
+  trainer("(agent (unum 1) (team Right) (move 3 -2 0.5 -90))");
+  trainer("(agent (unum 1) (team Left) (pos -3 2 0.5))");
+  for (int k = 0; k < 20; ++k) cycle();
+  EXPECT_NEAR(torso(right_).z(), 0.5, 1e-6) << "asleep after the move";
+  EXPECT_NEAR(torso(left_).z(), 0.5, 1e-6) << "asleep after the pos";
+  // A push wakes it: it falls.
+  trainer("(rc3dPush (team Right) (unum 1) (impulse 0 0 -0.1))");
+  for (int k = 0; k < 20; ++k) cycle();
+  EXPECT_LT(torso(right_).z(), 0.45);
+  EXPECT_TRUE(complaints_.empty());
+}
+
 TEST_F(TrainerInterpreter, PushMovesTheNamedRobotOnly) {
   const auto left0 = torso(left_);
   const auto right0 = torso(right_);

@@ -85,13 +85,19 @@ void Simulation::trainer_command(const trainer::Agent& c, TrainerCall& call) {
       call.complain("agent: robot placed outside the field at (" + std::to_string(x) + ", " +
                     std::to_string(y) + "), as asked");
   };
+  // TrainerCommandParser: `pos` (SoccerBase::MoveAgent), then `move`
+  // (MoveAndRotateAgent). Neither enables the bodies: a robot ODE put to sleep stays
+  // asleep where it was put, floating, until something wakes it.
+  if (c.p_world_m) {
+    outside(c.p_world_m->x(), c.p_world_m->y());
+    world.translate_robot(*p->robot, c.p_world_m->x(), c.p_world_m->y(), c.p_world_m->z(),
+                          BodyWake::kKeep);
+  }
   if (c.move) {
     const auto& m = *c.move;
     outside(m[0], m[1]);
-    world.place_robot(*p->robot, m[0], m[1], m[2], world_yaw_from_trainer_move(m[3]));
-  } else if (c.p_world_m) {
-    outside(c.p_world_m->x(), c.p_world_m->y());
-    world.translate_robot(*p->robot, c.p_world_m->x(), c.p_world_m->y(), c.p_world_m->z());
+    world.place_robot(*p->robot, m[0], m[1], m[2], world_yaw_from_trainer_move(m[3]),
+                      PlacementTiming::kBeforeAccelerometerSample, BodyWake::kKeep);
   }
 }
 
