@@ -93,6 +93,19 @@ TEST(MonitorScene, FullAndUpdateHaveTheSameNodesAndUpdatesOnlyChangedTransforms)
   EXPECT_FALSE(writer.same_structure(other));
 }
 
+TEST(MonitorScene, ARobotWithoutATeamKeepsTheRsgsMaterialNames) {
+  // The StaticMeshInitEffector renames matTeam and matNum at a successful init only:
+  // the real server's robot before (or after a refused) init shows the rsg's names.
+  MonitorSceneWriter writer;
+  auto scene = scene_with_robot(0);
+  scene.robots[0].team = Team::kNone;
+  scene.robots[0].unum = 0;
+  const std::string full = writer.full(scene);
+  EXPECT_NE(full.find("(resetMaterials matNum matTeam matType0 naowhite)"), std::string::npos);
+  EXPECT_EQ(full.find("matLeft"), std::string::npos);
+  EXPECT_EQ(full.find("matNum0"), std::string::npos);
+}
+
 TEST(MonitorScene, SltIsColumnMajorWithTranslationLast) {
   Pose p;
   p.R_world_body << 0, 1, 0, -1, 0, 0, 0, 0, 1;  // columns = body axes in world

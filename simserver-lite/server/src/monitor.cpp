@@ -142,7 +142,10 @@ constexpr std::string_view kMeshTurn =
     "(SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 "
     "1)";
 
+// The rsg's materials are matTeam and matNum; the StaticMeshInitEffector renames them
+// at a successful init only, so a robot without a team keeps both.
 std::string side_material(Team team) {
+  if (team == Team::kNone) return "matTeam";
   return team == Team::kRight ? "matRight" : "matLeft";
 }
 
@@ -153,7 +156,8 @@ void append_body_visual(std::string& out, const MonitorRobot& robot, nao::BodyId
   using B = nao::BodyId;
   const std::string type = std::to_string(static_cast<int>(robot.type));
   const std::string side = side_material(robot.team);
-  const std::string num = "matNum" + std::to_string(robot.unum);
+  const std::string num =
+      robot.team == Team::kNone ? "matNum" : "matNum" + std::to_string(robot.unum);
   auto mesh = [&](std::string_view file, std::string_view scale, const std::string& materials,
                   bool turned) {
     if (update) {
