@@ -79,6 +79,36 @@ TEST(TouchGroups, ARobotIsNotInItsOwnGroupBeforeTheFirstUnpausedUpdate) {
   EXPECT_EQ(records_of(m, FoulType::kTouching), 1) << "three of one team: one pays";
 }
 
+TEST(TouchGroups, ThePushedRobotKeepsClearOfTheOthersSelectionMarkers) {
+  // The stock recording of this scene: the goalie L1 and R3 touch, L2 joins against R3;
+  // only L2 can pay (the goalie never does, and R3's team is outnumbered). Pushed
+  // 0.4 m from the group's centre it would stand at y = 0.8, where its 0.4 m sphere
+  // meets R3's box (the selection marker reaches 0.2 m around R3's torso); the safe
+  // reposition takes the nearest free place, 0.4 m back in x: (-5.4, 0.8). The robots
+  // settle apart until ODE puts them to sleep and are then put side by side without
+  // waking them, as the trainer's move does, so they do not push each other away.
+  Match m;
+  const RobotId goalie = m.add(Team::kLeft, 1, -8.0, 3.0);
+  const RobotId r3 = m.add(Team::kRight, 3, -8.0, -3.0);
+  const RobotId l2 = m.add(Team::kLeft, 2, -3.0, -3.0);
+  m.referee.set_play_mode(PlayMode::kPlayOn);
+  m.cycles(60);
+  const auto put = [&](RobotId id, double y) {
+    m.world.place_robot(id, -5.0, y, 0.385, 0.0, PlacementTiming::kBeforeAccelerometerSample,
+                        BodyWake::kKeep);
+  };
+  put(goalie, 0.0);
+  put(r3, 0.2);
+  m.cycles(5);
+  EXPECT_EQ(m.referee.fouls().size(), 0u) << "a group of two is allowed";
+  put(l2, 0.4);
+  m.cycle();
+  ASSERT_EQ(records_of(m, FoulType::kTouching), 1);
+  EXPECT_EQ(m.referee.fouls().back().robot, l2);
+  EXPECT_NEAR(m.torso(l2).x(), -5.4, 1e-3);
+  EXPECT_NEAR(m.torso(l2).y(), 0.8, 1e-3);
+}
+
 /// Two opponents 0.6 m apart in PlayOn, settled; `runner` pushed towards `standing`.
 class Charging : public ::testing::Test {
  protected:

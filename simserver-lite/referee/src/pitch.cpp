@@ -55,6 +55,16 @@ salt::Box3f Pitch::bounding_box(const Agent& a) const {
   salt::Box3f out;
   out.encapsulate(to_float(box.min_world_m));
   out.encapsulate(to_float(box.max_world_m));
+  // The torso's selection marker is a StaticMesh in the stock box too (nao_hetero.rsg:
+  // a Cylinder of radius 1 and length 1 scaled 0.2 0.2 0.02 under AgentState): the
+  // 8 corners of its mesh box, turned with the torso. It is the robot's widest part
+  // when upright (±0.2 m around the torso, the arms reach about ±0.14 m).
+  const Pose torso = world_.body_pose(a.robot, nao::BodyId::kTorso);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d local((corner & 1) != 0 ? 0.2 : -0.2, (corner & 2) != 0 ? 0.2 : -0.2,
+                                (corner & 4) != 0 ? 0.01 : -0.01);
+    out.encapsulate(to_float(Eigen::Vector3d(torso.p_world_m + torso.R_world_body * local)));
+  }
   return out;
 }
 
