@@ -106,6 +106,19 @@ TEST_F(TrainerInterpreter, AgentMoveAndPosLeaveASleepingRobotAsleep) {
   EXPECT_TRUE(complaints_.empty());
 }
 
+TEST_F(TrainerInterpreter, ARobotPlacedOutsideTheFieldIsALogLineAndDoneAsAsked) {
+  trainer("(agent (unum 1) (team Right) (move 16 -2 0.4 -90))");
+  ASSERT_EQ(complaints_.size(), 1u);
+  EXPECT_NE(complaints_[0].find("robot placed outside the field at (16.0"), std::string::npos)
+      << complaints_[0];
+  EXPECT_NEAR(torso(right_).x(), 16.0, 1e-6) << "the server goes on and does it";
+  trainer("(agent (unum 1) (team Left) (pos 0 10.5 0.4))");
+  ASSERT_EQ(complaints_.size(), 2u);
+  EXPECT_NEAR(torso(left_).y(), 10.5, 1e-6);
+  trainer("(agent (unum 1) (team Left) (pos 15 10 0.4))");
+  EXPECT_EQ(complaints_.size(), 2u) << "on the lines is on the field";
+}
+
 TEST_F(TrainerInterpreter, PushMovesTheNamedRobotOnly) {
   const auto left0 = torso(left_);
   const auto right0 = torso(right_);
