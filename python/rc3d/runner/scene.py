@@ -11,6 +11,7 @@ import math
 import re
 
 PLAY_ON = 3  # monitor play_mode index of PlayOn (protocol.md §9.1)
+MONITOR_LAG_S = 0.02  # a trainer command shows in the monitor one cycle later (§10.1)
 _TOKEN = re.compile(r"\(|\)|[^\s()]+")
 
 
@@ -172,12 +173,14 @@ class SceneTracker:
 
 def scene_track(samples):
     """Scene-graph samples [(game time, play mode, x, y, z, yaw, tilt deg)] -> rows
-    with t_s = game time since PlayOn (the game clock starts at the kick-off; the
-    first PlayOn sample marks t = 0)."""
+    with t_s = game time since PlayOn (the game clock starts at the kick-off). The
+    first PlayOn sample is the monitor message written at the end of the cycle after
+    the one that read the kick-off (stock MonitorControl, and simserver-lite as it),
+    so t = 0 is one cycle (0.02 s) before it: the kick-off cycle, as the agent's."""
     on = [s for s in samples if s[1] == PLAY_ON]
     if not on:
         return []
-    t0 = on[0][0]
+    t0 = on[0][0] - MONITOR_LAG_S
     rows, seen = [], set()
     for gt, mode, x, y, z, yaw, *tilt in samples:
         if gt < t0 or gt in seen:
