@@ -129,11 +129,11 @@ constexpr std::string_view kStaticFull =
     "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -15.3 0 0.4 1)(nd TRF (SLT -4.37114e-08 1 "
     "4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 1)(nd StaticMesh "
     "(setVisible 1) (setTransparent) (load models/leftsoccergoal.obj) (sSc 2.18 0.88 0.68)"
-    "(resetMaterials naogoalnet white))))"
+    "(resetMaterials naogoalnet yellow))))"
     "(nd TRF (SLT -1 -8.74228e-08 -0 -0 8.74228e-08 -1 0 0 0 0 1 0 15.3 0 0.4 1)(nd TRF (SLT "
     "-4.37114e-08 1 4.37114e-08 0 0 -4.37114e-08 1 0 1 4.37114e-08 1.91069e-15 0 0.3 0 -0.4 "
     "1)(nd StaticMesh (setVisible 1) (setTransparent) (load models/rightsoccergoal.obj) (sSc "
-    "2.18 0.88 0.68)(resetMaterials naogoalnet white))))";
+    "2.18 0.88 0.68)(resetMaterials naogoalnet sky-blue))))";
 constexpr std::string_view kStaticUpdate =
     "(nd(nd))(nd(nd))(nd(nd StaticMesh))(nd(nd StaticMesh))(nd(nd(nd StaticMesh)))"
     "(nd(nd(nd StaticMesh)))";
@@ -142,11 +142,17 @@ constexpr std::string_view kMeshTurn =
     "(SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 "
     "1)";
 
-// The rsg's materials are matTeam and matNum; the StaticMeshInitEffector renames them
-// at a successful init only, so a robot without a team keeps both.
+/// The team material of a robot's meshes. Before its init (no team yet) the stock
+/// tree keeps the meshes' own placeholders matTeam and matNum (its init effector
+/// replaces them), which log players skip; RoboViz crashes on a matNum0.
 std::string side_material(Team team) {
   if (team == Team::kNone) return "matTeam";
   return team == Team::kRight ? "matRight" : "matLeft";
+}
+
+std::string number_material(const MonitorRobot& robot) {
+  if (robot.team == Team::kNone) return "matNum";
+  return "matNum" + std::to_string(robot.unum);
 }
 
 /// The visual of one body: (nd ...) nodes appended after its SLT. `update` says
@@ -156,8 +162,7 @@ void append_body_visual(std::string& out, const MonitorRobot& robot, nao::BodyId
   using B = nao::BodyId;
   const std::string type = std::to_string(static_cast<int>(robot.type));
   const std::string side = side_material(robot.team);
-  const std::string num =
-      robot.team == Team::kNone ? "matNum" : "matNum" + std::to_string(robot.unum);
+  const std::string num = number_material(robot);
   auto mesh = [&](std::string_view file, std::string_view scale, const std::string& materials,
                   bool turned) {
     if (update) {

@@ -106,22 +106,11 @@ MonitorScene Server::Impl::monitor_scene() const {
 
 std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full,
                                          const std::vector<MonitorFoul>& fouls) {
-  const auto scene = monitor_scene();
+  const bool full = force_full || monitor.full_requested;
+  monitor.full_requested = false;
   auto info = game_info();
   info.fouls = fouls;
-  const bool full = force_full || monitor.full_requested || !monitor.scene.same_structure(scene);
-  monitor.full_requested = false;
-  std::string payload;
-  if (full) {
-    payload = monitor_game_full(info, monitor.game_sent);
-    payload += "(RSG 0 1)";
-    payload += monitor.scene.full(scene);
-  } else {
-    payload = monitor_game_update(info, monitor.game_sent);
-    payload += "(RDS 0 1)";
-    payload += monitor.scene.update(scene);
-  }
-  return parser::encode_frame(payload);
+  return parser::encode_frame(monitor.stream.message(info, monitor_scene(), full).text);
 }
 
 std::vector<GroundTruthEntry> Server::Impl::ground_truth_entries() const {
