@@ -63,16 +63,16 @@ class TrainerInterpreter : public ::testing::Test {
 };
 
 TEST_F(TrainerInterpreter, KickOffAndPlayModeDriveTheReferee) {
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kBeforeKickOff);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kBeforeKickOff);
   trainer("(kickOff Right)");
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kKickOffRight);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kKickOffRight);
   trainer("(playMode PlayOn)");
-  EXPECT_EQ(sim_.game.play_mode(), PlayMode::kPlayOn);
+  EXPECT_EQ(sim_.game().play_mode(), PlayMode::kPlayOn);
   trainer("(time 42.5)");
-  EXPECT_DOUBLE_EQ(sim_.game.game_time_s(), 42.5);
+  EXPECT_DOUBLE_EQ(sim_.game().game_time_s(), 42.5);
   trainer("(score (left 2) (right 3))");
-  EXPECT_EQ(sim_.game.score_left(), 2);
-  EXPECT_EQ(sim_.game.score_right(), 3);
+  EXPECT_EQ(sim_.game().score_left(), 2);
+  EXPECT_EQ(sim_.game().score_right(), 3);
   EXPECT_TRUE(complaints_.empty());
 }
 
@@ -87,6 +87,36 @@ TEST_F(TrainerInterpreter, AgentMoveAndBallPlaceWhatTheyName) {
   trainer("(agent (unum 2) (team Left) (move 0 0 0.4 0))");
   ASSERT_EQ(complaints_.size(), 1u);
   EXPECT_EQ(complaints_[0], "agent: no such player");
+}
+
+TEST_F(TrainerInterpreter, AgentMoveAndPosLeaveASleepingRobotAsleep) {
+  // SoccerBase::MoveAndRotateAgent and MoveAgent set positions and velocities only:
+  // a robot ODE put to sleep (standing still, no motor command) floats where the
+  // trainer put it, 10 cm up, until something wakes it.
+  for (int k = 0; k < 60; ++k) cycle();
+  trainer("(agent (unum 1) (team Right) (move 3 -2 0.5 -90))");
+  trainer("(agent (unum 1) (team Left) (pos -3 2 0.5))");
+  for (int k = 0; k < 20; ++k) cycle();
+  EXPECT_NEAR(torso(right_).z(), 0.5, 1e-6) << "asleep after the move";
+  EXPECT_NEAR(torso(left_).z(), 0.5, 1e-6) << "asleep after the pos";
+  // A push wakes it: it falls.
+  trainer("(rc3dPush (team Right) (unum 1) (impulse 0 0 -0.1))");
+  for (int k = 0; k < 20; ++k) cycle();
+  EXPECT_LT(torso(right_).z(), 0.45);
+  EXPECT_TRUE(complaints_.empty());
+}
+
+TEST_F(TrainerInterpreter, ARobotPlacedOutsideTheFieldIsALogLineAndDoneAsAsked) {
+  trainer("(agent (unum 1) (team Right) (move 16 -2 0.4 -90))");
+  ASSERT_EQ(complaints_.size(), 1u);
+  EXPECT_NE(complaints_[0].find("robot placed outside the field at (16.0"), std::string::npos)
+      << complaints_[0];
+  EXPECT_NEAR(torso(right_).x(), 16.0, 1e-6) << "the server goes on and does it";
+  trainer("(agent (unum 1) (team Left) (pos 0 10.5 0.4))");
+  ASSERT_EQ(complaints_.size(), 2u);
+  EXPECT_NEAR(torso(left_).y(), 10.5, 1e-6);
+  trainer("(agent (unum 1) (team Left) (pos 15 10 0.4))");
+  EXPECT_EQ(complaints_.size(), 2u) << "on the lines is on the field";
 }
 
 TEST_F(TrainerInterpreter, PushMovesTheNamedRobotOnly) {

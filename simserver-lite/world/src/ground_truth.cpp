@@ -79,6 +79,12 @@ GroundTruth World::ground_truth(RobotId id) const {
   return gt;
 }
 
+Vector3d World::scene_position(RobotId id, BodyId body) const {
+  const Impl::Robot& r = impl_->get(id);
+  assert(r.body(body) != nullptr);
+  return r.scene_p_world[static_cast<std::size_t>(nao::index(body))];
+}
+
 Pose World::body_pose(RobotId id, BodyId body) const {
   const Impl::Robot& r = impl_->get(id);
   dBodyID b = r.body(body);
@@ -89,6 +95,10 @@ Pose World::body_pose(RobotId id, BodyId body) const {
 BallTruth World::ball() const {
   return BallTruth{to_eigen(dBodyGetPosition(impl_->ball_body)),
                    to_eigen(dBodyGetLinearVel(impl_->ball_body))};
+}
+
+Vector3d World::scene_ball_position() const {
+  return impl_->scene_ball_m;
 }
 
 Aabb World::robot_bounds(RobotId id) const {
