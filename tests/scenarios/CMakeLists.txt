@@ -39,3 +39,15 @@ foreach(case real_forward_turn real_long_lived)
                        ARGS ${CMAKE_BINARY_DIR} ${case} LABELS real-server TIMEOUT 600
                        PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Referee scenarios (scenarios/referee) on simserver-lite, each trace compared with the
+# stock server's recording (tests/data/referee-0.7.3); the parts that
+# referee_expected_failures.txt lists must still differ. No stock server needed.
+file(GLOB referee_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/referee/*.yaml)
+foreach(file ${referee_scenarios})
+  get_filename_component(name ${file} NAME_WE)
+  rc3d_add_python_test(referee_${name} SCRIPT referee_scenarios_test.py
+                       ARGS $<TARGET_FILE:simserver-lite> ${name} LABELS scenario TIMEOUT 300)
+endforeach()
+# The harness alone: scenario files, traces, monitor parsing, counts, the catalogue.
+rc3d_add_python_test(referee_harness_unit SCRIPT referee_harness_test.py LABELS unit TIMEOUT 60)

@@ -45,11 +45,12 @@ class StockServer:
 
 
 class LiteServer:
-    """The simserver-lite executable on ports it picks itself."""
+    """The simserver-lite executable on ports it picks itself, sync mode, with `flags`
+    (default: ground truth in See)."""
 
-    def __init__(self, exe, seed):
+    def __init__(self, exe, seed, flags=("--ground-truth-in-see",)):
         self.proc = subprocess.Popen([exe, "--agent-port", "0", "--monitor-port", "0", "--sync",
-                                      "--ground-truth-in-see", "--seed", str(seed)],
+                                      *flags, "--seed", str(seed)],
                                      stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         line = self.proc.stdout.readline().split()
         if len(line) < 7 or line[0] != "simserver-lite:":

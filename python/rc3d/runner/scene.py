@@ -1,10 +1,12 @@
-"""The monitor's scene graph (protocol.md §10.3) -> one robot's torso pose.
+"""The monitor's scene graph (protocol.md §10.3) -> torso poses and the ball.
 
 For servers without simserver-lite's rc3dGT stream (a real rcssserver3d): the
 full state `(RSG 0 1)` gives the tree, each `(RDS 0 1)` update the changed
-transforms in the same node order. The robot is the branch whose `naobody`
+transforms in the same node order. A robot is the branch whose `naobody`
 mesh carries the materials matLeft|matRight and matNum<unum> (as RoboViz finds
-it); its pose is the product of the transforms above that mesh.
+it); its pose is the product of the transforms above that mesh. The ball is the
+mesh `models/soccerball.obj`. The first list of every message (the game
+predicates: time, play mode, score, ...) is kept as parsed.
 """
 
 import math
@@ -85,16 +87,64 @@ def _mul(a, b):
 IDENTITY = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
 
 
+def _is_torso_mesh(node):
+    return bool(node.mesh) and "naobody" in node.mesh
+
+
+def _robot_key(node):
+    """(side, unum) of a torso mesh from its materials, or None before its init."""
+    side = "left" if "matLeft" in node.materials else (
+        "right" if "matRight" in node.materials else None)
+    nums = [m[6:] for m in node.materials if m.startswith("matNum") and m[6:].isdigit()]
+    return (side, int(nums[0])) if side and nums else None
+
+
+def _find_all(node, path, wanted, out):
+    """Every path from the root to a mesh for which wanted(node) holds."""
+    path = path + [node]
+    if wanted(node):
+        out.append(path)
+    for child in node.children:
+        _find_all(child, path, wanted, out)
+    return out
+
+
+def _product(nodes):
+    m = IDENTITY
+    for node in nodes:
+        if node.slt:
+            m = _mul(m, node.slt)
+    return m
+
+
+def torso_matrix(path):
+    """The field-frame transform (column-major 4x4) of the torso body whose mesh
+    ends `path`."""
+    nodes = path[:-1]
+    # The real tree puts the mesh under a rotation-only offset transform: the
+    # torso body is the transform above it (simserver-lite has no such offset).
+    last = nodes[-1] if nodes else None
+    if last is not None and last.slt and len(last.children) == 1 and \
+            max(abs(v) for v in last.slt[12:15]) < 1e-6:
+        nodes = nodes[:-1]
+    # Column 1 is the torso's +y (forward) axis in the field frame, column 2 its up.
+    return _product(nodes)
+
+
 class SceneTracker:
-    """Feed every monitor message; `torso()` gives (x, y, z, yaw) of the robot."""
+    """Feed every monitor message; `torso()` gives (x, y, z, yaw) of the robot,
+    `robot_positions()` every robot's torso centre, `ball_position()` the ball."""
 
     def __init__(self, team="left", unum=1):
         self.team_material = "matLeft" if team.lower() == "left" else "matRight"
         self.num_material = f"matNum{unum}"
         self.root = None
         self.path = None  # nodes from the scene root to the torso mesh
+        self._robot_paths = None  # {(side, unum): path}, found once per full state
+        self._ball_path = None
         self.game_time_s = None
         self.play_mode = None
+        self.predicates = []  # the last message's first list, parsed
         self.errors = 0
         self.full_states = 0  # (RSG 0 1) messages seen: a fresh tree each
 
@@ -106,6 +156,7 @@ class SceneTracker:
             return False
         if len(items) < 3:
             return False
+        self.predicates = items[0]
         for pred in items[0]:
             if isinstance(pred, list) and len(pred) == 2 and pred[0] == "time":
                 self.game_time_s = float(pred[1])
@@ -115,23 +166,16 @@ class SceneTracker:
         tree = items[2]
         if kind[:1] == ["RSG"]:
             self.root = _build(["nd", ""] + tree)
-            self.path = self._find(self.root, [])
+            mine = _find_all(self.root, [], lambda n: _is_torso_mesh(n) and
+                             self.team_material in n.materials and
+                             self.num_material in n.materials, [])
+            self.path = mine[0] if mine else None
+            self._robot_paths = self._ball_path = None
             self.full_states += 1
         elif kind[:1] == ["RDS"] and self.root is not None:
             if not _update(self.root, ["nd"] + tree):
                 self.errors += 1
         return True
-
-    def _find(self, node, path):
-        path = path + [node]
-        if node.mesh and "naobody" in node.mesh and self.team_material in node.materials \
-                and self.num_material in node.materials:
-            return path
-        for child in node.children:
-            found = self._find(child, path)
-            if found:
-                return found
-        return None
 
     def torso(self):
         """(x, y, z, yaw) of the torso mesh in the field frame, or None."""
@@ -153,21 +197,32 @@ class SceneTracker:
 
     def _torso_matrix(self):
         """The torso body's field-frame transform (column-major 4x4), or None."""
-        if not self.path:
+        return torso_matrix(self.path) if self.path else None
+
+    def robot_positions(self):
+        """{(side, unum): (x, y, z)} of every initialised robot's torso centre in the
+        field frame; robots without a team (before or after a refused init) are not
+        in it. {} before the first full state."""
+        if self.root is None:
+            return {}
+        if self._robot_paths is None:
+            self._robot_paths = {}
+            for path in _find_all(self.root, [], _is_torso_mesh, []):
+                key = _robot_key(path[-1])
+                if key:
+                    self._robot_paths[key] = path
+        return {key: tuple(torso_matrix(path)[12:15])
+                for key, path in self._robot_paths.items()}
+
+    def ball_position(self):
+        """(x, y, z) of the ball's centre in the field frame, or None."""
+        if self.root is None:
             return None
-        nodes = self.path[:-1]
-        # The real tree puts the mesh under a rotation-only offset transform: the
-        # torso body is the transform above it (simserver-lite has no such offset).
-        last = nodes[-1] if nodes else None
-        if last is not None and last.slt and len(last.children) == 1 and \
-                max(abs(v) for v in last.slt[12:15]) < 1e-6:
-            nodes = nodes[:-1]
-        m = IDENTITY
-        for node in nodes:
-            if node.slt:
-                m = _mul(m, node.slt)
-        # Column 1 is the torso's +y (forward) axis in the field frame, column 2 its up.
-        return m
+        if self._ball_path is None:
+            found = _find_all(self.root, [], lambda n: bool(n.mesh) and
+                              n.mesh.endswith("soccerball.obj"), [])
+            self._ball_path = found[0] if found else []
+        return tuple(_product(self._ball_path[:-1])[12:15]) if self._ball_path else None
 
 
 def scene_track(samples):

@@ -1,0 +1,168 @@
+"""What the referee did in a game, half by half, from its monitor stream: goals,
+kick-ins, goal kicks, corners, free kicks, pass modes and drop balls per team, and
+fouls by kind and team.
+
+    python -m rc3d.referee.counts LOG [--json OUT]
+    python -m rc3d.referee.counts --monitor HOST:PORT [--save LOG] [--json OUT]
+
+LOG holds one monitor message per line: the stock server's sparkmonitor.log
+(REF_RECORD_LOG=1; it logs every 10th cycle) or what --save wrote (every message).
+--monitor follows a running server until GameOver or the connection ends.
+
+Rules: a goal is a rise of score_left / score_right; a kick-in, goal kick, corner,
+free kick or pass mode is an entry into that play mode; a drop ball is PlayOn after
+a kick-off or set piece that lasted at least 15 s of game time (the referee's drop
+timeout; a kick taken earlier ends it sooner; in a log of every 10th cycle a kick
+taken in the last 0.2 s counts as a drop ball); a foul is a run of (foul ...) records
+for one robot and kind with no gap over FOUL_GAP_S (a held foul is reported every
+cycle it lasts).
+"""
+import argparse
+import json
+import socket
+import sys
+from collections import Counter
+
+from rc3d.referee.monitor_log import MessageReader, play_mode_name
+from rc3d.wire import FrameDecoder
+
+DROP_BALL_AFTER_S = 15.0
+FOUL_GAP_S = 0.1
+SET_PIECES = {"KickIn": "kick_in", "goal_kick": "goal_kick", "corner_kick": "corner",
+              "free_kick": "free_kick", "direct_free_kick": "free_kick", "pass": "pass_mode"}
+# Listed even when 0 (other foul kinds appear when they happen).
+ALWAYS = [f"{k}_{side}" for k in ("goals", "kick_in", "goal_kick", "corner", "free_kick",
+                                  "pass_mode") for side in ("left", "right")] + ["drop_ball"] + [
+    f"foul_{k}_{side}" for k in ("Touching", "IllegalDefence", "Incapable", "Charging",
+                                 "SelfCollision") for side in ("left", "right")]
+TIMED_OUT_MODES = ("KickOff", "KickIn", "goal_kick", "corner_kick", "free_kick",
+                   "direct_free_kick")
+
+
+def _kind_and_side(mode):
+    """'KickIn_Left' -> ('kick_in', 'left'); None for modes that are not set pieces."""
+    base, _, side = mode.rpartition("_")
+    kind = SET_PIECES.get(base)
+    return (kind, side.lower()) if kind and side.lower() in ("left", "right") else None
+
+
+class GameCounts:
+    """Feed monitor entries in order (MessageReader); `halves` holds the counts."""
+
+    def __init__(self):
+        self.halves = {}
+        self.mode = None
+        self.mode_since = None
+        self.scores = None
+        self.last_foul = {}  # (half, kind, side, unum) -> game time of its last record
+
+    def _half(self, entry):
+        return self.halves.setdefault(str(entry.get("half", 1)), Counter(dict.fromkeys(ALWAYS, 0)))
+
+    def feed(self, entry):
+        counts, t = self._half(entry), entry["time"]
+        scores = (entry.get("score_left", 0), entry.get("score_right", 0))
+        if self.scores is not None:
+            counts["goals_left"] += max(0, scores[0] - self.scores[0])
+            counts["goals_right"] += max(0, scores[1] - self.scores[1])
+        self.scores = scores
+        mode = entry.get("play_mode")
+        mode = None if mode is None else play_mode_name(mode)
+        if mode != self.mode:
+            self._mode_change(counts, mode, t)
+        for foul in entry["fouls"]:
+            key = (str(entry.get("half", 1)), foul["type"], foul["side"], foul["unum"])
+            if key not in self.last_foul or t - self.last_foul[key] > FOUL_GAP_S:
+                counts[f"foul_{foul['type']}_{foul['side']}"] += 1
+            self.last_foul[key] = t
+
+    def _mode_change(self, counts, mode, t):
+        piece = _kind_and_side(mode) if mode else None
+        if piece:
+            counts[f"{piece[0]}_{piece[1]}"] += 1
+        if mode == "PlayOn" and self.mode and self.mode.startswith(TIMED_OUT_MODES) and \
+                t is not None and self.mode_since is not None and \
+                t - self.mode_since >= DROP_BALL_AFTER_S - 1e-3:
+            counts["drop_ball"] += 1
+        self.mode, self.mode_since = mode, t
+
+    def table(self):
+        keys = ALWAYS + sorted({k for c in self.halves.values() for k in c} - set(ALWAYS))
+        halves = sorted(self.halves)
+        lines = ["| count | " + " | ".join(f"half {h}" for h in halves) + " |",
+                 "|---|" + "---|" * len(halves)]
+        for k in keys:
+            lines.append(f"| {k} | " + " | ".join(str(self.halves[h][k]) for h in halves) + " |")
+        return "\n".join(lines)
+
+
+def count_lines(lines):
+    """GameCounts of monitor messages given as text lines."""
+    reader, counts = MessageReader(scene=False), GameCounts()
+    for line in lines:
+        entry = reader.feed(line.strip()) if line.strip() else None
+        if entry is not None:
+            counts.feed(entry)
+    return counts
+
+
+def follow(host, port, save=None):
+    """GameCounts of a live monitor stream, read until GameOver or its end."""
+    try:
+        sock = socket.create_connection((host, port), timeout=30)
+    except OSError as e:
+        raise SystemExit(f"counts: cannot connect to the monitor port {host}:{port}: {e}")
+    reader, counts, decoder = MessageReader(scene=False), GameCounts(), FrameDecoder()
+    out = open(save, "w") if save else None
+    try:
+        while counts.mode != "GameOver":
+            try:
+                data = sock.recv(1 << 20)
+            except OSError:
+                break
+            if not data:
+                break
+            decoder.feed(data)
+            for payload in decoder.frames():
+                text = payload.decode(errors="replace")
+                if out:
+                    out.write(text.replace("\n", " ") + "\n")
+                entry = reader.feed(text)
+                if entry is not None:
+                    counts.feed(entry)
+    finally:
+        sock.close()
+        if out:
+            out.close()
+    return counts
+
+
+def main():
+    ap = argparse.ArgumentParser(prog="python3 -m rc3d.referee.counts", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("log", nargs="?", help="monitor messages, one per line")
+    ap.add_argument("--monitor", metavar="HOST:PORT", help="follow a running server instead")
+    ap.add_argument("--save", help="with --monitor: write every message here, one per line")
+    ap.add_argument("--json", help="write the counts per half here")
+    a = ap.parse_args()
+    if bool(a.log) == bool(a.monitor):
+        ap.error("give a LOG or --monitor HOST:PORT")
+    if a.monitor:
+        host, _, port = a.monitor.rpartition(":")
+        if not host or not port.isdigit():
+            ap.error(f"--monitor {a.monitor}: expected HOST:PORT")
+        counts = follow(host, int(port), a.save)
+    else:
+        try:
+            with open(a.log, errors="replace") as f:
+                counts = count_lines(f)
+        except OSError as e:
+            sys.exit(f"counts: cannot read {a.log}: {e.strerror}")
+    print(counts.table())
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({h: dict(c) for h, c in counts.halves.items()}, f, indent=1, sort_keys=True)
+
+
+if __name__ == "__main__":
+    main()
