@@ -4,6 +4,7 @@ description: >
   both are upright and the ball far away: a foul Charging on L2 (held in the air for
   25 cycles, then put beside the field).
 cycles: 250
+samples: [0, 10, 60]  # 10 after the foul: held in the air
 agents:
   - {name: L2, team: Alpha, unum: 2, beam: [-8.0, 3.0, 0]}
   - {name: R3, team: Beta, unum: 3, beam: [-8.0, -3.0, 0]}

@@ -2,7 +2,8 @@ description: >
   Halves: (kickOff None) in the first half gives KickOff_Left; (time 299) brings half
   time (BeforeKickOff, half 2, score kept, t 300.01); (kickOff None) in the second half
   gives KickOff_Right; (time 599) ends the game (GameOver, the clock stops); a
-  trainer PlayOn after the end is undone in the next cycle.
+  trainer PlayOn after the end does not last: the same cycle's referee update puts
+  GameOver back, so GS never shows it.
 cycles: 420
 agents:
   - {name: L2, team: Alpha, unum: 2, beam: [-1.0, 0.5, 0]}

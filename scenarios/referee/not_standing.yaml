@@ -3,7 +3,7 @@ description: >
   after more than 15 s on the ground (torso below 0.15 m) a foul Incapable: held in
   the air for 25 cycles, then put beside the field at (-0.6 * (7 - 2), -10.5).
 cycles: 950
-samples: [0, 30, 60]
+samples: [0, 10, 30, 60]  # 10: held in the air; 30: beside the field
 agents:
   - {name: L2, team: Alpha, unum: 2, beam: [-5.0, 2.0, 0]}
   - {name: R3, team: Beta, unum: 3, beam: [-6.0, -4.0, 0]}

@@ -164,7 +164,8 @@ class Traces(unittest.TestCase):
 
     def test_missing_items_and_lengths(self):
         d = self.diffs(lambda t: t["fouls"].append({"cycle": 5, "type": "Touching"}))
-        self.assertEqual(d["monitor"], [("fouls (length)", 0, 1)])
+        self.assertEqual(d["monitor"], [("fouls[0] (lengths 0, 1)", "<missing>",
+                                         {"cycle": 5, "type": "Touching"})])
         d = self.diffs(lambda t: t["init"].update(L2=None))
         self.assertEqual(d["gs"], [("init.L2", {"unum": 2, "side": "left"}, None)])
         d = self.diffs(lambda t: t["positions"][0]["robots"].pop("left 2"))
@@ -221,7 +222,9 @@ class Catalogue(unittest.TestCase):
             self.assertEqual(trace["server"], "rcssserver3d 0.7.3", name)
             self.assertEqual((trace["scenario"], trace["cycles"], trace["samples"]),
                              (name, scn["cycles"], scn["samples"]), name)
-            self.assertEqual(sorted(trace["gs"]), sorted(a["name"] for a in scn["agents"]))
+            self.assertEqual(trace["setup"], {"agents": scn["agents"],
+                                              "timeline": scn["timeline"]},
+                             f"{name}: the scenario changed since it was recorded")
 
     def test_expected_failures_name_scenarios_and_parts(self):
         names = set(bundled_names())

@@ -63,7 +63,8 @@ class RefereeScenario(unittest.TestCase):
                                 "recording:\n    " + "\n    ".join(describe(diffs)))
             else:
                 print(f"{NAME} {part}: same as the stock server")
-        self.assertFalse(problems, f"scenario {NAME}:\n" + "\n".join(problems))
+        if problems:
+            self.fail(f"scenario {NAME}:\n" + "\n".join(problems))
 
 
 if __name__ == "__main__":

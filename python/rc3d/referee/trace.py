@@ -1,6 +1,8 @@
 """The referee trace of one scenario run (JSON) and the comparison of two traces.
 
-A trace holds, for the scenario's cycles 0 .. cycles-1:
+A trace names its scenario and server and repeats the scenario's agents and timeline
+(`setup`, not compared: a recording must be remade when its file changes). It holds,
+for the scenario's cycles 0 .. cycles-1:
 * `init`: what GS announced to each agent after its init ({unum, side}, or null
   when the init was refused);
 * `gs`: per agent, the state before cycle 0 (cycle -1) and every change of play
@@ -109,6 +111,7 @@ def make_trace(record, server):
     at = sorted({0} | {r["cycle"] for r in first if r["cycle"] > 0} | set(foul_episodes(fouls)))
     return {
         "scenario": scn["name"], "server": server, "cycles": n, "samples": scn["samples"],
+        "setup": {"agents": scn["agents"], "timeline": scn["timeline"]},
         "init": {name: None if a is None else {"unum": a[0], "side": a[1]}
                  for name, a in record["announced"].items()},
         "gs": gs,
@@ -135,7 +138,9 @@ def _differ(a, b, path, kind, out):
         for i, (x, y) in enumerate(zip(a, b)):
             _differ(x, y, f"{path}[{i}]", kind, out)
         if len(a) != len(b):
-            out.append((f"{path} (length)", len(a), len(b)))
+            n = min(len(a), len(b))  # the first item only one side has
+            out.append((f"{path}[{n}] (lengths {len(a)}, {len(b)})",
+                        a[n] if n < len(a) else "<missing>", b[n] if n < len(b) else "<missing>"))
     elif isinstance(a, (int, float)) and isinstance(b, (int, float)) and \
             not isinstance(a, bool) and not isinstance(b, bool) and kind in TOLERANCES:
         if abs(a - b) > TOLERANCES[kind]:
