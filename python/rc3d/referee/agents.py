@@ -10,9 +10,8 @@ velocity command on each named hinge. Every reply ends with `(syn)`.
 """
 import math
 import re
-import socket
 
-from rc3d.wire import FrameDecoder, send_frame
+from rc3d.referee.connection import FramedConnection
 
 INIT_MESSAGE = 8  # after the 5 cycles the stock server does not wait for
 BEAM_MESSAGE = INIT_MESSAGE + 3  # GS announces the init in message INIT_MESSAGE + 2
@@ -78,53 +77,24 @@ def hinge_commands(targets_deg, joints_deg):
     return out
 
 
-class ScriptedAgent:
+class ScriptedAgent(FramedConnection):
     """One agent of a scenario (its `spec` from the scenario file)."""
 
     def __init__(self, spec, host, port):
+        super().__init__(host, port, f"agent {spec['name']}", AgentError)
         self.spec = spec
         self.name = spec["name"]
-        try:
-            self.sock = socket.create_connection((host, port), timeout=10)
-        except OSError as e:
-            raise AgentError(f"agent {self.name}: cannot connect to {host}:{port}: {e}")
-        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        self.sock.setblocking(False)
-        self.decoder = FrameDecoder()
         self.inbox = []  # percepts read but not yet taken by the session
         self.count = 0  # messages taken so far (the last one's own number)
         self.announced = None  # (unum, side) once GS has announced the init
         self.beamed = False
         self.in_step = False  # gets its percept in the same cycle as the pacer
         self.targets_deg = dict(spec.get("joints", {}))
-        self.closed = False
-        self.send(SCENE.format(type=spec["type"]) + "(syn)")
-
-    def fileno(self):
-        return self.sock.fileno()
-
-    def send(self, text):
-        self.sock.setblocking(True)
-        try:
-            send_frame(self.sock, text)
-        except OSError as e:
-            raise AgentError(f"agent {self.name}: the server closed the connection ({e})")
-        finally:
-            self.sock.setblocking(False)
+        self.send_frames([SCENE.format(type=spec["type"]) + "(syn)"])
 
     def fill(self):
         """Reads what has arrived into the inbox."""
-        try:
-            data = self.sock.recv(1 << 20)
-        except (BlockingIOError, InterruptedError):
-            return
-        except OSError as e:
-            raise AgentError(f"agent {self.name}: connection lost ({e})")
-        if not data:
-            self.closed = True
-            raise AgentError(f"agent {self.name}: the server closed the connection")
-        self.decoder.feed(data)
-        self.inbox += [Percept(f.decode(errors="replace")) for f in self.decoder.frames()]
+        self.inbox += [Percept(text) for text in self.read_frames()]
 
     def take(self):
         """The next percept (the inbox must not be empty); updates the announcement."""
@@ -149,10 +119,4 @@ class ScriptedAgent:
         parts += list(extra)
         if self.targets_deg and self.count >= BEAM_MESSAGE:
             parts += hinge_commands(self.targets_deg, percept.joints_deg)
-        self.send("".join(parts) + "(syn)")
-
-    def close(self):
-        try:
-            self.sock.close()
-        except OSError:
-            pass
+        self.send_frames(["".join(parts) + "(syn)"])

@@ -19,14 +19,15 @@ cycle it lasts).
 """
 import argparse
 import json
-import socket
+import select
 import sys
 from collections import Counter
 
+from rc3d.referee.connection import FramedConnection
 from rc3d.referee.monitor_log import MessageReader, play_mode_name
-from rc3d.wire import FrameDecoder
 
 DROP_BALL_AFTER_S = 15.0
+FOLLOW_WAIT_S = 60.0  # a live stream silent this long is waited for again
 FOUL_GAP_S = 0.1
 SET_PIECES = {"KickIn": "kick_in", "goal_kick": "goal_kick", "corner_kick": "corner",
               "free_kick": "free_kick", "direct_free_kick": "free_kick", "pass": "pass_mode"}
@@ -109,29 +110,24 @@ def count_lines(lines):
 def follow(host, port, save=None):
     """GameCounts of a live monitor stream, read until GameOver or its end."""
     try:
-        sock = socket.create_connection((host, port), timeout=30)
-    except OSError as e:
-        raise SystemExit(f"counts: cannot connect to the monitor port {host}:{port}: {e}")
-    reader, counts, decoder = MessageReader(scene=False), GameCounts(), FrameDecoder()
+        conn = FramedConnection(host, port, "the monitor port", ConnectionError)
+    except ConnectionError as e:
+        raise SystemExit(f"counts: {e}")
+    reader, counts = MessageReader(scene=False), GameCounts()
     out = open(save, "w") if save else None
     try:
         while counts.mode != "GameOver":
-            try:
-                data = sock.recv(1 << 20)
-            except OSError:
-                break
-            if not data:
-                break
-            decoder.feed(data)
-            for payload in decoder.frames():
-                text = payload.decode(errors="replace")
+            select.select([conn], [], [], FOLLOW_WAIT_S)
+            for text in conn.read_frames():
                 if out:
                     out.write(text.replace("\n", " ") + "\n")
                 entry = reader.feed(text)
                 if entry is not None:
                     counts.feed(entry)
+    except ConnectionError:
+        pass  # the stream ended: count what came
     finally:
-        sock.close()
+        conn.close()
         if out:
             out.close()
     return counts

@@ -9,12 +9,11 @@ agents' percepts says nothing. `assign_cycles` places the messages by content: a
 message whose game time matches the GS time of exactly one cycle anchors there, and
 the messages, one every 2nd cycle, follow from the anchors.
 """
-import socket
 from collections import defaultdict
 
 from rc3d.referee.agents import balanced_list
+from rc3d.referee.connection import FramedConnection
 from rc3d.runner.scene import SceneTracker, parse_sexp
-from rc3d.wire import FrameDecoder, frame
 
 PLAY_MODES = ("BeforeKickOff KickOff_Left KickOff_Right PlayOn KickIn_Left KickIn_Right "
               "corner_kick_left corner_kick_right goal_kick_left goal_kick_right offside_left "
@@ -104,51 +103,21 @@ class MonitorLog(MessageReader):
 
     def __init__(self, host, port):
         super().__init__()
-        try:
-            self.sock = socket.create_connection((host, port), timeout=10)
-        except OSError as e:
-            raise MonitorError(f"cannot connect to the monitor port {host}:{port}: {e}")
-        # Our trainer commands must reach the server before the agent replies that
-        # follow them (no Nagle here), and our prompt ACKs keep the server's Nagle
-        # from holding its messages back.
-        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        self.sock.setblocking(False)
-        self.decoder = FrameDecoder()
+        self.connection = FramedConnection(host, port, "the monitor port", MonitorError)
 
     def fileno(self):
-        return self.sock.fileno()
+        return self.connection.fileno()
 
     def send(self, commands):
-        if not commands:
-            return
-        self.sock.setblocking(True)
-        try:
-            self.sock.sendall(b"".join(frame(c) for c in commands))
-        except OSError as e:
-            raise MonitorError(f"the monitor connection failed ({e})")
-        finally:
-            self.sock.setblocking(False)
+        if commands:
+            self.connection.send_frames(commands)
 
     def fill(self):
-        try:
-            data = self.sock.recv(1 << 20)
-        except (BlockingIOError, InterruptedError):
-            return
-        except OSError as e:
-            raise MonitorError(f"the monitor connection failed ({e})")
-        if not data:
-            raise MonitorError("the server closed the monitor connection")
-        if hasattr(socket, "TCP_QUICKACK"):
-            self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_QUICKACK, 1)
-        self.decoder.feed(data)
-        for payload in self.decoder.frames():
-            self.feed(payload.decode(errors="replace"))
+        for text in self.connection.read_frames():
+            self.feed(text)
 
     def close(self):
-        try:
-            self.sock.close()
-        except OSError:
-            pass
+        self.connection.close()
 
 
 def assign_cycles(entries, gs_time_by_cycle):
