@@ -1,11 +1,11 @@
 #pragma once
 // The world of rcssserver3d 0.7.3 around the NAO, as data: contact surfaces,
 // ODE world settings, field, goals, walls, ball and the vision perceptor's
-// constants. Source: shared/docs/nao-model.md §5.5-§8 and protocol.md §5.8, §6.2;
+// constants. Source: docs/nao-model.md §5.5-§8 and protocol.md §5.8, §6.2;
 // section numbers below refer to nao-model.md unless marked "protocol".
 //
-// Frame: world/field frame (§1.2): origin at the centre spot on the ground,
-// x towards the right goal, y towards F1L, z up. Units: SI (m, kg, s, N).
+// Frame: the world frame W of rc3d/nao/frames.hpp (x towards the right goal).
+// Units: SI (m, kg, s, N).
 // Standard library only: constexpr values (and the field lines, computed).
 
 #include <array>
