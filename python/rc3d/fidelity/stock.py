@@ -29,8 +29,12 @@ def tools_dir(given, tool, needs=TOOLS_SCRIPTS):
 class StockServer:
     """start_server.sh / stop_server.sh of the refserver tools (REF: its build)."""
 
-    def __init__(self, ref, tools, seed, agent_port, monitor_port):
+    def __init__(self, ref, tools, seed, agent_port, monitor_port, run_dir=None):
+        """run_dir: the server's working dir (REF_RUN_DIR; default the scripts' own,
+        REF/runs/AP-MP)."""
         self.tools, self.env = tools, dict(os.environ, REF=ref)
+        if run_dir:
+            self.env["REF_RUN_DIR"] = str(run_dir)
         env = dict(self.env, REF_GROUND_TRUTH="1", REF_SEED=str(seed))
         out = subprocess.run([str(tools / "start_server.sh"), str(agent_port), str(monitor_port)],
                              env=env, capture_output=True, text=True, timeout=120)

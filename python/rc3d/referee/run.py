@@ -1,10 +1,11 @@
 """One scenario on one fresh server, start to trace: simserver-lite (sync mode, beam
 and vision noise off) or the stock rcssserver3d through the refserver scripts
 (start_server.sh with REF_GROUND_TRUTH=1, which also turns beam noise off, on
-random free ports above 4000)."""
+random free ports above 4000, working in a temporary directory)."""
 import os
 import random
 import socket
+import tempfile
 
 from rc3d.fidelity.stock import LITE_EXE, LiteServer, StockServer, tools_dir
 from rc3d.referee.scenario import load
@@ -34,8 +35,9 @@ def _is_free(port):
     return True
 
 
-def start_server(kind, seed=1, lite_exe=None, stock_ref=None, tools=None):
-    """(server, description): a LiteServer or StockServer, started."""
+def start_server(kind, seed=1, lite_exe=None, stock_ref=None, tools=None, run_dir=None):
+    """(server, description): a LiteServer or StockServer (working in run_dir),
+    started."""
     if kind == "lite":
         exe = lite_exe or LITE_EXE
         if not os.access(exe, os.X_OK):
@@ -45,15 +47,17 @@ def start_server(kind, seed=1, lite_exe=None, stock_ref=None, tools=None):
     if not ref:
         raise SystemExit("the stock server needs its refserver build: --stock REF (or $REF)")
     folder = tools_dir(tools, "rc3d.referee")
-    return StockServer(ref, folder, seed, *_free_port_pair()), STOCK_SERVER_NAME
+    return StockServer(ref, folder, seed, *_free_port_pair(), run_dir=run_dir), STOCK_SERVER_NAME
 
 
 def run_scenario(name, kind="lite", log=lambda s: None, **server_options):
     """Loads the scenario, runs it on a fresh server of `kind`, returns its trace."""
     scn = load(name)
-    server, description = start_server(kind, **server_options)
-    try:
-        record = Session(scn, "127.0.0.1", *server.ports, log=log).run()
-    finally:
-        server.stop()
+    # The stock server's run dir (its log, its HOME) goes when the run is over.
+    with tempfile.TemporaryDirectory(prefix="rc3d-referee-") as run_dir:
+        server, description = start_server(kind, run_dir=run_dir, **server_options)
+        try:
+            record = Session(scn, "127.0.0.1", *server.ports, log=log).run()
+        finally:
+            server.stop()
     return make_trace(record, description)
