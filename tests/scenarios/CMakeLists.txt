@@ -41,7 +41,8 @@ foreach(case real_forward_turn real_long_lived)
 endforeach()
 
 # Referee scenarios (scenarios/referee) on simserver-lite, each trace compared with the
-# stock server's recording (tests/data/referee-0.7.3); the parts that
+# stock server's recording (tests/data/referee-0.7.3; with the per-half counts of the
+# monitor stream where the stock one is stored); the parts that
 # referee_expected_failures.txt lists must still differ. No stock server needed.
 file(GLOB referee_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/referee/*.yaml)
 foreach(file ${referee_scenarios})

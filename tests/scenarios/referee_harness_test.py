@@ -14,10 +14,12 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from referee_scenarios_test import DATA, expected_failures  # noqa: E402
+from referee_scenarios_test import (ALL_PARTS, DATA, STREAMS, counts_of,  # noqa: E402
+                                    expected_failures)
 from rc3d.referee.agents import Percept, hinge_commands  # noqa: E402
 from rc3d.referee.counts import count_lines  # noqa: E402
-from rc3d.referee.monitor_log import MessageReader, MonitorError, assign_cycles  # noqa: E402
+from rc3d.referee.monitor_log import (FOUL_TYPES, MessageReader, MonitorError,  # noqa: E402
+                                     assign_cycles)
 from rc3d.referee.scenario import ScenarioError, bundled_names, load, validate  # noqa: E402
 from rc3d.referee.session import Session, SessionError  # noqa: E402
 from rc3d.referee.trace import PARTS, compare, foul_episodes  # noqa: E402
@@ -199,6 +201,59 @@ class Counts(unittest.TestCase):
         self.assertEqual({k: v for k, v in halves["2"].items() if v}, {"goal_kick_left": 1})
 
 
+class CountsOfStockStreams(unittest.TestCase):
+    """The stock server's monitor streams of some scenarios (game state only), counted:
+    what each scenario made the stock referee do, per half."""
+    EXPECTED = {
+        "charging": {"1": {"foul_Charging_left": 1}},  # 26 records, one held foul
+        "free_kick_repulsion": {"1": {"free_kick_left": 1, "drop_ball": 1}},  # 14.98 s
+        "goal_line_left_by_left": {"1": {"corner_right": 1}},
+        "goal_line_left_by_right": {"1": {"goal_kick_left": 1}},
+        "goal_right": {"1": {"goals_left": 1}},  # the kick-off after it is no set piece
+        "half_time_game_over": {"1": {}, "2": {}},
+        "illegal_defence": {"1": {"foul_IllegalDefence_left": 1}},
+        "kickin_repulsion": {"1": {"kick_in_right": 1, "drop_ball": 1}},
+        "not_standing": {"1": {"foul_Incapable_left": 1}},
+        "pass_mode": {"1": {"pass_mode_left": 1, "goal_kick_right": 1}},
+        "touching_group": {"1": {"foul_Touching_left": 1}},
+    }
+
+    def test_each_stored_stream_gives_what_its_scenario_made_the_referee_do(self):
+        stored = sorted(f[:-4] for f in os.listdir(STREAMS) if f.endswith(".log"))
+        self.assertEqual(stored, sorted(self.EXPECTED))
+        for name in stored:
+            self.assertEqual(counts_of(os.path.join(STREAMS, name + ".log")),
+                             self.EXPECTED[name], name)
+
+    def test_a_log_of_every_10th_cycle_counts_the_same(self):
+        # The stock sparkmonitor.log: a message every 10th cycle, with what changed
+        # since its last one (the logger's own game-state and foul items) -- here
+        # the whole state and every foul since. The drop ball's 15 s and a held
+        # foul's run are then judged with that period.
+        for name in ("charging", "free_kick_repulsion", "kickin_repulsion", "not_standing"):
+            with open(os.path.join(STREAMS, name + ".log")) as f:
+                sparse = every_10th_cycle(f.readlines())
+            halves = count_lines(sparse).halves
+            self.assertEqual({h: {k: v for k, v in c.items() if v} for h, c in halves.items()},
+                             self.EXPECTED[name], name)
+
+
+def every_10th_cycle(lines):
+    """Monitor lines (one every 2nd cycle) -> one line every 10th cycle, each with the
+    whole game state and the fouls reported since the line before."""
+    reader, fouls, out = MessageReader(scene=False), [], []
+    for i, line in enumerate(lines):
+        entry = reader.feed(line.strip())
+        fouls += [f"(foul {f['index']} {FOUL_TYPES.index(f['type'])} "
+                  f"{1 if f['side'] == 'left' else 2} {f['unum']})" for f in entry["fouls"]]
+        if i % 5 == 0 and entry["time"] is not None:
+            state = "".join(f"({k} {entry[k]})" for k in
+                            ("half", "score_left", "score_right", "play_mode") if k in entry)
+            out.append(f"((time {entry['time']}){state}{''.join(fouls)})")
+            fouls = []
+    return out
+
+
 class Servers(unittest.TestCase):
     def test_an_unreachable_server_is_a_clear_error(self):
         with socket.socket() as s:
@@ -230,7 +285,7 @@ class Catalogue(unittest.TestCase):
         names = set(bundled_names())
         for (name, part), reason in expected_failures().items():
             self.assertIn(name, names, f"expected failure of an unknown scenario {name}")
-            self.assertIn(part, PARTS, f"{name}: unknown part {part}")
+            self.assertIn(part, ALL_PARTS, f"{name}: unknown part {part}")
             self.assertTrue(reason)
 
     def test_a_malformed_list_line_is_an_error(self):

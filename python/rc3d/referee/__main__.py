@@ -1,7 +1,8 @@
 """Referee scenarios on simserver-lite or the stock rcssserver3d 0.7.3.
 
     ./run referee NAME...|all [--server lite|stock] [--tools DIR] [--stock REF]
-                  [--lite EXE] [--record DIR] [--compare DIR] [--seed N]
+                  [--lite EXE] [--record DIR] [--compare DIR] [--monitor-log DIR]
+                  [--seed N]
 
 Each scenario (scenarios/referee/NAME.yaml, README there) runs on a fresh server in
 sync mode and gives a referee trace (rc3d.referee.trace): the play-mode, score and
@@ -9,7 +10,8 @@ half changes with their cycles as GS and the monitor show them, placements, foul
 --record DIR writes DIR/NAME.json (default results/referee/SERVER/); --compare DIR
 compares each trace with DIR/NAME.json (e.g. tests/data/referee-0.7.3) and prints
 the first differences per part (gs, monitor, positions); exit status 1 if any part
-differs. The stock server needs --stock REF (its refserver build; default $REF)
+differs. --monitor-log DIR writes DIR/NAME.log, every monitor message one per line
+(what python -m rc3d.referee.counts reads). The stock server needs --stock REF (its refserver build; default $REF)
 and the refserver scripts (--tools DIR or $RC3D_STOCK_TOOLS_DIR).
 """
 import argparse
@@ -65,6 +67,7 @@ def main():
     ap.add_argument("--lite", help="simserver-lite executable (default build/release)")
     ap.add_argument("--record", help="write the traces here")
     ap.add_argument("--compare", help="compare with the traces in this folder")
+    ap.add_argument("--monitor-log", help="write each scenario's monitor messages here")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     names = bundled_names() if a.names == ["all"] else a.names
@@ -74,11 +77,14 @@ def main():
     except ScenarioError as e:
         sys.exit(f"referee: {e}")
     record = a.record or repo_path("results", "referee", a.server)
+    if a.monitor_log:
+        os.makedirs(a.monitor_log, exist_ok=True)
     all_same = True
     for name in names:
         print(f"==> {name} on {a.server}", flush=True)
         try:
-            trace = run_scenario(name, a.server, seed=a.seed, lite_exe=a.lite,
+            log = os.path.join(a.monitor_log, name + ".log") if a.monitor_log else None
+            trace = run_scenario(name, a.server, monitor_log=log, seed=a.seed, lite_exe=a.lite,
                                  stock_ref=a.stock, tools=a.tools)
         except SessionError as e:
             sys.exit(f"referee: {name}: {e}")

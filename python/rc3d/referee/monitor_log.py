@@ -32,6 +32,11 @@ class MonitorError(Exception):
     """A monitor connection or stream that the harness cannot use."""
 
 
+def log_line(text):
+    """A monitor message as one line of a monitor log (what rc3d.referee.counts reads)."""
+    return text.replace("\n", " ") + "\n"
+
+
 def play_mode_name(index):
     return PLAY_MODES[index] if 0 <= index < len(PLAY_MODES) else f"unknown({index})"
 
@@ -99,11 +104,13 @@ class MessageReader:
 
 
 class MonitorLog(MessageReader):
-    """A monitor connection: `send` trainer commands, `fill` reads what arrived."""
+    """A monitor connection: `send` trainer commands, `fill` reads what arrived (kept
+    as received in `messages`)."""
 
     def __init__(self, host, port):
         super().__init__()
         self.connection = FramedConnection(host, port, "the monitor port", MonitorError)
+        self.messages = []
 
     def fileno(self):
         return self.connection.fileno()
@@ -114,6 +121,7 @@ class MonitorLog(MessageReader):
 
     def fill(self):
         for text in self.connection.read_frames():
+            self.messages.append(text)
             self.feed(text)
 
     def close(self):

@@ -8,6 +8,7 @@ import socket
 import tempfile
 
 from rc3d.fidelity.stock import LITE_EXE, LiteServer, StockServer, tools_dir
+from rc3d.referee.monitor_log import log_line
 from rc3d.referee.scenario import load
 from rc3d.referee.session import Session
 from rc3d.referee.trace import make_trace
@@ -50,8 +51,9 @@ def start_server(kind, seed=1, lite_exe=None, stock_ref=None, tools=None, run_di
     return StockServer(ref, folder, seed, *_free_port_pair(), run_dir=run_dir), STOCK_SERVER_NAME
 
 
-def run_scenario(name, kind="lite", log=lambda s: None, **server_options):
-    """Loads the scenario, runs it on a fresh server of `kind`, returns its trace."""
+def run_scenario(name, kind="lite", log=lambda s: None, monitor_log=None, **server_options):
+    """Loads the scenario, runs it on a fresh server of `kind`, returns its trace;
+    monitor_log: a file to write every monitor message to, one per line."""
     scn = load(name)
     # The stock server's run dir (its log, its HOME) goes when the run is over.
     with tempfile.TemporaryDirectory(prefix="rc3d-referee-") as run_dir:
@@ -60,4 +62,7 @@ def run_scenario(name, kind="lite", log=lambda s: None, **server_options):
             record = Session(scn, "127.0.0.1", *server.ports, log=log).run()
         finally:
             server.stop()
+    if monitor_log:
+        with open(monitor_log, "w") as f:
+            f.writelines(log_line(m) for m in record["messages"])
     return make_trace(record, description)

@@ -193,4 +193,5 @@ class Session:
             raise SessionError("the monitor stream ended before the scenario did")
         gs = {name: [(rnd - self.cycle0, p) for rnd, p in rows] for name, rows in self.gs.items()}
         return {"scenario": self.scn, "gs": gs, "monitor": monitor,
-                "announced": {a.name: a.announced for a in self.agents}}
+                "announced": {a.name: a.announced for a in self.agents},
+                "messages": self.monitor.messages}
