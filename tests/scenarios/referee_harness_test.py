@@ -10,6 +10,7 @@ import os
 import socket
 import sys
 import tempfile
+import threading
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -17,12 +18,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from referee_scenarios_test import (ALL_PARTS, DATA, STREAMS, counts_of,  # noqa: E402
                                     expected_failures)
 from rc3d.referee.agents import Percept, hinge_commands  # noqa: E402
-from rc3d.referee.counts import count_lines  # noqa: E402
+from rc3d.referee.counts import count_lines, follow  # noqa: E402
 from rc3d.referee.monitor_log import (FOUL_TYPES, MessageReader, MonitorError,  # noqa: E402
                                      assign_cycles)
 from rc3d.referee.scenario import ScenarioError, bundled_names, load, validate  # noqa: E402
 from rc3d.referee.session import Session, SessionError  # noqa: E402
 from rc3d.referee.trace import PARTS, compare, foul_episodes  # noqa: E402
+from rc3d.wire import frame  # noqa: E402
 
 MINIMAL = {"description": "d", "cycles": 10,
            "agents": [{"name": "L2", "team": "A", "unum": 2}],
@@ -236,6 +238,31 @@ class CountsOfStockStreams(unittest.TestCase):
             halves = count_lines(sparse).halves
             self.assertEqual({h: {k: v for k, v in c.items() if v} for h, c in halves.items()},
                              self.EXPECTED[name], name)
+
+
+    def test_following_a_monitor_port_counts_and_saves_what_it_reads(self):
+        # A fake monitor port sends a stored stream in bursts of frames, then closes.
+        with open(os.path.join(STREAMS, "kickin_repulsion.log")) as f:
+            lines = [line.rstrip("\n") for line in f]
+        with socket.socket() as server, tempfile.TemporaryDirectory() as d:
+            server.bind(("127.0.0.1", 0))
+            server.listen(1)
+
+            def serve():
+                conn, _ = server.accept()
+                with conn:
+                    for i in range(0, len(lines), 50):
+                        conn.sendall(b"".join(frame(t) for t in lines[i:i + 50]))
+
+            sender = threading.Thread(target=serve)
+            sender.start()
+            saved = os.path.join(d, "saved.log")
+            counts = follow("127.0.0.1", server.getsockname()[1], saved)
+            sender.join()
+            with open(saved) as f:
+                self.assertEqual([line.rstrip("\n") for line in f], lines)
+        self.assertEqual({h: {k: v for k, v in c.items() if v} for h, c in counts.halves.items()},
+                         self.EXPECTED["kickin_repulsion"])
 
 
 def every_10th_cycle(lines):
