@@ -22,11 +22,13 @@ starts a cycle early): a kick taken that close to the timeout counts as a drop b
 of (foul ...) records for one robot and kind with no gap over FOUL_GAP_S or one and
 a half message periods (a held foul is reported every cycle it lasts).
 
-One consumer only: the stock server keeps one "already sent" state for the game
-state and the fouls, shared by every monitor client and its logger, so each change
-and each foul record goes to whichever asks first. Count a stock game from its
-sparkmonitor.log with no monitor connected, or from --monitor as its only monitor
-(a full state every 3 s in the log restores play mode and score, not the fouls).
+One reader only: the stock server keeps one "already sent" state for the game
+state and the fouls, shared by its monitor port (one message per cycle for every
+connected client) and its logger, so each change and each foul record goes to
+whichever of the two asks first. Count a stock game from its sparkmonitor.log with
+nothing on the monitor port (UT agents given a monitor port connect there too), or
+from --monitor with the log off (REF_RECORD_LOG unset). A full state every 3 s in
+the log restores play mode and score, not the fouls.
 """
 import argparse
 import json
