@@ -1,7 +1,7 @@
 """The monitor port as the referee harness reads it: trainer commands out; every
 message in, reduced to the game state it shows (time, half, score, play mode, team
 names, the fouls it reports) and where the ball and every robot are, read from the
-scene graph by runner.scene.SceneTracker.
+scene graph by runner.scene.MonitorView.
 
 Which cycle a monitor message shows is not told by the message, and the stock
 server's monitor socket delivers in bursts (Nagle), so arrival order against the
@@ -13,7 +13,7 @@ from collections import defaultdict
 
 from rc3d.referee.agents import balanced_list
 from rc3d.referee.connection import FramedConnection
-from rc3d.runner.scene import SceneTracker, parse_sexp
+from rc3d.runner.scene import MonitorView, parse_message, parse_sexp
 
 PLAY_MODES = ("BeforeKickOff KickOff_Left KickOff_Right PlayOn KickIn_Left KickIn_Right "
               "corner_kick_left corner_kick_right goal_kick_left goal_kick_right offside_left "
@@ -59,14 +59,18 @@ class MessageReader:
     message, and (with scene=True) the ball's and every robot's position."""
 
     def __init__(self, scene=True):
-        self.tracker = SceneTracker() if scene else None
+        self.view = MonitorView() if scene else None
         self.state = {}
         self.entries = []
 
     def _predicates(self, text):
         """The message's first list (the game predicates), parsed; None if broken."""
-        if self.tracker is not None:
-            return self.tracker.predicates if self.tracker.feed(text) else None
+        if self.view is not None:
+            try:
+                self.view.feed(text)
+            except ValueError:
+                return None
+            return parse_message(text)[0]
         first = balanced_list(text, "(")
         try:
             return parse_sexp(first)[0] if first else None
@@ -94,10 +98,10 @@ class MessageReader:
                 value = pred[1]
                 self.state[key] = value if key.startswith("team") else int(value)
         entry.update(self.state)
-        if self.tracker is not None:
-            entry["robots"] = {f"{side} {unum}": [round(v, 4) for v in p] for (side, unum), p
-                               in sorted(self.tracker.robot_positions().items())}
-            ball = self.tracker.ball_position()
+        if self.view is not None:
+            entry["robots"] = {f"{r.team} {r.unum}": [round(v, 4) for v in (r.x, r.y, r.z)]
+                               for r in self.view.robots()}
+            ball = self.view.ball()
             entry["ball"] = [round(v, 4) for v in ball] if ball else None
         self.entries.append(entry)
         return entry
