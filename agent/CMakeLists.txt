@@ -30,7 +30,7 @@ add_library(rc3d_agent
   src/orientation_filter.cpp
   src/fall_detector.cpp
   src/world_model.cpp
-  src/behaviour.cpp
+  src/scenario_behaviour.cpp
   src/camera.cpp
   src/localizer.cpp
   src/head_scan.cpp
@@ -53,8 +53,11 @@ target_link_libraries(rc3d_agent
   PUBLIC rc3d_parser rc3d_scenario rc3d_nao_core rc3d_walk Eigen3::Eigen
   PRIVATE rc3d_walk_params Boost::boost Threads::Threads rc3d_flags)
 
+# The soccer player's library (agent/soccer/), which rc3d-agent --soccer runs.
+add_subdirectory(soccer)
+
 add_executable(rc3d-agent src/main.cpp)
-target_link_libraries(rc3d-agent PRIVATE rc3d_agent rc3d_flags)
+target_link_libraries(rc3d-agent PRIVATE rc3d_agent rc3d_soccer rc3d_flags)
 
 # rc3d-agent-bench: Google Benchmark of one agent cycle without sockets.
 add_executable(rc3d-agent-bench bench/agent_bench.cpp)

@@ -10,8 +10,10 @@
 
 namespace rc3d::agent {
 
-RunSummary run_agent(const Options& o, std::ostream& err) {
-  AgentCycle agent(o, err);
+RunSummary run_agent(const Options& o, std::ostream& err) { return run_agent(o, nullptr, err); }
+
+RunSummary run_agent(const Options& o, std::unique_ptr<Behaviour> behaviour, std::ostream& err) {
+  AgentCycle agent(o, std::move(behaviour), err);
   if (agent.finished()) return agent.summary();
   TcpClient net;
   if (NetStatus st = net.connect(o.host, o.port, o.connect_timeout); !st.ok()) {
@@ -20,8 +22,9 @@ RunSummary run_agent(const Options& o, std::ostream& err) {
   }
   if (!o.quiet) {
     const auto& scn = agent.scenario();
-    err << "rc3d-agent: connected to " << o.host << ":" << o.port << ", scenario " << scn.name
-        << " (" << scn.source_path << "), motion: " << agent.summary().motion << "\n";
+    err << "rc3d-agent: connected to " << o.host << ":" << o.port << ", "
+        << (agent.plays_match() ? "soccer" : "scenario " + scn.name + " (" + scn.source_path + ")")
+        << ", motion: " << agent.summary().motion << "\n";
   }
   const auto send = [&](const std::string& bytes) {
     if (bytes.empty()) return true;

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/scenario_behaviour.hpp"
 #include "rc3d/agent/camera.hpp"
 #include "rc3d/agent/cycle_log.hpp"
 #include "rc3d/agent/head_scan.hpp"
@@ -52,8 +53,13 @@ enum class Phase { kWaitBody, kWaitInit, kWaitKickOff, kRunning, kDone };
 }  // namespace
 
 struct AgentCycle::Impl {
-  Impl(const Options& options, std::ostream& err_stream, scenario::Scenario scn)
-      : o(options), err(err_stream), scenario(std::move(scn)), behaviour(scenario) {}
+  Impl(const Options& options, std::ostream& err_stream, scenario::Scenario scn,
+       std::unique_ptr<Behaviour> given)
+      : o(options),
+        err(err_stream),
+        scenario(std::move(scn)),
+        behaviour(given ? std::move(given) : std::make_unique<ScenarioBehaviour>(scenario)),
+        match(behaviour->plays_match()) {}
 
   Options o;
   std::ostream& err;
@@ -61,7 +67,8 @@ struct AgentCycle::Impl {
   nao::RobotType type = nao::RobotType::kType0;
   RunSummary summary;
   WorldModel world;
-  ScenarioBehaviour behaviour;
+  std::unique_ptr<Behaviour> behaviour;
+  bool match = false;  ///< Behaviour::plays_match()
   std::unique_ptr<Motion> motion;
   ThinkTimer think;
   CycleLog log;
@@ -81,6 +88,12 @@ struct AgentCycle::Impl {
   std::optional<Sightings> sightings;  ///< from the last See, until the localiser took it
   nao::WalkCommand command;
   std::optional<scenario::FallDirection> fall_request;  ///< a scenario `fall` entry started
+  std::optional<KickRequest> kick;                      ///< the behaviour asked for a kick
+  /// A match's behaviour sees the last See of the cycle's percepts and every hear.
+  parser::Vision vision;
+  CameraPose vision_camera;
+  bool vision_now = false;
+  std::vector<parser::Hear> heard;
   MotionOutput motion_out;
 
   void fail(int code, std::string why) {
@@ -125,11 +138,17 @@ struct AgentCycle::Impl {
       }
       if (perception.time_s) last_time_s = *perception.time_s;
       const WorldState& w = world.update(perception, dt);
-      if (perception.has_vision && w.trunk.initialised)
-        sightings = sightings_of(perception.vision,
-                                 camera_pose(model, w.joint_angle_rad, w.trunk.q_world_torso),
-                                 kMaxSightingRangeM,
+      if (perception.has_vision && w.trunk.initialised) {
+        const CameraPose camera = camera_pose(model, w.joint_angle_rad, w.trunk.q_world_torso);
+        sightings = sightings_of(perception.vision, camera, kMaxSightingRangeM,
                                  w.game.side.value_or(parser::TeamSide::kLeft));
+        if (match) {
+          vision = perception.vision;
+          vision_camera = camera;
+          vision_now = true;
+        }
+      }
+      if (match) heard.insert(heard.end(), perception.hear.begin(), perception.hear.end());
     }
     return percepts > 0;
   }
@@ -146,8 +165,8 @@ struct AgentCycle::Impl {
         break;
       case Phase::kWaitInit:
         if (w.game.unum && w.game.side) {
-          phase = Phase::kWaitKickOff;
-          wait_kickoff_since_s = now_s;
+          phase = match ? Phase::kRunning : Phase::kWaitKickOff;
+          wait_kickoff_since_s = start_time_s = now_s;
           if (!o.quiet)
             err << "rc3d-agent: playing as number " << *w.game.unum << " on the "
                 << (*w.game.side == parser::TeamSide::kLeft ? "left" : "right") << "\n";
@@ -191,41 +210,69 @@ struct AgentCycle::Impl {
     }
   }
 
-  /// The scenario's walk command of this cycle (zero outside kRunning).
+  /// The behaviour's walk command (zero outside kRunning), kick, beam and say.
   void run_behaviour(const WorldState& w) {
     command = {};
     fall_request.reset();
+    kick.reset();
     if (phase != Phase::kRunning) return;
     const double now_s = w.server_time_s;
     const double t_s = now_s - start_time_s;
     summary.scenario_time_s = t_s;
-    std::optional<Pose2> pose = estimate;
+    BehaviourInput in;
+    in.world = &w;
+    in.t_s = t_s;
+    in.pose = estimate;
     if (o.pose_source == PoseSource::kMyPos)
-      pose = w.vision_pose && now_s - w.vision_pose_time_s < kVisionFreshS
-                 ? w.vision_pose
-                 : std::optional<Pose2>{};
-    const auto b =
-        behaviour.update({t_s, pose, w.fall.state == FallDetector::State::kFallen}, kCycleS);
-    command = b.command;
+      in.pose = w.vision_pose && now_s - w.vision_pose_time_s < kVisionFreshS
+                    ? w.vision_pose
+                    : std::optional<Pose2>{};
+    in.localizer = &localizer.output();
+    in.fallen = w.fall.state == FallDetector::State::kFallen;
+    in.active_motion = motion_out.active;
+    in.vision = vision_now ? &vision : nullptr;
+    in.camera = vision_camera;
+    in.hear = heard;
+    in.beam_allowed = beam_allowed(w.game.play_mode);
+    const BehaviourOutput b = behaviour->update(in, kCycleS);
+    command = b.walk;
     fall_request = b.fall_request;
+    kick = b.kick;
+    if (b.beam && in.beam_allowed) beam_to(*b.beam);
+    if (b.say) (void)writer.say(*b.say);  // the behaviour checks its messages
     if (w.fall.fell_now) err << "rc3d-agent: FALL detected at t = " << t_s << " s\n";
     if (b.finished) {
-      summary.completed = t_s >= scenario.duration_s;
+      summary.completed = b.completed;
       phase = Phase::kDone;
     }
     if (!o.quiet && t_s - last_progress_s >= 2.0) {
       last_progress_s = t_s;
-      err << "rc3d-agent: t " << std::fixed << std::setprecision(1) << t_s << "/"
-          << scenario.duration_s << " s  cmd (" << std::setprecision(2) << command.vx_mps << ", "
-          << command.vy_mps << ", " << command.omega_radps * 180 / std::numbers::pi
-          << " deg/s)  roll " << w.trunk.roll_rad * 180 / std::numbers::pi << " pitch "
+      err << "rc3d-agent: t " << std::fixed << std::setprecision(1) << t_s;
+      if (match)
+        err << " s  " << parser::to_string(w.game.play_mode) << "  " << behaviour->progress();
+      else
+        err << "/" << scenario.duration_s << " s";
+      err << "  cmd (" << std::setprecision(2) << command.vx_mps << ", " << command.vy_mps << ", "
+          << command.omega_radps * 180 / std::numbers::pi << " deg/s)  roll "
+          << w.trunk.roll_rad * 180 / std::numbers::pi << " pitch "
           << w.trunk.pitch_rad * 180 / std::numbers::pi << " deg" << std::defaultfloat << "\n";
     }
   }
 
+  /// A match's beam: the robot stands at `pose` (own team field frame), upright, so
+  /// the heading filter, the localiser and the walk's odometry start again there.
+  void beam_to(const Pose2& pose) {
+    (void)writer.beam(pose.x_m, pose.y_m, pose.yaw_rad);
+    beamed = true;
+    world.on_beam(pose.yaw_rad);
+    localizer.reset(pose);
+    start_pose = estimate = odometry_pose = pose;
+    motion->reset();
+  }
+
   /// Motion, odometry and the hinge commands of this cycle.
   void run_motion(const WorldState& w) {
-    motion_out = motion->update({command, &w, fall_request}, kCycleS);
+    motion_out = motion->update({command, &w, fall_request, kick}, kCycleS);
     if (motion_out.odometry) odometry_pose = place_odometry(start_pose, *motion_out.odometry);
     if (!motion_out.odometry && phase == Phase::kRunning) {
       // Dead reckoning from the command and the IMU heading.
@@ -273,6 +320,8 @@ struct AgentCycle::Impl {
 
   std::string on_bytes(std::string_view bytes, Clock::time_point arrived) {
     if (phase == Phase::kDone) return {};
+    vision_now = false;
+    heard.clear();
     if (!take_percepts(bytes)) return {};  // only part of a frame arrived, or broken framing
     ++summary.cycles;
     const WorldState& w = world.state();
@@ -300,18 +349,27 @@ struct AgentCycle::Impl {
   }
 };
 
-AgentCycle::AgentCycle(const Options& o, std::ostream& err) {
-  scenario::LoadResult loaded = scenario::load_scenario(o.scenario);
-  if (auto* e = std::get_if<scenario::ScenarioError>(&loaded)) {
-    impl_ = std::make_unique<Impl>(o, err, scenario::Scenario{});
-    impl_->fail(kExitUsage, e->message());
-    return;
+AgentCycle::AgentCycle(const Options& o, std::ostream& err)
+    : AgentCycle(o, nullptr, err) {}
+
+AgentCycle::AgentCycle(const Options& o, std::unique_ptr<Behaviour> behaviour, std::ostream& err) {
+  if (behaviour) {
+    impl_ = std::make_unique<Impl>(o, err, scenario::Scenario{}, std::move(behaviour));
+  } else {
+    scenario::LoadResult loaded = scenario::load_scenario(o.scenario);
+    if (auto* e = std::get_if<scenario::ScenarioError>(&loaded)) {
+      impl_ = std::make_unique<Impl>(o, err, scenario::Scenario{}, nullptr);
+      impl_->fail(kExitUsage, e->message());
+      return;
+    }
+    impl_ = std::make_unique<Impl>(o, err, std::move(std::get<scenario::Scenario>(loaded)),
+                                   nullptr);
   }
-  impl_ = std::make_unique<Impl>(o, err, std::move(std::get<scenario::Scenario>(loaded)));
   Impl& a = *impl_;
-  a.type = o.robot_type >= 0 ? *nao::robot_type_from_int(o.robot_type) : a.scenario.robot_type;
+  const nao::RobotType default_type = a.match ? nao::RobotType::kType0 : a.scenario.robot_type;
+  a.type = o.robot_type >= 0 ? *nao::robot_type_from_int(o.robot_type) : default_type;
   a.summary.robot_type = static_cast<int>(a.type);
-  a.start_pose = a.behaviour.start_pose();
+  a.start_pose = a.behaviour->start_pose();
   a.estimate = a.odometry_pose = a.start_pose;
   a.model = nao::make_robot_model(a.type);
   a.localizer.reset(a.start_pose);
@@ -348,6 +406,25 @@ bool AgentCycle::finished() const { return impl_->phase == Phase::kDone; }
 
 void AgentCycle::fail_transport(int exit_code, const std::string& reason, bool read_timeout) {
   const Impl& a = *impl_;
+  if (a.match) {
+    const GameInfo& g = a.world.state().game;
+    const std::string mode = g.play_mode == PlayMode::kUnknown
+                                 ? "unknown"
+                                 : std::string(parser::to_string(g.play_mode));
+    const std::string state = "play mode " + mode + ", game time " +
+                              std::to_string(g.game_time_s) + " s, score " +
+                              std::to_string(g.score_left) + ":" + std::to_string(g.score_right);
+    if (g.play_mode == PlayMode::kGameOver) {
+      // The normal end of a match: the server closes the connection after GameOver.
+      if (!a.o.quiet) a.err << "rc3d-agent: the server ended the match (" << state << ")\n";
+      impl_->finish();
+      impl_->summary.completed = true;
+      impl_->phase = Phase::kDone;
+      return;
+    }
+    impl_->fail(exit_code, reason + " during the match (" + state + ")");
+    return;
+  }
   const std::string where =
       a.phase == Phase::kRunning
           ? " during the scenario at t = " + std::to_string(a.summary.scenario_time_s) + " s"
@@ -361,5 +438,7 @@ void AgentCycle::fail_transport(int exit_code, const std::string& reason, bool r
 RunSummary AgentCycle::summary() const { return impl_->summary; }
 
 const scenario::Scenario& AgentCycle::scenario() const { return impl_->scenario; }
+
+bool AgentCycle::plays_match() const { return impl_->match; }
 
 }  // namespace rc3d::agent

@@ -1,9 +1,12 @@
-// rc3d-agent: one NAO agent that runs a scenario against a SimSpark server.
+// rc3d-agent: one NAO agent that runs a scenario, or plays soccer (--soccer),
+// against a SimSpark server.
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <variant>
 
 #include "rc3d/agent/agent.hpp"
+#include "rc3d/soccer/soccer_behaviour.hpp"
 
 int main(int argc, char** argv) {
   const auto parsed = rc3d::agent::parse_options(argc, argv);
@@ -16,10 +19,16 @@ int main(int argc, char** argv) {
     return rc3d::agent::kExitUsage;
   }
   const auto& options = std::get<rc3d::agent::Options>(parsed);
-  const rc3d::agent::RunSummary summary = rc3d::agent::run_agent(options, std::cerr);
+  std::unique_ptr<rc3d::agent::Behaviour> soccer;
+  if (options.soccer)
+    soccer = std::make_unique<rc3d::soccer::SoccerBehaviour>(options.team, options.unum);
+  const rc3d::agent::RunSummary summary =
+      rc3d::agent::run_agent(options, std::move(soccer), std::cerr);
   const auto& t = summary.think;
-  std::cerr << "rc3d-agent: " << (summary.completed ? "scenario completed" : "stopped") << " after "
-            << summary.cycles << " cycles, scenario time " << summary.scenario_time_s
+  const char* done = options.soccer ? "match over" : "scenario completed";
+  std::cerr << "rc3d-agent: " << (summary.completed ? done : "stopped") << " after "
+            << summary.cycles << " cycles, " << (options.soccer ? "play" : "scenario") << " time "
+            << summary.scenario_time_s
             << " s, falls " << summary.falls << ", malformed messages "
             << summary.malformed_messages << "\n"
             << "rc3d-agent: think time per cycle: p50 " << t.p50_ms << " ms, p99 " << t.p99_ms

@@ -33,11 +33,16 @@ bool parse_double(const std::string& s, double& out) {
 
 std::string usage_text() {
   return "usage: rc3d-agent [options]\n"
+         "  --soccer             play a match (with --team, --unum, --type) instead of a\n"
+         "                       scenario: beams to its formation place before each kick-off,\n"
+         "                       plays every play mode, runs until the server closes the\n"
+         "                       connection (exit 0 after GameOver, 1 if it went away before)\n"
          "  --host HOST          server address (default 127.0.0.1)\n"
          "  --port N             agent port (default 3100)\n"
          "  --team NAME          team name (default rc3d)\n"
          "  --unum N             uniform number 0-11, 0 = server picks (default 1)\n"
-         "  --type N             robot type 0-4 (default: the scenario's robot_type)\n"
+         "  --type N             robot type 0-4 (default: the scenario's robot_type; 0 with\n"
+         "                       --soccer)\n"
          "  --scenario NAME|FILE bundled scenario name or a scenario file (default forward)\n"
          "  --sync               agent sync mode: send (syn) after every percept\n"
          "  --log FILE           per-cycle CSV (trunk roll/pitch, walk command, CoM/ZMP)\n"
@@ -57,7 +62,8 @@ std::string usage_text() {
          "  --no-head-scan       keep the head still (default: pan it while walking)\n"
          "  --quiet              no progress lines\n"
          "  --help               this text\n"
-         "Exit codes: 0 scenario ran to its end, 1 server unreachable/closed/timed out,\n"
+         "Exit codes: 0 scenario ran to its end (a match: the server closed after GameOver),\n"
+         "            1 server unreachable/closed/timed out,\n"
          "            2 bad flags or scenario file, 3 protocol failure.\n";
 }
 
@@ -71,6 +77,8 @@ bool set_flag(const std::string& arg, Options& o) {
     o.quiet = true;
   } else if (arg == "--no-head-scan") {
     o.head_scan = false;
+  } else if (arg == "--soccer") {
+    o.soccer = true;
   } else {
     return false;
   }

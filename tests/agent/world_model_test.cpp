@@ -10,7 +10,7 @@
 #include <string>
 #include <variant>
 
-#include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/scenario_behaviour.hpp"
 #include "rc3d/agent/options.hpp"
 #include "rc3d/agent/think_time.hpp"
 #include "rc3d/agent/world_model.hpp"

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "rc3d/agent/behaviour.hpp"
 #include "rc3d/agent/options.hpp"
 #include "rc3d/agent/run_summary.hpp"
 #include "rc3d/scenario/scenario.hpp"
@@ -23,6 +24,8 @@ class AgentCycle {
   /// finished() is true and summary() says why (exit code kExitUsage).
   /// Progress and warnings go to `err`, which must outlive this object.
   AgentCycle(const Options& options, std::ostream& err);
+  /// With `behaviour` instead of the scenario of `options` (nullptr: the scenario).
+  AgentCycle(const Options& options, std::unique_ptr<Behaviour> behaviour, std::ostream& err);
   ~AgentCycle();
   AgentCycle(AgentCycle&&) noexcept;
   AgentCycle& operator=(AgentCycle&&) noexcept;
@@ -35,15 +38,17 @@ class AgentCycle {
   std::string on_bytes(std::string_view bytes,
                        std::chrono::steady_clock::time_point arrived =
                            std::chrono::steady_clock::now());
-  /// The run is over: scenario done, a fall timeout, or a failure.
+  /// The run is over: scenario done, a fall timeout, a failure, or a match's end.
   bool finished() const;
   /// Ends the run with a transport failure (exit code and reason), adding where
   /// the scenario was.
   void fail_transport(int exit_code, const std::string& reason, bool read_timeout);
   /// What happened so far (final once finished()).
   RunSummary summary() const;
-  /// The scenario being run (empty when it failed to load).
+  /// The scenario being run (empty when it failed to load, or for a match).
   const scenario::Scenario& scenario() const;
+  /// The behaviour plays a match (Behaviour::plays_match()).
+  bool plays_match() const;
 
  private:
   struct Impl;

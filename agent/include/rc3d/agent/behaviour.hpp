@@ -1,71 +1,72 @@
 #pragma once
-// Turns a scenario's timeline into the walk command of this cycle.
+// What the agent does, as an interface: AgentCycle keeps the plumbing (framing,
+// parse, world model, localiser, camera, motions, head, writer, cycle log) and asks
+// its Behaviour, once a cycle, for the walk command, a kick, a beam and a say.
+// Two implementations: ScenarioBehaviour (a scenario's timeline, rc3d_agent) and
+// the soccer player (rc3d_soccer).
 
 #include <optional>
+#include <span>
+#include <string>
 
+#include "rc3d/agent/camera.hpp"
+#include "rc3d/agent/field_pose.hpp"
+#include "rc3d/agent/kick_request.hpp"
+#include "rc3d/agent/localizer.hpp"
+#include "rc3d/agent/motion.hpp"
 #include "rc3d/agent/world_model.hpp"
 #include "rc3d/nao/walk_command.hpp"
+#include "rc3d/parser/perception.hpp"
 #include "rc3d/scenario/scenario.hpp"
 
 namespace rc3d::agent {
 
-class ScenarioBehaviour {
+/// One cycle's view of the world, as AgentCycle has it.
+struct BehaviourInput {
+  const WorldState* world = nullptr;  ///< never null
+  double t_s = 0.0;  ///< time since play started (the scenario's PlayOn, or the init), s
+  /// Own pose estimate, own team field frame (Options::pose_source); nullopt if none.
+  std::optional<Pose2> pose;
+  /// The localiser's state (covariance: how sure the pose is).
+  const Localizer::Output* localizer = nullptr;
+  bool fallen = false;  ///< the fall detector's state
+  /// The motion that drove the joints last cycle (a kick or a get-up: not walking).
+  ActiveMotion active_motion = ActiveMotion::kWalk;
+  /// The last See of this cycle's percepts (nullptr when none) and the camera's
+  /// pose in the level frame when it was taken.
+  const parser::Vision* vision = nullptr;
+  CameraPose camera;
+  /// Every hear of this cycle's percepts, in arrival order.
+  std::span<const parser::Hear> hear;
+  /// The server takes a beam in this play mode (BeforeKickOff, after a goal).
+  bool beam_allowed = false;
+};
+
+/// What the behaviour asks for this cycle.
+struct BehaviourOutput {
+  nao::WalkCommand walk;                ///< robot frame, SI
+  std::optional<KickRequest> kick;      ///< kick now (MotionInput::kick)
+  std::optional<scenario::FallDirection> fall_request;  ///< tip over this way now
+  /// Beam there (own team field frame); AgentCycle sends it only when allowed.
+  std::optional<Pose2> beam;
+  std::optional<std::string> say;  ///< a `say` message (parser::validate_say_message)
+  bool finished = false;           ///< end the run now
+  bool completed = false;          ///< it ended because it was done (the summary's flag)
+};
+
+class Behaviour {
  public:
-  struct Params {
-    double goto_gain_per_s = 1.0;          ///< speed per metre of position error, 1/s
-    double goto_max_speed_mps = 0.3;       ///< go_to_start speed limit
-    /// Slowest approach: the walk hardly moves below this, so the last
-    /// centimetres would take forever (or never come) at the P law's speed.
-    double goto_min_speed_mps = 0.1;
-    double goto_heading_gain_per_s = 1.0;  ///< yaw rate per rad of heading error, 1/s
-    double goto_max_turn_radps = 0.5;        ///< go_to_start yaw rate limit, rad/s
-    /// Heading errors below this are left alone: turning in small corrections
-    /// while stepping in place makes the heading swing (a limit cycle of +-20 deg).
-    double goto_heading_deadband_rad = 0.05;
-    double goto_arrive_m = 0.04;           ///< arrived (stop) within this distance
-    /// The pose estimate of an update before this scenario time is home (below).
-    double home_capture_s = 0.5;
-    double goto_leave_m = 0.08;            ///< start walking again beyond this distance
-    double stop_after_fall_s = 1.0;  ///< `on_fall: stop`: end the scenario this long after a fall
-  };
-  struct Input {
-    double t_s = 0.0;  ///< time since the scenario started (PlayOn), s
-    /// Own pose estimate, world frame (for go_to_start); nullopt if none.
-    std::optional<Pose2> pose;
-    bool fallen = false;  ///< the fall detector's state: stand (zero command) while fallen
-  };
-  struct Output {
-    nao::WalkCommand command;  ///< robot frame, SI
-    bool finished = false;          ///< duration reached (or fall timeout): end the run
-    bool arrived = false;           ///< go_to_start reached the start point
-    const scenario::TimelineEntry* entry = nullptr;  ///< active entry
-    /// Set in the one cycle a `fall` entry starts: tip over this way.
-    std::optional<scenario::FallDirection> fall_request;
-  };
-
-  ScenarioBehaviour(const scenario::Scenario& scenario, const Params& params);
-  explicit ScenarioBehaviour(const scenario::Scenario& scenario)
-      : ScenarioBehaviour(scenario, Params{}) {}
-
-  Output update(const Input& input, double dt_s);
-  void reset();
-
-  /// The start pose in the world (own team) frame, as the scenario gives it.
-  Pose2 start_pose() const;
-  /// Where go_to_start walks to: the own pose estimate at the scenario's first
-  /// update, if that came before Params::home_capture_s (where the robot really
-  /// started: a beam is noisy), else start_pose().
-  Pose2 home() const { return home_.value_or(start_pose()); }
-
- private:
-  nao::WalkCommand go_to_start(const Pose2& pose);
-
-  const scenario::Scenario& scenario_;
-  Params params_;
-  bool arrived_ = false;
-  std::optional<Pose2> home_;
-  std::optional<double> fell_at_s_;                   ///< on_fall: stop only
-  const scenario::TimelineEntry* last_entry_ = nullptr;  ///< entry of the previous update
+  virtual ~Behaviour() = default;
+  /// A match runs from the init in every play mode until the server closes the
+  /// connection; otherwise (a scenario) the run beams once in BeforeKickOff, waits
+  /// for its team's kick-off and ends when update() says finished.
+  virtual bool plays_match() const = 0;
+  /// Where the robot starts: the first beam, and the odometry's origin.
+  virtual Pose2 start_pose() const = 0;
+  virtual BehaviourOutput update(const BehaviourInput& input, double dt_s) = 0;
+  virtual void reset() = 0;
+  /// One progress line's worth of state (what it is doing), for the log on stderr.
+  virtual std::string progress() const { return {}; }
 };
 
 }  // namespace rc3d::agent

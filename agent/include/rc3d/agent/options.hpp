@@ -35,6 +35,9 @@ struct Options {
   bool quiet = false;  ///< no progress lines
   PoseSource pose_source = PoseSource::kVision;
   bool head_scan = true;  ///< pan the head while walking (HeadScan); false = look ahead
+  /// Play a match (the soccer behaviour) instead of a scenario: from the init in
+  /// every play mode until the server closes the connection.
+  bool soccer = false;
 };
 
 struct HelpRequested {};

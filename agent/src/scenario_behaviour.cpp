@@ -1,4 +1,4 @@
-#include "rc3d/agent/behaviour.hpp"
+#include "rc3d/agent/scenario_behaviour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +69,16 @@ ScenarioBehaviour::Output ScenarioBehaviour::update(const Input& in, double /*dt
   } else {
     out.command = out.entry->command;
   }
+  return out;
+}
+
+BehaviourOutput ScenarioBehaviour::update(const BehaviourInput& in, double dt_s) {
+  const Output o = update(Input{in.t_s, in.pose, in.fallen}, dt_s);
+  BehaviourOutput out;
+  out.walk = o.command;
+  out.fall_request = o.fall_request;
+  out.finished = o.finished;
+  out.completed = o.finished && in.t_s >= scenario_.duration_s;
   return out;
 }
 
