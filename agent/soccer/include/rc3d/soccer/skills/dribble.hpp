@@ -1,0 +1,41 @@
+#pragma once
+// Dribble the ball toward a target: line up behind it (approach_ball), then walk
+// through it at speed, steering so that the ball stays in front of the feet and
+// the heading points at the target. Lost (the ball too far or too wide): line up
+// again.
+
+#include "rc3d/nao/walk_command.hpp"
+#include "rc3d/soccer/geometry.hpp"
+#include "rc3d/soccer/skills/approach_ball.hpp"
+
+namespace rc3d::soccer::skills {
+
+class Dribble {
+ public:
+  struct Params {
+    ApproachParams approach;
+    double speed_mps = 0.8;          ///< forward speed while dribbling
+    double lateral_gain_per_s = 3.0; ///< sideways speed per metre of ball offset
+    double heading_gain_per_s = 2.0; ///< yaw rate per rad toward the target
+    double lost_distance_m = 0.45;   ///< ball farther than this ahead: line up again
+    double lost_lateral_m = 0.14;    ///< ball wider than this: line up again
+    double lost_yaw_rad = 0.7;       ///< target this far off the heading: line up again
+  };
+  struct Output {
+    nao::WalkCommand walk;
+    bool dribbling = false;  ///< pushing the ball (false: lining up)
+  };
+
+  Dribble() : Dribble(Params{}) {}
+  explicit Dribble(const Params& params) : params_(params) {}
+
+  Output update(const Pose2& pose, const Vec2& ball_m, const Vec2& target_m);
+  void reset() { dribbling_ = false; }
+  const Params& params() const { return params_; }
+
+ private:
+  Params params_;
+  bool dribbling_ = false;
+};
+
+}  // namespace rc3d::soccer::skills

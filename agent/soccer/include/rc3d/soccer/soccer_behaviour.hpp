@@ -1,0 +1,86 @@
+#pragma once
+// One soccer player's decision each cycle (agent::Behaviour): the ball model, the
+// players seen and the radio bring the world up to date; the play mode says the
+// situation (play_modes.hpp); the roles say who goes for the ball; the skills turn
+// that into a walk command; and the player says its part on its radio slot.
+
+#include <string>
+
+#include "rc3d/agent/behaviour.hpp"
+#include "rc3d/soccer/ball_model.hpp"
+#include "rc3d/soccer/field_players.hpp"
+#include "rc3d/soccer/formation.hpp"
+#include "rc3d/soccer/play_modes.hpp"
+#include "rc3d/soccer/roles.hpp"
+#include "rc3d/soccer/skills/dribble.hpp"
+#include "rc3d/soccer/skills/go_to_pose.hpp"
+#include "rc3d/soccer/skills/goalie.hpp"
+#include "rc3d/soccer/team_state.hpp"
+
+namespace rc3d::soccer {
+
+class SoccerBehaviour final : public agent::Behaviour {
+ public:
+  struct Params {
+    BallModel::Params ball;
+    TeamState::Params team;
+    RoleAssigner::Params roles;
+    skills::Dribble::Params dribble;
+    skills::GoToParams go_to;
+    skills::GoalieParams goalie;
+    int team_size = formation::kPlayers;  ///< the radio's slots
+    double keep_away_m = 2.3;     ///< from the ball at their set pieces (the rule: 2 m)
+    double ball_lost_s = 4.0;     ///< no sighting this long (own or heard): look for it
+    double search_turn_radps = 1.0;
+    /// Our kick-off is indirect: the taker dribbles the ball out of the centre
+    /// circle toward this point first (sideways and a little forward).
+    Vec2 kick_off_target_m{1.0, 5.0};
+    double kick_off_circle_m = 2.2;  ///< the ball beyond this from the centre: free play
+    /// The supporter stands this far behind the ball (toward the own goal) and aside.
+    double support_back_m = 1.8, support_side_m = 1.0;
+  };
+
+  SoccerBehaviour(std::string team, int unum, const Params& params);
+  SoccerBehaviour(std::string team, int unum) : SoccerBehaviour(std::move(team), unum, Params{}) {}
+
+  bool plays_match() const override { return true; }
+  Pose2 start_pose() const override { return formation::kick_off_beam(unum_, true); }
+  agent::BehaviourOutput update(const agent::BehaviourInput& input, double dt_s) override;
+  void reset() override;
+  std::string progress() const override;
+
+  const BallModel::Output& ball() const { return ball_.output(); }
+  const TeamState& team() const { return team_; }
+  const FieldPlayers& players() const { return players_; }
+  Role role() const { return role_; }
+  const Pose2& debug_pose() const { return debug_pose_; }
+  Situation situation() const { return situation_; }
+
+ private:
+  void perceive(const agent::BehaviourInput& in, double t_s);
+  nao::WalkCommand play(const Pose2& pose, double t_s, bool their_set_piece);
+  nao::WalkCommand play_role(const Pose2& pose, const Vec2& ball, bool their_set_piece);
+  RoleAssigner::Output assign_roles(const Pose2& pose, const Vec2& ball, double t_s) const;
+  /// `target` moved out of the keep-away circle round the ball.
+  Vec2 keep_away(const Vec2& target, const Vec2& ball) const;
+  std::optional<std::string> radio_message(const Pose2& pose, double t_s) const;
+
+  std::string team_name_;
+  int unum_;
+  Params params_;
+  BallModel ball_;
+  FieldPlayers players_;
+  TeamState team_;
+  skills::Dribble dribble_;
+  Role role_ = Role::kFormation;
+  Situation situation_ = Situation::kStop;
+  parser::PlayMode last_mode_ = parser::PlayMode::kUnknown;
+  bool beamed_in_mode_ = false;
+  bool kick_off_restricted_ = false;  ///< our kick-off's ball has not left the circle yet
+  bool fallen_ = false;
+  Pose2 debug_pose_;
+ public:
+  nao::WalkCommand debug_walk_;
+};
+
+}  // namespace rc3d::soccer

@@ -1,0 +1,202 @@
+#include "rc3d/soccer/soccer_behaviour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "rc3d/soccer/radio.hpp"
+
+namespace rc3d::soccer {
+
+SoccerBehaviour::SoccerBehaviour(std::string team, int unum, const Params& params)
+    : team_name_(std::move(team)),
+      unum_(unum),
+      params_(params),
+      ball_(params.ball),
+      team_(params.team),
+      dribble_(params.dribble) {}
+
+void SoccerBehaviour::reset() {
+  ball_.reset();
+  players_.reset();
+  team_.reset();
+  dribble_.reset();
+  role_ = Role::kFormation;
+  situation_ = Situation::kStop;
+  last_mode_ = parser::PlayMode::kUnknown;
+  beamed_in_mode_ = kick_off_restricted_ = fallen_ = false;
+}
+
+void SoccerBehaviour::perceive(const agent::BehaviourInput& in, double t_s) {
+  team_.hear(in.hear, team_name_, unum_, t_s);
+  BallModel::Input b;
+  b.t_s = t_s;
+  b.pose = in.pose;
+  if (in.localizer) b.pose_covariance = in.localizer->covariance;
+  // The camera's pose means little while falling, lying or getting up.
+  const bool upright = !in.fallen && in.active_motion == agent::ActiveMotion::kWalk;
+  const auto& seen_ball =
+      in.vision ? in.vision->landmarks[static_cast<std::size_t>(parser::Landmark::kBall)]
+                : std::nullopt;
+  if (upright && seen_ball) {
+    const Eigen::Vector3d p = in.camera.level_point(*seen_ball);
+    b.seen_robot_m = Vec2(p.x(), p.y());
+  }
+  if (const auto heard = team_.heard_ball()) {
+    b.heard_field_m = heard->first;
+    b.heard_seen_at_s = heard->second;
+  }
+  ball_.update(b);
+  if (upright && in.vision && in.pose)
+    players_.update(players_seen(*in.vision, in.camera, *in.pose, team_name_, unum_), t_s);
+}
+
+agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, double /*dt_s*/) {
+  agent::BehaviourOutput out;
+  const agent::WorldState& w = *in.world;
+  const double t_s = w.server_time_s;
+  if (w.game.unum) unum_ = *w.game.unum;
+  const parser::TeamSide side = w.game.side.value_or(parser::TeamSide::kLeft);
+  const parser::PlayMode mode = w.game.play_mode;
+  if (mode != last_mode_) {
+    beamed_in_mode_ = false;
+    dribble_.reset();
+    if (soccer::situation(mode, side) == Situation::kOurKickOff) kick_off_restricted_ = true;
+    last_mode_ = mode;
+  }
+  situation_ = soccer::situation(mode, side);
+  fallen_ = in.fallen;
+  if (in.pose) debug_pose_ = *in.pose;
+  perceive(in, t_s);
+  const bool can_walk = !in.fallen && in.active_motion == agent::ActiveMotion::kWalk && in.pose;
+  if (kick_off_restricted_ &&
+      (ball_.output().position_m.norm() > params_.kick_off_circle_m ||
+       (situation_ != Situation::kOurKickOff && situation_ != Situation::kPlayOn)))
+    kick_off_restricted_ = false;
+  switch (situation_) {
+    case Situation::kBeamAndWait:
+      if (in.beam_allowed && !beamed_in_mode_) {
+        const bool ours = mode == parser::PlayMode::kBeforeKickOff || !we_scored(mode, side);
+        out.beam = formation::kick_off_beam(unum_, ours);
+        beamed_in_mode_ = true;
+        ball_.reset();
+      }
+      role_ = unum_ == params_.roles.goalie_unum ? Role::kGoalie : Role::kFormation;
+      break;
+    case Situation::kStop:
+    case Situation::kTheirKickOff:
+      break;
+    case Situation::kOurKickOff:
+      if (can_walk && unum_ == formation::kKickOffTaker && ball_.output().known) {
+        role_ = Role::kOnBall;
+        out.walk = dribble_.update(*in.pose, ball_.output().position_m, params_.kick_off_target_m).walk;
+      }
+      break;
+    case Situation::kOurSetPiece:
+    case Situation::kPlayOn:
+    case Situation::kTheirSetPiece:
+      if (can_walk) out.walk = play(*in.pose, t_s, situation_ == Situation::kTheirSetPiece);
+      break;
+  }
+  debug_walk_ = out.walk;
+  if (in.pose && radio::my_turn(t_s, unum_, params_.team_size))
+    out.say = radio_message(*in.pose, t_s);
+  return out;
+}
+
+nao::WalkCommand SoccerBehaviour::play(const Pose2& pose, double t_s, bool their_set_piece) {
+  const BallModel::Output& b = ball_.output();
+  if (!b.known || b.age_s > params_.ball_lost_s) {
+    // Lost: turn on the spot (the head scan sweeps the rest).
+    role_ = unum_ == params_.roles.goalie_unum ? Role::kGoalie : Role::kFormation;
+    nao::WalkCommand c;
+    c.omega_radps = params_.search_turn_radps;
+    return c;
+  }
+  const RoleAssigner::Output roles = assign_roles(pose, b.position_m, t_s);
+  role_ = RoleAssigner::role_of(unum_, roles, params_.roles);
+  return play_role(pose, b.position_m, their_set_piece);
+}
+
+nao::WalkCommand SoccerBehaviour::play_role(const Pose2& pose, const Vec2& ball,
+                                            bool their_set_piece) {
+  const auto face_ball = [&ball](const Vec2& p) { return Pose2{p.x(), p.y(), bearing(p, ball)}; };
+  const auto go = [&](Vec2 p) {
+    if (their_set_piece) p = keep_away(p, ball);
+    return skills::go_to_pose(pose, face_ball(p), params_.go_to);
+  };
+  switch (role_) {
+    case Role::kGoalie: {
+      if (!their_set_piece && skills::goalie_clears(ball, params_.goalie)) {
+        const Vec2 clear_to(ball.x() + 5.0, ball.y() >= 0.0 ? 6.0 : -6.0);
+        return dribble_.update(pose, ball, clear_to).walk;
+      }
+      const Pose2 g = skills::goalie_pose(ball, params_.goalie);
+      return skills::go_to_pose(pose, g, params_.go_to);
+    }
+    case Role::kOnBall: {
+      if (their_set_piece) {
+        // Block: stand on the ball's line to the own goal, outside the keep-away circle.
+        const Vec2 u = (kOwnGoal_m - ball).normalized();
+        return go(ball + u * params_.keep_away_m);
+      }
+      const Vec2 target = kick_off_restricted_ ? params_.kick_off_target_m : kTheirGoal_m;
+      return dribble_.update(pose, ball, target).walk;
+    }
+    case Role::kSupporter: {
+      const double side = ball.y() > 0.0 ? -1.0 : 1.0;
+      Vec2 p = ball + Vec2(-params_.support_back_m, side * params_.support_side_m);
+      p.x() = std::max(p.x(), -Field::kHalfLength_m + Field::kPenaltyDepth_m + 0.6);
+      return go(p);
+    }
+    case Role::kFormation: return go(formation::shifted(unum_, ball));
+  }
+  return {};
+}
+
+RoleAssigner::Output SoccerBehaviour::assign_roles(const Pose2& pose, const Vec2& ball,
+                                                   double t_s) const {
+  std::array<RoleAssigner::Candidate, 12> team{};
+  for (int u = 1; u <= radio::kMaxUnum; ++u) {
+    if (u == unum_ || !team_.alive(u, t_s)) continue;
+    const TeamMessage& m = team_.mate(u).last;
+    team[static_cast<std::size_t>(u)] = {true, m.position_m, m.fallen, m.on_ball};
+  }
+  team[static_cast<std::size_t>(unum_)] = {true, position(pose), fallen_, role_ == Role::kOnBall};
+  return RoleAssigner::assign(team, ball, params_.roles);
+}
+
+Vec2 SoccerBehaviour::keep_away(const Vec2& target, const Vec2& ball) const {
+  const Vec2 d = target - ball;
+  const double n = d.norm();
+  if (n >= params_.keep_away_m) return target;
+  const Vec2 u = n > 1e-6 ? Vec2(d / n) : Vec2((kOwnGoal_m - ball).normalized());
+  return ball + u * params_.keep_away_m;
+}
+
+std::optional<std::string> SoccerBehaviour::radio_message(const Pose2& pose, double t_s) const {
+  TeamMessage m;
+  m.unum = unum_;
+  m.position_m = position(pose);
+  m.fallen = fallen_;
+  m.on_ball = role_ == Role::kOnBall;
+  const BallModel::Output& b = ball_.output();
+  // Pass on only what was seen by this player (a heard ball would echo round the team).
+  if (b.known && !b.from_teammate) {
+    m.ball_m = b.position_m;
+    m.ball_age_s = std::max(0.0, t_s - b.seen_at_s);
+  }
+  return radio::encode(m, team_name_);
+}
+
+std::string SoccerBehaviour::progress() const {
+  std::ostringstream s;
+  const BallModel::Output& b = ball_.output();
+  s << to_string(situation_) << " " << to_string(role_) << " ball (" << std::fixed
+    << std::setprecision(2) << b.position_m.x() << ", " << b.position_m.y() << ") age "
+    << std::setprecision(1) << std::min(b.age_s, 99.0) << " s, heard " << team_.accepted();
+  return s.str();
+}
+
+}  // namespace rc3d::soccer

@@ -1,0 +1,128 @@
+// Soccer players on simserver-lite, in one process (in_process_match.hpp): the
+// ball model against the ground truth while walking, a goal into an empty goal,
+// the indirect kick-off, one on-ball player in a team, and a dead teammate's role.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "in_process_match.hpp"
+
+namespace rc3d::soccer::test {
+namespace {
+
+namespace server = sim::server;
+using parser::PlayMode;
+
+constexpr int kCyclesPerSecond = 50;
+
+/// Every seat past its init and beam (BeforeKickOff).
+void settle(InProcessMatch& m) { m.run_cycles(3 * kCyclesPerSecond); }
+
+void play_on_with_ball_at(InProcessMatch& m, double x, double y) {
+  m.trainer(server::trainer::KickOff{server::Team::kLeft});
+  m.trainer(server::trainer::SetPlayMode{PlayMode::kPlayOn});
+  m.trainer(server::trainer::Ball{Eigen::Vector3d(x, y, nao::Ball::kRadius_m),
+                                  Eigen::Vector3d::Zero()});
+}
+
+TEST(SoccerSim, BallModelWithinFifteenCentimetresRmsWhileWalking) {
+  InProcessMatch m(7);
+  auto& seat = m.add_player("rc3d", 9);
+  settle(m);
+  play_on_with_ball_at(m, 1.5, -4.0);
+  double sum_sq = 0.0;
+  int n = 0, walking = 0;
+  for (int c = 0; c < 25 * kCyclesPerSecond; ++c) {
+    m.step();
+    const BallModel::Output& b = seat.behaviour->ball();
+    const Pose2 me = m.truth(seat);
+    const Eigen::Vector3d ball = m.ball_world_m();
+    const double range = std::hypot(ball.x() - me.x_m, ball.y() - me.y_m);
+    if (getenv("DBG") && c % 10 == 0) {
+      const auto& me_est = seat.behaviour->debug_pose();
+      printf("t %.2f gt ball %.2f %.2f est %.2f %.2f v %.2f %.2f age %.2f | me %.2f %.2f %.2f est %.2f %.2f %.2f role %s cmd %.2f %.2f %.2f\n", c*0.02, ball.x(), ball.y(), b.position_m.x(), b.position_m.y(), b.velocity_mps.x(), b.velocity_mps.y(), b.age_s, me.x_m, me.y_m, me.yaw_rad, me_est.x_m, me_est.y_m, me_est.yaw_rad, to_string(seat.behaviour->role()), seat.behaviour->debug_walk_.vx_mps, seat.behaviour->debug_walk_.vy_mps, seat.behaviour->debug_walk_.omega_radps);
+    }
+    // Tracking: an own sighting within the stale time (the trainer moves the ball
+    // at the start, unseen until the player looks).
+    if (!b.known || b.from_teammate || b.age_s > BallModel::Params{}.stale_s || range > 5.0)
+      continue;
+    sum_sq += (b.position_m - Vec2(ball.x(), ball.y())).squaredNorm();
+    ++n;
+    walking += seat.behaviour->role() == Role::kOnBall;
+  }
+  ASSERT_GT(n, 10 * kCyclesPerSecond) << "the ball was within 5 m too rarely";
+  EXPECT_GT(walking, n / 2) << "the player did not go for the ball";
+  const double rms = std::sqrt(sum_sq / n);
+  RecordProperty("ball_rms_m", std::to_string(rms));
+  EXPECT_LE(rms, 0.15) << "over " << n << " cycles";
+}
+
+TEST(SoccerSim, OnePlayerDribblesIntoAnEmptyGoal) {
+  InProcessMatch m(3);
+  m.add_player("rc3d", 11);
+  settle(m);
+  play_on_with_ball_at(m, 6.0, 1.0);
+  int c = 0;
+  for (; c < 60 * kCyclesPerSecond && m.sim().game.score_left() == 0; ++c) m.step();
+  EXPECT_EQ(m.sim().game.score_left(), 1) << "no goal in 60 s; ball at " << m.ball_world_m().transpose();
+  EXPECT_EQ(m.sim().game.score_right(), 0);
+}
+
+TEST(SoccerSim, OurKickOffTakesTheBallSidewaysOutOfTheCircleFirst) {
+  InProcessMatch m(5);
+  m.add_player("rc3d", 11);
+  settle(m);
+  m.trainer(server::trainer::KickOff{server::Team::kLeft});
+  std::optional<Eigen::Vector3d> left_circle_at;
+  for (int c = 0; c < 40 * kCyclesPerSecond && !left_circle_at; ++c) {
+    m.step();
+    const Eigen::Vector3d b = m.ball_world_m();
+    if (std::hypot(b.x(), b.y()) > nao::Field::kCentreCircleRadius_m) left_circle_at = b;
+  }
+  ASSERT_TRUE(left_circle_at) << "the ball never left the centre circle";
+  // Out of the side of the circle, not toward the goal: no direct score.
+  EXPECT_GT(std::abs(left_circle_at->y()), 1.2) << left_circle_at->transpose();
+  EXPECT_EQ(m.sim().game.score_left(), 0);
+}
+
+/// How many of a team's seats claim the ball now.
+int on_ball_count(InProcessMatch& m) {
+  int n = 0;
+  for (auto& s : m.seats()) n += s.behaviour->role() == Role::kOnBall;
+  return n;
+}
+
+TEST(SoccerSim, ATeamSendsOnePlayerToTheBallAndAnotherTakesOverWhenItDies) {
+  InProcessMatch m(11);
+  for (int u : {1, 6, 7, 8}) m.add_player("rc3d", u);
+  settle(m);
+  play_on_with_ball_at(m, -2.0, 0.5);
+  int two = 0, cycles = 0;
+  std::optional<int> holder;
+  for (int c = 0; c < 12 * kCyclesPerSecond; ++c) {
+    m.step();
+    if (c < 2 * kCyclesPerSecond) continue;  // the radio's first round
+    ++cycles;
+    two += on_ball_count(m) > 1;
+    for (auto& s : m.seats())
+      if (s.behaviour->role() == Role::kOnBall) holder = s.unum;
+  }
+  EXPECT_LE(two, cycles / 50) << "two players on the ball in " << two << " of " << cycles;
+  ASSERT_TRUE(holder);
+  // Kill the on-ball player: a teammate notices the silence and takes the ball.
+  m.trainer(server::trainer::Kill{{*holder, server::Team::kLeft}});
+  bool taken = false;
+  for (int c = 0; c < 6 * kCyclesPerSecond && !taken; ++c) {
+    m.step();
+    for (auto& s : m.seats())
+      if (s.unum != *holder && s.behaviour->role() == Role::kOnBall) taken = true;
+  }
+  EXPECT_TRUE(taken) << "no one took over from number " << *holder;
+  for (auto& s : m.seats())
+    if (s.unum != *holder) {
+      EXPECT_GT(s.behaviour->team().accepted(), 10) << s.unum;
+    }
+}
+
+}  // namespace
+}  // namespace rc3d::soccer::test
