@@ -45,6 +45,15 @@ TEST(GoToPose, StaysWithinTheWalkLimits) {
   }
 }
 
+TEST(GoToPose, TurnsLessAtSpeed) {
+  // The walk falls when it turns fast at top speed: the turn limit shrinks with vx.
+  const WalkLimits l;
+  const auto fast = clamp_to_limits({l.max_vx_mps, 0.0}, 10.0, l);
+  const auto slow = clamp_to_limits({0.0, 0.0}, 10.0, l);
+  EXPECT_NEAR(slow.omega_radps, l.max_omega_radps, 1e-12);
+  EXPECT_NEAR(fast.omega_radps, l.max_omega_radps * l.turn_at_speed_fraction, 1e-12);
+}
+
 TEST(ApproachBall, LinesUpBehindTheBallFromTheWrongSideWithoutWalkingThroughIt) {
   const ApproachParams p;
   const Vec2 ball(0, 0), target(5, 0);
@@ -70,7 +79,7 @@ TEST(Dribble, PushesForwardOnceLinedUpAndSteersToTheTarget) {
   const Pose2 behind{-0.17 * std::cos(dir), -0.17 * std::sin(dir), dir};
   const Dribble::Output o = d.update(behind, ball, target);
   EXPECT_TRUE(o.dribbling);
-  EXPECT_GT(o.walk.vx_mps, 0.5);
+  EXPECT_NEAR(o.walk.vx_mps, d.params().speed_mps, 1e-9);
   // The ball far to the side: line up again.
   const Dribble::Output lost = d.update(behind, {0.0, 1.0}, target);
   EXPECT_FALSE(lost.dribbling);

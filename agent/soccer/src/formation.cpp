@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace rc3d::soccer::formation {
 namespace {
@@ -40,7 +41,11 @@ Vec2 shifted(int unum, const Vec2& ball_m) {
 }
 
 Pose2 kick_off_beam(int unum, bool our_kick_off) {
-  if (our_kick_off && unum == kKickOffTaker) return {-0.3, 0.0, 0.0};
+  if (our_kick_off && unum == kKickOffTaker) {
+    const double dir = bearing(Vec2::Zero(), kKickOffTarget_m);
+    constexpr double kBehind_m = 0.2;
+    return {-kBehind_m * std::cos(dir), -kBehind_m * std::sin(dir), dir};
+  }
   const Vec2 h = home(unum);
   return {h.x(), h.y(), 0.0};
 }

@@ -67,7 +67,6 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
   }
   situation_ = soccer::situation(mode, side);
   fallen_ = in.fallen;
-  if (in.pose) debug_pose_ = *in.pose;
   perceive(in, t_s);
   const bool can_walk = !in.fallen && in.active_motion == agent::ActiveMotion::kWalk && in.pose;
   if (kick_off_restricted_ &&
@@ -99,7 +98,15 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
       if (can_walk) out.walk = play(*in.pose, t_s, situation_ == Situation::kTheirSetPiece);
       break;
   }
-  debug_walk_ = out.walk;
+  if (out.walk.is_zero() || !can_walk) {
+    smoothed_ = out.walk;  // stopping (or down) is not smoothed
+  } else {
+    const double a = std::clamp(0.02 / std::max(params_.command_smoothing_s, 0.02), 0.0, 1.0);
+    smoothed_.vx_mps += a * (out.walk.vx_mps - smoothed_.vx_mps);
+    smoothed_.vy_mps += a * (out.walk.vy_mps - smoothed_.vy_mps);
+    smoothed_.omega_radps += a * (out.walk.omega_radps - smoothed_.omega_radps);
+    out.walk = smoothed_;
+  }
   if (in.pose && radio::my_turn(t_s, unum_, params_.team_size))
     out.say = radio_message(*in.pose, t_s);
   return out;

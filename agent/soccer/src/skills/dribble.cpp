@@ -1,5 +1,6 @@
 #include "rc3d/soccer/skills/dribble.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rc3d::soccer::skills {
@@ -23,7 +24,8 @@ Dribble::Output Dribble::update(const Pose2& pose, const Vec2& ball, const Vec2&
   }
   out.dribbling = true;
   // Keep the ball in front of the torso centre while turning toward the target.
-  const Vec2 v(params_.speed_mps, params_.lateral_gain_per_s * b.y());
+  const double wide = std::abs(b.y()) / params_.slow_lateral_m;
+  const Vec2 v(params_.speed_mps / std::max(1.0, wide), params_.lateral_gain_per_s * b.y());
   out.walk = clamp_to_limits(v, params_.heading_gain_per_s * target_bearing,
                              params_.approach.go_to.limits);
   return out;

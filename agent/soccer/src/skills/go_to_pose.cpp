@@ -13,7 +13,9 @@ nao::WalkCommand clamp_to_limits(const Vec2& v, double omega, const WalkLimits& 
   nao::WalkCommand c;
   c.vx_mps = v.x() * scale;
   c.vy_mps = v.y() * scale;
-  c.omega_radps = std::clamp(omega, -l.max_omega_radps, l.max_omega_radps);
+  const double fast = std::min(1.0, std::abs(c.vx_mps) / std::max(l.max_vx_mps, 1e-6));
+  const double w = l.max_omega_radps * (1.0 - (1.0 - l.turn_at_speed_fraction) * fast);
+  c.omega_radps = std::clamp(omega, -w, w);
   return c;
 }
 
@@ -33,7 +35,8 @@ nao::WalkCommand go_to_pose(const Pose2& pose, const Pose2& target, const GoToPa
   const double slow = std::max(p.min_speed_fraction,
                                1.0 - std::abs(heading_error) / std::max(p.turn_slowdown_rad, 1e-3));
   const Vec2 v = dist > 1e-9 ? Vec2(e_robot / dist * speed * slow) : Vec2::Zero();
-  return clamp_to_limits(v, p.heading_gain_per_s * heading_error, p.limits);
+  const double turn = std::abs(heading_error) < p.heading_deadband_rad ? 0.0 : heading_error;
+  return clamp_to_limits(v, p.heading_gain_per_s * turn, p.limits);
 }
 
 }  // namespace rc3d::soccer::skills

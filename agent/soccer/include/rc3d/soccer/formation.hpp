@@ -16,9 +16,13 @@ Vec2 home(int unum);
 /// the goalie and inside the field.
 Vec2 shifted(int unum, const Vec2& ball_m);
 /// The beam pose before a kick-off (facing the opponent goal). With `our_kick_off`
-/// the kick-off taker stands at the ball.
+/// the kick-off taker stands lined up behind the ball toward kKickOffTarget_m.
 Pose2 kick_off_beam(int unum, bool our_kick_off);
 /// The uniform number that takes our kick-off.
 inline constexpr int kKickOffTaker = 11;
+/// Our kick-off is indirect (no goal until the ball has left the centre circle or
+/// an opponent touched it): the taker dribbles out of the circle toward this point
+/// first, sideways and a little forward.
+inline const Vec2 kKickOffTarget_m{0.0, 6.0};
 
 }  // namespace rc3d::soccer::formation

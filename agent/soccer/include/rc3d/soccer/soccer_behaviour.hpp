@@ -32,12 +32,13 @@ class SoccerBehaviour final : public agent::Behaviour {
     double keep_away_m = 2.3;     ///< from the ball at their set pieces (the rule: 2 m)
     double ball_lost_s = 4.0;     ///< no sighting this long (own or heard): look for it
     double search_turn_radps = 1.0;
-    /// Our kick-off is indirect: the taker dribbles the ball out of the centre
-    /// circle toward this point first (sideways and a little forward).
-    Vec2 kick_off_target_m{1.0, 5.0};
+    Vec2 kick_off_target_m = formation::kKickOffTarget_m;
     double kick_off_circle_m = 2.2;  ///< the ball beyond this from the centre: free play
     /// The supporter stands this far behind the ball (toward the own goal) and aside.
     double support_back_m = 1.8, support_side_m = 1.0;
+    /// Time constant of the walk command's low-pass: the skills react to a noisy
+    /// pose and ball, and a walk command that jitters from cycle to cycle falls.
+    double command_smoothing_s = 0.25;
   };
 
   SoccerBehaviour(std::string team, int unum, const Params& params);
@@ -53,7 +54,8 @@ class SoccerBehaviour final : public agent::Behaviour {
   const TeamState& team() const { return team_; }
   const FieldPlayers& players() const { return players_; }
   Role role() const { return role_; }
-  const Pose2& debug_pose() const { return debug_pose_; }
+  /// The walk command of the last update (after the low-pass).
+  const nao::WalkCommand& walk() const { return smoothed_; }
   Situation situation() const { return situation_; }
 
  private:
@@ -78,9 +80,7 @@ class SoccerBehaviour final : public agent::Behaviour {
   bool beamed_in_mode_ = false;
   bool kick_off_restricted_ = false;  ///< our kick-off's ball has not left the circle yet
   bool fallen_ = false;
-  Pose2 debug_pose_;
- public:
-  nao::WalkCommand debug_walk_;
+  nao::WalkCommand smoothed_;  ///< the walk command sent last cycle
 };
 
 }  // namespace rc3d::soccer

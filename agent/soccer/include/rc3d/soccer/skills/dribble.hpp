@@ -14,11 +14,14 @@ class Dribble {
  public:
   struct Params {
     ApproachParams approach;
-    double speed_mps = 0.8;          ///< forward speed while dribbling
+    double speed_mps = 0.5;          ///< forward speed while dribbling
     double lateral_gain_per_s = 3.0; ///< sideways speed per metre of ball offset
-    double heading_gain_per_s = 2.0; ///< yaw rate per rad toward the target
-    double lost_distance_m = 0.45;   ///< ball farther than this ahead: line up again
-    double lost_lateral_m = 0.14;    ///< ball wider than this: line up again
+    double heading_gain_per_s = 0.8; ///< yaw rate per rad toward the target (the walk turns with a lag)
+    /// The ball rolls ahead of a dribble at speed: it is lost only farther than this
+    /// ahead, or wider than lost_lateral_m (line up again).
+    double lost_distance_m = 0.9;
+    double lost_lateral_m = 0.22;
+    double slow_lateral_m = 0.08;    ///< ball wider than this: slow down while stepping over
     double lost_yaw_rad = 0.7;       ///< target this far off the heading: line up again
   };
   struct Output {

@@ -10,10 +10,15 @@
 namespace rc3d::soccer::skills {
 
 struct WalkLimits {
-  double max_vx_mps = 0.7;       ///< forward (the walk clamps to its type's own top speed)
-  double max_vx_back_mps = 0.6;
-  double max_vy_mps = 0.5;
-  double max_omega_radps = 1.0;
+  /// The walk's sets are tuned for one direction at a time: at 0.8 m/s forward a
+  /// turn of 5-17 deg/s on top fell within seconds (rc3d-episode, type 0), at
+  /// 0.5-0.6 m/s with 10-20 deg/s it did not. So the top speed is 0.6 m/s and the
+  /// turn rate shrinks with the forward speed (turn_at_speed_fraction at max_vx).
+  double max_vx_mps = 0.6;
+  double max_vx_back_mps = 0.4;
+  double max_vy_mps = 0.35;
+  double max_omega_radps = 0.8;
+  double turn_at_speed_fraction = 0.4;
 };
 
 struct GoToParams {
@@ -24,6 +29,9 @@ struct GoToParams {
   /// Heading errors beyond this slow the translation (a sharp turn at speed falls).
   double turn_slowdown_rad = 1.2;
   double min_speed_fraction = 0.25;  ///< of the translation, however large the heading error
+  /// Heading errors below this are left alone: the walk turns with a lag, and
+  /// small corrections on a noisy heading estimate swing it.
+  double heading_deadband_rad = 0.08;
   double arrive_m = 0.06;            ///< within this and arrive_yaw_rad: stand
   double arrive_yaw_rad = 0.12;
 };
