@@ -21,6 +21,7 @@ from rc3d.runner.errors import RunnerError
 from rc3d.runner.ground_truth import parse_gt, parse_gt_ball
 from rc3d.runner.monitor import Monitor
 from rc3d.runner.processes import start_server, tool
+from rc3d.runner.scene import MonitorView
 from rc3d.runner.sockets import shut_down
 
 RULE_HALF_TIME_S = 300.0  # RuleHalfTime (protocol.md §8)
@@ -31,11 +32,16 @@ LEFT_INIT_TIMEOUT_S = 60.0  # the left team's first init, before the right team 
 POLL_S = 0.05
 
 
+class ServerGone(RunnerError):
+    """The server closed the monitor connection or exited."""
+
+
 class MatchMonitor(Monitor):
     """The monitor connection, feeding every message into a GameRecord."""
 
     def __init__(self, host, port):
         self.record = GameRecord()
+        self.view = MonitorView()  # the scene graph, read until rc3dGT comes
         self.record_lock = threading.Lock()
         self.closed = False
         super().__init__(host, port, track_scene=False)
@@ -52,6 +58,17 @@ class MatchMonitor(Monitor):
                     self.record.apply_gt(parsed[0], parsed[1], parse_gt_ball(msg))
             else:
                 self.record.apply_message(msg)
+                if self.record.gt_messages == 0:
+                    self._scene(msg)
+
+    def _scene(self, msg):
+        """Positions from the scene graph, for a server that sends no rc3dGT."""
+        try:
+            self.view.feed(msg)
+        except ValueError:
+            return
+        if self.view.full_states:
+            self.record.apply_scene(self.view.robots(), self.view.ball())
 
     def state(self):
         """(half, game time, play mode, score copy, sim time, gt messages)."""
@@ -72,6 +89,7 @@ class Match:
         self.ended, self.message = None, ""
         self.game_log = None
         self.sent = set()  # the one-off trainer commands already sent
+        self.goals_told = 0
         self.wall0 = time.time()
 
     # --- start ------------------------------------------------------------------
@@ -112,7 +130,7 @@ class Match:
             if done():
                 return True
             if self.server_gone():
-                raise RunnerError(f"the server went away while waiting for {what}")
+                raise ServerGone(f"the server went away while waiting for {what}")
             time.sleep(POLL_S)
         return False
 
@@ -215,6 +233,7 @@ class Match:
                 self.ended = "wall time limit"
                 return
             self.note_team_exits()
+            self.note_goals()
             if all(tm.exited() is not None for tm in self.teams.values()):
                 self.ended = "both teams exited"
                 return
@@ -223,6 +242,14 @@ class Match:
                 self.log(progress_line(self.monitor.record.teams, half, t, mode, score,
                                        now - self.wall0))
             time.sleep(POLL_S)
+
+    def note_goals(self):
+        """A line for every goal the record has that was not told yet."""
+        with self.monitor.record_lock:
+            goals = self.monitor.record.goals[self.goals_told:]
+        for g in goals:
+            self.goals_told += 1
+            self.log(f"    goal {g['side']} at {g['time_s']} s (half {g['half']})")
 
     def note_team_exits(self):
         for side, tm in self.teams.items():
@@ -242,10 +269,13 @@ class Match:
             self.sent.add("kickoff1")
             self.log("    kick-off (left)")
             self.follow()
+        except ServerGone:
+            self.ended = "server went away"
         except RunnerError as e:
             self.ended, self.message = "error", str(e)
         except OSError as e:  # a trainer command to a server that has gone
-            self.ended = "server went away" if self.server_gone() else "error"
+            gone = self.monitor is not None and self.server_gone()
+            self.ended = "server went away" if gone else "error"
             self.message = str(e)
         except KeyboardInterrupt:
             self.ended, self.message = "interrupted", "stopped by the user"
@@ -259,12 +289,15 @@ class Match:
         return self.finish()
 
     def stop_all(self):
-        for tm in self.teams.values():
-            tm.stop()
+        # The server first: its game log then ends with every robot on the field (the
+        # teams leaving one by one would be its last full states); the players see
+        # their connections close, and what is left of them is stopped next.
         shut_down(None, self.monitor, False, self.server_proc)
         if self.stock is not None:
             self.stock.stop()
             self.game_log = self.stock.game_log(os.path.join(self.out_dir, "game.log"))
+        for tm in self.teams.values():
+            tm.stop()
 
     def finish(self):
         rec = self.monitor.record if self.monitor else GameRecord()

@@ -46,19 +46,46 @@ void Server::Impl::apply(MonitorSession& monitor, const TrainerOutcome& outcome)
 
 MonitorGameInfo Server::Impl::game_info() const {
   MonitorGameInfo info;
-  info.game_time_s = sim.game.game_time_s();
+  const referee::MatchState& game = sim.game();
+  info.game_time_s = game.game_time_s();
   info.team_left = sim.teams.name(Team::kLeft);
   info.team_right = sim.teams.name(Team::kRight);
-  info.half = sim.game.half();
-  info.score_left = sim.game.score_left();
-  info.score_right = sim.game.score_right();
-  info.play_mode = sim.game.play_mode();
+  info.half = game.half();
+  info.score_left = game.score_left();
+  info.score_right = game.score_right();
+  info.play_mode = game.play_mode();
+  // GameStateItem: the pass-mode window of each team, while PlayOn runs.
+  const float wait = sim.referee.params().pass_mode_score_wait_time_s;
+  auto window = [&](Team team) -> std::optional<double> {
+    const float since = game.time_s() - game.last_time_in_pass_mode_s(team);
+    if (game.play_mode() != PlayMode::kPlayOn || !(since < wait) ||
+        game.pass_mode_cleared_to_score(team))
+      return std::nullopt;
+    return static_cast<float>(wait - since);
+  };
+  info.pass_mode_score_wait_left_s = window(Team::kLeft);
+  info.pass_mode_score_wait_right_s = window(Team::kRight);
   return info;
 }
 
+std::vector<MonitorFoul> Server::Impl::take_new_fouls() {
+  // SoccerRuleItem: every foul record once, to whichever monitors get the next message.
+  std::vector<MonitorFoul> fouls;
+  const auto& records = sim.referee.fouls();
+  for (; fouls_sent < records.size(); ++fouls_sent) {
+    const auto& r = records[fouls_sent];
+    fouls.push_back({r.index, static_cast<int>(r.type), static_cast<int>(r.team), r.unum});
+  }
+  return fouls;
+}
+
 MonitorScene Server::Impl::monitor_scene() const {
+  // The stock monitor serialises the scene graph, which PostPhysicsUpdate copied from
+  // ODE: a move of the referee after the step shows from the next message on, as in
+  // vision. Between the step and here only translations happen (the referee's
+  // MoveAgent and MoveBall), so ODE's current orientation is the scene graph's.
   MonitorScene scene;
-  scene.ball_world_m = world.ball().p_world_m;
+  scene.ball_world_m = world.scene_ball_position();
   for (const auto& [id, agent] : agents) {
     if (!agent->robot) continue;
     MonitorRobot robot;
@@ -66,17 +93,24 @@ MonitorScene Server::Impl::monitor_scene() const {
     robot.unum = agent->unum;
     robot.type = agent->type;
     const auto& model = world.robot_model(*agent->robot);
-    for (int b = 0; b < model.body_count; ++b)
-      robot.bodies.push_back(world.body_pose(*agent->robot, static_cast<nao::BodyId>(b)));
+    for (int b = 0; b < model.body_count; ++b) {
+      const auto body = static_cast<nao::BodyId>(b);
+      Pose pose = world.body_pose(*agent->robot, body);
+      pose.p_world_m = world.scene_position(*agent->robot, body);
+      robot.bodies.push_back(pose);
+    }
     scene.robots.push_back(std::move(robot));
   }
   return scene;
 }
 
-std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full) {
+std::string Server::Impl::monitor_message(MonitorSession& monitor, bool force_full,
+                                         const std::vector<MonitorFoul>& fouls) {
   const bool full = force_full || monitor.full_requested;
   monitor.full_requested = false;
-  return parser::encode_frame(monitor.stream.message(game_info(), monitor_scene(), full).text);
+  auto info = game_info();
+  info.fouls = fouls;
+  return parser::encode_frame(monitor.stream.message(info, monitor_scene(), full).text);
 }
 
 std::vector<GroundTruthEntry> Server::Impl::ground_truth_entries() const {
@@ -91,8 +125,9 @@ std::vector<GroundTruthEntry> Server::Impl::ground_truth_entries() const {
 
 void Server::Impl::send_monitor_output(bool monitor_cycle,
                                        const std::vector<GroundTruthEntry>& entries) {
-  if (monitor_cycle) {
-    for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false));
+  if (monitor_cycle && !monitors.empty()) {
+    const auto fouls = take_new_fouls();
+    for (auto& [id, monitor] : monitors) send(*monitor, monitor_message(*monitor, false, fouls));
   }
   std::string gt;
   for (auto& [id, monitor] : monitors) {

@@ -13,6 +13,8 @@
 #include "rc3d/sim/server/hear.hpp"
 #include "rc3d/sim/server/options.hpp"
 #include "rc3d/sim/server/trainer.hpp"
+#include "rc3d/sim/referee/referee.hpp"
+#include "rc3d/sim/referee/team_registry.hpp"
 #include "rc3d/sim/world.hpp"
 
 #include <Eigen/Core>
@@ -36,13 +38,12 @@ struct Player {
   nao::RobotType type = nao::RobotType::kType0;
   Team team = Team::kNone;
   int unum = 0;
-  bool initialised = false;  ///< an init was accepted (a rejected one may be retried)
+  bool initialised = false;  ///< an init was accepted once (a refused one may be retried)
   bool announce = false;     ///< next GS carries unum/team
   bool killed = false;       ///< trainer kill: robot gone, last percept repeated
   std::uint64_t percepts_made = 0;
   HearBudget hear_budget;
   std::vector<parser::Hear> hear;
-  JointFreeze freeze;  ///< self-collision rule (nao-model.md §6.4)
 };
 
 /// Receives a complaint about one player's input (the server logs it with the peer).
@@ -54,6 +55,12 @@ struct SelfCollisionFreeze {
   const Player* player;
   nao::BodyId a, b;
   double game_time_s;
+};
+
+/// What the referee of one cycle leaves for the log.
+struct RefereeReport {
+  std::vector<SelfCollisionFreeze> freezes;
+  std::vector<std::string> log;  ///< the referee's complaints (stock: error lines)
 };
 
 /// What a trainer command leaves to the transport; the Simulation did the rest.
@@ -74,8 +81,11 @@ class Simulation {
 
   World world;
   std::mt19937_64 rng;  ///< beam noise and the kick-off coin
-  TeamRegistry teams;
-  GameControl game;
+  referee::TeamRegistry teams;
+  referee::Referee referee;
+
+  /// The game state: play mode, clock, score, half (the referee's).
+  const referee::MatchState& game() const { return referee.state(); }
 
   /// StartCycle for one player: its pending commands in arrival order (`syn` is
   /// the transport's business and never reaches here). Say events are kept for
@@ -84,10 +94,9 @@ class Simulation {
   /// Say events of this StartCycle -> hear entries of every listener, in the
   /// order self, teammate, opponent. `players` in connection order.
   void deliver_says(const std::vector<Player*>& players);
-  /// Steps 3 and 4 of the cycle: World::step(), the referee (clock, play mode,
-  /// ball, the BeforeKickOff rule of §6.2), the self-collision freeze.
-  /// Returns the self-collisions that froze joints, for the log.
-  std::vector<SelfCollisionFreeze> physics_and_referee(const std::vector<Player*>& players);
+  /// Steps 3 and 4 of the cycle: World::step(), then the referee (clock, play modes,
+  /// fouls, self-collision freezes; docs/referee.md). Returns what it logs.
+  RefereeReport physics_and_referee(const std::vector<Player*>& players);
   /// EndCycle for one player: the framed percept to send at the next SenseAgent,
   /// or an empty string (no robot, or before its first percept).
   std::string make_percept(Player& player);
@@ -154,13 +163,15 @@ class Simulation {
   /// The player a PlayerRef names, or the selected one when it is incomplete.
   Player* resolve(const std::vector<Player*>& players, const trainer::PlayerRef& ref) const;
   void select_next(const std::vector<Player*>& players);
-  void clear_opponent_half(const std::vector<Player*>& players);
-  std::vector<SelfCollisionFreeze> check_self_collisions(const std::vector<Player*>& players);
+  /// The referee's view of the agent list (killed players are gone).
+  static std::vector<referee::AgentEntry> referee_agents(const std::vector<Player*>& players);
 
   bool noise_;
   int percept_decimals_;
   int first_see_message_;
   std::vector<SayEvent> says_;
+  /// Players whose (pass) ran at this StartCycle, for the pre-physics update.
+  std::vector<const Player*> pass_requests_;
   /// The trainer's selected player (team, unum), set by (select ..).
   std::optional<std::pair<Team, int>> selected_;
 };
