@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -47,6 +49,25 @@ bool play_started(const GameInfo& g) {
          (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
 }
 
+/// The --kick-params file into `out`; false with `error` (file, line, reason).
+bool load_kick_params(const std::string& path, std::optional<KickParams>& out,
+                      std::string& error) {
+  std::ifstream f(path);
+  if (!f) {
+    error = "cannot read the kick parameter file " + path;
+    return false;
+  }
+  std::ostringstream text;
+  text << f.rdbuf();
+  auto parsed = parse_kick_params(text.str(), KickParams{});
+  if (const auto* e = std::get_if<KickParamsError>(&parsed)) {
+    error = path + ":" + std::to_string(e->line) + ": " + e->reason;
+    return false;
+  }
+  out = std::get<KickParams>(parsed);
+  return true;
+}
+
 enum class Phase { kWaitBody, kWaitInit, kWaitKickOff, kRunning, kDone };
 
 }  // namespace
@@ -81,6 +102,7 @@ struct AgentCycle::Impl {
   std::optional<Sightings> sightings;  ///< from the last See, until the localiser took it
   nao::WalkCommand command;
   std::optional<scenario::FallDirection> fall_request;  ///< a scenario `fall` entry started
+  std::optional<KickRequest> kick_request;              ///< a scenario `kick` entry started
   MotionOutput motion_out;
 
   void fail(int code, std::string why) {
@@ -195,6 +217,7 @@ struct AgentCycle::Impl {
   void run_behaviour(const WorldState& w) {
     command = {};
     fall_request.reset();
+    kick_request.reset();
     if (phase != Phase::kRunning) return;
     const double now_s = w.server_time_s;
     const double t_s = now_s - start_time_s;
@@ -208,6 +231,9 @@ struct AgentCycle::Impl {
         behaviour.update({t_s, pose, w.fall.state == FallDetector::State::kFallen}, kCycleS);
     command = b.command;
     fall_request = b.fall_request;
+    if (b.kick_request)
+      kick_request = KickRequest{b.kick_request->right_foot ? KickFoot::kRight : KickFoot::kLeft,
+                                 b.kick_request->distance_m, b.kick_request->direction_rad};
     if (w.fall.fell_now) err << "rc3d-agent: FALL detected at t = " << t_s << " s\n";
     if (b.finished) {
       summary.completed = t_s >= scenario.duration_s;
@@ -225,7 +251,7 @@ struct AgentCycle::Impl {
 
   /// Motion, odometry and the hinge commands of this cycle.
   void run_motion(const WorldState& w) {
-    motion_out = motion->update({command, &w, fall_request}, kCycleS);
+    motion_out = motion->update({command, &w, fall_request, kick_request}, kCycleS);
     if (motion_out.odometry) odometry_pose = place_odometry(start_pose, *motion_out.odometry);
     if (!motion_out.odometry && phase == Phase::kRunning) {
       // Dead reckoning from the command and the IMU heading.
@@ -234,7 +260,7 @@ struct AgentCycle::Impl {
       odometry_pose.x_m += (c * command.vx_mps - s * command.vy_mps) * kCycleS;
       odometry_pose.y_m += (s * command.vx_mps + c * command.vy_mps) * kCycleS;
     }
-    if (phase == Phase::kRunning && o.head_scan && motion_out.active == ActiveMotion::kWalk)
+    if (phase == Phase::kRunning && o.head_scan && walk_drives(motion_out.active))
       scan_head(w);
     localise(w);
     const int joints = nao::joint_count(type);
@@ -261,10 +287,10 @@ struct AgentCycle::Impl {
     Localizer::Input in;
     in.odometry = motion_out.odometry;
     if (w.trunk.initialised) in.imu_yaw_rad = w.trunk.yaw_rad;
-    in.walking = phase == Phase::kRunning && motion_out.active == ActiveMotion::kWalk;
+    in.walking = phase == Phase::kRunning && walk_drives(motion_out.active);
     in.fell_now = w.fall.fell_now;
     in.upright = w.fall.state == FallDetector::State::kUpright &&
-                 motion_out.active == ActiveMotion::kWalk;
+                 walk_drives(motion_out.active);
     if (sightings) in.sightings = &*sightings;
     localizer.update(in, kCycleS);
     sightings.reset();
@@ -317,7 +343,12 @@ AgentCycle::AgentCycle(const Options& o, std::ostream& err) {
   a.localizer.reset(a.start_pose);
   std::string motion_error;
   a.motion = make_motion(a.type, o.walk_params_path, motion_error);
-  if (a.motion) a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type);
+  MotionSelector::Params selector;
+  if (!o.kick_params_path.empty() &&
+      !load_kick_params(o.kick_params_path, selector.kick_params, motion_error))
+    a.motion.reset();
+  if (a.motion)
+    a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type, selector);
   if (!a.motion) {
     a.fail(kExitUsage, motion_error);
     return;

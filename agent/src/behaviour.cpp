@@ -63,6 +63,8 @@ ScenarioBehaviour::Output ScenarioBehaviour::update(const Input& in, double /*dt
   if (in.fallen || fell_at_s_ || out.finished || out.entry == nullptr) return out;  // stand
   if (entry_started && out.entry->action == scenario::Action::kFall)
     out.fall_request = out.entry->fall_direction;
+  if (entry_started && out.entry->action == scenario::Action::kKick)
+    out.kick_request = out.entry->kick;
   if (out.entry->action == scenario::Action::kGoToStart) {
     if (in.pose) out.command = go_to_start(*in.pose);
     out.arrived = arrived_;

@@ -14,6 +14,8 @@ std::string_view to_string(ActiveMotion motion) {
     case ActiveMotion::kGetUpFront: return "get_up_front";
     case ActiveMotion::kGetUpBack: return "get_up_back";
     case ActiveMotion::kRollOver: return "roll_over";
+    case ActiveMotion::kKickStop: return "kick_stop";
+    case ActiveMotion::kKick: return "kick";
   }
   return "?";
 }
@@ -27,10 +29,11 @@ MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type
       lying_("lying", lying_keyframes(type), type),
       get_up_front_("get up from the front", get_up_front_keyframes(type), type),
       get_up_back_("get up from the back", get_up_back_keyframes(type), type),
-      roll_over_("roll over", roll_over_keyframes(type), type) {}
+      roll_over_("roll over", roll_over_keyframes(type), type),
+      type_(type) {}
 
 std::string MotionSelector::name() const {
-  return walk_->name() + "; get up from the front and back (keyframes)";
+  return walk_->name() + "; get up from the front and back, kicks (keyframes)";
 }
 
 void MotionSelector::reset() {
@@ -38,6 +41,9 @@ void MotionSelector::reset() {
   state_ = ActiveMotion::kWalk;
   in_state_s_ = tilted_s_ = 0.0;
   get_ups_ = failed_get_ups_ = 0;
+  kick_request_.reset();
+  kick_.reset();
+  kicks_ = dropped_kicks_ = 0;
   odometry_base_ = odometry_ = Pose2{};
 }
 
@@ -49,7 +55,11 @@ KeyframeMotion& MotionSelector::keyframes(ActiveMotion m) {
     case ActiveMotion::kLying: return lying_;
     case ActiveMotion::kFall:
       return fall_direction_ == scenario::FallDirection::kBack ? fall_back_ : fall_front_;
-    case ActiveMotion::kWalk: break;
+    case ActiveMotion::kKick:
+      if (kick_) return *kick_;
+      break;
+    case ActiveMotion::kWalk:
+    case ActiveMotion::kKickStop: break;
   }
   return lying_;  // never asked for the walk
 }
@@ -60,9 +70,10 @@ void MotionSelector::enter(ActiveMotion next) {
     odometry_base_ = odometry_;
   }
   if (next == ActiveMotion::kLying) acc_sum_.setZero();
-  if (next != ActiveMotion::kWalk) keyframes(next).reset();
+  if (!walk_drives(next)) keyframes(next).reset();
+  if (next != ActiveMotion::kKickStop) kick_request_.reset();
   state_ = next;
-  in_state_s_ = tilted_s_ = stand_s_ = 0.0;
+  in_state_s_ = tilted_s_ = stand_s_ = double_support_s_ = 0.0;
 }
 
 Eigen::Vector3d MotionSelector::up_torso() const {
@@ -108,13 +119,20 @@ void MotionSelector::transition(const MotionInput& in, double dt_s) {
   const WorldState& w = *in.world;
   switch (state_) {
     case ActiveMotion::kWalk:
+    case ActiveMotion::kKickStop:
       tilted_s_ = w.trunk.tilt_rad > params_.fell_tilt_rad ? tilted_s_ + dt_s : 0.0;
       if (in.fall_request) {
         fall_direction_ = *in.fall_request;
         enter(ActiveMotion::kFall);
       } else if (w.fall.fell_now || tilted_s_ >= params_.fell_confirm_s) {
         enter(ActiveMotion::kLying);
+      } else if (in.kick) {
+        take_kick_request(*in.kick);
       }
+      break;
+    case ActiveMotion::kKick:
+      tilted_s_ = w.trunk.tilt_rad > params_.fell_tilt_rad ? tilted_s_ + dt_s : 0.0;
+      kick_cycle(w);
       break;
     case ActiveMotion::kFall:
       if (w.fall.state == FallDetector::State::kFallen || in_state_s_ >= params_.fall_timeout_s)
@@ -133,6 +151,39 @@ void MotionSelector::transition(const MotionInput& in, double dt_s) {
   }
 }
 
+void MotionSelector::take_kick_request(const KickRequest& request) {
+  kick_request_ = request;
+  if (state_ == ActiveMotion::kWalk) {
+    state_ = ActiveMotion::kKickStop;  // the walk keeps running (no reset) and stops
+    in_state_s_ = double_support_s_ = 0.0;
+  }
+}
+
+void MotionSelector::kick_stop_cycle(const MotionOutput& walk_out, double dt_s) {
+  double_support_s_ = walk_out.debug.support == 0 ? double_support_s_ + dt_s : 0.0;
+  if (double_support_s_ >= params_.kick_stand_s - 1e-9) {
+    const KickRequest& r = *kick_request_;
+    const KickParams shape = params_.kick_params.value_or(kick_params_for(type_, r));
+    kick_.emplace("kick", kick_keyframes(type_, r.foot, shape), type_);
+    enter(ActiveMotion::kKick);
+  } else if (in_state_s_ >= params_.kick_stop_max_s) {
+    ++dropped_kicks_;
+    kick_request_.reset();
+    state_ = ActiveMotion::kWalk;  // still walking: no reset
+  }
+}
+
+void MotionSelector::kick_cycle(const WorldState& w) {
+  if (w.fall.fell_now || tilted_s_ >= params_.fell_confirm_s) {
+    enter(ActiveMotion::kLying);
+    return;
+  }
+  if (!kick_->finished()) return;
+  const bool upright = std::cos(w.trunk.tilt_rad) > params_.upright_cos;
+  if (upright) ++kicks_;
+  enter(upright ? ActiveMotion::kWalk : ActiveMotion::kLying);
+}
+
 MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
   MotionOutput out;
   if (in.world == nullptr || !(std::isfinite(dt_s) && dt_s > 0.0 && dt_s <= 1.0)) {
@@ -143,6 +194,13 @@ MotionOutput MotionSelector::update(const MotionInput& in, double dt_s) {
   transition(in, dt_s);
   if (state_ == ActiveMotion::kWalk) {
     out = walk_cycle(in, dt_s);
+  } else if (state_ == ActiveMotion::kKickStop) {
+    MotionInput stop = in;
+    stop.command = {};
+    out = walk_cycle(stop, dt_s);
+    out.active = state_;
+    kick_stop_cycle(out, dt_s);  // may start the kick for the next cycle
+    return out;
   } else {
     out = keyframes(state_).update(in, dt_s);
     out.odometry = odometry_;

@@ -47,6 +47,8 @@ std::string usage_text() {
          "                       walk parameters: a YAML file (walk/params) over the paper's\n"
          "                       Table 1, 'tuned' (default: walk/config/simserver-lite.yaml\n"
          "                       built in) or 'paper' (Table 1 itself)\n"
+         "  --kick-params FILE   every kick with this shape ('key: value' lines of\n"
+         "                       KickParams, agent/include/rc3d/agent/kick_keyframes.hpp)\n"
          "  --connect-timeout-ms N  (default 3000)\n"
          "  --read-timeout-ms N  no percept for this long = dead server (default 5000)\n"
          "  --kickoff-timeout-s S   give up waiting for kick-off (default 120, 0 = never)\n"
@@ -123,6 +125,8 @@ std::string set_valued(const std::string& arg, const std::string& value, Options
     return set_pose_source(value, o.pose_source);
   } else if (arg == "--walk-params") {
     o.walk_params_path = value;
+  } else if (arg == "--kick-params") {
+    o.kick_params_path = value;
   } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
     int ms = 0;
     if (auto err = set_int(arg, value, 1, 600000, ms); !err.empty()) return err;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rc3d/agent/agent_cycle.hpp"
+#include "rc3d/nao/world.hpp"
 #include "rc3d/parser/framing.hpp"
 #include "rc3d/parser/server.hpp"
 #include "rc3d/sim/server/monitor.hpp"
@@ -87,6 +88,7 @@ agent::Options agent_options(const EpisodeOptions& o) {
   a.scenario = o.scenario;
   a.sync = true;
   a.walk_params_path = o.walk_params;
+  a.kick_params_path = o.kick_params;
   a.quiet = o.quiet;
   a.pose_source = o.pose_source;
   a.head_scan = o.head_scan;
@@ -156,6 +158,13 @@ class ServerSide {
                                                         sim_.world.ball().p_world_m);
     }
     if (!kickoff_due_) settle_rule(cycle, entries.front().truth.torso.p_world_m);
+    if (kickoff_cycle_) track(entries.front().truth.torso.p_world_m.z(), cycle);
+  }
+
+  /// What the kick episodes score, in EpisodeResult terms.
+  void fill(EpisodeResult& r) const {
+    r.min_torso_z_m = min_torso_z_m_;
+    if (scenario_.ball && kickoff_cycle_) r.ball = ball_;
   }
 
   std::optional<std::uint64_t> kickoff_cycle() const { return kickoff_cycle_; }
@@ -169,6 +178,7 @@ class ServerSide {
     if (kickoff_due_ && cycle >= *kickoff_due_ && !kickoff_cycle_) {
       commands.emplace_back(server::trainer::KickOff{server::Team::kLeft});
       commands.emplace_back(server::trainer::SetPlayMode{parser::PlayMode::kPlayOn});
+      if (scenario_.ball && player_.robot) commands.emplace_back(placed_ball(*scenario_.ball));
       kickoff_cycle_ = cycle;
     }
     if (kickoff_cycle_) {
@@ -177,6 +187,36 @@ class ServerSide {
         commands.push_back(std::move(push));
     }
     for (const auto& command : commands) sim_.execute_trainer(command, players_, complain_trainer_);
+  }
+
+  /// The lowest torso, and the ball since it was placed.
+  void track(double torso_z_m, std::uint64_t cycle) {
+    if (!(torso_z_m >= min_torso_z_m_)) min_torso_z_m_ = torso_z_m;
+    if (!scenario_.ball) return;
+    const sim::BallTruth b = sim_.world.ball();
+    ball_.final_x_m = b.p_world_m.x();
+    ball_.final_y_m = b.p_world_m.y();
+    ball_.final_speed_mps = b.v_world_mps.head<2>().norm();
+    if (std::isnan(ball_.placed_x_m)) {  // the first EndCycle after the placement
+      ball_.placed_x_m = ball_.final_x_m;
+      ball_.placed_y_m = ball_.final_y_m;
+      ball_.robot_yaw_rad = sim_.world.ground_truth(*player_.robot).yaw_rad;
+    }
+    if (!ball_.moved_s && std::hypot(ball_.final_x_m - ball_.placed_x_m,
+                                     ball_.final_y_m - ball_.placed_y_m) > 0.02)
+      ball_.moved_s = 0.02 * static_cast<double>(cycle - *kickoff_cycle_);
+  }
+
+  /// The scenario's ball placement from the torso's ground truth, at rest on the ground.
+  server::trainer::Ball placed_ball(const scenario::BallPlacement& b) const {
+    const sim::GroundTruth truth = sim_.world.ground_truth(*player_.robot);
+    const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
+    const Eigen::Vector3d& p = truth.torso.p_world_m;
+    server::trainer::Ball ball;
+    ball.p_world_m = Eigen::Vector3d(p.x() + c * b.forward_m - s * b.left_m,
+                                     p.y() + s * b.forward_m + c * b.left_m, nao::Ball::kRadius_m);
+    ball.v_world_mps = Eigen::Vector3d::Zero();
+    return ball;
   }
 
   /// The runner's rule: kick off once the torso has been near the start for 1 s.
@@ -201,6 +241,8 @@ class ServerSide {
   std::optional<std::uint64_t> kickoff_cycle_;
   std::optional<double> at_start_since_s_;
   std::size_t next_push_ = 0;
+  EpisodeResult::Ball ball_;
+  double min_torso_z_m_ = NAN;
   const server::Complaint complain_agent_;
   const server::Complaint complain_trainer_;
 };
@@ -243,6 +285,7 @@ EpisodeResult run_episode(const EpisodeOptions& o, std::ostream& err) {
   result.cycles = cycle;
   result.simulated_s = server_side.time_s();
   result.kickoff_cycle = server_side.kickoff_cycle();
+  server_side.fill(result);
   const auto s = agent.summary();
   result.agent_exit_code = s.exit_code;
   result.completed = s.completed;

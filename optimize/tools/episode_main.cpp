@@ -1,11 +1,18 @@
 // rc3d-episode: one headless walk episode (rc3d/optimize/episode.hpp): simserver-lite
 // and rc3d-agent in one process, no sockets. Prints one JSON line on stdout.
 #include <charconv>
+#include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <variant>
 #include <iostream>
 #include <string>
 #include <string_view>
 
+#include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/optimize/episode.hpp"
 
 namespace {
@@ -15,6 +22,10 @@ constexpr std::string_view kUsage =
     "  --scenario NAME|FILE  bundled scenario name or a scenario file (default forward)\n"
     "  --type N              robot type 0-4 (default: the scenario's robot_type)\n"
     "  --walk-params FILE|tuned|paper  as rc3d-agent --walk-params (default tuned)\n"
+    "  --kick-params FILE    as rc3d-agent --kick-params (default: the built-in kicks)\n"
+    "  --print-kick-ball left|right  print where that kick wants the ball (robot frame,\n"
+    "                        JSON {forward_m, left_m}) for --type and --kick-params; no episode\n"
+    "  --print-kick-params   print the built-in long kick of --type (a --kick-params file)\n"
     "  --seed N              simserver-lite seed: beam and vision noise (default 1)\n"
     "  --noise on|off        vision and beam noise (default on)\n"
     "  --decimals 2|3        percept number decimals (default 2, the release server)\n"
@@ -42,10 +53,52 @@ std::string json_string(const std::string& v) {
   return out + '"';
 }
 
+/// The kick episodes' figures: lowest torso, and the ball when the scenario placed it.
+std::string kick_json(const rc3d::optimize::EpisodeResult& r) {
+  const auto num = [](double v) {
+    if (!std::isfinite(v)) return std::string("null");
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4f", v);
+    return std::string(b);
+  };
+  std::string out = ", \"min_torso_z_m\": " + num(r.min_torso_z_m);
+  if (r.ball)
+    out += ", \"ball\": {\"placed_m\": [" + num(r.ball->placed_x_m) + ", " +
+           num(r.ball->placed_y_m) + "], \"final_m\": [" + num(r.ball->final_x_m) + ", " +
+           num(r.ball->final_y_m) + "], \"final_speed_mps\": " + num(r.ball->final_speed_mps) +
+           ", \"robot_yaw_rad\": " + num(r.ball->robot_yaw_rad) + ", \"moved_s\": " + (r.ball->moved_s ? num(*r.ball->moved_s) : "null") + "}";
+  return out;
+}
+
 }  // namespace
+
+/// --print-kick-ball: the kick's wanted ball position for the options' type and shape.
+int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot) {
+  namespace agent = rc3d::agent;
+  const auto type = *rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0));
+  agent::KickParams shape = agent::long_kick_params(type);
+  if (!o.kick_params.empty()) {
+    std::ifstream f(o.kick_params);
+    std::ostringstream text;
+    text << f.rdbuf();
+    auto parsed = agent::parse_kick_params(text.str(), agent::KickParams{});
+    if (!f || std::holds_alternative<agent::KickParamsError>(parsed)) {
+      const auto* e = std::get_if<agent::KickParamsError>(&parsed);
+      std::cerr << "rc3d-episode: " << o.kick_params << ":" << (e ? e->line : 0) << ": "
+                << (e ? e->reason : "cannot read") << "\n";
+      return 2;
+    }
+    shape = std::get<agent::KickParams>(parsed);
+  }
+  const Eigen::Vector2d p = agent::kick_ball_position_m(type, foot, shape);
+  std::printf("{\"forward_m\": %.4f, \"left_m\": %.4f}\n", p.x(), p.y());
+  return 0;
+}
 
 int main(int argc, char** argv) {
   rc3d::optimize::EpisodeOptions o;
+  std::optional<rc3d::agent::KickFoot> kick_ball_foot;
+  bool print_kick_params = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -54,6 +107,10 @@ int main(int argc, char** argv) {
     }
     if (arg == "--no-head-scan") {
       o.head_scan = false;
+      continue;
+    }
+    if (arg == "--print-kick-params") {
+      print_kick_params = true;
       continue;
     }
     if (arg == "--progress") {
@@ -77,6 +134,11 @@ int main(int argc, char** argv) {
       o.robot_type = static_cast<int>(n);
     } else if (arg == "--walk-params") {
       o.walk_params = value;
+    } else if (arg == "--kick-params") {
+      o.kick_params = value;
+    } else if (arg == "--print-kick-ball") {
+      if (value != "left" && value != "right") return bad("left or right");
+      kick_ball_foot = value == "left" ? rc3d::agent::KickFoot::kLeft : rc3d::agent::KickFoot::kRight;
     } else if (arg == "--seed") {
       if (!to_u64(value, n)) return bad("a whole number >= 0");
       o.seed = n;
@@ -106,6 +168,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot);
+  if (print_kick_params) {
+    std::cout << rc3d::agent::to_text(rc3d::agent::long_kick_params(
+        *rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
+    return 0;
+  }
   const auto r = rc3d::optimize::run_episode(o, std::cerr);
   if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";
   char numbers[256];
@@ -117,6 +185,6 @@ int main(int argc, char** argv) {
   std::cout << "{\"exit_code\": " << r.agent_exit_code << ", \"error\": " << json_string(r.error)
             << ", \"completed\": " << (r.completed ? "true" : "false") << ", \"kickoff_cycle\": "
             << (r.kickoff_cycle ? std::to_string(*r.kickoff_cycle) : "null") << ", " << numbers
-            << "}\n";
+            << kick_json(r) << "}\n";
   return r.agent_exit_code;
 }

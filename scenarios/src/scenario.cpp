@@ -98,6 +98,22 @@ FallDirection parse_fall_direction(const YAML::Node& entry) {
   fail(d, "unknown fall direction '" + name + "' (allowed: front, back)");
 }
 
+/// `kick: {foot: left|right, distance_m, direction_deg}` of a kick entry (required).
+KickSpec parse_kick(const YAML::Node& entry) {
+  const YAML::Node k = entry["kick"];
+  if (!k) fail(entry, "action 'kick' needs 'kick: {foot: left|right}'");
+  check_keys(k, "kick", {"foot", "distance_m", "direction_deg"});
+  KickSpec spec;
+  if (!k["foot"]) fail(k, "missing 'foot' (left or right) in kick");
+  const std::string foot = text(k["foot"], "foot");
+  if (foot != "left" && foot != "right")
+    fail(k["foot"], "unknown foot '" + foot + "' (allowed: left, right)");
+  spec.right_foot = foot == "right";
+  if (const YAML::Node d = k["distance_m"]) spec.distance_m = number(d, "distance_m", 0.5, 40.0);
+  spec.direction_rad = optional_number(k, "direction_deg", 0.0, -90.0, 90.0) * kDegToRad;
+  return spec;
+}
+
 OnFall parse_on_fall(const YAML::Node& node) {
   const std::string name = text(node, "on_fall");
   if (name == "get_up") return OnFall::kGetUp;
@@ -107,7 +123,7 @@ OnFall parse_on_fall(const YAML::Node& node) {
 
 TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
   check_keys(node, "a timeline entry",
-             {"t_s", "vx_mps", "vy_mps", "omega_dps", "action", "direction"});
+             {"t_s", "vx_mps", "vy_mps", "omega_dps", "action", "direction", "kick"});
   TimelineEntry entry;
   entry.line = line_of(node);
   entry.t_s = required_number(node, "t_s", 0.0, duration_s, "a timeline entry");
@@ -122,14 +138,20 @@ TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
     } else if (name == "fall") {
       entry.action = Action::kFall;
       entry.fall_direction = parse_fall_direction(node);
+    } else if (name == "kick") {
+      entry.action = Action::kKick;
+      entry.kick = parse_kick(node);
     } else {
-      fail(action, "unknown action '" + name + "' (allowed: walk, stop, go_to_start, fall)");
+      fail(action,
+           "unknown action '" + name + "' (allowed: walk, stop, go_to_start, fall, kick)");
     }
     if (name != "walk" && name != "fall" && (node["vx_mps"] || node["vy_mps"] || node["omega_dps"]))
       fail(node, "action '" + name + "' takes no vx_mps/vy_mps/omega_dps");
   }
   if (entry.action != Action::kFall && node["direction"])
     fail(node["direction"], "'direction' belongs to action 'fall' only");
+  if (entry.action != Action::kKick && node["kick"])
+    fail(node["kick"], "'kick' belongs to action 'kick' only");
   entry.command.vx_mps = optional_number(node, "vx_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
   entry.command.vy_mps = optional_number(node, "vy_mps", 0.0, -kMaxSpeedMps, kMaxSpeedMps);
   entry.command.omega_radps =
@@ -203,7 +225,7 @@ Scenario parse_root(const YAML::Node& root, const std::string& file) {
   if (!root || root.IsNull()) throw Invalid{1, "empty scenario file"};
   check_keys(root, "the scenario",
              {"name", "description", "robot_type", "start", "duration_s", "timeline", "measure",
-              "on_fall"});
+              "on_fall", "ball"});
   Scenario s;
   s.source_path = file;
   s.name = root["name"] ? text(root["name"], "name") : std::filesystem::path(file).stem().string();
@@ -241,6 +263,11 @@ Scenario parse_root(const YAML::Node& root, const std::string& file) {
   if (s.timeline.empty()) fail(timeline, "'timeline' needs an entry that is not a push");
   if (const YAML::Node measure = root["measure"]) s.measure = parse_measure(measure, s.duration_s);
   if (const YAML::Node on_fall = root["on_fall"]) s.on_fall = parse_on_fall(on_fall);
+  if (const YAML::Node ball = root["ball"]) {
+    check_keys(ball, "ball", {"forward_m", "left_m"});
+    s.ball = BallPlacement{optional_number(ball, "forward_m", 0.0, -5.0, 5.0),
+                           optional_number(ball, "left_m", 0.0, -5.0, 5.0)};
+  }
   return s;
 }
 
@@ -344,8 +371,15 @@ std::string to_json(const Scenario& s) {
     os << (i ? ", " : "") << "{\"t_s\": " << e.t_s << ", \"action\": \""
        << (e.action == Action::kGoToStart ? "go_to_start"
            : e.action == Action::kFall    ? "fall"
+           : e.action == Action::kKick    ? "kick"
                                           : "walk")
        << "\", ";
+    if (e.action == Action::kKick) {
+      os << "\"kick\": {\"foot\": \"" << (e.kick.right_foot ? "right" : "left")
+         << "\", \"direction_rad\": " << e.kick.direction_rad;
+      if (e.kick.distance_m) os << ", \"distance_m\": " << *e.kick.distance_m;
+      os << "}, ";
+    }
     if (e.action == Action::kFall)
       os << "\"direction\": \"" << (e.fall_direction == FallDirection::kBack ? "back" : "front")
          << "\", ";
@@ -354,7 +388,11 @@ std::string to_json(const Scenario& s) {
        << ", \"omega_dps\": " << e.command.omega_radps / kDegToRad << "}";
   }
   os << "], \"kickoff\": {\"at_start_radius_m\": " << KickoffRule::kAtStartRadius_m
-     << ", \"settle_s\": " << KickoffRule::kSettle_s << "}, \"pushes\": [";
+     << ", \"settle_s\": " << KickoffRule::kSettle_s << "}, ";
+  if (s.ball)
+    os << "\"ball\": {\"forward_m\": " << s.ball->forward_m << ", \"left_m\": " << s.ball->left_m
+       << "}, ";
+  os << "\"pushes\": [";
   for (std::size_t i = 0; i < s.pushes.size(); ++i) {
     const auto& p = s.pushes[i];
     os << (i ? ", " : "") << "{\"t_s\": " << p.t_s << ", \"dir_rad\": " << p.dir_rad

@@ -20,3 +20,8 @@ rc3d_add_gtest(agent_cycle_test
   SOURCES agent_cycle_test.cpp
   LIBS rc3d_agent
   LABELS unit)
+# The kick motions and the selector's kick states, with a stand-in walk: no simulator.
+rc3d_add_gtest(agent_kick_test
+  SOURCES kick_test.cpp
+  LIBS rc3d_agent
+  LABELS unit)

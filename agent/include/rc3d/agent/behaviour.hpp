@@ -41,6 +41,8 @@ class ScenarioBehaviour {
     const scenario::TimelineEntry* entry = nullptr;  ///< active entry
     /// Set in the one cycle a `fall` entry starts: tip over this way.
     std::optional<scenario::FallDirection> fall_request;
+    /// Set in the one cycle a `kick` entry starts: kick so.
+    std::optional<scenario::KickSpec> kick_request;
   };
 
   ScenarioBehaviour(const scenario::Scenario& scenario, const Params& params);

@@ -24,7 +24,9 @@ struct MotionInput {
   const WorldState* world = nullptr;
   /// Tip over this way now (a scenario `fall` entry starting); only MotionSelector acts on it.
   std::optional<scenario::FallDirection> fall_request;
-  /// Kick now (from a stop). No motion plays kicks yet: the walk ignores it.
+  /// Kick (MotionSelector only): given in one cycle, the request is kept; the walk
+  /// stops, the kick plays, the walk starts again. A request while one is waiting
+  /// replaces it; one while a kick plays (or the robot is down) is dropped.
   std::optional<KickRequest> kick;
 };
 
@@ -36,8 +38,14 @@ enum class ActiveMotion {
   kGetUpFront,  ///< getting up from lying face down
   kGetUpBack,   ///< getting up from lying face up
   kRollOver,    ///< rolling from a side onto the back
+  kKickStop,    ///< the walk stopping (zero command) before a requested kick
+  kKick,        ///< the kick keyframes (kick_keyframes.hpp)
 };
 std::string_view to_string(ActiveMotion motion);
+/// The walk engine drives the legs (walking, or stopping for a kick).
+inline bool walk_drives(ActiveMotion m) {
+  return m == ActiveMotion::kWalk || m == ActiveMotion::kKickStop;
+}
 
 /// Debug signals for the cycle log (NaN when the motion does not provide them).
 /// Positions in the motion's own odometry frame (ground plane, x forward at start).

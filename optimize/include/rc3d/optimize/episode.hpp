@@ -8,6 +8,7 @@
 // or earlier depending on the machine, so `kickoff_cycle` can pin it (the
 // faithfulness test takes it from a socket run's --log).
 
+#include <cmath>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -21,6 +22,7 @@ struct EpisodeOptions {
   std::string scenario = "forward";  ///< bundled NAME or a scenario file
   int robot_type = -1;               ///< 0-4; -1 = the scenario's robot_type
   std::string walk_params;           ///< walk parameter file, 'tuned' or 'paper'; empty = tuned
+  std::string kick_params;           ///< kick shape file (rc3d-agent --kick-params); empty = built in
   std::uint64_t seed = 1;            ///< simserver-lite --seed
   bool noise = true;                 ///< simserver-lite --noise (vision and beam noise)
   int percept_decimals = 2;          ///< simserver-lite --decimals
@@ -44,6 +46,17 @@ struct EpisodeResult {
   std::optional<std::uint64_t> kickoff_cycle;  ///< when the kick-off ran
   double wall_s = 0.0;                          ///< wall time of the cycles
   double simulated_s = 0.0;
+  /// Ball and torso ground truth after the kick-off (the kick episodes' score).
+  struct Ball {
+    double placed_x_m = NAN, placed_y_m = NAN;  ///< world frame, where the scenario put it
+    double final_x_m = NAN, final_y_m = NAN;    ///< at the episode's end
+    double final_speed_mps = NAN;               ///< still rolling when > 0
+    double robot_yaw_rad = NAN;                 ///< torso heading when it was placed
+    /// Since PlayOn, when the ball was first 0.02 m from where it was placed, s.
+    std::optional<double> moved_s;
+  };
+  std::optional<Ball> ball;     ///< set when the scenario places the ball
+  double min_torso_z_m = NAN;   ///< lowest ground-truth torso after the kick-off (a fall: < 0.25)
 };
 
 /// Runs one episode to the agent's end. Agent warnings go to `err`.

@@ -20,6 +20,15 @@ enum class Action {
   kWalk,       ///< walk with `command` (all zero = stand in double support)
   kGoToStart,  ///< walk back to the start pose with the own position estimate, then stop
   kFall,       ///< fall over on purpose (fall_direction), get up, then walk with `command`
+  kKick,       ///< kick (`kick`) once from a stop, then stand
+};
+
+/// A kick entry's request: `{t_s: 2, action: kick, kick: {foot: right, distance_m: 6,
+/// direction_deg: 0}}` (foot required; no distance_m = the longest kick).
+struct KickSpec {
+  bool right_foot = true;
+  std::optional<double> distance_m;  ///< wanted ball travel, m
+  double direction_rad = 0.0;        ///< robot frame, left positive
 };
 
 /// Which way an induced fall (Action::kFall) tips the robot.
@@ -38,6 +47,14 @@ struct TimelineEntry {
   nao::WalkCommand command;  ///< the walk vector (vx, vy, omega), body frame B
   int line = 0;  ///< 1-based line in the file (for messages)
   FallDirection fall_direction = FallDirection::kFront;  ///< Action::kFall only
+  KickSpec kick;                                          ///< Action::kKick only
+};
+
+/// Where the runner (not the agent) puts the ball at kick-off, from the robot's
+/// ground-truth torso in its heading frame: `ball: {forward_m: 0.2, left_m: -0.05}`.
+struct BallPlacement {
+  double forward_m = 0.0;
+  double left_m = 0.0;
 };
 
 /// A push the runner (not the agent) gives the robot: timeline entry
@@ -84,6 +101,7 @@ struct Scenario {
   Measure measure;
   std::vector<Push> pushes;  ///< `action: push` entries, in time order
   OnFall on_fall = OnFall::kGetUp;  ///< `on_fall: get_up | stop`
+  std::optional<BallPlacement> ball;  ///< nullopt: the ball stays where the server has it
 };
 
 /// How a run is kicked off, the one rule of both runners: rc3d-episode applies it in

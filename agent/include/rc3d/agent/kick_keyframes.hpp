@@ -1,0 +1,78 @@
+#pragma once
+// The kick motions: keyframes whose leg targets come from the leg IK (nao/'s
+// leg_ik) of sole poses written in the walk's body axes (x forward, y left, z up,
+// origin at the torso centre; rc3d/nao/frames.hpp). A kick stands from the walk's
+// stand, moves the torso over the support foot, lifts the kicking foot back,
+// swings it forward through the ball, brings it back and stands again.
+//
+// A pass asks for a distance: the swing's duration sets the foot's speed, and
+// pass_swing_s() inverts the measured distance-against-swing table of the long
+// kick's shape (docs/results/kick.md).
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "rc3d/agent/keyframe_motion.hpp"
+#include "rc3d/agent/kick_request.hpp"
+#include "rc3d/nao/joints.hpp"
+
+namespace rc3d::agent {
+
+/// The shape of a kick, for the right foot (the left one mirrors it). Sole
+/// offsets are from the stand's soles, body axes, m; durations s.
+struct KickParams {
+  double shift_s = 0.45;        ///< torso over the support foot
+  double shift_m = 0.055;       ///< both soles move this far toward the kicking side
+  double shift_down_m = -0.01;    ///< ... and this far up (the support knee bends)
+  double lift_s = 0.3;          ///< kicking foot up and back
+  double lift_up_m = 0.05;
+  double lift_back_m = 0.08;
+  double swing_s = 0.1;         ///< through the ball
+  double swing_forward_m = 0.15;
+  double swing_up_m = 0.06;
+  double swing_in_m = 0.0;      ///< toward the support foot at the swing's end
+  double swing_toe_deg = 0.0;   ///< kicking foot pitch at the end of the swing (toes up > 0)
+  double lean_deg = 0.0;        ///< both soles pitched so the torso leans forward
+  double retract_s = 0.3;       ///< kicking foot back under the hip, still up
+  double lower_s = 0.3;         ///< kicking foot down
+  double unshift_s = 0.4;       ///< back into the stand
+  /// Where the ball must lie for this kick: its centre relative to the kicking
+  /// sole's centre at the stand, body axes (forward, toward the support side), m.
+  double ball_forward_m = 0.15;
+  double ball_in_m = 0.0;
+};
+
+/// A malformed kick parameter text: which line, which key, why.
+struct KickParamsError {
+  int line = 0;
+  std::string reason;
+};
+
+/// `key: value` lines (a YAML subset; `#` comments) over `base`; every key is
+/// a KickParams field name, durations within [0.02, 2] s, lengths within
+/// [-0.2, 0.2] m, angles within [-45, 45] deg.
+std::variant<KickParams, KickParamsError> parse_kick_params(std::string_view text,
+                                                            const KickParams& base);
+/// The same text for `p` (every key), as parse_kick_params reads it.
+std::string to_text(const KickParams& p);
+
+/// The long kick of `type` (the optimised shape; docs/results/kick.md).
+KickParams long_kick_params(nao::RobotType type);
+
+/// The swing duration that sends the ball `distance_m` with the long kick's
+/// shape (linear between the measured points, clamped to the table's ends), s.
+double pass_swing_s(nao::RobotType type, double distance_m);
+
+/// The keyframes of one kick with `foot`, for `type`'s legs.
+KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickParams& params);
+
+/// The shape a request asks for: the long kick, or its pass of the wanted distance.
+KickParams kick_params_for(nao::RobotType type, const KickRequest& request);
+
+/// The ball's centre where `params` wants it, robot frame (x forward, y left,
+/// origin under the torso centre at the stand), m.
+Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot, const KickParams& params);
+
+}  // namespace rc3d::agent

@@ -1,0 +1,252 @@
+// The kick motions without a simulator: the parameter text, the keyframes' sole
+// poses (leg FK of the IK targets), the mirror between the feet, the pass table,
+// and the motion selector's kick states (walk -> stop -> kick -> walk; a fall
+// during the kick goes to the get-up) with a stand-in walk.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+#include "rc3d/agent/kick_keyframes.hpp"
+#include "rc3d/agent/motion_selector.hpp"
+#include "rc3d/nao/frames.hpp"
+#include "rc3d/nao/kinematics.hpp"
+#include "rc3d/nao/model.hpp"
+
+namespace rc3d::agent {
+namespace {
+
+using nao::JointId;
+using nao::Side;
+constexpr double kDt = 0.02;
+constexpr auto kType = nao::RobotType::kType0;
+
+TEST(KickParams, TextOverridesTheGivenKeysOnly) {
+  const KickParams base;
+  const auto r = parse_kick_params("# a comment\nswing_s: 0.2\n\n  lift_up_m : -0.01  # low\n",
+                                   base);
+  ASSERT_TRUE(std::holds_alternative<KickParams>(r));
+  const auto& p = std::get<KickParams>(r);
+  EXPECT_DOUBLE_EQ(p.swing_s, 0.2);
+  EXPECT_DOUBLE_EQ(p.lift_up_m, -0.01);
+  EXPECT_DOUBLE_EQ(p.shift_m, base.shift_m);
+}
+
+TEST(KickParams, BadLinesSayWhichAndWhy) {
+  const auto error = [](std::string_view text) {
+    const auto r = parse_kick_params(text, KickParams{});
+    EXPECT_TRUE(std::holds_alternative<KickParamsError>(r)) << text;
+    return std::holds_alternative<KickParamsError>(r) ? std::get<KickParamsError>(r)
+                                                      : KickParamsError{};
+  };
+  const auto unknown = error("swing_s: 0.1\nswing_speed: 3\n");
+  EXPECT_EQ(unknown.line, 2);
+  EXPECT_NE(unknown.reason.find("unknown key 'swing_speed'"), std::string::npos);
+  EXPECT_NE(error("swing_s: fast\n").reason.find("not a number"), std::string::npos);
+  EXPECT_NE(error("swing_s: 0.001\n").reason.find("out of range"), std::string::npos);
+  EXPECT_NE(error("lift_up_m: 0.5\n").reason.find("out of range"), std::string::npos);
+  EXPECT_NE(error("lean_deg: nan\n").reason.find("not a number"), std::string::npos);
+  EXPECT_EQ(error("swing_s 0.1\n").line, 1);
+}
+
+TEST(KickParams, TextRoundTrips) {
+  KickParams p;
+  p.swing_s = 0.0875;
+  p.ball_in_m = -0.0125;
+  p.lean_deg = 7.5;
+  const auto r = parse_kick_params(to_text(p), KickParams{});
+  ASSERT_TRUE(std::holds_alternative<KickParams>(r));
+  EXPECT_EQ(to_text(std::get<KickParams>(r)), to_text(p));
+}
+
+/// The sole of `side` (body axes) at the end of keyframe `k` (leg FK of its targets).
+Eigen::Vector3d sole_at(const KeyframeSequence& s, std::size_t k, Side side) {
+  nao::JointAngles q{};
+  for (std::size_t i = 0; i <= k; ++i)
+    for (const auto& t : s[i].targets) q[static_cast<std::size_t>(nao::index(t.joint))] = t.angle_rad;
+  const auto g = nao::make_leg_geometry(nao::make_robot_model(kType));
+  return nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side))).translation();
+}
+
+TEST(KickKeyframes, SolesGoWhereTheShapeSays) {
+  KickParams p;  // a shape every pose of which the legs reach without a joint limit
+  p.lean_deg = 0.0;
+  p.lift_back_m = 0.04;
+  p.lift_up_m = 0.04;
+  p.swing_forward_m = 0.1;
+  p.swing_up_m = 0.02;
+  const KeyframeSequence s = kick_keyframes(kType, KickFoot::kRight, p);
+  ASSERT_EQ(s.size(), 6u);
+  // 0 shift, 1 lift, 2 swing, 3 retract, 4 lower, 5 stand.
+  const Eigen::Vector3d support = sole_at(s, 0, Side::kLeft);
+  const Eigen::Vector3d kick0 = sole_at(s, 0, Side::kRight);
+  const Eigen::Vector3d stand_r = sole_at(s, 5, Side::kRight);
+  EXPECT_NEAR(kick0.y() - stand_r.y(), -p.shift_m, 1e-6);  // soles toward the kicking side
+  for (std::size_t k = 0; k < 5; ++k)  // the support sole stays put through the kick
+    EXPECT_LT((sole_at(s, k, Side::kLeft) - support).norm(), 1e-6) << "keyframe " << k;
+  const Eigen::Vector3d lift = sole_at(s, 1, Side::kRight) - kick0;
+  EXPECT_NEAR(lift.x(), -p.lift_back_m, 1e-6);
+  EXPECT_NEAR(lift.z(), p.lift_up_m, 1e-6);
+  const Eigen::Vector3d swing = sole_at(s, 2, Side::kRight) - kick0;
+  EXPECT_NEAR(swing.x(), p.swing_forward_m, 1e-6);
+  EXPECT_NEAR(swing.z(), p.swing_up_m, 1e-6);
+  EXPECT_DOUBLE_EQ(s[2].duration_s, p.swing_s);
+  EXPECT_LT((sole_at(s, 4, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
+  EXPECT_GT(s[5].hold_until_still_max_s, 0.0);                    // the stand waits for still
+}
+
+TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {
+  const KickParams p = long_kick_params(kType);
+  const KeyframeSequence r = kick_keyframes(kType, KickFoot::kRight, p);
+  const KeyframeSequence l = kick_keyframes(kType, KickFoot::kLeft, p);
+  ASSERT_EQ(r.size(), l.size());
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const Side sides[] = {Side::kLeft, Side::kRight};
+    for (const Side side : sides) {
+      const Side twin = side == Side::kLeft ? Side::kRight : Side::kLeft;
+      const Eigen::Vector3d a = sole_at(r, k, side), b = sole_at(l, k, twin);
+      EXPECT_NEAR(a.x(), b.x(), 1e-6) << k;
+      EXPECT_NEAR(a.y(), -b.y(), 1e-6) << k;
+      EXPECT_NEAR(a.z(), b.z(), 1e-6) << k;
+    }
+  }
+  const Eigen::Vector2d br = kick_ball_position_m(kType, KickFoot::kRight, p);
+  const Eigen::Vector2d bl = kick_ball_position_m(kType, KickFoot::kLeft, p);
+  EXPECT_NEAR(br.x(), bl.x(), 1e-9);
+  EXPECT_NEAR(br.y(), -bl.y(), 1e-9);
+  EXPECT_LT(br.y(), 0.0);  // in front of the right foot
+}
+
+TEST(KickKeyframes, APassSwingsSlowerTheShorterItIsAskedFor) {
+  const double s3 = pass_swing_s(kType, 3.0), s6 = pass_swing_s(kType, 6.0);
+  const double s9 = pass_swing_s(kType, 9.0);
+  EXPECT_GT(s3, s6);
+  EXPECT_GT(s6, s9);
+  EXPECT_DOUBLE_EQ(pass_swing_s(kType, 0.5), pass_swing_s(kType, 1.0));  // clamped at the ends
+  EXPECT_DOUBLE_EQ(pass_swing_s(kType, 40.0), pass_swing_s(kType, 30.0));
+  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, 6.0, 0.0}).swing_s, s6);
+  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, std::nullopt, 0.0}).swing_s,
+                   long_kick_params(kType).swing_s);
+}
+
+WorldState standing_world() {
+  WorldState w;
+  w.trunk.initialised = true;
+  w.acc_mps2 = {0, 0, 9.81};
+  for (auto& seen : w.joint_seen) seen = true;
+  return w;
+}
+
+/// The walk's stand-in: single support while `walking`, double support otherwise.
+class SteppingWalk final : public Motion {
+ public:
+  SteppingWalk(int* resets, bool* walking) : resets_(resets), walking_(walking) {}
+  MotionOutput update(const MotionInput& in, double) override {
+    MotionOutput o;
+    o.velocity_radps.fill(0.25);
+    o.odometry = Pose2{};
+    last_command_ = in.command;
+    o.debug.support = *walking_ ? 1 : 0;
+    return o;
+  }
+  void reset() override { ++*resets_; }
+  std::string name() const override { return "stepping walk"; }
+  nao::WalkCommand last_command_;
+
+ private:
+  int* resets_;
+  bool* walking_;
+};
+
+struct KickRig {
+  KickRig() {
+    auto walk = std::make_unique<SteppingWalk>(&resets, &walking);
+    fake = walk.get();
+    selector = std::make_unique<MotionSelector>(std::move(walk), kType);
+  }
+  int resets = 0;
+  bool walking = true;
+  SteppingWalk* fake = nullptr;
+  std::unique_ptr<MotionSelector> selector;
+  WorldState w = standing_world();
+
+  MotionOutput step(std::optional<KickRequest> kick = {}) {
+    nao::WalkCommand forward;
+    forward.vx_mps = 0.3;
+    MotionOutput out = selector->update({forward, &w, {}, kick}, kDt);
+    w.fall.fell_now = false;
+    return out;
+  }
+  int steps_while(ActiveMotion m, int max_steps) {
+    int n = 0;
+    while (selector->active() == m && n < max_steps) (void)step(), ++n;
+    return n;
+  }
+};
+
+TEST(MotionSelectorKick, StopsTheWalkKicksAndWalksAgain) {
+  KickRig r;
+  EXPECT_EQ(r.step({KickRequest{}}).active, ActiveMotion::kKickStop);
+  EXPECT_TRUE(r.fake->last_command_.is_zero());  // the walk is told to stop
+  EXPECT_EQ(r.steps_while(ActiveMotion::kKickStop, 10), 10);  // still stepping: no kick
+  r.walking = false;                                          // the walk stands
+  const int stand_steps = r.steps_while(ActiveMotion::kKickStop, 100);
+  EXPECT_NEAR(stand_steps * kDt, MotionSelector::Params{}.kick_stand_s, 1.5 * kDt);
+  ASSERT_EQ(r.selector->active(), ActiveMotion::kKick);
+  EXPECT_EQ(r.resets, 0);  // the walk was not reset for the stop
+  const MotionOutput kicking = r.step({KickRequest{}});  // a request while kicking is dropped
+  EXPECT_EQ(kicking.active, ActiveMotion::kKick);
+  EXPECT_NE(kicking.velocity_radps[0], 0.25);  // the keyframes drive, not the walk
+  const double kick_s = KeyframeMotion("k", kick_keyframes(kType, KickFoot::kRight,
+                                                           long_kick_params(kType)),
+                                       kType)
+                            .duration_s();
+  const int kick_steps = r.steps_while(ActiveMotion::kKick, 500);
+  // The first keyframe cycle only measures the start pose; the last one hands over.
+  EXPECT_NEAR((kick_steps + 1) * kDt, kick_s, 3 * kDt);
+  EXPECT_EQ(r.selector->active(), ActiveMotion::kWalk);
+  EXPECT_EQ(r.resets, 1);  // the walk starts again from the stand
+  EXPECT_EQ(r.selector->kicks(), 1);
+  EXPECT_FALSE(r.fake->last_command_.is_zero());
+  EXPECT_EQ(r.step().active, ActiveMotion::kWalk);  // and no second kick
+}
+
+TEST(MotionSelectorKick, AFallDuringTheKickGoesToTheGetUp) {
+  KickRig r;
+  r.walking = false;
+  (void)r.step({KickRequest{KickFoot::kLeft, 5.0, 0.0}});
+  r.steps_while(ActiveMotion::kKickStop, 100);
+  ASSERT_EQ(r.selector->active(), ActiveMotion::kKick);
+  for (int i = 0; i < 20; ++i) (void)r.step();
+  r.w.trunk.tilt_rad = std::numbers::pi / 2;
+  r.w.acc_mps2 = {0, -9.81, 0};  // face down
+  r.w.fall.fell_now = true;
+  r.w.fall.state = FallDetector::State::kFallen;
+  EXPECT_EQ(r.step().active, ActiveMotion::kLying);
+  r.steps_while(ActiveMotion::kLying, 500);
+  EXPECT_EQ(r.selector->active(), ActiveMotion::kGetUpFront);
+  EXPECT_EQ(r.selector->kicks(), 0);
+}
+
+TEST(MotionSelectorKick, ARequestIsDroppedWhenTheWalkDoesNotStop) {
+  KickRig r;
+  (void)r.step({KickRequest{}});
+  const int n = r.steps_while(ActiveMotion::kKickStop, 1000);
+  EXPECT_NEAR(n * kDt, MotionSelector::Params{}.kick_stop_max_s, 2 * kDt);
+  EXPECT_EQ(r.selector->active(), ActiveMotion::kWalk);
+  EXPECT_EQ(r.selector->dropped_kicks(), 1);
+  EXPECT_EQ(r.resets, 0);  // walking on, not restarted
+}
+
+TEST(MotionSelectorKick, NoKickWhileDown) {
+  KickRig r;
+  r.w.trunk.tilt_rad = std::numbers::pi / 2;
+  r.w.fall.fell_now = true;
+  r.w.fall.state = FallDetector::State::kFallen;
+  EXPECT_EQ(r.step({KickRequest{}}).active, ActiveMotion::kLying);
+  EXPECT_EQ(r.step({KickRequest{}}).active, ActiveMotion::kLying);
+}
+
+}  // namespace
+}  // namespace rc3d::agent
