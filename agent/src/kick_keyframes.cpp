@@ -38,6 +38,7 @@ constexpr std::array kFields{
     Field{"swing_s", &KickParams::swing_s, Unit::kDuration},
     Field{"swing_forward_m", &KickParams::swing_forward_m, Unit::kLength},
     Field{"swing_up_m", &KickParams::swing_up_m, Unit::kLength},
+    Field{"contact_up_m", &KickParams::contact_up_m, Unit::kLength},
     Field{"swing_in_m", &KickParams::swing_in_m, Unit::kLength},
     Field{"swing_toe_deg", &KickParams::swing_toe_deg, Unit::kAngle},
     Field{"lean_deg", &KickParams::lean_deg, Unit::kAngle},
@@ -119,6 +120,10 @@ constexpr std::array kPassTable{PassPoint{0.12, 8.0}, PassPoint{0.3, 3.0}};
 
 }  // namespace
 
+int swing_samples(const KickParams& p) {
+  return std::max(2, static_cast<int>(std::lround(p.swing_s / kSwingSample_s)));
+}
+
 std::variant<KickParams, KickParamsError> parse_kick_params(std::string_view text,
                                                             const KickParams& base) {
   KickParams p = base;
@@ -199,10 +204,20 @@ KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickPa
   };
   KeyframeSequence s;
   s.push_back(ik_frame(g, p.shift_s, shifted));
-  s.push_back(ik_frame(g, p.lift_s, with_kick({-p.lift_back_m, 0, p.lift_up_m}, 0.0)));
-  s.push_back(ik_frame(g, p.swing_s,
-                       with_kick({p.swing_forward_m, -out_y * p.swing_in_m, p.swing_up_m},
-                                 p.swing_toe_deg * kDeg)));
+  const Eigen::Vector3d lift(-p.lift_back_m, 0, p.lift_up_m);
+  s.push_back(ik_frame(g, p.lift_s, with_kick(lift, 0.0)));
+  const Eigen::Vector3d end(p.swing_forward_m, -out_y * p.swing_in_m, p.swing_up_m);
+  const int samples = swing_samples(p);
+  for (int i = 1; i <= samples; ++i) {
+    const double u = static_cast<double>(i) / samples;
+    const double along = 0.5 - 0.5 * std::cos(std::numbers::pi * u);  // fastest at u = 1/2
+    Eigen::Vector3d d = lift + along * (end - lift);
+    // Lowest half way: a parabola in `along` from each end down to contact_up_m.
+    const double from_mid = 2.0 * along - 1.0;
+    const double end_z = from_mid < 0 ? lift.z() : end.z();
+    d.z() = p.contact_up_m + (end_z - p.contact_up_m) * from_mid * from_mid;
+    s.push_back(ik_frame(g, p.swing_s / samples, with_kick(d, along * p.swing_toe_deg * kDeg)));
+  }
   s.push_back(ik_frame(g, p.retract_s, with_kick({0, 0, p.lift_up_m}, 0.0)));
   s.push_back(ik_frame(g, p.lower_s, shifted));
   s.push_back(stand_frame(p.unshift_s));

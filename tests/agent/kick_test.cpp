@@ -4,6 +4,7 @@
 // during the kick goes to the get-up) with a stand-in walk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <variant>
@@ -75,25 +76,44 @@ TEST(KickKeyframes, SolesGoWhereTheShapeSays) {
   p.lift_back_m = 0.04;
   p.lift_up_m = 0.04;
   p.swing_forward_m = 0.1;
-  p.swing_up_m = 0.02;
+  p.swing_up_m = 0.04;
+  p.contact_up_m = 0.02;
+  p.swing_s = 0.16;
   const KeyframeSequence s = kick_keyframes(kType, KickFoot::kRight, p);
-  ASSERT_EQ(s.size(), 6u);
-  // 0 shift, 1 lift, 2 swing, 3 retract, 4 lower, 5 stand.
+  const int n = swing_samples(p);
+  ASSERT_EQ(n, 8);
+  ASSERT_EQ(s.size(), 5u + n);
+  // 0 shift, 1 lift, 2 .. 1 + n the swing, then retract, lower, stand.
+  const std::size_t swing_end = 1 + n, lower = 3 + n, stand = 4 + n;
   const Eigen::Vector3d support = sole_at(s, 0, Side::kLeft);
   const Eigen::Vector3d kick0 = sole_at(s, 0, Side::kRight);
-  const Eigen::Vector3d stand_r = sole_at(s, 5, Side::kRight);
+  const Eigen::Vector3d stand_r = sole_at(s, stand, Side::kRight);
   EXPECT_NEAR(kick0.y() - stand_r.y(), -p.shift_m, 1e-6);  // soles toward the kicking side
-  for (std::size_t k = 0; k < 5; ++k)  // the support sole stays put through the kick
+  for (std::size_t k = 0; k <= lower; ++k)  // the support sole stays put through the kick
     EXPECT_LT((sole_at(s, k, Side::kLeft) - support).norm(), 1e-6) << "keyframe " << k;
   const Eigen::Vector3d lift = sole_at(s, 1, Side::kRight) - kick0;
   EXPECT_NEAR(lift.x(), -p.lift_back_m, 1e-6);
   EXPECT_NEAR(lift.z(), p.lift_up_m, 1e-6);
-  const Eigen::Vector3d swing = sole_at(s, 2, Side::kRight) - kick0;
+  const Eigen::Vector3d swing = sole_at(s, swing_end, Side::kRight) - kick0;
   EXPECT_NEAR(swing.x(), p.swing_forward_m, 1e-6);
   EXPECT_NEAR(swing.z(), p.swing_up_m, 1e-6);
-  EXPECT_DOUBLE_EQ(s[2].duration_s, p.swing_s);
-  EXPECT_LT((sole_at(s, 4, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
-  EXPECT_GT(s[5].hold_until_still_max_s, 0.0);                    // the stand waits for still
+  // Half way along the swing: lowest, at contact height, half way forward, fastest.
+  const Eigen::Vector3d mid = sole_at(s, 1 + n / 2, Side::kRight) - kick0;
+  EXPECT_NEAR(mid.z(), p.contact_up_m, 1e-6);
+  EXPECT_NEAR(mid.x(), 0.5 * (p.swing_forward_m - p.lift_back_m), 1e-6);
+  double step_max = 0.0, step_mid = 0.0;
+  for (int i = 1; i <= n; ++i) {
+    const double step = (sole_at(s, 1 + i, Side::kRight) - sole_at(s, i, Side::kRight)).x();
+    EXPECT_GT(step, 0.0) << "sample " << i;  // always forward
+    step_max = std::max(step_max, step);
+    if (i == n / 2 || i == n / 2 + 1) step_mid = std::max(step_mid, step);
+  }
+  EXPECT_DOUBLE_EQ(step_mid, step_max);
+  double swing_s = 0.0;
+  for (std::size_t k = 2; k <= swing_end; ++k) swing_s += s[k].duration_s;
+  EXPECT_NEAR(swing_s, p.swing_s, 1e-9);
+  EXPECT_LT((sole_at(s, lower, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
+  EXPECT_GT(s[stand].hold_until_still_max_s, 0.0);  // the stand waits for still
 }
 
 TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {

@@ -39,3 +39,8 @@ foreach(case real_forward_turn real_long_lived)
                        ARGS ${CMAKE_BINARY_DIR} ${case} LABELS real-server TIMEOUT 600
                        PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# Kicks with either foot and a short pass, judged by the ball's ground truth (in process, ~4 s).
+rc3d_add_gtest(kick_episode_test
+  SOURCES kick_episode_test.cpp
+  LIBS rc3d_episode
+  LABELS scenario)

@@ -36,10 +36,11 @@ FALL_COST = 20.0       # m per share of runs fallen
 SPACE = {
     "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.02, 0.03),
     "lift_s": (0.12, 0.45), "lift_up_m": (0.02, 0.08), "lift_back_m": (0.0, 0.12),
-    "swing_s": (0.05, 0.2), "swing_forward_m": (0.05, 0.2), "swing_up_m": (0.0, 0.06),
+    "swing_s": (0.08, 0.3), "swing_forward_m": (0.05, 0.2), "swing_up_m": (0.0, 0.1),
+    "contact_up_m": (0.0, 0.07), "swing_in_m": (-0.04, 0.04),
     "swing_toe_deg": (-20.0, 20.0), "lean_deg": (-10.0, 10.0),
     "retract_s": (0.15, 0.4), "lower_s": (0.15, 0.4), "unshift_s": (0.25, 0.6),
-    "ball_forward_m": (0.06, 0.25), "ball_in_m": (-0.05, 0.05),
+    "ball_forward_m": (0.08, 0.25), "ball_in_m": (-0.05, 0.05),
 }
 
 
@@ -108,23 +109,28 @@ def write(directory, history, best):
         f.write(params_text(best["values"], header))
 
 
-def start_values(build, robot_type, path):
-    """The start point: a --kick-params file, else the built-in long kick."""
-    import subprocess
-    from rc3d.kick_episode import episode_exe
-    text = open(path).read() if path else None
-    if text is None:
-        cmd = [episode_exe(build), "--print-kick-params"]
-        if robot_type is not None:
-            cmd += ["--type", str(robot_type)]
-        text = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+def read_params(text):
     values = {}
     for line in text.splitlines():
         line = line.split("#")[0].strip()
         if ":" in line:
             k, v = (s.strip() for s in line.split(":", 1))
             values[k] = float(v)
-    return {k: min(max(values.get(k, (lo + hi) / 2), lo), hi) for k, (lo, hi) in SPACE.items()}
+    return values
+
+
+def start_values(build, robot_type, path):
+    """The start point: the built-in long kick, with a --kick-params file's keys over it."""
+    import subprocess
+    from rc3d.kick_episode import episode_exe
+    cmd = [episode_exe(build), "--print-kick-params"]
+    if robot_type is not None:
+        cmd += ["--type", str(robot_type)]
+    values = read_params(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+    if path:
+        with open(path) as f:
+            values.update(read_params(f.read()))
+    return {k: min(max(values[k], lo), hi) for k, (lo, hi) in SPACE.items()}
 
 
 def main(argv=None):

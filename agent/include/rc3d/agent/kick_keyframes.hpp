@@ -5,6 +5,12 @@
 // stand, moves the torso over the support foot, lifts the kicking foot back,
 // swings it forward through the ball, brings it back and stands again.
 //
+// The swing is a sole path sampled once a cycle (one keyframe each), not one
+// keyframe: a keyframe's ramp stops at its end, the path must not. Along it the
+// sole runs from the lift pose to the follow-through with the half-cosine speed
+// profile, fastest half way, where it is lowest (contact_up_m: the ball's height)
+// and where the ball lies.
+//
 // A pass asks for a distance: the swing's duration sets the foot's speed, and
 // pass_swing_s() inverts the measured distance-against-swing table of the long
 // kick's shape (docs/results/kick.md).
@@ -25,13 +31,14 @@ namespace rc3d::agent {
 struct KickParams {
   double shift_s = 0.45;        ///< torso over the support foot
   double shift_m = 0.055;       ///< both soles move this far toward the kicking side
-  double shift_down_m = -0.01;    ///< ... and this far up (the support knee bends)
+  double shift_down_m = -0.01;  ///< ... and this far up (the support knee bends)
   double lift_s = 0.3;          ///< kicking foot up and back
   double lift_up_m = 0.05;
   double lift_back_m = 0.08;
-  double swing_s = 0.1;         ///< through the ball
-  double swing_forward_m = 0.15;
-  double swing_up_m = 0.06;
+  double swing_s = 0.16;        ///< through the ball, lift pose to follow-through
+  double swing_forward_m = 0.15;  ///< follow-through: forward, ...
+  double swing_up_m = 0.06;       ///< ... up
+  double contact_up_m = 0.02;     ///< the sole half way along the swing (lowest)
   double swing_in_m = 0.0;      ///< toward the support foot at the swing's end
   double swing_toe_deg = 0.0;   ///< kicking foot pitch at the end of the swing (toes up > 0)
   double lean_deg = 0.0;        ///< both soles pitched so the torso leans forward
@@ -40,7 +47,7 @@ struct KickParams {
   double unshift_s = 0.4;       ///< back into the stand
   /// Where the ball must lie for this kick: its centre relative to the kicking
   /// sole's centre at the stand, body axes (forward, toward the support side), m.
-  double ball_forward_m = 0.15;
+  double ball_forward_m = 0.17;
   double ball_in_m = 0.0;
 };
 
@@ -65,7 +72,13 @@ KickParams long_kick_params(nao::RobotType type);
 /// shape (linear between the measured points, clamped to the table's ends), s.
 double pass_swing_s(nao::RobotType type, double distance_m);
 
-/// The keyframes of one kick with `foot`, for `type`'s legs.
+/// The swing's path is sampled this often (the agent's cycle), s.
+inline constexpr double kSwingSample_s = 0.02;
+/// The swing's keyframes: swing_s / kSwingSample_s, at least 2.
+int swing_samples(const KickParams& params);
+
+/// The keyframes of one kick with `foot`, for `type`'s legs: shift, lift, the
+/// swing's swing_samples(), retract, lower, stand.
 KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickParams& params);
 
 /// The shape a request asks for: the long kick, or its pass of the wanted distance.

@@ -1,6 +1,8 @@
 #pragma once
 // What a behaviour asks of a kick: which foot, how far and where to. The
-// MotionSelector plays it from a stop and goes back to the walk when it ends.
+// MotionSelector plays it from a stop and goes back to the walk when it ends
+// (motion.hpp, MotionInput::kick). The ball must lie where the kick wants it:
+// kick_ball_position_m() of kick_keyframes.hpp, for kick_params_for(request).
 
 #include <optional>
 
@@ -10,9 +12,11 @@ enum class KickFoot { kLeft, kRight };
 
 struct KickRequest {
   KickFoot foot = KickFoot::kRight;
-  /// Wanted ball travel, m; nullopt asks for the longest kick.
+  /// Wanted ball travel, m; nullopt asks for the longest kick. A distance picks
+  /// the swing's duration from the pass table (pass_swing_s, kick_keyframes.hpp).
   std::optional<double> distance_m;
-  /// Wanted ball direction in the robot frame (0 = straight ahead, left positive), rad.
+  /// Wanted ball direction in the robot frame (0 = straight ahead, left positive),
+  /// rad. The kicks kick straight ahead: the behaviour turns the robot to aim.
   double direction_rad = 0.0;
 };
 
