@@ -112,11 +112,14 @@ Eigen::Isometry3d moved(const Eigen::Isometry3d& T, const Eigen::Vector3d& d_m,
   return out;
 }
 
-/// Long-kick swing durations and the ball travel each gave (docs/results/kick.md).
+/// The long kick's shape with slower swings and the ball travel each gave, type 0
+/// in process (the same on seeds 1-3; docs/results/kick.md), fastest first.
 struct PassPoint {
   double swing_s, distance_m;
 };
-constexpr std::array kPassTable{PassPoint{0.12, 8.0}, PassPoint{0.3, 3.0}};
+constexpr std::array kPassTable{PassPoint{0.16, 3.0}, PassPoint{0.22, 2.86},
+                                PassPoint{0.3, 2.26}, PassPoint{0.4, 1.41},
+                                PassPoint{0.5, 0.4}};
 
 }  // namespace
 
@@ -165,7 +168,30 @@ std::string to_text(const KickParams& p) {
   return os.str();
 }
 
-KickParams long_kick_params(nao::RobotType /*type*/) { return KickParams{}; }
+/// Found by ./run optimize kick for type 0 (12 generations x 12 x 2 seeds from a
+/// hand-set start, 9.6 min; docs/results/kick.md), rounded; the other types use it.
+KickParams long_kick_params(nao::RobotType /*type*/) {
+  KickParams p;
+  p.shift_s = 0.365;
+  p.shift_m = 0.0544;
+  p.shift_down_m = -0.017;
+  p.lift_s = 0.324;
+  p.lift_up_m = 0.0241;
+  p.lift_back_m = 0.0687;
+  p.swing_s = 0.16;
+  p.swing_forward_m = 0.172;
+  p.swing_up_m = 0.0835;
+  p.contact_up_m = 0.0369;
+  p.swing_in_m = 0.0128;
+  p.swing_toe_deg = 1.58;
+  p.lean_deg = -0.53;
+  p.retract_s = 0.198;
+  p.lower_s = 0.231;
+  p.unshift_s = 0.407;
+  p.ball_forward_m = 0.134;
+  p.ball_in_m = -0.0189;
+  return p;
+}
 
 double pass_swing_s(nao::RobotType /*type*/, double distance_m) {
   const auto& t = kPassTable;

@@ -139,13 +139,14 @@ TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {
 }
 
 TEST(KickKeyframes, APassSwingsSlowerTheShorterItIsAskedFor) {
-  const double s3 = pass_swing_s(kType, 3.0), s6 = pass_swing_s(kType, 6.0);
-  const double s9 = pass_swing_s(kType, 9.0);
-  EXPECT_GT(s3, s6);
-  EXPECT_GT(s6, s9);
-  EXPECT_DOUBLE_EQ(pass_swing_s(kType, 0.5), pass_swing_s(kType, 1.0));  // clamped at the ends
+  const double s1 = pass_swing_s(kType, 1.0), s2 = pass_swing_s(kType, 2.0);
+  const double s29 = pass_swing_s(kType, 2.9);
+  EXPECT_GT(s1, s2);
+  EXPECT_GT(s2, s29);
+  EXPECT_DOUBLE_EQ(pass_swing_s(kType, 0.1), pass_swing_s(kType, 0.2));  // clamped at the ends
   EXPECT_DOUBLE_EQ(pass_swing_s(kType, 40.0), pass_swing_s(kType, 30.0));
-  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, 6.0, 0.0}).swing_s, s6);
+  EXPECT_DOUBLE_EQ(pass_swing_s(kType, 40.0), long_kick_params(kType).swing_s);
+  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, 2.0, 0.0}).swing_s, s2);
   EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, std::nullopt, 0.0}).swing_s,
                    long_kick_params(kType).swing_s);
 }

@@ -2,8 +2,9 @@
 
 In process (rc3d-episode, rc3d.kick_episode): the robot stands, the ball lies
 where the kick wants it, the kick is asked for at 1 s and the ball rolls out.
-Per seed (beam and vision noise) one long kick with each foot, then passes of
-the asked distances. Prints one line per kick and the table of:
+Per seed (beam and vision noise, and the ball up to --ball-jitter-m off where
+the kick wants it, forward and sideways) one long kick with each foot, then
+passes of the asked distances. Prints one line per kick and the table of:
 
 - distance: ball travel, m (mean, sigma, min);
 - direction: of the travel against the robot's heading, deg (mean, sigma);
@@ -17,6 +18,7 @@ Writes results/kick/ (or --results DIR): kick.json (every kick) and table.md.
 import argparse
 import json
 import os
+import random
 import statistics
 import sys
 import tempfile
@@ -77,8 +79,8 @@ def write(results, report):
     with open(os.path.join(results, "kick.json"), "w") as f:
         json.dump(report, f, indent=1)
     seeds = report["seeds"]
-    lines = [f"Robot type {report['robot_type'] or 0}, seeds {seeds[0]}-{seeds[-1]}, "
-             f"{report['where']}", "",
+    lines = [f"Robot type {report['robot_type'] or 0}, seeds {seeds[0]}-{seeds[-1]}, ball within "
+             f"±{report['ball_jitter_m']} m of where the kick wants it, {report['where']}", "",
              "| kick | kicks | distance, m (mean ± σ) | min, m | direction, deg (mean ± σ) | "
              "falls | time to contact, s | pass error, m |", "|---|---|---|---|---|---|---|---|"]
     for name, s in report["summary"].items():
@@ -89,9 +91,17 @@ def write(results, report):
     print(text)
 
 
+def ball_jitter(seed, jitter_m):
+    """The ball's offset from where the kick wants it for this seed: uniform in
+    +-jitter_m forward and sideways (an approach that does not stop exactly)."""
+    rng = random.Random(seed)
+    return rng.uniform(-jitter_m, jitter_m), rng.uniform(-jitter_m, jitter_m)
+
+
 def run(args):
     os.makedirs(args.results, exist_ok=True)
     report = {"robot_type": args.robot_type, "seeds": args.seeds, "kick_params": args.kick_params,
+              "ball_jitter_m": args.ball_jitter_m,
               "where": "simserver-lite in process (rc3d-episode)", "summary": {}, "kicks": {}}
     plan = [(f"long {foot}", foot, None) for foot in args.feet]
     plan += [(f"pass {d:g} m", "right", d) for d in args.pass_distances]
@@ -100,7 +110,8 @@ def run(args):
             kicks = []
             for seed in args.seeds if distance is None else args.seeds[:args.pass_seeds]:
                 k = run_kick(args.build, seed, foot, distance, robot_type=args.robot_type,
-                             kick_params=args.kick_params, scratch=scratch)
+                             kick_params=args.kick_params, scratch=scratch,
+                             ball_offset_m=ball_jitter(seed, args.ball_jitter_m))
                 kicks.append(k)
                 print(describe(k), flush=True)
             report["kicks"][name] = kicks
@@ -116,10 +127,13 @@ def main(argv=None):
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-50"),
                     help="long kicks: one per seed and foot (default 1-50)")
     ap.add_argument("--feet", nargs="+", choices=("right", "left"), default=["right", "left"])
-    ap.add_argument("--pass-distances", type=float, nargs="*", default=[3, 5, 7, 9],
-                    help="passes asked for, m (default 3 5 7 9; none: long kicks only)")
+    ap.add_argument("--pass-distances", type=float, nargs="*", default=[1, 2, 3],
+                    help="passes asked for, m (default 1 2 3; none: long kicks only)")
     ap.add_argument("--pass-seeds", type=int, default=10, help="passes per distance (default 10)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
+    ap.add_argument("--ball-jitter-m", type=float, default=0.02,
+                    help="the ball lies up to this far off where the kick wants it, forward and "
+                    "sideways, drawn per seed (default 0.02)")
     ap.add_argument("--kick-params", help="every kick with this shape (rc3d-agent --kick-params)")
     args = ap.parse_args(argv)
     if args.kick_params:
