@@ -63,7 +63,7 @@ def describe(k):
 def row(name, s):
     def f(key, fmt):
         x = s.get(key)
-        return f"{fmt.format(x['mean'])} ± {fmt.format(x['sigma'])}" if x else "-"
+        return f"{fmt.format(x['mean'])} ± {fmt.replace('+', '').format(x['sigma'])}" if x else "-"
     extra = ""
     if "pass_error_m" in s:
         e = s["pass_error_m"]
