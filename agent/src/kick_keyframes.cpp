@@ -51,16 +51,20 @@ constexpr std::array kFields{
 
 bool in_range(Unit u, double v) {
   switch (u) {
-    case Unit::kDuration: return v >= 0.02 && v <= 2.0;
-    case Unit::kLength: return v >= -0.2 && v <= 0.2;
-    case Unit::kAngle: return v >= -45.0 && v <= 45.0;
+    case Unit::kDuration:
+      return v >= 0.02 && v <= 2.0;
+    case Unit::kLength:
+      return v >= -0.2 && v <= 0.2;
+    case Unit::kAngle:
+      return v >= -45.0 && v <= 45.0;
   }
   return false;
 }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -95,8 +99,8 @@ Keyframe stand_frame(double duration_s) {
   k.duration_s = duration_s;
   k.hold_until_still_max_s = 1.0;
   for (const Side side : {Side::kLeft, Side::kRight}) {
-    const std::array<double, nao::kLegJointCount> q{0, 0, kStandHipDeg, kStandKneeDeg,
-                                                    kStandAnkleDeg, 0};
+    const std::array<double, nao::kLegJointCount> q{
+        0, 0, kStandHipDeg, kStandKneeDeg, kStandAnkleDeg, 0};
     for (int i = 0; i < nao::kLegJointCount; ++i)
       k.targets.push_back({nao::leg_joint_id(side, i), q[static_cast<std::size_t>(i)] * kDeg});
   }
@@ -117,9 +121,8 @@ Eigen::Isometry3d moved(const Eigen::Isometry3d& T, const Eigen::Vector3d& d_m,
 struct PassPoint {
   double swing_s, distance_m;
 };
-constexpr std::array kPassTable{PassPoint{0.16, 3.0}, PassPoint{0.22, 2.86},
-                                PassPoint{0.3, 2.26}, PassPoint{0.4, 1.41},
-                                PassPoint{0.5, 0.4}};
+constexpr std::array kPassTable{PassPoint{0.16, 3.0}, PassPoint{0.22, 2.86}, PassPoint{0.3, 2.26},
+                                PassPoint{0.4, 1.41}, PassPoint{0.5, 0.4}};
 
 }  // namespace
 
@@ -144,18 +147,18 @@ std::variant<KickParams, KickParamsError> parse_kick_params(std::string_view tex
     if (colon == std::string_view::npos) return KickParamsError{line_no, "expected 'key: value'"};
     const std::string_view key = trim(line.substr(0, colon));
     const std::string_view value = trim(line.substr(colon + 1));
-    const auto field = std::find_if(kFields.begin(), kFields.end(),
-                                    [&](const Field& f) { return f.key == key; });
+    const auto field =
+        std::find_if(kFields.begin(), kFields.end(), [&](const Field& f) { return f.key == key; });
     if (field == kFields.end())
       return KickParamsError{line_no, "unknown key '" + std::string(key) + "'"};
     double v = 0.0;
     const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
     if (r.ec != std::errc() || r.ptr != value.data() + value.size() || !std::isfinite(v))
-      return KickParamsError{line_no, std::string(key) + ": '" + std::string(value) +
-                                          "' is not a number"};
+      return KickParamsError{line_no,
+                             std::string(key) + ": '" + std::string(value) + "' is not a number"};
     if (!in_range(field->unit, v))
-      return KickParamsError{line_no, std::string(key) + ": " + std::string(value) +
-                                          " is out of range"};
+      return KickParamsError{line_no,
+                             std::string(key) + ": " + std::string(value) + " is out of range"};
     p.*(field->member) = v;
   }
   return p;
@@ -171,26 +174,24 @@ std::string to_text(const KickParams& p) {
 /// Found by ./run optimize kick for type 0 (12 generations x 12 x 2 seeds from a
 /// hand-set start, 9.6 min; docs/results/kick.md), rounded; the other types use it.
 KickParams long_kick_params(nao::RobotType /*type*/) {
-  KickParams p;
-  p.shift_s = 0.365;
-  p.shift_m = 0.0544;
-  p.shift_down_m = -0.017;
-  p.lift_s = 0.324;
-  p.lift_up_m = 0.0241;
-  p.lift_back_m = 0.0687;
-  p.swing_s = 0.16;
-  p.swing_forward_m = 0.172;
-  p.swing_up_m = 0.0835;
-  p.contact_up_m = 0.0369;
-  p.swing_in_m = 0.0128;
-  p.swing_toe_deg = 1.58;
-  p.lean_deg = -0.53;
-  p.retract_s = 0.198;
-  p.lower_s = 0.231;
-  p.unshift_s = 0.407;
-  p.ball_forward_m = 0.134;
-  p.ball_in_m = -0.0189;
-  return p;
+  return KickParams{.shift_s = 0.365,
+                    .shift_m = 0.0544,
+                    .shift_down_m = -0.017,
+                    .lift_s = 0.324,
+                    .lift_up_m = 0.0241,
+                    .lift_back_m = 0.0687,
+                    .swing_s = 0.16,
+                    .swing_forward_m = 0.172,
+                    .swing_up_m = 0.0835,
+                    .contact_up_m = 0.0369,
+                    .swing_in_m = 0.0128,
+                    .swing_toe_deg = 1.58,
+                    .lean_deg = -0.53,
+                    .retract_s = 0.198,
+                    .lower_s = 0.231,
+                    .unshift_s = 0.407,
+                    .ball_forward_m = 0.134,
+                    .ball_in_m = -0.0189};
 }
 
 double pass_swing_s(nao::RobotType /*type*/, double distance_m) {

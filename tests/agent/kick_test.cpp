@@ -25,8 +25,8 @@ constexpr auto kType = nao::RobotType::kType0;
 
 TEST(KickParams, TextOverridesTheGivenKeysOnly) {
   const KickParams base;
-  const auto r = parse_kick_params("# a comment\nswing_s: 0.2\n\n  lift_up_m : -0.01  # low\n",
-                                   base);
+  const auto r =
+      parse_kick_params("# a comment\nswing_s: 0.2\n\n  lift_up_m : -0.01  # low\n", base);
   ASSERT_TRUE(std::holds_alternative<KickParams>(r));
   const auto& p = std::get<KickParams>(r);
   EXPECT_DOUBLE_EQ(p.swing_s, 0.2);
@@ -65,7 +65,8 @@ TEST(KickParams, TextRoundTrips) {
 Eigen::Vector3d sole_at(const KeyframeSequence& s, std::size_t k, Side side) {
   nao::JointAngles q{};
   for (std::size_t i = 0; i <= k; ++i)
-    for (const auto& t : s[i].targets) q[static_cast<std::size_t>(nao::index(t.joint))] = t.angle_rad;
+    for (const auto& t : s[i].targets)
+      q[static_cast<std::size_t>(nao::index(t.joint))] = t.angle_rad;
   const auto g = nao::make_leg_geometry(nao::make_robot_model(kType));
   return nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side))).translation();
 }
@@ -113,7 +114,7 @@ TEST(KickKeyframes, SolesGoWhereTheShapeSays) {
   for (std::size_t k = 2; k <= swing_end; ++k) swing_s += s[k].duration_s;
   EXPECT_NEAR(swing_s, p.swing_s, 1e-9);
   EXPECT_LT((sole_at(s, lower, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
-  EXPECT_GT(s[stand].hold_until_still_max_s, 0.0);  // the stand waits for still
+  EXPECT_GT(s[stand].hold_until_still_max_s, 0.0);                    // the stand waits for still
 }
 
 TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {
@@ -209,20 +210,19 @@ struct KickRig {
 TEST(MotionSelectorKick, StopsTheWalkKicksAndWalksAgain) {
   KickRig r;
   EXPECT_EQ(r.step({KickRequest{}}).active, ActiveMotion::kKickStop);
-  EXPECT_TRUE(r.fake->last_command_.is_zero());  // the walk is told to stop
+  EXPECT_TRUE(r.fake->last_command_.is_zero());               // the walk is told to stop
   EXPECT_EQ(r.steps_while(ActiveMotion::kKickStop, 10), 10);  // still stepping: no kick
   r.walking = false;                                          // the walk stands
   const int stand_steps = r.steps_while(ActiveMotion::kKickStop, 100);
   EXPECT_NEAR(stand_steps * kDt, MotionSelector::Params{}.kick_stand_s, 1.5 * kDt);
   ASSERT_EQ(r.selector->active(), ActiveMotion::kKick);
-  EXPECT_EQ(r.resets, 0);  // the walk was not reset for the stop
+  EXPECT_EQ(r.resets, 0);                                // the walk was not reset for the stop
   const MotionOutput kicking = r.step({KickRequest{}});  // a request while kicking is dropped
   EXPECT_EQ(kicking.active, ActiveMotion::kKick);
   EXPECT_NE(kicking.velocity_radps[0], 0.25);  // the keyframes drive, not the walk
-  const double kick_s = KeyframeMotion("k", kick_keyframes(kType, KickFoot::kRight,
-                                                           long_kick_params(kType)),
-                                       kType)
-                            .duration_s();
+  const double kick_s =
+      KeyframeMotion("k", kick_keyframes(kType, KickFoot::kRight, long_kick_params(kType)), kType)
+          .duration_s();
   const int kick_steps = r.steps_while(ActiveMotion::kKick, 500);
   // The first keyframe cycle only measures the start pose; the last one hands over.
   EXPECT_NEAR((kick_steps + 1) * kDt, kick_s, 3 * kDt);

@@ -35,16 +35,16 @@ struct KickParams {
   double lift_s = 0.3;          ///< kicking foot up and back
   double lift_up_m = 0.05;
   double lift_back_m = 0.08;
-  double swing_s = 0.16;        ///< through the ball, lift pose to follow-through
+  double swing_s = 0.16;          ///< through the ball, lift pose to follow-through
   double swing_forward_m = 0.15;  ///< follow-through: forward, ...
   double swing_up_m = 0.06;       ///< ... up
   double contact_up_m = 0.02;     ///< the sole half way along the swing (lowest)
-  double swing_in_m = 0.0;      ///< toward the support foot at the swing's end
-  double swing_toe_deg = 0.0;   ///< kicking foot pitch at the end of the swing (toes up > 0)
-  double lean_deg = 0.0;        ///< both soles pitched so the torso leans forward
-  double retract_s = 0.3;       ///< kicking foot back under the hip, still up
-  double lower_s = 0.3;         ///< kicking foot down
-  double unshift_s = 0.4;       ///< back into the stand
+  double swing_in_m = 0.0;        ///< toward the support foot at the swing's end
+  double swing_toe_deg = 0.0;     ///< kicking foot pitch at the end of the swing (toes up > 0)
+  double lean_deg = 0.0;          ///< both soles pitched so the torso leans forward
+  double retract_s = 0.3;         ///< kicking foot back under the hip, still up
+  double lower_s = 0.3;           ///< kicking foot down
+  double unshift_s = 0.4;         ///< back into the stand
   /// Where the ball must lie for this kick: its centre relative to the kicking
   /// sole's centre at the stand, body axes (forward, toward the support side), m.
   double ball_forward_m = 0.17;
