@@ -72,6 +72,27 @@ std::string kick_json(const rc3d::optimize::EpisodeResult& r) {
 
 }  // namespace
 
+/// The episode's JSON line on stdout.
+void print_result(const rc3d::optimize::EpisodeResult& r) {
+  char numbers[256];
+  std::snprintf(numbers, sizeof numbers,
+                "\"cycles\": %llu, \"simulated_s\": %.2f, \"wall_s\": %.4f, \"realtime_factor\": "
+                "%.1f",
+                static_cast<unsigned long long>(r.cycles), r.simulated_s, r.wall_s,
+                r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0);
+  std::cout << "{\"exit_code\": " << r.agent_exit_code << ", \"error\": " << json_string(r.error)
+            << ", \"completed\": " << (r.completed ? "true" : "false") << ", \"kickoff_cycle\": "
+            << (r.kickoff_cycle ? std::to_string(*r.kickoff_cycle) : "null") << ", " << numbers
+            << kick_json(r) << "}\n";
+}
+
+/// --print-kick-params: the built-in long kick of --type.
+int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
+  std::cout << rc3d::agent::to_text(
+      rc3d::agent::long_kick_params(*rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
+  return 0;
+}
+
 /// --print-kick-ball: the kick's wanted ball position for the options' type and shape.
 int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot) {
   namespace agent = rc3d::agent;
@@ -169,22 +190,9 @@ int main(int argc, char** argv) {
     }
   }
   if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot);
-  if (print_kick_params) {
-    std::cout << rc3d::agent::to_text(rc3d::agent::long_kick_params(
-        *rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
-    return 0;
-  }
+  if (print_kick_params) return print_long_kick(o);
   const auto r = rc3d::optimize::run_episode(o, std::cerr);
   if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";
-  char numbers[256];
-  std::snprintf(numbers, sizeof numbers,
-                "\"cycles\": %llu, \"simulated_s\": %.2f, \"wall_s\": %.4f, \"realtime_factor\": "
-                "%.1f",
-                static_cast<unsigned long long>(r.cycles), r.simulated_s, r.wall_s,
-                r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0);
-  std::cout << "{\"exit_code\": " << r.agent_exit_code << ", \"error\": " << json_string(r.error)
-            << ", \"completed\": " << (r.completed ? "true" : "false") << ", \"kickoff_cycle\": "
-            << (r.kickoff_cycle ? std::to_string(*r.kickoff_cycle) : "null") << ", " << numbers
-            << kick_json(r) << "}\n";
+  print_result(r);
   return r.agent_exit_code;
 }
