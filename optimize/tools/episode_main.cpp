@@ -1,16 +1,16 @@
 // rc3d-episode: one headless walk episode (rc3d/optimize/episode.hpp): simserver-lite
 // and rc3d-agent in one process, no sockets. Prints one JSON line on stdout.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
-#include <variant>
-#include <iostream>
 #include <string>
 #include <string_view>
+#include <variant>
 
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/optimize/episode.hpp"
@@ -66,7 +66,8 @@ std::string kick_json(const rc3d::optimize::EpisodeResult& r) {
     out += ", \"ball\": {\"placed_m\": [" + num(r.ball->placed_x_m) + ", " +
            num(r.ball->placed_y_m) + "], \"final_m\": [" + num(r.ball->final_x_m) + ", " +
            num(r.ball->final_y_m) + "], \"final_speed_mps\": " + num(r.ball->final_speed_mps) +
-           ", \"robot_yaw_rad\": " + num(r.ball->robot_yaw_rad) + ", \"moved_s\": " + (r.ball->moved_s ? num(*r.ball->moved_s) : "null") + "}";
+           ", \"robot_yaw_rad\": " + num(r.ball->robot_yaw_rad) +
+           ", \"moved_s\": " + (r.ball->moved_s ? num(*r.ball->moved_s) : "null") + "}";
   return out;
 }
 
@@ -159,7 +160,8 @@ int main(int argc, char** argv) {
       o.kick_params = value;
     } else if (arg == "--print-kick-ball") {
       if (value != "left" && value != "right") return bad("left or right");
-      kick_ball_foot = value == "left" ? rc3d::agent::KickFoot::kLeft : rc3d::agent::KickFoot::kRight;
+      kick_ball_foot =
+          value == "left" ? rc3d::agent::KickFoot::kLeft : rc3d::agent::KickFoot::kRight;
     } else if (arg == "--seed") {
       if (!to_u64(value, n)) return bad("a whole number >= 0");
       o.seed = n;

@@ -142,8 +142,7 @@ TimelineEntry parse_entry(const YAML::Node& node, double duration_s) {
       entry.action = Action::kKick;
       entry.kick = parse_kick(node);
     } else {
-      fail(action,
-           "unknown action '" + name + "' (allowed: walk, stop, go_to_start, fall, kick)");
+      fail(action, "unknown action '" + name + "' (allowed: walk, stop, go_to_start, fall, kick)");
     }
     if (name != "walk" && name != "fall" && (node["vx_mps"] || node["vy_mps"] || node["omega_dps"]))
       fail(node, "action '" + name + "' takes no vx_mps/vy_mps/omega_dps");

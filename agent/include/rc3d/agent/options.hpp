@@ -28,7 +28,8 @@ struct Options {
   std::string summary_path;        ///< JSON summary at exit, empty = none
   std::string preview_gains_path;  ///< CSV of the walk's preview gains, empty = none
   std::string walk_params_path;    ///< walk parameter file, empty = the defaults
-  std::string kick_params_path;    ///< every kick with this shape (kick_keyframes.hpp), empty = built in
+  std::string
+      kick_params_path;  ///< every kick with this shape (kick_keyframes.hpp), empty = built in
   std::chrono::milliseconds connect_timeout{3000};
   std::chrono::milliseconds read_timeout{5000};
   /// How long to wait in BeforeKickOff for a kick-off (0 = forever).
