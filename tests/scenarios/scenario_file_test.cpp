@@ -232,5 +232,54 @@ TEST(ScenarioFile, BadPushesGiveLineAndReason) {
   EXPECT_NE(only.reason.find("not a push"), std::string::npos) << only.message();
 }
 
+TEST(ScenarioFile, KickEntriesAndTheBallPlacement) {
+  const LoadResult r = parse_scenario(
+      "duration_s: 10\nball: {forward_m: 0.2, left_m: -0.05}\ntimeline:\n"
+      "  - {t_s: 0, action: stop}\n"
+      "  - {t_s: 1, action: kick, kick: {foot: left, distance_m: 4, direction_deg: 30}}\n"
+      "  - {t_s: 4, action: kick, kick: {foot: right}}\n",
+      "kick.yaml");
+  const Scenario& s = ok(r);
+  ASSERT_EQ(s.timeline.size(), 3u);
+  ASSERT_TRUE(s.ball.has_value());
+  EXPECT_DOUBLE_EQ(s.ball->forward_m, 0.2);
+  EXPECT_DOUBLE_EQ(s.ball->left_m, -0.05);
+  const KickSpec& a = s.timeline[1].kick;
+  EXPECT_EQ(s.timeline[1].action, Action::kKick);
+  EXPECT_FALSE(a.right_foot);
+  ASSERT_TRUE(a.distance_m.has_value());
+  EXPECT_DOUBLE_EQ(*a.distance_m, 4.0);
+  EXPECT_NEAR(a.direction_rad, std::numbers::pi / 6, 1e-12);
+  EXPECT_TRUE(s.timeline[2].kick.right_foot);
+  EXPECT_FALSE(s.timeline[2].kick.distance_m.has_value());
+  EXPECT_TRUE(s.timeline[2].command.is_zero());
+  EXPECT_NE(to_json(s).find("\"kick\": {\"foot\": \"left\""), std::string::npos);
+  EXPECT_NE(to_json(s).find("\"ball\": {\"forward_m\": 0.2"), std::string::npos);
+  const LoadResult plain = parse_scenario("duration_s: 1\ntimeline:\n  - {t_s: 0}\n", "p.yaml");
+  EXPECT_FALSE(ok(plain).ball.has_value());
+}
+
+TEST(ScenarioFile, BadKicksGiveLineAndReason) {
+  const std::string head = "duration_s: 10\ntimeline:\n  - {t_s: 0}\n";
+  const BadCase cases[] = {
+      {"  - {t_s: 1, action: kick}\n", 4, "needs 'kick:"},
+      {"  - {t_s: 1, action: kick, kick: {distance_m: 3}}\n", 4, "missing 'foot'"},
+      {"  - {t_s: 1, action: kick, kick: {foot: middle}}\n", 4, "unknown foot 'middle'"},
+      {"  - {t_s: 1, action: kick, kick: {foot: left, distance_m: 100}}\n", 4, "outside"},
+      {"  - {t_s: 1, action: kick, kick: {foot: left, direction_deg: 120}}\n", 4, "outside"},
+      {"  - {t_s: 1, action: kick, kick: {foot: left, power: 1}}\n", 4, "unknown key 'power'"},
+      {"  - {t_s: 1, action: kick, vx_mps: 0.2, kick: {foot: left}}\n", 4, "takes no vx_mps"},
+      {"  - {t_s: 1, vx_mps: 0.2, kick: {foot: left}}\n", 4, "belongs to action 'kick'"},
+  };
+  for (const auto& c : cases) {
+    const ScenarioError e = bad(head + c.text);
+    EXPECT_EQ(e.line, c.line) << e.message() << "\nfor:\n" << c.text;
+    EXPECT_NE(e.reason.find(c.reason_part), std::string::npos) << e.message();
+  }
+  EXPECT_NE(
+      bad("duration_s: 1\nball: {forward_m: 9}\ntimeline:\n  - {t_s: 0}\n").reason.find("outside"),
+      std::string::npos);
+}
+
 }  // namespace
 }  // namespace rc3d::scenario
