@@ -63,6 +63,8 @@ ScenarioBehaviour::Output ScenarioBehaviour::update(const Input& in, double /*dt
   if (in.fallen || fell_at_s_ || out.finished || out.entry == nullptr) return out;  // stand
   if (entry_started && out.entry->action == scenario::Action::kFall)
     out.fall_request = out.entry->fall_direction;
+  if (entry_started && out.entry->action == scenario::Action::kKick)
+    out.kick_request = out.entry->kick;
   if (out.entry->action == scenario::Action::kGoToStart) {
     if (in.pose) out.command = go_to_start(*in.pose);
     out.arrived = arrived_;
@@ -77,6 +79,9 @@ BehaviourOutput ScenarioBehaviour::update(const BehaviourInput& in, double dt_s)
   BehaviourOutput out;
   out.walk = o.command;
   out.fall_request = o.fall_request;
+  if (o.kick_request)
+    out.kick = KickRequest{o.kick_request->right_foot ? KickFoot::kRight : KickFoot::kLeft,
+                           o.kick_request->distance_m, o.kick_request->direction_rad};
   out.finished = o.finished;
   out.completed = o.finished && in.t_s >= scenario_.duration_s;
   return out;

@@ -52,3 +52,8 @@ foreach(file ${referee_scenarios})
 endforeach()
 # The harness alone: scenario files, traces, monitor parsing, counts, the catalogue.
 rc3d_add_python_test(referee_harness_unit SCRIPT referee_harness_test.py LABELS unit TIMEOUT 60)
+# Kicks with either foot and a short pass, judged by the ball's ground truth (in process, ~4 s).
+rc3d_add_gtest(kick_episode_test
+  SOURCES kick_episode_test.cpp
+  LIBS rc3d_episode
+  LABELS scenario)
