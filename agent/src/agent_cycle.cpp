@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -46,6 +48,25 @@ bool play_started(const GameInfo& g) {
   if (!g.side) return false;
   return (g.play_mode == PlayMode::kKickOffLeft && *g.side == parser::TeamSide::kLeft) ||
          (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
+}
+
+/// The --kick-params file into `out`; false with `error` (file, line, reason).
+bool load_kick_params(const std::string& path, std::optional<KickParams>& out,
+                      std::string& error) {
+  std::ifstream f(path);
+  if (!f) {
+    error = "cannot read the kick parameter file " + path;
+    return false;
+  }
+  std::ostringstream text;
+  text << f.rdbuf();
+  auto parsed = parse_kick_params(text.str(), KickParams{});
+  if (const auto* e = std::get_if<KickParamsError>(&parsed)) {
+    error = path + ":" + std::to_string(e->line) + ": " + e->reason;
+    return false;
+  }
+  out = std::get<KickParams>(parsed);
+  return true;
 }
 
 enum class Phase { kWaitBody, kWaitInit, kWaitKickOff, kRunning, kDone };
@@ -281,7 +302,7 @@ struct AgentCycle::Impl {
       odometry_pose.x_m += (c * command.vx_mps - s * command.vy_mps) * kCycleS;
       odometry_pose.y_m += (s * command.vx_mps + c * command.vy_mps) * kCycleS;
     }
-    if (phase == Phase::kRunning && o.head_scan && motion_out.active == ActiveMotion::kWalk)
+    if (phase == Phase::kRunning && o.head_scan && walk_drives(motion_out.active))
       scan_head(w);
     localise(w);
     const int joints = nao::joint_count(type);
@@ -308,10 +329,10 @@ struct AgentCycle::Impl {
     Localizer::Input in;
     in.odometry = motion_out.odometry;
     if (w.trunk.initialised) in.imu_yaw_rad = w.trunk.yaw_rad;
-    in.walking = phase == Phase::kRunning && motion_out.active == ActiveMotion::kWalk;
+    in.walking = phase == Phase::kRunning && walk_drives(motion_out.active);
     in.fell_now = w.fall.fell_now;
     in.upright = w.fall.state == FallDetector::State::kUpright &&
-                 motion_out.active == ActiveMotion::kWalk;
+                 walk_drives(motion_out.active);
     if (sightings) in.sightings = &*sightings;
     localizer.update(in, kCycleS);
     sightings.reset();
@@ -375,7 +396,12 @@ AgentCycle::AgentCycle(const Options& o, std::unique_ptr<Behaviour> behaviour, s
   a.localizer.reset(a.start_pose);
   std::string motion_error;
   a.motion = make_motion(a.type, o.walk_params_path, motion_error);
-  if (a.motion) a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type);
+  MotionSelector::Params selector;
+  if (!o.kick_params_path.empty() &&
+      !load_kick_params(o.kick_params_path, selector.kick_params, motion_error))
+    a.motion.reset();
+  if (a.motion)
+    a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type, selector);
   if (!a.motion) {
     a.fail(kExitUsage, motion_error);
     return;

@@ -59,9 +59,9 @@ TEST(SoccerSim, OnePlayerDribblesIntoAnEmptyGoal) {
   settle(m);
   play_on_with_ball_at(m, 8.0, 0.5);
   int c = 0;
-  for (; c < 90 * kCyclesPerSecond && m.sim().game.score_left() == 0; ++c) m.step();
-  EXPECT_EQ(m.sim().game.score_left(), 1) << "no goal in 90 s; ball at " << m.ball_world_m().transpose();
-  EXPECT_EQ(m.sim().game.score_right(), 0);
+  for (; c < 90 * kCyclesPerSecond && m.sim().game().score_left() == 0; ++c) m.step();
+  EXPECT_EQ(m.sim().game().score_left(), 1) << "no goal in 90 s; ball at " << m.ball_world_m().transpose();
+  EXPECT_EQ(m.sim().game().score_right(), 0);
 }
 
 TEST(SoccerSim, OurKickOffTakesTheBallSidewaysOutOfTheCircleFirst) {
@@ -79,7 +79,7 @@ TEST(SoccerSim, OurKickOffTakesTheBallSidewaysOutOfTheCircleFirst) {
   // Out of the side of the circle, not toward the goal: no direct score.
   EXPECT_GT(std::abs(std::atan2(left_circle_at->y(), left_circle_at->x())), 0.6)
       << left_circle_at->transpose();
-  EXPECT_EQ(m.sim().game.score_left(), 0);
+  EXPECT_EQ(m.sim().game().score_left(), 0);
 }
 
 /// How many of a team's seats claim the ball now.
