@@ -78,8 +78,6 @@ def parse_args(argv):
             ap.error(f"--{name} must be at least 1")
     try:
         seed_sets.check_within(range(1, args.seeds + 1), seed_sets.TUNING, "--seeds (tuning)")
-        seed_sets.check_within(REMEASURE_SEEDS[:args.remeasure_seeds], seed_sets.REMEASURE,
-                           "--remeasure-seeds")
     except ValueError as e:
         ap.error(str(e))
     if args.population < 2:
