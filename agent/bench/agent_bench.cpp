@@ -60,7 +60,7 @@ void BM_AgentCycle(benchmark::State& state) {
   for (auto _ : state) {
     if (rc3d::parser::parse_perception(lines[i++ % lines.size()], p)) world.update(p, 0.02);
     const rc3d::agent::MotionInput in{
-        .command = walk, .world = &world.state(), .fall_request = std::nullopt};
+        .command = walk, .world = &world.state(), .fall_request = std::nullopt, .kick = std::nullopt};
     const auto out = motion->update(in, 0.02);
     writer.clear();
     for (int j = 0; j < rc3d::nao::kJointCountNoToes; ++j)

@@ -66,7 +66,7 @@ TEST(KeyframeMotion, DrivesTowardsTheTargetsAndFinishesOnTime) {
   MotionOutput out;
   int cycles = 0;
   while (!m.finished() && cycles < 100) {
-    out = m.update({{}, &w, {}}, kDt);
+    out = m.update({{}, &w, {}, {}}, kDt);
     ++cycles;
     if (cycles == 10) {
       EXPECT_LT(out.velocity_radps[at(JointId::kLKneePitch)], -0.5);  // bending
@@ -85,14 +85,14 @@ TEST(KeyframeMotion, HoldsAKeyframeEndUntilTheBodyIsStill) {
   KeyframeMotion m("test", {k, {0.2, {{JointId::kLKneePitch, 0.0}}}}, kType);
   WorldState w = still_world(0.0, {0, 0, 9.81});
   w.gyro_radps = {2.0, 0, 0};  // swaying
-  for (int i = 0; i < 50; ++i) (void)m.update({{}, &w, {}}, kDt);  // 1 s: held
+  for (int i = 0; i < 50; ++i) (void)m.update({{}, &w, {}, {}}, kDt);  // 1 s: held
   EXPECT_FALSE(m.finished());
   w.gyro_radps.setZero();
-  for (int i = 0; i < 12 && !m.finished(); ++i) (void)m.update({{}, &w, {}}, kDt);
+  for (int i = 0; i < 12 && !m.finished(); ++i) (void)m.update({{}, &w, {}, {}}, kDt);
   EXPECT_TRUE(m.finished());
   // With a still body from the start there is no hold at all.
   m.reset();
-  for (int i = 0; i < 22 && !m.finished(); ++i) (void)m.update({{}, &w, {}}, kDt);
+  for (int i = 0; i < 22 && !m.finished(); ++i) (void)m.update({{}, &w, {}, {}}, kDt);
   EXPECT_TRUE(m.finished());
 }
 
@@ -123,7 +123,7 @@ struct SelectorRig {
 
   MotionOutput step(std::optional<scenario::FallDirection> request = {}) {
     t_s += kDt;
-    MotionOutput out = selector.update({{}, &w, request}, kDt);
+    MotionOutput out = selector.update({{}, &w, request, {}}, kDt);
     w.fall.fell_now = false;
     return out;
   }

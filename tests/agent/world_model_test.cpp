@@ -145,9 +145,9 @@ scenario::Scenario make_scenario() {
   scenario::Scenario s;
   s.duration_s = 10;
   s.start = {-5.0, 1.0, 0.0};
-  s.timeline = {{0.0, scenario::Action::kWalk, {}, 1},
-                {1.0, scenario::Action::kWalk, {0.5, 0.0, 0.0}, 2},
-                {5.0, scenario::Action::kGoToStart, {}, 3}};
+  s.timeline = {{0.0, scenario::Action::kWalk, {}, 1, scenario::FallDirection::kFront, {}},
+                {1.0, scenario::Action::kWalk, {0.5, 0.0, 0.0}, 2, scenario::FallDirection::kFront, {}},
+                {5.0, scenario::Action::kGoToStart, {}, 3, scenario::FallDirection::kFront, {}}};
   return s;
 }
 
