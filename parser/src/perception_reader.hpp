@@ -124,6 +124,24 @@ class Reader {
     offset = t.offset;
     return atom(name) ? Item::kList : Item::kError;
   }
+  /// Reads the sub-lists of the current list up to its ')': `read_field(head, offset)`
+  /// reads the rest of each (`offset` is its '('), and returns false on an error.
+  /// False on the first error, true at the list's end.
+  template <typename ReadField>
+  bool fields(ReadField&& read_field) {
+    std::string_view head;
+    std::size_t offset = 0;
+    for (;;) {
+      switch (item(head, offset)) {
+        case Item::kError:
+          return false;
+        case Item::kEnd:
+          return true;
+        case Item::kList:
+          if (!read_field(head, offset)) return false;
+      }
+    }
+  }
   /// Skips the rest of the list whose head was just read.
   bool skip_rest() {
     if (tokens_.skip_to_depth(tokens_.depth() - 1)) return true;

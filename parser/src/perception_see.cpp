@@ -29,39 +29,33 @@ bool read_player(Reader& r, std::size_t start, Perception& out) {
   SeenPlayer& player = out.vision.players.emplace_back();
   bool have_id = false;
   bool have_team = false;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        if (!have_team) return r.fail(start, "player without 'team'");
-        return have_id || r.fail(start, "player without 'id'");
-      case Reader::Item::kList:
-        if (is(field, "team")) {
-          // `(team )` is what the server writes for the empty name an init
-          // without teamname registers (protocol.md §6.4).
-          const Token t = r.next();
-          if (t.kind == TokenKind::kAtom) {
-            player.team.assign(t.text);
-            if (!r.close()) return false;
-          } else if (t.kind != TokenKind::kClose) {
-            return r.fail_token(t, "expected a team name");
-          }
-          have_team = true;
-        } else if (is(field, "id")) {
-          if (!r.integer(player.id) || !r.close()) return false;
-          have_id = true;
-        } else if (const auto part = body_part_from_string(field)) {
-          Polar polar;
-          if (!read_polar(r, polar) || !r.close()) return false;
-          player.parts[static_cast<std::size_t>(*part)] = polar;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "team")) {
+      // `(team )` is what the server writes for the empty name an init
+      // without teamname registers (protocol.md §6.4).
+      have_team = true;
+      const Token t = r.next();
+      if (t.kind == TokenKind::kAtom) {
+        player.team.assign(t.text);
+        return r.close();
+      }
+      return t.kind == TokenKind::kClose || r.fail_token(t, "expected a team name");
     }
-  }
+    if (is(field, "id")) {
+      have_id = true;
+      return r.integer(player.id) && r.close();
+    }
+    if (const auto part = body_part_from_string(field)) {
+      Polar polar;
+      if (!read_polar(r, polar) || !r.close()) return false;
+      player.parts[static_cast<std::size_t>(*part)] = polar;
+      return true;
+    }
+    return r.skip_rest();
+  });
+  if (!ok) return false;
+  if (!have_team) return r.fail(start, "player without 'team'");
+  return have_id || r.fail(start, "player without 'id'");
 }
 
 /// `(L (pol ...) (pol ...) [(n name)])`; a line with nan/inf is dropped and counted.
@@ -114,47 +108,40 @@ bool read_see(Reader& r, Perception& out) {
   out.has_vision = true;
   Vision& vision = out.vision;
   bool landmark_seen = false;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        return true;
-      case Reader::Item::kList: {
-        const std::size_t start = offset;
-        if (is(field, "L")) {
-          if (!read_line(r, start, out)) return false;
-        } else if (is(field, "P")) {
-          if (!read_player(r, start, out)) return false;
-        } else if (const auto landmark = landmark_from_string(field)) {
-          if (!landmark_seen) {
-            vision.players_before_landmarks = vision.players.size();
-            landmark_seen = true;
-          }
-          Polar polar;
-          if (!read_polar(r, polar) || !r.close()) return false;
-          vision.landmarks[static_cast<std::size_t>(*landmark)] = polar;
-        } else if (is(field, "mypos")) {
-          Vec3 p;
-          if (!r.vec3(p) || !r.close()) return false;
-          vision.my_pos_m = p;
-        } else if (is(field, "myorien")) {
-          double a = 0.0;
-          if (!r.number(a) || !r.close()) return false;
-          vision.my_orien_rad = a * kDegToRad;
-        } else if (is(field, "ballpos")) {
-          Vec3 p;
-          if (!r.vec3(p) || !r.close()) return false;
-          vision.ball_pos_m = p;
-        } else {
-          ++out.unknown_perceptors;
-          if (!r.skip_rest()) return false;
-        }
+  return r.fields([&](std::string_view field, std::size_t start) {
+    if (is(field, "L")) return read_line(r, start, out);
+    if (is(field, "P")) return read_player(r, start, out);
+    if (const auto landmark = landmark_from_string(field)) {
+      if (!landmark_seen) {
+        vision.players_before_landmarks = vision.players.size();
+        landmark_seen = true;
       }
+      Polar polar;
+      if (!read_polar(r, polar) || !r.close()) return false;
+      vision.landmarks[static_cast<std::size_t>(*landmark)] = polar;
+      return true;
     }
-  }
+    if (is(field, "mypos")) {
+      Vec3 p;
+      if (!r.vec3(p) || !r.close()) return false;
+      vision.my_pos_m = p;
+      return true;
+    }
+    if (is(field, "myorien")) {
+      double a = 0.0;
+      if (!r.number(a) || !r.close()) return false;
+      vision.my_orien_rad = a * kDegToRad;
+      return true;
+    }
+    if (is(field, "ballpos")) {
+      Vec3 p;
+      if (!r.vec3(p) || !r.close()) return false;
+      vision.ball_pos_m = p;
+      return true;
+    }
+    ++out.unknown_perceptors;
+    return r.skip_rest();
+  });
 }
 
 }  // namespace rc3d::parser::detail

@@ -72,24 +72,14 @@ void store_hinge(std::string_view name, double angle_deg, Perception& out) {
 
 /// `(time (now t))`
 bool read_time(Reader& r, std::size_t start, Perception& out) {
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        return out.time_s.has_value() || r.fail(start, "time without 'now'");
-      case Reader::Item::kList:
-        if (is(field, "now")) {
-          double t = 0.0;
-          if (!r.number(t) || !r.close()) return false;
-          out.time_s = t;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
-    }
-  }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (!is(field, "now")) return r.skip_rest();
+    double t = 0.0;
+    if (!r.number(t) || !r.close()) return false;
+    out.time_s = t;
+    return true;
+  });
+  return ok && (out.time_s.has_value() || r.fail(start, "time without 'now'"));
 }
 
 /// `(GS [(unum n) (team left|right)] (sl a) (sr b) (t s) (pm mode) ...)`
@@ -97,51 +87,46 @@ bool read_game_state(Reader& r, std::size_t start, Perception& out) {
   GameState& gs = out.game_state.emplace();
   bool have_t = false;
   bool have_pm = false;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        if (!have_t) return r.fail(start, "GS without 't'");
-        if (!have_pm) return r.fail(start, "GS without 'pm'");
-        return true;
-      case Reader::Item::kList:
-        if (is(field, "unum")) {
-          int unum = 0;
-          if (!r.integer(unum) || !r.close()) return false;
-          gs.unum = unum;
-        } else if (is(field, "team")) {
-          std::string_view side;
-          std::size_t side_offset = 0;
-          if (!r.atom(side, side_offset, "expected left or right")) return false;
-          if (is(side, "left")) {
-            gs.team = TeamSide::kLeft;
-          } else if (is(side, "right")) {
-            gs.team = TeamSide::kRight;
-          } else {
-            return r.fail(side_offset, "team must be 'left' or 'right'");
-          }
-          if (!r.close()) return false;
-        } else if (is(field, "sl")) {
-          if (!r.integer(gs.score_left) || !r.close()) return false;
-        } else if (is(field, "sr")) {
-          if (!r.integer(gs.score_right) || !r.close()) return false;
-        } else if (is(field, "t")) {
-          if (!r.number(gs.game_time_s) || !r.close()) return false;
-          have_t = true;
-        } else if (is(field, "pm")) {
-          std::string_view mode;
-          if (!r.atom(mode, "expected a play mode") || !r.close()) return false;
-          gs.play_mode = play_mode_from_string(mode);
-          if (gs.play_mode == PlayMode::kUnknown) gs.unknown_play_mode.assign(mode);
-          have_pm = true;
-        } else if (!r.skip_rest()) {  // e.g. the SPL fork's (k ...) and (ti ...)
-          return false;
-        }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "unum")) {
+      int unum = 0;
+      if (!r.integer(unum) || !r.close()) return false;
+      gs.unum = unum;
+      return true;
     }
-  }
+    if (is(field, "team")) {
+      std::string_view side;
+      std::size_t side_offset = 0;
+      if (!r.atom(side, side_offset, "expected left or right")) return false;
+      if (is(side, "left")) {
+        gs.team = TeamSide::kLeft;
+      } else if (is(side, "right")) {
+        gs.team = TeamSide::kRight;
+      } else {
+        return r.fail(side_offset, "team must be 'left' or 'right'");
+      }
+      return r.close();
+    }
+    if (is(field, "sl")) return r.integer(gs.score_left) && r.close();
+    if (is(field, "sr")) return r.integer(gs.score_right) && r.close();
+    if (is(field, "t")) {
+      have_t = true;
+      return r.number(gs.game_time_s) && r.close();
+    }
+    if (is(field, "pm")) {
+      std::string_view mode;
+      if (!r.atom(mode, "expected a play mode") || !r.close()) return false;
+      gs.play_mode = play_mode_from_string(mode);
+      if (gs.play_mode == PlayMode::kUnknown) gs.unknown_play_mode.assign(mode);
+      have_pm = true;
+      return true;
+    }
+    return r.skip_rest();  // e.g. the SPL fork's (k ...) and (ti ...)
+  });
+  if (!ok) return false;
+  if (!have_t) return r.fail(start, "GS without 't'");
+  if (!have_pm) return r.fail(start, "GS without 'pm'");
+  return true;
 }
 
 /// `(hear [team] time self|direction message)`; the team is absent before 2014.
@@ -181,26 +166,16 @@ bool read_vector_sensor(Reader& r, std::size_t start, std::string_view vector_fi
                         std::optional<Vec3>& out, bool to_radians) {
   Vec3 v;
   bool have = false;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        if (!have) return r.fail(start, "sensor without its vector");
-        if (to_radians) v = Vec3{v.x * kDegToRad, v.y * kDegToRad, v.z * kDegToRad};
-        out = v;
-        return true;
-      case Reader::Item::kList:
-        if (field == vector_field) {
-          if (!r.vec3(v) || !r.close()) return false;
-          have = true;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
-    }
-  }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (field != vector_field) return r.skip_rest();
+    have = true;
+    return r.vec3(v) && r.close();
+  });
+  if (!ok) return false;
+  if (!have) return r.fail(start, "sensor without its vector");
+  if (to_radians) v = Vec3{v.x * kDegToRad, v.y * kDegToRad, v.z * kDegToRad};
+  out = v;
+  return true;
 }
 
 /// `(HJ (n name) (ax deg))`
@@ -227,30 +202,22 @@ bool read_hinge(Reader& r, std::size_t start, Perception& out) {
   double angle_deg = 0.0;
   bool have_name = false;
   bool have_angle = false;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd: {
-        if (!have_name) return r.fail(start, "HJ without 'n'");
-        if (!have_angle) return r.fail(start, "HJ without 'ax'");
-        store_hinge(name, angle_deg, out);
-        return true;
-      }
-      case Reader::Item::kList:
-        if (is(field, "n")) {
-          if (!read_name(r, name, name_offset)) return false;
-          have_name = true;
-        } else if (is(field, "ax")) {
-          if (!r.number(angle_deg) || !r.close()) return false;
-          have_angle = true;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "n")) {
+      have_name = true;
+      return read_name(r, name, name_offset);
     }
-  }
+    if (is(field, "ax")) {
+      have_angle = true;
+      return r.number(angle_deg) && r.close();
+    }
+    return r.skip_rest();
+  });
+  if (!ok) return false;
+  if (!have_name) return r.fail(start, "HJ without 'n'");
+  if (!have_angle) return r.fail(start, "HJ without 'ax'");
+  store_hinge(name, angle_deg, out);
+  return true;
 }
 
 /// `(FRP (n name) (c x y z) (f x y z))`
@@ -259,37 +226,30 @@ bool read_frp(Reader& r, std::size_t start, Perception& out) {
   std::size_t name_offset = 0;
   ForceResistance frp;
   unsigned have = 0;  // bits: 1 name, 2 c, 4 f
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd: {
-        if (have != 7u) return r.fail(start, "FRP needs 'n', 'c' and 'f'");
-        const auto sensor = foot_sensor_from_string(name);
-        if (!sensor) {
-          ++out.unknown_perceptors;
-        } else {
-          out.foot_pressure[static_cast<std::size_t>(*sensor)] = frp;
-        }
-        return true;
-      }
-      case Reader::Item::kList:
-        if (is(field, "n")) {
-          if (!read_name(r, name, name_offset)) return false;
-          have |= 1u;
-        } else if (is(field, "c")) {
-          if (!r.vec3(frp.point_m) || !r.close()) return false;
-          have |= 2u;
-        } else if (is(field, "f")) {
-          if (!r.vec3(frp.force_n) || !r.close()) return false;
-          have |= 4u;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "n")) {
+      have |= 1u;
+      return read_name(r, name, name_offset);
     }
+    if (is(field, "c")) {
+      have |= 2u;
+      return r.vec3(frp.point_m) && r.close();
+    }
+    if (is(field, "f")) {
+      have |= 4u;
+      return r.vec3(frp.force_n) && r.close();
+    }
+    return r.skip_rest();
+  });
+  if (!ok) return false;
+  if (have != 7u) return r.fail(start, "FRP needs 'n', 'c' and 'f'");
+  const auto sensor = foot_sensor_from_string(name);
+  if (!sensor) {
+    ++out.unknown_perceptors;
+  } else {
+    out.foot_pressure[static_cast<std::size_t>(*sensor)] = frp;
   }
+  return true;
 }
 
 /// `(TCH (n name) (val 0|1))`
@@ -297,65 +257,52 @@ bool read_touch(Reader& r, std::size_t start, Perception& out) {
   std::string_view name;
   std::size_t name_offset = 0;
   int value = 0;
-  unsigned have = 0;
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd: {
-        if (have != 3u) return r.fail(start, "TCH needs 'n' and 'val'");
-        Touch& touch = out.touch.emplace_back();
-        touch.name.assign(name);
-        touch.value = value;
-        return true;
-      }
-      case Reader::Item::kList:
-        if (is(field, "n")) {
-          if (!read_name(r, name, name_offset)) return false;
-          have |= 1u;
-        } else if (is(field, "val")) {
-          if (!r.integer(value) || !r.close()) return false;
-          have |= 2u;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
+  unsigned have = 0;  // bits: 1 name, 2 val
+  const bool ok = r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "n")) {
+      have |= 1u;
+      return read_name(r, name, name_offset);
     }
-  }
+    if (is(field, "val")) {
+      have |= 2u;
+      return r.integer(value) && r.close();
+    }
+    return r.skip_rest();
+  });
+  if (!ok) return false;
+  if (have != 3u) return r.fail(start, "TCH needs 'n' and 'val'");
+  Touch& touch = out.touch.emplace_back();
+  touch.name.assign(name);
+  touch.value = value;
+  return true;
 }
 
 /// `(AgentState [(pan_tilt p t)] (battery b) (temp c))`
 bool read_agent_state(Reader& r, Perception& out) {
   AgentState& state = out.agent_state.emplace();
-  std::string_view field;
-  std::size_t offset = 0;
-  for (;;) {
-    switch (r.item(field, offset)) {
-      case Reader::Item::kError:
-        return false;
-      case Reader::Item::kEnd:
-        return true;
-      case Reader::Item::kList:
-        if (is(field, "pan_tilt")) {
-          int pan = 0;
-          int tilt = 0;
-          if (!r.integer(pan) || !r.integer(tilt) || !r.close()) return false;
-          state.pan_rad = pan * kDegToRad;
-          state.tilt_rad = tilt * kDegToRad;
-        } else if (is(field, "battery")) {
-          double battery = 0.0;
-          if (!r.number(battery) || !r.close()) return false;
-          state.battery = battery;
-        } else if (is(field, "temp")) {
-          double temp = 0.0;
-          if (!r.number(temp) || !r.close()) return false;
-          state.temperature_degc = temp;
-        } else if (!r.skip_rest()) {
-          return false;
-        }
+  return r.fields([&](std::string_view field, std::size_t) {
+    if (is(field, "pan_tilt")) {
+      int pan = 0;
+      int tilt = 0;
+      if (!r.integer(pan) || !r.integer(tilt) || !r.close()) return false;
+      state.pan_rad = pan * kDegToRad;
+      state.tilt_rad = tilt * kDegToRad;
+      return true;
     }
-  }
+    if (is(field, "battery")) {
+      double battery = 0.0;
+      if (!r.number(battery) || !r.close()) return false;
+      state.battery = battery;
+      return true;
+    }
+    if (is(field, "temp")) {
+      double temp = 0.0;
+      if (!r.number(temp) || !r.close()) return false;
+      state.temperature_degc = temp;
+      return true;
+    }
+    return r.skip_rest();
+  });
 }
 
 }  // namespace rc3d::parser::detail
