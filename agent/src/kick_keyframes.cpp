@@ -22,7 +22,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 /// The walk's stand (get_up_keyframes.cpp's last pose): hip pitch, knee, ankle pitch.
 constexpr double kStandHipDeg = 40, kStandKneeDeg = -80, kStandAnkleDeg = 40;
 
-enum class Unit { kDuration, kLength, kAngle, kJointOffset };
+enum class Unit { kDuration, kLength, kAngle };
 struct Field {
   std::string_view key;
   double KickParams::*member;
@@ -32,22 +32,17 @@ constexpr std::array kFields{
     Field{"shift_s", &KickParams::shift_s, Unit::kDuration},
     Field{"shift_m", &KickParams::shift_m, Unit::kLength},
     Field{"shift_down_m", &KickParams::shift_down_m, Unit::kLength},
-    Field{"support_knee_deg", &KickParams::support_knee_deg, Unit::kAngle},
-    Field{"lean_back_deg", &KickParams::lean_back_deg, Unit::kAngle},
-    Field{"windup_s", &KickParams::windup_s, Unit::kDuration},
-    Field{"windup_hip_deg", &KickParams::windup_hip_deg, Unit::kJointOffset},
-    Field{"windup_knee_deg", &KickParams::windup_knee_deg, Unit::kJointOffset},
-    Field{"windup_ankle_deg", &KickParams::windup_ankle_deg, Unit::kJointOffset},
+    Field{"lift_s", &KickParams::lift_s, Unit::kDuration},
+    Field{"lift_up_m", &KickParams::lift_up_m, Unit::kLength},
+    Field{"lift_back_m", &KickParams::lift_back_m, Unit::kLength},
     Field{"swing_s", &KickParams::swing_s, Unit::kDuration},
-    Field{"follow_hip_deg", &KickParams::follow_hip_deg, Unit::kJointOffset},
-    Field{"follow_knee_deg", &KickParams::follow_knee_deg, Unit::kJointOffset},
-    Field{"follow_ankle_deg", &KickParams::follow_ankle_deg, Unit::kJointOffset},
-    Field{"contact_forward_m", &KickParams::contact_forward_m, Unit::kLength},
+    Field{"swing_forward_m", &KickParams::swing_forward_m, Unit::kLength},
+    Field{"swing_up_m", &KickParams::swing_up_m, Unit::kLength},
     Field{"contact_up_m", &KickParams::contact_up_m, Unit::kLength},
-    Field{"contact_in_m", &KickParams::contact_in_m, Unit::kLength},
-    Field{"contact_toe_deg", &KickParams::contact_toe_deg, Unit::kAngle},
+    Field{"swing_in_m", &KickParams::swing_in_m, Unit::kLength},
+    Field{"swing_toe_deg", &KickParams::swing_toe_deg, Unit::kAngle},
+    Field{"lean_deg", &KickParams::lean_deg, Unit::kAngle},
     Field{"retract_s", &KickParams::retract_s, Unit::kDuration},
-    Field{"retract_up_m", &KickParams::retract_up_m, Unit::kLength},
     Field{"lower_s", &KickParams::lower_s, Unit::kDuration},
     Field{"unshift_s", &KickParams::unshift_s, Unit::kDuration},
     Field{"ball_forward_m", &KickParams::ball_forward_m, Unit::kLength},
@@ -62,8 +57,6 @@ bool in_range(Unit u, double v) {
       return v >= -0.2 && v <= 0.2;
     case Unit::kAngle:
       return v >= -45.0 && v <= 45.0;
-    case Unit::kJointOffset:
-      return v >= -90.0 && v <= 90.0;
   }
   return false;
 }
@@ -87,26 +80,17 @@ std::array<Eigen::Isometry3d, 2> stand_soles(const nao::LegGeometry& g) {
   return soles;
 }
 
-/// Both legs' joint angles for two sole poses (body axes), per nao::side_index.
-using LegPair = std::array<nao::LegAngles, 2>;
-LegPair ik_legs(const nao::LegGeometry& g, const std::array<Eigen::Isometry3d, 2>& soles) {
-  LegPair q{};
-  for (const Side side : {Side::kLeft, Side::kRight}) {
-    const auto i = static_cast<std::size_t>(nao::side_index(side));
-    q[i] = nao::leg_ik(g, side, nao::to_model(soles[i])).angles;
-  }
-  return q;
-}
-
-/// One keyframe with both legs' targets, arms hanging.
-Keyframe legs_frame(double duration_s, const LegPair& q) {
+/// One keyframe from two sole poses (body axes) through the leg IK, arms hanging.
+Keyframe ik_frame(const nao::LegGeometry& g, double duration_s,
+                  const std::array<Eigen::Isometry3d, 2>& soles) {
   Keyframe k;
   k.duration_s = duration_s;
-  for (const Side side : {Side::kLeft, Side::kRight})
+  for (const Side side : {Side::kLeft, Side::kRight}) {
+    const auto& T_body_sole = soles[static_cast<std::size_t>(nao::side_index(side))];
+    const nao::LegIkResult ik = nao::leg_ik(g, side, nao::to_model(T_body_sole));
     for (int i = 0; i < nao::kLegJointCount; ++i)
-      k.targets.push_back({nao::leg_joint_id(side, i),
-                           q[static_cast<std::size_t>(nao::side_index(side))]
-                            [static_cast<std::size_t>(i)]});
+      k.targets.push_back({nao::leg_joint_id(side, i), ik.angles[static_cast<std::size_t>(i)]});
+  }
   return k;
 }
 
@@ -130,20 +114,6 @@ Eigen::Isometry3d moved(const Eigen::Isometry3d& T, const Eigen::Vector3d& d_m,
   out.translation() += d_m;
   out.linear() = Eigen::AngleAxisd(-toe_up_rad, Eigen::Vector3d::UnitY()) * T.linear();
   return out;
-}
-
-/// `q` with its pitch joints (hip, knee, ankle) moved by `d_deg`.
-nao::LegAngles pitched(nao::LegAngles q, double hip_deg, double knee_deg, double ankle_deg) {
-  q[nao::kLegHipPitch] += hip_deg * kDeg;
-  q[nao::kLegKneePitch] += knee_deg * kDeg;
-  q[nao::kLegAnklePitch] += ankle_deg * kDeg;
-  return q;
-}
-
-nao::LegAngles lerp(const nao::LegAngles& a, const nao::LegAngles& b, double s) {
-  nao::LegAngles q{};
-  for (std::size_t i = 0; i < q.size(); ++i) q[i] = a[i] + s * (b[i] - a[i]);
-  return q;
 }
 
 /// The long kick's shape with slower swings and the ball travel each gave, type 0
@@ -201,32 +171,27 @@ std::string to_text(const KickParams& p) {
   return os.str();
 }
 
-/// Found by ./run optimize kick for type 0 (13 generations x 16 x 2 seeds from a
-/// hand-set start, 7.4 min; docs/results/kick.md), rounded; the other types use it.
+/// Found by ./run optimize kick for type 0 (12 generations x 12 x 2 seeds from a
+/// hand-set start, 9.6 min; docs/results/kick.md), rounded; the other types use it.
 KickParams long_kick_params(nao::RobotType /*type*/) {
-  return KickParams{.shift_s = 0.321,
-                    .shift_m = 0.0459,
-                    .shift_down_m = -0.0276,
-                    .support_knee_deg = 28.4,
-                    .lean_back_deg = 9.13,
-                    .windup_s = 0.222,
-                    .windup_hip_deg = 33.6,
-                    .windup_knee_deg = 73.5,
-                    .windup_ankle_deg = -0.16,
-                    .swing_s = 0.222,
-                    .follow_hip_deg = 53.2,
-                    .follow_knee_deg = 26.6,
-                    .follow_ankle_deg = -5.62,
-                    .contact_forward_m = 0.0182,
-                    .contact_up_m = 0.0215,
-                    .contact_in_m = 0.00256,
-                    .contact_toe_deg = 11.4,
-                    .retract_s = 0.322,
-                    .retract_up_m = 0.0268,
-                    .lower_s = 0.25,
-                    .unshift_s = 0.473,
-                    .ball_forward_m = 0.112,
-                    .ball_in_m = -0.0378};
+  return KickParams{.shift_s = 0.365,
+                    .shift_m = 0.0544,
+                    .shift_down_m = -0.017,
+                    .lift_s = 0.324,
+                    .lift_up_m = 0.0241,
+                    .lift_back_m = 0.0687,
+                    .swing_s = 0.16,
+                    .swing_forward_m = 0.172,
+                    .swing_up_m = 0.0835,
+                    .contact_up_m = 0.0369,
+                    .swing_in_m = 0.0128,
+                    .swing_toe_deg = 1.58,
+                    .lean_deg = -0.53,
+                    .retract_s = 0.198,
+                    .lower_s = 0.231,
+                    .unshift_s = 0.407,
+                    .ball_forward_m = 0.134,
+                    .ball_in_m = -0.0189};
 }
 
 double pass_swing_s(nao::RobotType /*type*/, double distance_m) {
@@ -252,53 +217,36 @@ KickParams kick_params_for(nao::RobotType type, const KickRequest& request) {
 KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickParams& p) {
   const nao::LegGeometry g = nao::make_leg_geometry(nao::make_robot_model(type));
   const Side kick = foot == KickFoot::kRight ? Side::kRight : Side::kLeft;
-  const Side support_side = kick == Side::kRight ? Side::kLeft : Side::kRight;
   const auto k = static_cast<std::size_t>(nao::side_index(kick));
-  const auto sup = static_cast<std::size_t>(nao::side_index(support_side));
   const double out_y = kick == Side::kRight ? -1.0 : 1.0;  // body y toward the kicking side
+  // Leaning forward by lean_deg pitches every sole toes-up in body axes about the torso centre.
+  const Eigen::Isometry3d lean(Eigen::AngleAxisd(-p.lean_deg * kDeg, Eigen::Vector3d::UnitY()));
   std::array<Eigen::Isometry3d, 2> shifted = stand_soles(g);
   for (auto& sole : shifted)
-    sole = moved(sole, Eigen::Vector3d(0, out_y * p.shift_m, p.shift_down_m));
-  const LegPair shifted_q = ik_legs(g, shifted);
-
-  // Wind-up and swing: the support knee straightens by support_knee_deg (hip and
-  // ankle take half each, so the sole keeps its pitch) and the hip leans the
-  // torso back by lean_back_deg. The contact pose is written against the support
-  // sole, so it stays where the ball is whatever the support leg does.
-  LegPair braced = shifted_q;
-  braced[sup] = pitched(shifted_q[sup], -(p.lean_back_deg + 0.5 * p.support_knee_deg),
-                        p.support_knee_deg, -0.5 * p.support_knee_deg);
-  const Eigen::Isometry3d T_body_support = nao::to_walk(nao::leg_fk(g, support_side, braced[sup]));
-  const Eigen::Isometry3d T_support_contact =
-      shifted[sup].inverse() *
-      moved(shifted[k], {p.contact_forward_m, -out_y * p.contact_in_m, p.contact_up_m},
-            p.contact_toe_deg * kDeg);
-  const nao::LegAngles contact =
-      nao::leg_ik(g, kick, nao::to_model(T_body_support * T_support_contact)).angles;
-  const nao::LegAngles windup =
-      pitched(contact, -p.windup_hip_deg, -p.windup_knee_deg, p.windup_ankle_deg);
-  const nao::LegAngles follow =
-      pitched(contact, p.follow_hip_deg, p.follow_knee_deg, p.follow_ankle_deg);
-
+    sole = lean * moved(sole, Eigen::Vector3d(0, out_y * p.shift_m, p.shift_down_m));
+  const auto with_kick = [&](const Eigen::Vector3d& d_m, double toe_up_rad) {
+    std::array<Eigen::Isometry3d, 2> soles = shifted;
+    soles[k] = moved(shifted[k], d_m, toe_up_rad);
+    return soles;
+  };
   KeyframeSequence s;
-  s.push_back(legs_frame(p.shift_s, shifted_q));
-  LegPair q = braced;
-  q[k] = windup;
-  s.push_back(legs_frame(p.windup_s, q));
-  // The hip runs at one speed: the contact pose comes at its share of the hip's travel.
-  const double hip_travel = p.windup_hip_deg + p.follow_hip_deg;
-  const double at_contact = hip_travel > 1e-9 ? p.windup_hip_deg / hip_travel : 0.5;
+  s.push_back(ik_frame(g, p.shift_s, shifted));
+  const Eigen::Vector3d lift(-p.lift_back_m, 0, p.lift_up_m);
+  s.push_back(ik_frame(g, p.lift_s, with_kick(lift, 0.0)));
+  const Eigen::Vector3d end(p.swing_forward_m, -out_y * p.swing_in_m, p.swing_up_m);
   const int samples = swing_samples(p);
   for (int i = 1; i <= samples; ++i) {
     const double u = static_cast<double>(i) / samples;
-    q[k] = u <= at_contact ? lerp(windup, contact, at_contact > 0 ? u / at_contact : 1.0)
-                           : lerp(contact, follow, (u - at_contact) / (1.0 - at_contact));
-    s.push_back(legs_frame(p.swing_s / samples, q));
+    const double along = 0.5 - 0.5 * std::cos(std::numbers::pi * u);  // fastest at u = 1/2
+    Eigen::Vector3d d = lift + along * (end - lift);
+    // Lowest half way: a parabola in `along` from each end down to contact_up_m.
+    const double from_mid = 2.0 * along - 1.0;
+    const double end_z = from_mid < 0 ? lift.z() : end.z();
+    d.z() = p.contact_up_m + (end_z - p.contact_up_m) * from_mid * from_mid;
+    s.push_back(ik_frame(g, p.swing_s / samples, with_kick(d, along * p.swing_toe_deg * kDeg)));
   }
-  std::array<Eigen::Isometry3d, 2> retract = shifted;
-  retract[k] = moved(shifted[k], {0, 0, p.retract_up_m});
-  s.push_back(legs_frame(p.retract_s, ik_legs(g, retract)));
-  s.push_back(legs_frame(p.lower_s, shifted_q));
+  s.push_back(ik_frame(g, p.retract_s, with_kick({0, 0, p.lift_up_m}, 0.0)));
+  s.push_back(ik_frame(g, p.lower_s, shifted));
   s.push_back(stand_frame(p.unshift_s));
   return s;
 }

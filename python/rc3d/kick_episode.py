@@ -11,12 +11,20 @@ episode runs until the ball has had ROLL_S to stop. From rc3d-episode's JSON lin
 - fell: the ground-truth torso below FALL_TORSO_Z_M at any time after the kick-off;
 - time to contact: from the kick request to the ball's first 2 cm, s.
 
+Over TCP against a running server (run_kick_on_server: the stock rcssserver3d
+or simserver-lite, --server HOST:PORT), the same kick: the runner's monitor
+client kicks off once the robot stands at its start, puts the ball where the
+kick wants it from the scene graph's torso pose with the trainer's (ball ..),
+and follows the ball and the torso in the scene graph (0.04 s a sample on the
+stock server).
+
 Used by ./run experiment kick and ./run optimize kick. Standard library only.
 """
 import json
 import math
 import os
 import subprocess
+import time
 
 from rc3d.runner.falls import FALL_TORSO_Z_M
 
@@ -110,3 +118,120 @@ def run_kick(build, seed, foot="right", distance_m=None, direction_deg=0.0, robo
     out = figures(episode)
     out.update(seed=seed, foot=foot, asked_m=distance_m, wall_s=episode.get("wall_s"))
     return out
+
+
+BALL_RADIUS_M = 0.042  # SimSpark's soccer ball
+MOVED_M = 0.02  # the ball this far from where it was put: contact
+PLACED_SEEN_M = 0.005  # the scene shows the ball this close to where it was put: placed
+
+
+def placed_ball_command(torso, ball_m):
+    """(ball (pos ..)(vel 0 0 0)) for the ball at ball_m = (forward, left) of the
+    torso pose (x, y, yaw rad), at rest on the ground -> (command, (x, y))."""
+    x, y, yaw = torso
+    c, s = math.cos(yaw), math.sin(yaw)
+    bx, by = x + c * ball_m[0] - s * ball_m[1], y + s * ball_m[0] + c * ball_m[1]
+    return f"(ball (pos {bx:.4f} {by:.4f} {BALL_RADIUS_M}) (vel 0 0 0))", (bx, by)
+
+
+class BallWatch:
+    """The ball and torso in the scene graph, sampled by the runner while the agent
+    runs: where the ball was put, where it is, when it first moved, the lowest torso.
+    Samples count from the first that shows the ball where it was put (the monitor
+    port may still send scenes from before the trainer's command)."""
+
+    def __init__(self, placed_xy, yaw_rad):
+        self.placed = placed_xy
+        self.yaw = yaw_rad
+        self.final = placed_xy
+        self.moved_s = None
+        self.min_torso_z = None
+        self.last_time = None
+        self.seen_placed = False
+
+    def sample(self, scene):
+        ball, torso, t = scene.view.ball(), scene.torso(), scene.game_time_s
+        if ball is None or torso is None or t is None or t == self.last_time:
+            return
+        self.last_time = t
+        if not self.seen_placed:
+            if math.dist((ball[0], ball[1]), self.placed) > PLACED_SEEN_M:
+                return
+            self.seen_placed = True
+        self.final = (ball[0], ball[1])
+        if self.min_torso_z is None or torso[2] < self.min_torso_z:
+            self.min_torso_z = torso[2]
+        if self.moved_s is None and math.dist(self.final, self.placed) > MOVED_M:
+            self.moved_s = t
+
+    def episode(self):
+        """In rc3d-episode's JSON terms, for figures()."""
+        return {"min_torso_z_m": self.min_torso_z,
+                "ball": {"placed_m": list(self.placed), "final_m": list(self.final),
+                         "robot_yaw_rad": self.yaw, "moved_s": self.moved_s}}
+
+
+def run_kick_on_server(build, server, monitor_port, seed, foot="right", distance_m=None,
+                       robot_type=None, kick_params=None, ball_offset_m=(0.0, 0.0),
+                       scratch=None, log=lambda s: None):
+    """One kick episode against a running server -> figures(). The server's game is
+    reset first (the runner's reset_game); the agent is rc3d-agent --sync."""
+    from rc3d.runner.errors import RunnerError
+    from rc3d.runner.ground_truth import ROBOT
+    from rc3d.runner.kickoff import KICKOFF_COMMANDS, KickoffRule
+    from rc3d.runner.monitor import Monitor
+    from rc3d.runner.processes import load_scenario
+    from rc3d.runner.reset import reset_game
+    from rc3d.runner.sockets import agent_command, server_address, shut_down
+    ball = kick_ball(build, foot, robot_type, kick_params)
+    ball = (ball[0] + ball_offset_m[0], ball[1] + ball_offset_m[1])
+    path = os.path.join(scratch, f"kick-{foot}-{seed}.yaml")
+    with open(path, "w") as f:
+        f.write(scenario_text(foot, ball, distance_m, 0.0, robot_type))
+    scn = load_scenario(build, path)
+    host, port, mport = server_address(server, monitor_port)
+    out_dir = os.path.join(scratch, f"run-{foot}-{seed}")
+    os.makedirs(out_dir, exist_ok=True)
+    monitor = agent = None
+    wall0 = time.time()
+    try:
+        monitor = Monitor(host, mport, track_scene=True)
+        monitor.key = ROBOT
+        reset_game(monitor, log)
+        cmd = agent_command(build, scn, host, port, out_dir, None, False)
+        if kick_params:
+            cmd += ["--kick-params", kick_params]
+        with open(os.path.join(out_dir, "agent.log"), "w") as agent_log:
+            agent = subprocess.Popen(cmd, stdout=agent_log, stderr=subprocess.STDOUT)
+        rule = KickoffRule(scn, scene_only=True, agent_started_s=time.time())
+        watch = kick_off_with_ball(monitor, agent, rule, ball, KICKOFF_COMMANDS)
+        while agent.poll() is None:
+            if time.time() - wall0 > EPISODE_TIMEOUT_S:
+                raise RunnerError(f"the kick episode took over {EPISODE_TIMEOUT_S} s")
+            watch.sample(monitor.scene)
+            time.sleep(0.005)
+        time.sleep(0.2)
+        watch.sample(monitor.scene)
+    except RunnerError as e:
+        raise KickEpisodeError(f"{server}: {e}")
+    finally:
+        shut_down(agent, monitor, True, None)
+    out = figures(watch.episode())
+    out.update(seed=seed, foot=foot, asked_m=distance_m, wall_s=time.time() - wall0)
+    return out
+
+
+def kick_off_with_ball(monitor, agent, rule, ball_m, kickoff_commands, timeout_s=60):
+    """Wait for the kick-off rule, then kick off and put the ball in the same
+    trainer message -> a BallWatch."""
+    from rc3d.runner.errors import RunnerError
+    deadline = time.time() + timeout_s
+    while agent.poll() is None and time.time() < deadline:
+        if rule.due(monitor):
+            x, y, _, yaw = monitor.scene.torso()
+            command, placed = placed_ball_command((x, y, yaw), ball_m)
+            monitor.send(*kickoff_commands, command)
+            monitor.kicked_off = True
+            return BallWatch(placed, yaw)
+        time.sleep(0.01)
+    raise RunnerError("the agent did not settle at its start pose")

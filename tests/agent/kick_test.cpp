@@ -26,11 +26,11 @@ constexpr auto kType = nao::RobotType::kType0;
 TEST(KickParams, TextOverridesTheGivenKeysOnly) {
   const KickParams base;
   const auto r =
-      parse_kick_params("# a comment\nswing_s: 0.2\n\n  retract_up_m : -0.01  # low\n", base);
+      parse_kick_params("# a comment\nswing_s: 0.2\n\n  lift_up_m : -0.01  # low\n", base);
   ASSERT_TRUE(std::holds_alternative<KickParams>(r));
   const auto& p = std::get<KickParams>(r);
   EXPECT_DOUBLE_EQ(p.swing_s, 0.2);
-  EXPECT_DOUBLE_EQ(p.retract_up_m, -0.01);
+  EXPECT_DOUBLE_EQ(p.lift_up_m, -0.01);
   EXPECT_DOUBLE_EQ(p.shift_m, base.shift_m);
 }
 
@@ -46,13 +46,8 @@ TEST(KickParams, BadLinesSayWhichAndWhy) {
   EXPECT_NE(unknown.reason.find("unknown key 'swing_speed'"), std::string::npos);
   EXPECT_NE(error("swing_s: fast\n").reason.find("not a number"), std::string::npos);
   EXPECT_NE(error("swing_s: 0.001\n").reason.find("out of range"), std::string::npos);
-  EXPECT_NE(error("retract_up_m: 0.5\n").reason.find("out of range"), std::string::npos);
-  EXPECT_NE(error("lean_back_deg: nan\n").reason.find("not a number"), std::string::npos);
-  EXPECT_NE(error("lean_back_deg: 60\n").reason.find("out of range"), std::string::npos);
-  EXPECT_NE(error("windup_hip_deg: 91\n").reason.find("out of range"), std::string::npos);
-  const auto folded = parse_kick_params("windup_knee_deg: 80\n", KickParams{});
-  ASSERT_TRUE(std::holds_alternative<KickParams>(folded));  // joint offsets beyond +-45 deg
-  EXPECT_DOUBLE_EQ(std::get<KickParams>(folded).windup_knee_deg, 80.0);
+  EXPECT_NE(error("lift_up_m: 0.5\n").reason.find("out of range"), std::string::npos);
+  EXPECT_NE(error("lean_deg: nan\n").reason.find("not a number"), std::string::npos);
   EXPECT_EQ(error("swing_s 0.1\n").line, 1);
 }
 
@@ -60,121 +55,66 @@ TEST(KickParams, TextRoundTrips) {
   KickParams p;
   p.swing_s = 0.0875;
   p.ball_in_m = -0.0125;
-  p.lean_back_deg = 7.5;
+  p.lean_deg = 7.5;
   const auto r = parse_kick_params(to_text(p), KickParams{});
   ASSERT_TRUE(std::holds_alternative<KickParams>(r));
   EXPECT_EQ(to_text(std::get<KickParams>(r)), to_text(p));
 }
 
-/// Every joint's target at the end of keyframe `k`.
-nao::JointAngles targets_at(const KeyframeSequence& s, std::size_t k) {
+/// The sole of `side` (body axes) at the end of keyframe `k` (leg FK of its targets).
+Eigen::Vector3d sole_at(const KeyframeSequence& s, std::size_t k, Side side) {
   nao::JointAngles q{};
   for (std::size_t i = 0; i <= k; ++i)
     for (const auto& t : s[i].targets)
       q[static_cast<std::size_t>(nao::index(t.joint))] = t.angle_rad;
-  return q;
-}
-
-/// The sole of `side` (body axes) at the end of keyframe `k` (leg FK of its targets).
-Eigen::Vector3d sole_at(const KeyframeSequence& s, std::size_t k, Side side) {
   const auto g = nao::make_leg_geometry(nao::make_robot_model(kType));
-  return nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(targets_at(s, k), side)))
-      .translation();
+  return nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side))).translation();
 }
 
-/// A leg's target at the end of keyframe `k`, deg.
-double deg_at(const KeyframeSequence& s, std::size_t k, Side side, int leg_joint) {
-  const nao::LegAngles q = nao::leg_angles(targets_at(s, k), side);
-  return q[static_cast<std::size_t>(leg_joint)] * 180.0 / std::numbers::pi;
-}
-
-TEST(KickKeyframes, TheShiftRetractAndLowerPutTheSolesWhereTheShapeSays) {
-  KickParams p;
-  p.swing_s = 0.2;
+TEST(KickKeyframes, SolesGoWhereTheShapeSays) {
+  KickParams p;  // a shape every pose of which the legs reach without a joint limit
+  p.lean_deg = 0.0;
+  p.lift_back_m = 0.04;
+  p.lift_up_m = 0.04;
+  p.swing_forward_m = 0.1;
+  p.swing_up_m = 0.04;
+  p.contact_up_m = 0.02;
+  p.swing_s = 0.16;
   const KeyframeSequence s = kick_keyframes(kType, KickFoot::kRight, p);
   const int n = swing_samples(p);
-  ASSERT_EQ(n, 10);
+  ASSERT_EQ(n, 8);
   ASSERT_EQ(s.size(), 5u + n);
-  // 0 shift, 1 wind-up, 2 .. 1 + n the swing, then retract, lower, stand.
-  const std::size_t retract = 2 + n, lower = 3 + n, stand = 4 + n;
+  // 0 shift, 1 lift, 2 .. 1 + n the swing, then retract, lower, stand.
+  const std::size_t swing_end = 1 + n, lower = 3 + n, stand = 4 + n;
   const Eigen::Vector3d support = sole_at(s, 0, Side::kLeft);
   const Eigen::Vector3d kick0 = sole_at(s, 0, Side::kRight);
   const Eigen::Vector3d stand_r = sole_at(s, stand, Side::kRight);
   EXPECT_NEAR(kick0.y() - stand_r.y(), -p.shift_m, 1e-6);  // soles toward the kicking side
-  EXPECT_NEAR(kick0.z() - stand_r.z(), p.shift_down_m, 1e-6);
-  for (const std::size_t k : {std::size_t{0}, retract, lower})  // the support sole is back
+  for (std::size_t k = 0; k <= lower; ++k)  // the support sole stays put through the kick
     EXPECT_LT((sole_at(s, k, Side::kLeft) - support).norm(), 1e-6) << "keyframe " << k;
-  EXPECT_LT((sole_at(s, retract, Side::kRight) - kick0 - Eigen::Vector3d(0, 0, p.retract_up_m))
-                .norm(),
-            1e-6);
+  const Eigen::Vector3d lift = sole_at(s, 1, Side::kRight) - kick0;
+  EXPECT_NEAR(lift.x(), -p.lift_back_m, 1e-6);
+  EXPECT_NEAR(lift.z(), p.lift_up_m, 1e-6);
+  const Eigen::Vector3d swing = sole_at(s, swing_end, Side::kRight) - kick0;
+  EXPECT_NEAR(swing.x(), p.swing_forward_m, 1e-6);
+  EXPECT_NEAR(swing.z(), p.swing_up_m, 1e-6);
+  // Half way along the swing: lowest, at contact height, half way forward, fastest.
+  const Eigen::Vector3d mid = sole_at(s, 1 + n / 2, Side::kRight) - kick0;
+  EXPECT_NEAR(mid.z(), p.contact_up_m, 1e-6);
+  EXPECT_NEAR(mid.x(), 0.5 * (p.swing_forward_m - p.lift_back_m), 1e-6);
+  double step_max = 0.0, step_mid = 0.0;
+  for (int i = 1; i <= n; ++i) {
+    const double step = (sole_at(s, 1 + i, Side::kRight) - sole_at(s, i, Side::kRight)).x();
+    EXPECT_GT(step, 0.0) << "sample " << i;  // always forward
+    step_max = std::max(step_max, step);
+    if (i == n / 2 || i == n / 2 + 1) step_mid = std::max(step_mid, step);
+  }
+  EXPECT_DOUBLE_EQ(step_mid, step_max);
+  double swing_s = 0.0;
+  for (std::size_t k = 2; k <= swing_end; ++k) swing_s += s[k].duration_s;
+  EXPECT_NEAR(swing_s, p.swing_s, 1e-9);
   EXPECT_LT((sole_at(s, lower, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
   EXPECT_GT(s[stand].hold_until_still_max_s, 0.0);                    // the stand waits for still
-}
-
-/// The kicking sole of keyframe `k` in the support sole's frame (leg FK of its targets).
-Eigen::Isometry3d kick_in_support(const KeyframeSequence& s, std::size_t k) {
-  const auto g = nao::make_leg_geometry(nao::make_robot_model(kType));
-  const nao::JointAngles q = targets_at(s, k);
-  const auto fk = [&](Side side) { return nao::to_walk(nao::leg_fk(g, side, nao::leg_angles(q, side))); };
-  return fk(Side::kLeft).inverse() * fk(Side::kRight);
-}
-
-TEST(KickKeyframes, TheWholeLegSwingsThroughTheContactPose) {
-  KickParams p;
-  p.windup_hip_deg = 40.0;  // the contact pose half way along the swing: sample 5 of 10
-  p.follow_hip_deg = 40.0;
-  p.swing_s = 0.2;
-  p.lean_back_deg = 4.0;
-  p.support_knee_deg = 12.0;
-  p.contact_forward_m = 0.04;
-  p.contact_up_m = 0.03;
-  p.contact_in_m = 0.01;
-  const KeyframeSequence s = kick_keyframes(kType, KickFoot::kRight, p);
-  const int n = swing_samples(p);
-  ASSERT_EQ(n, 10);
-  const Side kick = Side::kRight, sup = Side::kLeft;
-  const std::size_t contact = 1 + n / 2;
-  // At contact the kicking sole is where the shape says against the support sole,
-  // although the support leg straightened and leaned since the shift.
-  const Eigen::Isometry3d shifted = kick_in_support(s, 0), at = kick_in_support(s, contact);
-  const Eigen::Vector3d d = at.translation() - shifted.translation();
-  EXPECT_NEAR(d.x(), p.contact_forward_m, 1e-6);
-  EXPECT_NEAR(d.y(), p.contact_in_m, 1e-6);  // toward the left (support) foot
-  EXPECT_NEAR(d.z(), p.contact_up_m, 1e-6);
-  EXPECT_LT((at.linear() - shifted.linear()).norm(), 1e-6);  // flat
-  // The wind-up and the follow-through: the contact pose's pitch joints moved.
-  const auto pitch = [&](std::size_t k, int j) { return deg_at(s, k, kick, j); };
-  EXPECT_NEAR(pitch(1, nao::kLegHipPitch), pitch(contact, nao::kLegHipPitch) - p.windup_hip_deg,
-              1e-9);
-  EXPECT_NEAR(pitch(1, nao::kLegKneePitch),
-              pitch(contact, nao::kLegKneePitch) - p.windup_knee_deg, 1e-9);
-  EXPECT_NEAR(pitch(1, nao::kLegAnklePitch),
-              pitch(contact, nao::kLegAnklePitch) + p.windup_ankle_deg, 1e-9);
-  EXPECT_NEAR(pitch(1 + n, nao::kLegHipPitch),
-              pitch(contact, nao::kLegHipPitch) + p.follow_hip_deg, 1e-9);
-  EXPECT_NEAR(pitch(1 + n, nao::kLegKneePitch),
-              pitch(contact, nao::kLegKneePitch) + p.follow_knee_deg, 1e-9);
-  // The support leg: the knee straightens, the sole's pitch against the torso
-  // (hip + knee + ankle) turns by the lean only, and it holds through the swing.
-  const auto pitch_sum = [&](std::size_t k) {
-    return deg_at(s, k, sup, nao::kLegHipPitch) + deg_at(s, k, sup, nao::kLegKneePitch) +
-           deg_at(s, k, sup, nao::kLegAnklePitch);
-  };
-  EXPECT_NEAR(deg_at(s, 1, sup, nao::kLegKneePitch) - deg_at(s, 0, sup, nao::kLegKneePitch),
-              p.support_knee_deg, 1e-9);
-  EXPECT_NEAR(pitch_sum(1) - pitch_sum(0), -p.lean_back_deg, 1e-9);
-  // The swing: the hip forward at one speed, the knee straightening all the way.
-  double swing_s = 0.0;
-  for (int i = 1; i <= n; ++i) {
-    const std::size_t k = 1 + static_cast<std::size_t>(i);
-    swing_s += s[k].duration_s;
-    EXPECT_NEAR(pitch(k, nao::kLegHipPitch) - pitch(k - 1, nao::kLegHipPitch),
-                (p.windup_hip_deg + p.follow_hip_deg) / n, 1e-9)
-        << i;
-    EXPECT_GT(pitch(k, nao::kLegKneePitch), pitch(k - 1, nao::kLegKneePitch)) << i;
-    EXPECT_NEAR(pitch_sum(k), pitch_sum(1), 1e-9) << i;
-  }
-  EXPECT_NEAR(swing_s, p.swing_s, 1e-9);
 }
 
 TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {

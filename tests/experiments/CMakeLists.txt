@@ -10,3 +10,8 @@ foreach(case episode sockets)
                        ARGS ${CMAKE_BINARY_DIR} ${case} LABELS scenario TIMEOUT 120)
 endforeach()
 rc3d_add_python_test(experiment_get_up_test SCRIPT get_up_test.py LABELS unit TIMEOUT 60)
+# The kick experiment over a server's sockets: its pure pieces, and one long kick
+# through simserver-lite's sockets as on the stock server (ball by the trainer).
+rc3d_add_python_test(experiment_kick_unit SCRIPT kick_test.py ARGS unit LABELS unit TIMEOUT 60)
+rc3d_add_python_test(experiment_kick_sockets SCRIPT kick_test.py ARGS ${CMAKE_BINARY_DIR} sockets
+                     LABELS scenario TIMEOUT 180)

@@ -1,7 +1,11 @@
-"""./run experiment kick: the long kick and the pass, measured on simserver-lite.
+"""./run experiment kick: the long kick and the pass, measured on simserver-lite
+in process, or on a running server (--server HOST:PORT --monitor-port M: the
+stock rcssserver3d, or simserver-lite over TCP).
 
 In process (rc3d-episode, rc3d.kick_episode): the robot stands, the ball lies
 where the kick wants it, the kick is asked for at 1 s and the ball rolls out.
+On a server the same, with the ball put by the trainer's (ball ..) at the
+kick-off and followed in the scene graph.
 Per seed (beam and vision noise, and the ball up to --ball-jitter-m off where
 the kick wants it, forward and sideways) one long kick with each foot, then
 passes of the asked distances. Prints one line per kick and the table of:
@@ -23,7 +27,7 @@ import statistics
 import sys
 import tempfile
 
-from rc3d.kick_episode import KickEpisodeError, run_kick
+from rc3d.kick_episode import KickEpisodeError, run_kick, run_kick_on_server
 from rc3d.paths import repo_path
 from rc3d.seeds import parse_seeds
 
@@ -100,18 +104,26 @@ def ball_jitter(seed, jitter_m):
 
 def run(args):
     os.makedirs(args.results, exist_ok=True)
+    where = (f"the server at {args.server} (monitor port {args.monitor_port}), over TCP"
+             if args.server else "simserver-lite in process (rc3d-episode)")
     report = {"robot_type": args.robot_type, "seeds": args.seeds, "kick_params": args.kick_params,
-              "ball_jitter_m": args.ball_jitter_m,
-              "where": "simserver-lite in process (rc3d-episode)", "summary": {}, "kicks": {}}
+              "ball_jitter_m": args.ball_jitter_m, "where": where, "summary": {}, "kicks": {}}
     plan = [(f"long {foot}", foot, None) for foot in args.feet]
     plan += [(f"pass {d:g} m", "right", d) for d in args.pass_distances]
     with tempfile.TemporaryDirectory(prefix="rc3d-kick-") as scratch:
         for name, foot, distance in plan:
             kicks = []
             for seed in args.seeds if distance is None else args.seeds[:args.pass_seeds]:
-                k = run_kick(args.build, seed, foot, distance, robot_type=args.robot_type,
-                             kick_params=args.kick_params, scratch=scratch,
-                             ball_offset_m=ball_jitter(seed, args.ball_jitter_m))
+                offset = ball_jitter(seed, args.ball_jitter_m)
+                if args.server:
+                    k = run_kick_on_server(args.build, args.server, args.monitor_port, seed, foot,
+                                           distance, robot_type=args.robot_type,
+                                           kick_params=args.kick_params, ball_offset_m=offset,
+                                           scratch=scratch)
+                else:
+                    k = run_kick(args.build, seed, foot, distance, robot_type=args.robot_type,
+                                 kick_params=args.kick_params, scratch=scratch,
+                                 ball_offset_m=offset)
                 kicks.append(k)
                 print(describe(k), flush=True)
             report["kicks"][name] = kicks
@@ -127,14 +139,16 @@ def main(argv=None):
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-50"),
                     help="long kicks: one per seed and foot (default 1-50)")
     ap.add_argument("--feet", nargs="+", choices=("right", "left"), default=["right", "left"])
-    ap.add_argument("--pass-distances", type=float, nargs="*", default=[1, 2, 3],
-                    help="passes asked for, m (default 1 2 3; none: long kicks only)")
+    ap.add_argument("--pass-distances", type=float, nargs="*", default=[3, 5, 7, 9],
+                    help="passes asked for, m (default 3 5 7 9; none: long kicks only)")
     ap.add_argument("--pass-seeds", type=int, default=10, help="passes per distance (default 10)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
     ap.add_argument("--ball-jitter-m", type=float, default=0.02,
                     help="the ball lies up to this far off where the kick wants it, forward and "
                     "sideways, drawn per seed (default 0.02)")
     ap.add_argument("--kick-params", help="every kick with this shape (rc3d-agent --kick-params)")
+    ap.add_argument("--server", help="HOST:PORT of a running server (default: in process)")
+    ap.add_argument("--monitor-port", type=int, help="its monitor port (default 3200)")
     args = ap.parse_args(argv)
     if args.kick_params:
         args.kick_params = os.path.abspath(args.kick_params)

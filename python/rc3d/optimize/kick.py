@@ -2,8 +2,7 @@
 
 Every evaluation is one kick episode in process (rc3d.kick_episode: stand, the
 ball where the candidate wants it, up to --ball-jitter-m off it per seed, the
-kick asked for at 1 s, the ball rolls
-out). Per run, higher is better:
+kick asked for at 1 s, the ball rolls out). Per run, higher is better:
 
     travel along the heading, m - LATERAL_COST x |travel across it|, m
         - CONTACT_COST x time to contact, s
@@ -35,16 +34,13 @@ CONTACT_COST = 0.5     # m per s
 FALL_COST = 20.0       # m per share of runs fallen
 
 SPACE = {
-    "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.03, 0.02),
-    "support_knee_deg": (-10.0, 35.0), "lean_back_deg": (-10.0, 15.0),
-    "windup_s": (0.12, 0.45), "windup_hip_deg": (0.0, 70.0), "windup_knee_deg": (0.0, 80.0),
-    "windup_ankle_deg": (-30.0, 40.0),
-    "swing_s": (0.06, 0.35), "follow_hip_deg": (0.0, 60.0), "follow_knee_deg": (-20.0, 60.0),
-    "follow_ankle_deg": (-40.0, 30.0),
-    "contact_forward_m": (-0.04, 0.1), "contact_up_m": (0.0, 0.07), "contact_in_m": (-0.04, 0.04),
-    "contact_toe_deg": (-30.0, 30.0),
-    "retract_s": (0.15, 0.4), "retract_up_m": (0.0, 0.08), "lower_s": (0.15, 0.4),
-    "unshift_s": (0.25, 0.6), "ball_forward_m": (0.05, 0.22), "ball_in_m": (-0.05, 0.05),
+    "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.02, 0.03),
+    "lift_s": (0.12, 0.45), "lift_up_m": (0.02, 0.08), "lift_back_m": (0.0, 0.12),
+    "swing_s": (0.08, 0.3), "swing_forward_m": (0.05, 0.2), "swing_up_m": (0.0, 0.1),
+    "contact_up_m": (0.0, 0.07), "swing_in_m": (-0.04, 0.04),
+    "swing_toe_deg": (-20.0, 20.0), "lean_deg": (-10.0, 10.0),
+    "retract_s": (0.15, 0.4), "lower_s": (0.15, 0.4), "unshift_s": (0.25, 0.6),
+    "ball_forward_m": (0.08, 0.25), "ball_in_m": (-0.05, 0.05),
 }
 
 
@@ -53,7 +49,8 @@ def params_text(values, header=""):
 
 
 def evaluate(task):
-    """Dask task: {build, values, seed, robot_type, candidate} -> one run's figures."""
+    """Dask task: {build, values, seed, robot_type, candidate, ball_jitter_m} -> one run's
+    figures."""
     from rc3d.experiments.kick import ball_jitter
     from rc3d.kick_episode import KickEpisodeError, run_kick
     with tempfile.TemporaryDirectory(prefix="rc3d-kick-opt-") as scratch:
