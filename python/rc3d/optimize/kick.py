@@ -1,8 +1,8 @@
 """./run optimize kick: CMA-ES over the kick's shape (KickParams), episodes on Dask.
 
 Every evaluation is one kick episode in process (rc3d.kick_episode: stand, the
-ball where the candidate wants it, the kick asked for at 1 s, the ball rolls
-out). Per run, higher is better:
+ball where the candidate wants it, up to --ball-jitter-m off it per seed, the
+kick asked for at 1 s, the ball rolls out). Per run, higher is better:
 
     travel along the heading, m - LATERAL_COST x |travel across it|, m
         - CONTACT_COST x time to contact, s
@@ -49,7 +49,9 @@ def params_text(values, header=""):
 
 
 def evaluate(task):
-    """Dask task: {build, values, seed, robot_type, candidate} -> one run's figures."""
+    """Dask task: {build, values, seed, robot_type, candidate, ball_jitter_m} -> one run's
+    figures."""
+    from rc3d.experiments.kick import ball_jitter
     from rc3d.kick_episode import KickEpisodeError, run_kick
     with tempfile.TemporaryDirectory(prefix="rc3d-kick-opt-") as scratch:
         path = os.path.join(scratch, "kick.txt")
@@ -57,7 +59,8 @@ def evaluate(task):
             f.write(params_text(task["values"]))
         try:
             out = run_kick(task["build"], task["seed"], "right", robot_type=task["robot_type"],
-                           kick_params=path, scratch=scratch)
+                           kick_params=path, scratch=scratch,
+                           ball_offset_m=ball_jitter(task["seed"], task["ball_jitter_m"]))
         except (KickEpisodeError, OSError) as e:
             out = {"fell": True, "distance_m": None, "direction_deg": None, "contact_s": None,
                    "error": str(e)}
@@ -140,6 +143,9 @@ def main(argv=None):
     ap.add_argument("--generations", type=int, default=20)
     ap.add_argument("--population", type=int, default=12)
     ap.add_argument("--seeds", type=int, default=3, help="episodes per candidate (seeds 1..N)")
+    ap.add_argument("--ball-jitter-m", type=float, default=0.01,
+                    help="each seed's ball lies up to this far off where the candidate wants "
+                    "it, as in ./run experiment kick (default 0.01)")
     ap.add_argument("--sigma", type=float, default=0.15, help="initial step, share of each range")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
     ap.add_argument("--params", help="start from this --kick-params file (default: built in)")
@@ -168,7 +174,8 @@ def main(argv=None):
             for i, x in enumerate(xs):
                 for seed in range(1, args.seeds + 1):
                     tasks.append({"build": build, "values": decode(x), "seed": seed,
-                                  "robot_type": args.robot_type, "candidate": number + i})
+                                  "robot_type": args.robot_type, "candidate": number + i,
+                                  "ball_jitter_m": args.ball_jitter_m})
             runs = client.gather(client.map(evaluate, tasks, pure=False))
             told = []
             for i, x in enumerate(xs):
