@@ -3,7 +3,7 @@ common habit of beaming in every cycle before kick-off, and kicks off.
 
     ./run fidelity beam_shim --listen LP --server-port SP [--trainer-port TP]
                  [--kickoff-after K] [--kickoff '(kickOff Left)'] [--no-repeat]
-                 [--ball K:DX:DY ...] [--log FILE] [--count N]
+                 [--ball K:DX:DY[:VX:VY] ...] [--log FILE] [--count N]
 
 The agent connects to 127.0.0.1:LP (--listen 0: a port the kernel picks; once
 listening the shim prints `beam_shim.py: listening on port LP` on stdout). The shim
@@ -15,7 +15,8 @@ port, or record.py's --monitor-listen) just before the agent's reply, and the
 beam repeats stop. `--ball K:DX:DY` (repeatable) puts the ball, after message K,
 DX, DY metres from where the robot's torso last was (the `(mypos ..)` of a server
 with ground truth in See, world frame): an agent that walks to the ball then walks
-where the recording wants it to. `--log FILE` writes every server message on a line of
+where the recording wants it to; with VX:VY the ball starts rolling at that velocity
+(m/s, world frame), which moves it through the robot's view. `--log FILE` writes every server message on a line of
 its own (message k on line k, as record.py), `--count N` closes both connections after
 message N has been answered. Exit when either side closes. The monitor output that
 comes back on TP is read and dropped, so a stock server never blocks on it.
@@ -34,9 +35,13 @@ MYPOS = re.compile(rb"\(mypos ([-\d.e]+) ([-\d.e]+) [-\d.e]+\)")
 
 
 def ball_move(text):
-    """'K:DX:DY' -> (K, DX, DY); argparse turns a ValueError into a usage error."""
-    k, dx, dy = text.split(":")
-    return int(k), float(dx), float(dy)
+    """'K:DX:DY[:VX:VY]' -> (K, DX, DY, VX, VY); argparse turns a ValueError into a
+    usage error."""
+    k, dx, dy, *v = text.split(":")
+    if len(v) not in (0, 2):
+        raise ValueError(text)
+    vx, vy = (float(v[0]), float(v[1])) if v else (0.0, 0.0)
+    return int(k), float(dx), float(dy), vx, vy
 
 
 def drain(sock):
@@ -59,12 +64,14 @@ def main():
     ap.add_argument("--no-repeat", action="store_true", help="relay the beams unchanged")
     ap.add_argument("--log", help="write every server message here, one per line")
     ap.add_argument("--count", type=int, default=0, help="stop after N messages (0 = never)")
-    ap.add_argument("--ball", type=ball_move, action="append", default=[], metavar="K:DX:DY",
-                    help="after message K, the ball DX, DY m from the robot (needs mypos)")
+    ap.add_argument("--ball", type=ball_move, action="append", default=[],
+                    metavar="K:DX:DY[:VX:VY]",
+                    help="after message K, the ball DX, DY m from the robot (needs mypos), "
+                         "rolling at VX, VY m/s")
     a = ap.parse_args()
     if (a.kickoff_after or a.ball) and not a.trainer_port:
         sys.exit("beam_shim.py: --kickoff-after and --ball need --trainer-port")
-    balls = {k: (dx, dy) for k, dx, dy in a.ball}
+    balls = {k: (dx, dy, vx, vy) for k, dx, dy, vx, vy in a.ball}
     lis = socket.socket()
     lis.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     lis.bind(("127.0.0.1", a.listen))
@@ -106,8 +113,9 @@ def main():
                 if robot_xy is None:
                     sys.exit("beam_shim.py: --ball needs (mypos ..) in See (ground truth) before "
                              "message %d" % k)
-                x, y = robot_xy[0] + balls[k][0], robot_xy[1] + balls[k][1]
-                send_frame(trainer, "(ball (pos %.3f %.3f 0.042) (vel 0 0 0))" % (x, y))
+                dx, dy, vx, vy = balls[k]
+                x, y = robot_xy[0] + dx, robot_xy[1] + dy
+                send_frame(trainer, "(ball (pos %.3f %.3f 0.042) (vel %g %g 0))" % (x, y, vx, vy))
                 time.sleep(0.003)
             send_frame(server, reply)
             if k == a.count:

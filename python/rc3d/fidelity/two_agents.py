@@ -1,7 +1,7 @@
 """Two scripted agents on one server, in a fixed order, for comparing servers with
 several robots (the ODE trace of ode_trace/, FIDELITY.md "Several robots").
 
-    ./run fidelity two_agents --port P --count N [--out DIR] [--gap X]
+    ./run fidelity two_agents --port P --count N [--out DIR] [--gap X] [--facing]
 
 Agent A connects and sends its scene; after A's 12th message (A beamed away from the
 place where robots are built) agent B connects and sends its scene, and once the server
@@ -11,7 +11,9 @@ message in the cycle after it accepts it). Each agent then answers every message
 line of its script (sync mode: `(syn)` ends each reply). The scripts are made here:
 both robots beamed side by side `--gap` m apart (0.2 m: their arms touch), both facing
 +x, then sine velocities on every joint (B half a period later), so they push into
-each other and fall. Every message each agent received goes to DIR/A.txt, DIR/B.txt.
+each other and fall. `--facing`: B stands `--gap` m ahead of A, turned to face it,
+so that each sees the other's head, arms and feet (the noise-off vision session).
+Every message each agent received goes to DIR/A.txt, DIR/B.txt.
 """
 import argparse
 import math
@@ -28,7 +30,7 @@ JOINTS = ["he1", "he2", "lae1", "lae2", "lae3", "lae4", "rae1", "rae2", "rae3", 
           "rle5", "rle6"]
 
 
-def script(unum, x, y, phase, count):
+def script(unum, x, y, phase, count, rot_deg=0):
     """Line k = the reply to message k."""
     lines = []
     for k in range(1, count + 1):
@@ -40,7 +42,7 @@ def script(unum, x, y, phase, count):
         elif k == 9:
             cmd = f"(init (unum {unum})(teamname Pair))"
         elif k <= 35:
-            cmd = f"(beam {x} {y} 0)"
+            cmd = f"(beam {x} {y} {rot_deg})"
         else:
             t = (k - 35) * 0.02
             cmd = "".join(f"({j} {1.5 * math.sin(2 * math.pi * 0.7 * t + phase + i):.4f})"
@@ -52,16 +54,20 @@ def script(unum, x, y, phase, count):
 B_ACCEPT_WAIT_S = 0.05  # without word from the server: time enough for it to accept B
 
 
-def run(port, count, gap=0.2, b_joins_after=12, b_accepted=None):
+def run(port, count, gap=0.2, b_joins_after=12, b_accepted=None, facing=False):
     """The session against the server on `port`: (A's messages, B's messages), str.
 
     B connects after A's message `b_joins_after`, when A has been beamed away from the
     place where every robot is built (two robots built on top of each other explode in
     the stock server; simserver-lite moves the second one aside, a deviation). A
     answers once the server has accepted B: b_accepted() returns when it has (a test
-    reads simserver-lite's "connected" log line); without it, B_ACCEPT_WAIT_S."""
+    reads simserver-lite's "connected" log line); without it, B_ACCEPT_WAIT_S.
+    facing: B `gap` m ahead of A (+x), facing it, instead of beside it."""
     sa = script(1, -2.0, 0.0, 0.0, count)
-    sb = script(2, -2.0, gap, math.pi, count)
+    if facing:
+        sb = script(2, -2.0 + gap, 0.0, math.pi, count, rot_deg=180)
+    else:
+        sb = script(2, -2.0, gap, math.pi, count)
     scene = "(scene rsg/agent/nao/nao_hetero.rsg 0)(syn)"
     A = connect(port)
     send_frame(A, scene)
@@ -124,10 +130,11 @@ def main():
     ap.add_argument("--port", type=int, required=True)
     ap.add_argument("--count", type=int, default=300)
     ap.add_argument("--gap", type=float, default=0.2)
+    ap.add_argument("--facing", action="store_true", help="B ahead of A, facing it")
     ap.add_argument("--out", default=".")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    got_a, got_b = run(a.port, a.count, a.gap)
+    got_a, got_b = run(a.port, a.count, a.gap, facing=a.facing)
     for name, got in (("A", got_a), ("B", got_b)):
         with open(os.path.join(a.out, name + ".txt"), "w") as f:
             for m in got:
