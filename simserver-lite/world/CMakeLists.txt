@@ -7,6 +7,7 @@ add_library(rc3d_sim_world
   src/contacts.cpp
   src/sensors.cpp
   src/vision.cpp
+  src/vision_exact.cpp
   src/placement.cpp
   src/joint_motors.cpp
   src/ground_truth.cpp

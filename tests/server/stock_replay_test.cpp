@@ -25,6 +25,7 @@
 #include "process_harness.hpp"
 #include "server_harness.hpp"
 #include "stock_compare.hpp"
+#include "stock_see_exact.hpp"
 #include "stock_vision.hpp"
 
 #include <linux/sockios.h>
@@ -285,21 +286,60 @@ void expect_camera_errors_fail(const Recording& r, const Replayed& ours) {
         << r.name << ": a camera " << e.what << " passes the See check";
 }
 
-void run(const std::string& name, int first_see = 2) {
-  const Recording r = load(name);
-  ASSERT_FALSE(r.real.empty()) << "missing recording " << name;
-  ASSERT_FALSE(r.first.empty()) << name << ".first.txt";
-  ASSERT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
+/// A recording replayed into simserver-lite, checked before anything is compared.
+struct Replay {
+  Recording recording;
+  Replayed ours;
+};
+
+Replay replay_recording(const std::string& name, int first_see) {
+  Replay out{.recording = load(name), .ours = {}};
+  const Recording& r = out.recording;
+  EXPECT_FALSE(r.real.empty()) << "missing recording " << name;
+  EXPECT_FALSE(r.first.empty()) << name << ".first.txt";
+  EXPECT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
   for (std::size_t i = 0; i < r.real.size(); ++i)
-    ASSERT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
+    EXPECT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
+  if (r.real.empty() || r.first.empty() || r.sent.size() != r.real.size()) {
+    out.ours.error = "recording incomplete";
+    return out;
+  }
   StockLikeServer server(first_see);
-  ASSERT_TRUE(server.ok()) << "no ports line from simserver-lite";
-  const Replayed ours = replay(server, r);
-  ASSERT_TRUE(ours.error.empty()) << name << ": " << ours.error;
-  ASSERT_EQ(ours.parsed.size(), r.real.size());
-  expect_identical(r, ours);
-  expect_within_noise(name, compare_vision(r, ours));
-  expect_camera_errors_fail(r, ours);
+  if (!server.ok()) {
+    out.ours.error = "no ports line from simserver-lite";
+    return out;
+  }
+  out.ours = replay(server, r);
+  if (out.ours.error.empty() && out.ours.parsed.size() != r.real.size())
+    out.ours.error = "message count";
+  return out;
+}
+
+/// A recording made with vision noise on: checks 1, 2 and 3.
+void run(const std::string& name, int first_see = 2) {
+  const Replay p = replay_recording(name, first_see);
+  ASSERT_TRUE(p.ours.error.empty()) << name << ": " << p.ours.error;
+  expect_identical(p.recording, p.ours);
+  expect_within_noise(name, compare_vision(p.recording, p.ours));
+  expect_camera_errors_fail(p.recording, p.ours);
+}
+
+/// A recording made with vision noise off (simserver-lite/fidelity/stock_noise_off.sh):
+/// checks 1 and 2, and every See compared whole, item by item (stock_see_exact.hpp):
+/// each flag, goal post, ball, body part and line with its numbers to the printed
+/// precision, and the same items in view in the same order. Returns the comparison.
+SeeExact run_noise_off(const std::string& name) {
+  const Replay p = replay_recording(name, 2);
+  SeeExact see;
+  EXPECT_TRUE(p.ours.error.empty()) << name << ": " << p.ours.error;
+  if (!p.ours.error.empty()) return see;
+  expect_identical(p.recording, p.ours);
+  for (std::size_t i = 0; i < p.recording.text.size(); ++i)
+    see.add(i + 1, p.ours.text[i], p.recording.text[i]);
+  see.print(name);
+  EXPECT_GT(see.sees, 0) << name;
+  EXPECT_EQ(see.differences(), 0) << name << ": " << see.first;
+  return see;
 }
 
 // Beams every cycle until message 153: ODE auto-disable freezes the robot in messages
@@ -371,6 +411,18 @@ TEST(StockReplay, UtKick) {
 // every way and turns; 800 messages, hear (self) in 36.
 TEST(StockReplay, UtBall) {
   run("ut_ball");
+}
+
+// Vision noise off (every See value compared): the UT base agent walks and turns after
+// a ball put ahead of it and twice rolled through its view; it sees flags, goal posts,
+// lines cut at every border of the view, the ball come and go, and its own arms and
+// feet.
+TEST(StockReplayNoiseOff, VisionUtBall) {
+  const SeeExact see = run_noise_off("vision_ut_ball");
+  using K = SeeKind;
+  for (const K kind : {K::kFlag, K::kGoalPost, K::kBall, K::kPlayer, K::kLine})
+    EXPECT_GT(see.items[static_cast<std::size_t>(kind)], 50)
+        << "the recording shows few " << kSeeKindNames[static_cast<std::size_t>(kind)];
 }
 
 }  // namespace

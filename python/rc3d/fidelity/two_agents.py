@@ -108,10 +108,16 @@ def run(port, count, gap=0.2, b_joins_after=12, b_accepted=None, facing=False):
     return decode(got_a), decode(got_b)
 
 
+def without_time(message):
+    """A message without its time stamp: what two servers with the vision noise off
+    share, See and all."""
+    return re.sub(r"\(time \(now [^)]*\)\)", "", message)
+
+
 def comparable(message):
     """A message without its time stamp and with See reduced to its noise-free items
     (mypos, myorien, ballpos): what two servers with different vision noise share."""
-    out = re.sub(r"\(time \(now [^)]*\)\)", "", message)
+    out = without_time(message)
     see = out.find("(See ")
     if see < 0:
         return out

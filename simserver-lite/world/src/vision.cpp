@@ -45,14 +45,6 @@ constexpr double kFocalLength_m = 0.1;
 /// from its first to its second corner, in the order SenseLine tries them.
 using ViewBorders = std::array<std::array<Eigen::Vector2d, 2>, 4>;
 
-/// Index into parser::kLandmarkNames of a landmark name.
-std::size_t landmark_index(std::string_view name) {
-  for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
-    if (parser::kLandmarkNames[i] == name) return i;
-  assert(false && "landmark name not in parser::kLandmarkNames");
-  return 0;
-}
-
 /// Where the camera-frame segment [a, b] crosses the borders of the view
 /// rectangle (SimSpark's SenseLine): the segment is cut at the image plane
 /// y = kFocalLength_m if it reaches behind it, projected onto that plane and
@@ -202,27 +194,6 @@ std::optional<parser::SeenLine> see_line(Camera& camera, const Segment& seg,
   return line;
 }
 
-/// The visible parts of every robot with an identity (the observer's own too), in
-/// the order of the robots' creation; a robot with no part in view is left out.
-void see_players(Camera& camera, const std::vector<std::unique_ptr<Robot>>& robots,
-                 parser::Vision& out) {
-  for (const auto& other : robots) {
-    if (!other->has_identity) continue;
-    parser::SeenPlayer player;
-    bool any = false;
-    for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
-      const auto part = static_cast<std::size_t>(nao::index(kVisibleParts[k]));
-      player.parts[k] = camera.object(other->scene_p_world[part]);
-      any = any || player.parts[k].has_value();
-    }
-    if (!any) continue;
-    player.team = other->team;
-    player.id = other->unum;
-    out.players.push_back(std::move(player));
-  }
-  out.players_before_landmarks = 0;
-}
-
 /// The real server's optional mypos, myorien and ballpos, in the observer's team frame.
 void see_ground_truth(const Robot& r, const Vector3d& ball_world_m, parser::Vision& out) {
   const Vector3d cam = r.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))];
@@ -243,6 +214,32 @@ void see_ground_truth(const Robot& r, const Vector3d& ball_world_m, parser::Visi
 
 namespace detail {
 
+std::size_t landmark_index(std::string_view name) {
+  for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
+    if (parser::kLandmarkNames[i] == name) return i;
+  assert(false && "landmark name not in parser::kLandmarkNames");
+  return 0;
+}
+
+void see_players(const std::vector<std::unique_ptr<Robot>>& robots, parser::Vision& out,
+                 const SeeObject& see) {
+  for (const auto& other : robots) {
+    if (!other->has_identity) continue;
+    parser::SeenPlayer player;
+    bool any = false;
+    for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
+      const auto part = static_cast<std::size_t>(nao::index(kVisibleParts[k]));
+      player.parts[k] = see(other->scene_p_world[part]);
+      any = any || player.parts[k].has_value();
+    }
+    if (!any) continue;
+    player.team = other->team;
+    player.id = other->unum;
+    out.players.push_back(std::move(player));
+  }
+  out.players_before_landmarks = 0;
+}
+
 std::vector<Segment> make_field_lines() {
   std::vector<Segment> lines;
   for (const nao::FieldLine& l : nao::field_lines())
@@ -253,15 +250,21 @@ std::vector<Segment> make_field_lines() {
 }  // namespace detail
 
 void World::Impl::see(Robot& r, parser::Vision& out) {
-  Camera camera(r, params.vision_noise);
-  for (const nao::Landmark& lm : nao::kLandmarks) {
-    out.landmarks[landmark_index(lm.name)] = camera.object(detail::to_eigen(lm.p_world_m));
+  if (params.vision_noise) {
+    // With the noise on, the arithmetic stays in double: the noise (σ of 0.1° and
+    // more) is 10^5 times a float rounding, and noisy runs stay as they were.
+    Camera camera(r, true);
+    for (const nao::Landmark& lm : nao::kLandmarks)
+      out.landmarks[detail::landmark_index(lm.name)] =
+          camera.object(detail::to_eigen(lm.p_world_m));
+    out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] = camera.object(scene_ball_m);
+    detail::see_players(robots, out, [&](const Vector3d& p) { return camera.object(p); });
+    const ViewBorders borders = view_borders();
+    for (const Segment& seg : lines)
+      if (const auto line = see_line(camera, seg, borders)) out.lines.push_back(*line);
+  } else {
+    see_exact(r, out);
   }
-  out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] = camera.object(scene_ball_m);
-  see_players(camera, robots, out);
-  const ViewBorders borders = view_borders();
-  for (const Segment& seg : lines)
-    if (const auto line = see_line(camera, seg, borders)) out.lines.push_back(*line);
   if (params.ground_truth_in_see) see_ground_truth(r, scene_ball_m, out);
 }
 

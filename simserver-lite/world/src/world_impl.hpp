@@ -18,9 +18,12 @@
 #include <cassert>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rc3d::sim {
@@ -105,6 +108,16 @@ struct Segment {
 /// The 21 field lines in the order the captures show them: centre line, goal lines,
 /// side lines, penalty areas, circle.
 std::vector<Segment> make_field_lines();
+
+/// Index into parser::kLandmarkNames of a landmark name.
+std::size_t landmark_index(std::string_view name);
+
+/// Where one world point appears in the observer's view (nothing when out of it).
+using SeeObject = std::function<std::optional<parser::Polar>(const Eigen::Vector3d&)>;
+/// The visible parts of every robot with an identity (the observer's own too), in
+/// the order of the robots' creation; a robot with no part in view is left out.
+void see_players(const std::vector<std::unique_ptr<Robot>>& robots, parser::Vision& out,
+                 const SeeObject& see);
 
 /// The real server's body creation order (depth-first over nao.rsg): head, right
 /// arm, left arm, right leg, left leg, toes after their foot. Placements walk the
@@ -194,6 +207,8 @@ struct World::Impl {
 
   // vision.cpp
   void see(Robot& r, parser::Vision& out);
+  // vision_exact.cpp: the noise-off See as the stock server computes it, in float.
+  void see_exact(const Robot& r, parser::Vision& out) const;
 };
 
 }  // namespace rc3d::sim
