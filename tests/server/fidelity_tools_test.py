@@ -11,7 +11,7 @@ import threading
 import unittest
 from contextlib import redirect_stdout
 
-from rc3d.fidelity import path
+from rc3d.fidelity import beam_shim, path
 from rc3d.paths import module_command, python_env
 from rc3d.wire import recv_frame, send_frame
 
@@ -162,6 +162,12 @@ class BeamShim(unittest.TestCase):
                                        "(kickOff Left)"])
         with open(log) as f:
             self.assertEqual(f.read().splitlines(), got)
+
+    def test_ball_option_with_and_without_a_velocity(self):
+        self.assertEqual(beam_shim.ball_move("2:0.5:-1"), (2, 0.5, -1.0, 0.0, 0.0))
+        self.assertEqual(beam_shim.ball_move("290:0.8:1.0:0:-1.5"), (290, 0.8, 1.0, 0.0, -1.5))
+        with self.assertRaises(ValueError):
+            beam_shim.ball_move("3:1:1:2")  # a velocity needs both components
 
     def test_a_bad_ball_option_is_a_usage_error(self):
         r = subprocess.run(module_command("rc3d.fidelity.beam_shim", "--listen", 1,

@@ -13,13 +13,14 @@ agent has sent a (beam x y rot), every later reply before message K gets that
 same beam in front. After message K the trainer command goes to TP (a monitor
 port, or record.py's --monitor-listen) just before the agent's reply, and the
 beam repeats stop. `--ball K:DX:DY` (repeatable) puts the ball, after message K,
-DX, DY metres from where the robot's torso last was (the `(mypos ..)` of a server
-with ground truth in See, world frame): an agent that walks to the ball then walks
-where the recording wants it to; with VX:VY the ball starts rolling at that velocity
-(m/s, world frame), which moves it through the robot's view. `--log FILE` writes every server message on a line of
-its own (message k on line k, as record.py), `--count N` closes both connections after
-message N has been answered. Exit when either side closes. The monitor output that
-comes back on TP is read and dropped, so a stock server never blocks on it.
+DX, DY metres from where the robot's torso last was (the `(mypos ..)` of a server with
+ground truth in See, world frame): an agent that walks to the ball then walks where the
+recording wants it to; with VX:VY the ball starts rolling at that velocity (m/s, world
+frame), which moves it through the robot's view. `--log FILE` writes every server
+message on a line of its own (message k on line k, as record.py), `--count N` closes
+both connections after message N has been answered. Exit when either side closes. The
+monitor output that comes back on TP is read and dropped, so a stock server never blocks
+on it.
 """
 import argparse
 import re

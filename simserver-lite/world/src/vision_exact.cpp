@@ -208,7 +208,8 @@ void cut_at_border(LineEnd& begin, LineEnd& end, const std::array<Line2, 4>& bor
 class FloatCamera {
  public:
   explicit FloatCamera(const Robot& observer)
-      : pos_(to_float(observer.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))])) {
+      : pos_(to_float(
+            observer.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))])) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         m_[static_cast<std::size_t>(4 * c + r)] =
