@@ -229,7 +229,8 @@ VisionNoise compare_vision(const Recording& r, const Replayed& ours) {
 
 bool within_noise(const VisionNoise& v) {
   bool ok = v.sees > 0 && v.unexplained == 0 &&
-            v.lines_ours_only <= vision_model::kMaxUncutShare * v.lines_cut;
+            v.lines_ours_only <= vision_model::kMaxUncutShare * v.lines_cut &&
+            v.lines_stock_uncut <= vision_model::kMaxUncutShare * v.lines_cut;
   for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border})
     ok = ok && f->max_z <= vision_model::kMaxSigmas && f->rms() <= 1.0;
   return ok;
@@ -241,6 +242,8 @@ void expect_within_noise(const std::string& name, const VisionNoise& v) {
   EXPECT_EQ(v.unexplained, 0) << name << ": " << v.first_unexplained;
   EXPECT_LE(v.lines_ours_only, vision_model::kMaxUncutShare * v.lines_cut)
       << name << ": cut lines missing from the stock server's See";
+  EXPECT_LE(v.lines_stock_uncut, vision_model::kMaxUncutShare * v.lines_cut)
+      << name << ": cut lines missing from our See";
   // Under the noise model no z exceeds kMaxSigmas and their rms is at most 1 (each z is
   // at most |noise| / σ).
   for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border}) {
@@ -315,13 +318,29 @@ Replay replay_recording(const std::string& name, int first_see) {
   return out;
 }
 
-/// A recording made with vision noise on: checks 1, 2 and 3.
+/// Check 4: every See against the stock server's own with its vision noise off
+/// (noise_off/NAME.see.txt: the recording's commands replayed into
+/// simserver-lite/fidelity/stock_noise_off.sh; line k is message k's See, empty when it
+/// has none), item by item and whole (stock_see_exact.hpp).
+void expect_see_as_noise_off_stock(const Recording& r, const Replayed& ours) {
+  const auto stock =
+      read_lines(std::string(RC3D_STOCK_DATA_DIR) + "/noise_off/" + r.name + ".see.txt");
+  ASSERT_EQ(stock.size(), r.text.size()) << "noise_off/" << r.name << ".see.txt";
+  SeeExact see;
+  for (std::size_t i = 0; i < stock.size(); ++i) see.add(i + 1, ours.text[i], stock[i]);
+  see.print(r.name + " (noise-off stock See)");
+  EXPECT_GT(see.sees, 0) << r.name;
+  EXPECT_EQ(see.differences(), 0) << r.name << ": " << see.first;
+}
+
+/// A recording made with vision noise on: checks 1, 2, 3 and 4.
 void run(const std::string& name, int first_see = 2) {
   const Replay p = replay_recording(name, first_see);
   ASSERT_TRUE(p.ours.error.empty()) << name << ": " << p.ours.error;
   expect_identical(p.recording, p.ours);
   expect_within_noise(name, compare_vision(p.recording, p.ours));
   expect_camera_errors_fail(p.recording, p.ours);
+  expect_see_as_noise_off_stock(p.recording, p.ours);
 }
 
 /// A recording made with vision noise off (simserver-lite/fidelity/stock_noise_off.sh):

@@ -123,12 +123,19 @@ TEST(WorldVision, LinesAreClippedToTheViewCone) {
   parser::Perception p;
   r.world.perceive(r.id, true, p);
   ASSERT_FALSE(p.vision.lines.empty());
+  // The stock perceptor cuts a line in float and carries the cut back onto the line by
+  // the law of sines (acosf, sinf), which simserver-lite reproduces operation for
+  // operation (the noise-off stock recordings, sim_server_stock_replay_test): a cut end
+  // lies within a float rounding of the border, here 0.00056° outside it and 6.5e-5 m
+  // from the exact crossing. The print (2 decimals) shows 60.00.
+  constexpr double kCutAngle_rad = 0.001 * kDeg;
+  constexpr double kCutDistance_m = 1e-4;
   int clipped_at_edge = 0;
   for (const auto& l : p.vision.lines)
     for (const parser::Polar* e : {&l.begin, &l.end}) {
-      EXPECT_LE(std::abs(e->theta_rad), 60 * kDeg + 1e-9);
-      EXPECT_LE(std::abs(e->phi_rad), 60 * kDeg + 1e-9);
-      if (std::abs(std::abs(e->theta_rad) - 60 * kDeg) < 1e-9) ++clipped_at_edge;
+      EXPECT_LE(std::abs(e->theta_rad), 60 * kDeg + kCutAngle_rad);
+      EXPECT_LE(std::abs(e->phi_rad), 60 * kDeg + kCutAngle_rad);
+      if (std::abs(std::abs(e->theta_rad) - 60 * kDeg) < kCutAngle_rad) ++clipped_at_edge;
     }
   // Both side lines (y = ±10) run out of the view at theta = ±60 (x = -10 + 10/tan 60).
   EXPECT_GE(clipped_at_edge, 2);
@@ -137,7 +144,7 @@ TEST(WorldVision, LinesAreClippedToTheViewCone) {
   int side_lines = 0;
   for (const auto& l : p.vision.lines)
     for (const parser::Polar* e : {&l.begin, &l.end})
-      if (std::abs(e->distance_m - d_edge) < 1e-6) ++side_lines;
+      if (std::abs(e->distance_m - d_edge) < kCutDistance_m) ++side_lines;
   EXPECT_EQ(side_lines, 2);
   // Lines entirely behind (left goal line, left penalty area) are dropped: the
   // visible ones are the centre line, right goal line, 2 side lines, 3 right
