@@ -4,7 +4,7 @@
 // for record.py's staller start-up, 1 for a direct connection), except that its vision
 // noise is off; a client sends the recorded first frame (scene), then line k of
 // NAME.sent.txt after message k; a trainer sends the frames of NAME.mon.txt on the
-// monitor port after message k. Every message is checked three ways:
+// monitor port after message k. Every message is checked four ways:
 //  1. Text (stock_compare.hpp): equal to the recording's byte for byte once the value of
 //     `(time (now T))` is masked and See is cut down to its mypos, myorien and ballpos.
 //     That is every GS, hear, GYR, ACC, HJ and FRP predicate with its labels, numbers and
@@ -20,6 +20,10 @@
 //     by both is within 5 σ of the noise beyond what the calibration offset and the
 //     print explain, with an rms of at most 1 σ. A camera turned or tilted by 0.3°, or
 //     with distances 0.5 % long, fails this (asserted).
+//  4. See whole (stock_see_exact.hpp): every item, as text, against the stock server's
+//     own See with its vision noise off for the same commands (noise_off/NAME.see.txt).
+// The recordings made with the stock server's vision noise off (vision_*) get checks 1,
+// 2 and 4 against the recording itself.
 #include <gtest/gtest.h>
 
 #include "process_harness.hpp"

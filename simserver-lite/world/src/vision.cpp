@@ -1,7 +1,8 @@
 // Vision (protocol.md §5.8): SimSpark's RestrictedVisionPerceptor over the scene graph
 // (each body's pose after the last step): flags, goal posts, ball, the visible parts of
 // every robot with an identity, the field lines clipped to the view, the noise of
-// §5.8.5 and the optional ground truth.
+// §5.8.5 and the optional ground truth. With the noise off, vision_exact.cpp computes
+// it as the stock perceptor does, in float, number for number.
 
 #include "conversions.hpp"
 #include "world_impl.hpp"
@@ -86,26 +87,23 @@ int view_crossings(Vector3d a, Vector3d b, const ViewBorders& borders,
   return n;
 }
 
-/// The observer's camera in the scene graph for one vision cycle: where a world
-/// point appears (camera frame, polar), whether it is in view, and the cycle's
-/// noise draws, one generator and one gaussian for the whole cycle in the order
-/// landmarks, ball, players, lines.
+/// The observer's camera in the scene graph for one vision cycle with the noise on:
+/// where a world point appears (camera frame, polar), whether it is in view, and the
+/// cycle's noise draws, one generator and one gaussian for the whole cycle in the
+/// order landmarks, ball, players, lines.
 class Camera {
  public:
-  Camera(Robot& observer, bool noise)
+  explicit Camera(Robot& observer)
       : cam_(observer.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))]),
         R_head_world_(observer.scene_R_world_head.transpose()),
         calibration_m_(observer.calibration_m),
-        noise_(noise),
         rng_(observer.rng) {}
 
   /// Camera-frame position of a world point. The calibration error is a constant
   /// world-frame offset of the camera position (SimSpark subtracts it from the
   /// camera position before rotating into the head frame).
   Vector3d rel(const Vector3d& p_world) const {
-    Vector3d d = p_world - cam_;
-    if (noise_) d += calibration_m_;
-    return R_head_world_ * d;
+    return R_head_world_ * (p_world - cam_ + calibration_m_);
   }
   static parser::Polar polar_of(const Vector3d& p) {
     parser::Polar pol;
@@ -121,7 +119,6 @@ class Camera {
            std::abs(pol.phi_rad * kRadToDeg) <= V::kVerticalViewCone_deg / 2;
   }
   void add_noise(parser::Polar& pol) {
-    if (!noise_) return;
     pol.distance_m += gauss_(rng_) * V::kDistanceSigma * pol.distance_m / 100.0;
     pol.theta_rad += gauss_(rng_) * V::kThetaSigma_deg * kDegToRad;
     pol.phi_rad += gauss_(rng_) * V::kPhiSigma_deg * kDegToRad;
@@ -141,7 +138,6 @@ class Camera {
   Vector3d cam_;
   Matrix3d R_head_world_;
   Vector3d calibration_m_;
-  bool noise_;
   std::mt19937_64& rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
 };
@@ -253,7 +249,7 @@ void World::Impl::see(Robot& r, parser::Vision& out) {
   if (params.vision_noise) {
     // With the noise on, the arithmetic stays in double: the noise (σ of 0.1° and
     // more) is 10^5 times a float rounding, and noisy runs stay as they were.
-    Camera camera(r, true);
+    Camera camera(r);
     for (const nao::Landmark& lm : nao::kLandmarks)
       out.landmarks[detail::landmark_index(lm.name)] =
           camera.object(detail::to_eigen(lm.p_world_m));
