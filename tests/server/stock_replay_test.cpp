@@ -4,7 +4,7 @@
 // for record.py's staller start-up, 1 for a direct connection), except that its vision
 // noise is off; a client sends the recorded first frame (scene), then line k of
 // NAME.sent.txt after message k; a trainer sends the frames of NAME.mon.txt on the
-// monitor port after message k. Every message is checked three ways:
+// monitor port after message k. Every message is checked four ways:
 //  1. Text (stock_compare.hpp): equal to the recording's byte for byte once the value of
 //     `(time (now T))` is masked and See is cut down to its mypos, myorien and ballpos.
 //     That is every GS, hear, GYR, ACC, HJ and FRP predicate with its labels, numbers and
@@ -20,11 +20,16 @@
 //     by both is within 5 σ of the noise beyond what the calibration offset and the
 //     print explain, with an rms of at most 1 σ. A camera turned or tilted by 0.3°, or
 //     with distances 0.5 % long, fails this (asserted).
+//  4. See whole (stock_see_exact.hpp): every item, as text, against the stock server's
+//     own See with its vision noise off for the same commands (noise_off/NAME.see.txt).
+// The recordings made with the stock server's vision noise off (vision_*) get checks 1,
+// 2 and 4 against the recording itself.
 #include <gtest/gtest.h>
 
 #include "process_harness.hpp"
 #include "server_harness.hpp"
 #include "stock_compare.hpp"
+#include "stock_see_exact.hpp"
 #include "stock_vision.hpp"
 
 #include <linux/sockios.h>
@@ -228,7 +233,8 @@ VisionNoise compare_vision(const Recording& r, const Replayed& ours) {
 
 bool within_noise(const VisionNoise& v) {
   bool ok = v.sees > 0 && v.unexplained == 0 &&
-            v.lines_ours_only <= vision_model::kMaxUncutShare * v.lines_cut;
+            v.lines_ours_only <= vision_model::kMaxUncutShare * v.lines_cut &&
+            v.lines_stock_uncut <= vision_model::kMaxUncutShare * v.lines_cut;
   for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border})
     ok = ok && f->max_z <= vision_model::kMaxSigmas && f->rms() <= 1.0;
   return ok;
@@ -240,6 +246,8 @@ void expect_within_noise(const std::string& name, const VisionNoise& v) {
   EXPECT_EQ(v.unexplained, 0) << name << ": " << v.first_unexplained;
   EXPECT_LE(v.lines_ours_only, vision_model::kMaxUncutShare * v.lines_cut)
       << name << ": cut lines missing from the stock server's See";
+  EXPECT_LE(v.lines_stock_uncut, vision_model::kMaxUncutShare * v.lines_cut)
+      << name << ": cut lines missing from our See";
   // Under the noise model no z exceeds kMaxSigmas and their rms is at most 1 (each z is
   // at most |noise| / σ).
   for (const NoiseFit* f : {&v.object, &v.line_end, &v.line_border}) {
@@ -285,21 +293,76 @@ void expect_camera_errors_fail(const Recording& r, const Replayed& ours) {
         << r.name << ": a camera " << e.what << " passes the See check";
 }
 
-void run(const std::string& name, int first_see = 2) {
-  const Recording r = load(name);
-  ASSERT_FALSE(r.real.empty()) << "missing recording " << name;
-  ASSERT_FALSE(r.first.empty()) << name << ".first.txt";
-  ASSERT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
+/// A recording replayed into simserver-lite, checked before anything is compared.
+struct Replay {
+  Recording recording;
+  Replayed ours;
+};
+
+Replay replay_recording(const std::string& name, int first_see) {
+  Replay out{.recording = load(name), .ours = {}};
+  const Recording& r = out.recording;
+  EXPECT_FALSE(r.real.empty()) << "missing recording " << name;
+  EXPECT_FALSE(r.first.empty()) << name << ".first.txt";
+  EXPECT_EQ(r.sent.size(), r.real.size()) << name << ".sent.txt";
   for (std::size_t i = 0; i < r.real.size(); ++i)
-    ASSERT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
+    EXPECT_TRUE(r.real[i].time_s) << name << " message " << i + 1 << " does not parse";
+  if (r.real.empty() || r.first.empty() || r.sent.size() != r.real.size()) {
+    out.ours.error = "recording incomplete";
+    return out;
+  }
   StockLikeServer server(first_see);
-  ASSERT_TRUE(server.ok()) << "no ports line from simserver-lite";
-  const Replayed ours = replay(server, r);
-  ASSERT_TRUE(ours.error.empty()) << name << ": " << ours.error;
-  ASSERT_EQ(ours.parsed.size(), r.real.size());
-  expect_identical(r, ours);
-  expect_within_noise(name, compare_vision(r, ours));
-  expect_camera_errors_fail(r, ours);
+  if (!server.ok()) {
+    out.ours.error = "no ports line from simserver-lite";
+    return out;
+  }
+  out.ours = replay(server, r);
+  if (out.ours.error.empty() && out.ours.parsed.size() != r.real.size())
+    out.ours.error = "message count";
+  return out;
+}
+
+/// Check 4: every See against the stock server's own with its vision noise off
+/// (noise_off/NAME.see.txt: the recording's commands replayed into
+/// simserver-lite/fidelity/stock_noise_off.sh; line k is message k's See, empty when it
+/// has none), item by item and whole (stock_see_exact.hpp).
+void expect_see_as_noise_off_stock(const Recording& r, const Replayed& ours) {
+  const auto stock =
+      read_lines(std::string(RC3D_STOCK_DATA_DIR) + "/noise_off/" + r.name + ".see.txt");
+  ASSERT_EQ(stock.size(), r.text.size()) << "noise_off/" << r.name << ".see.txt";
+  SeeExact see;
+  for (std::size_t i = 0; i < stock.size(); ++i) see.add(i + 1, ours.text[i], stock[i]);
+  see.print(r.name + " (noise-off stock See)");
+  EXPECT_GT(see.sees, 0) << r.name;
+  EXPECT_EQ(see.differences(), 0) << r.name << ": " << see.first;
+}
+
+/// A recording made with vision noise on: checks 1, 2, 3 and 4.
+void run(const std::string& name, int first_see = 2) {
+  const Replay p = replay_recording(name, first_see);
+  ASSERT_TRUE(p.ours.error.empty()) << name << ": " << p.ours.error;
+  expect_identical(p.recording, p.ours);
+  expect_within_noise(name, compare_vision(p.recording, p.ours));
+  expect_camera_errors_fail(p.recording, p.ours);
+  expect_see_as_noise_off_stock(p.recording, p.ours);
+}
+
+/// A recording made with vision noise off (simserver-lite/fidelity/stock_noise_off.sh):
+/// checks 1 and 2, and every See compared whole, item by item (stock_see_exact.hpp):
+/// each flag, goal post, ball, body part and line with its numbers to the printed
+/// precision, and the same items in view in the same order. Returns the comparison.
+SeeExact run_noise_off(const std::string& name) {
+  const Replay p = replay_recording(name, 2);
+  SeeExact see;
+  EXPECT_TRUE(p.ours.error.empty()) << name << ": " << p.ours.error;
+  if (!p.ours.error.empty()) return see;
+  expect_identical(p.recording, p.ours);
+  for (std::size_t i = 0; i < p.recording.text.size(); ++i)
+    see.add(i + 1, p.ours.text[i], p.recording.text[i]);
+  see.print(name);
+  EXPECT_GT(see.sees, 0) << name;
+  EXPECT_EQ(see.differences(), 0) << name << ": " << see.first;
+  return see;
 }
 
 // Beams every cycle until message 153: ODE auto-disable freezes the robot in messages
@@ -371,6 +434,18 @@ TEST(StockReplay, UtKick) {
 // every way and turns; 800 messages, hear (self) in 36.
 TEST(StockReplay, UtBall) {
   run("ut_ball");
+}
+
+// Vision noise off (every See value compared): the UT base agent walks and turns after
+// a ball put ahead of it and twice rolled through its view; it sees flags, goal posts,
+// lines cut at every border of the view, the ball come and go, and its own arms and
+// feet.
+TEST(StockReplayNoiseOff, VisionUtBall) {
+  const SeeExact see = run_noise_off("vision_ut_ball");
+  using K = SeeKind;
+  for (const K kind : {K::kFlag, K::kGoalPost, K::kBall, K::kPlayer, K::kLine})
+    EXPECT_GT(see.items[static_cast<std::size_t>(kind)], 50)
+        << "the recording shows few " << kSeeKindNames[static_cast<std::size_t>(kind)];
 }
 
 }  // namespace

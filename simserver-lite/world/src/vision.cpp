@@ -1,7 +1,8 @@
 // Vision (protocol.md §5.8): SimSpark's RestrictedVisionPerceptor over the scene graph
 // (each body's pose after the last step): flags, goal posts, ball, the visible parts of
 // every robot with an identity, the field lines clipped to the view, the noise of
-// §5.8.5 and the optional ground truth.
+// §5.8.5 and the optional ground truth. With the noise off, vision_exact.cpp computes
+// it as the stock perceptor does, in float, number for number.
 
 #include "conversions.hpp"
 #include "world_impl.hpp"
@@ -45,14 +46,6 @@ constexpr double kFocalLength_m = 0.1;
 /// from its first to its second corner, in the order SenseLine tries them.
 using ViewBorders = std::array<std::array<Eigen::Vector2d, 2>, 4>;
 
-/// Index into parser::kLandmarkNames of a landmark name.
-std::size_t landmark_index(std::string_view name) {
-  for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
-    if (parser::kLandmarkNames[i] == name) return i;
-  assert(false && "landmark name not in parser::kLandmarkNames");
-  return 0;
-}
-
 /// Where the camera-frame segment [a, b] crosses the borders of the view
 /// rectangle (SimSpark's SenseLine): the segment is cut at the image plane
 /// y = kFocalLength_m if it reaches behind it, projected onto that plane and
@@ -94,26 +87,23 @@ int view_crossings(Vector3d a, Vector3d b, const ViewBorders& borders,
   return n;
 }
 
-/// The observer's camera in the scene graph for one vision cycle: where a world
-/// point appears (camera frame, polar), whether it is in view, and the cycle's
-/// noise draws, one generator and one gaussian for the whole cycle in the order
-/// landmarks, ball, players, lines.
+/// The observer's camera in the scene graph for one vision cycle with the noise on:
+/// where a world point appears (camera frame, polar), whether it is in view, and the
+/// cycle's noise draws, one generator and one gaussian for the whole cycle in the
+/// order landmarks, ball, players, lines.
 class Camera {
  public:
-  Camera(Robot& observer, bool noise)
+  explicit Camera(Robot& observer)
       : cam_(observer.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))]),
         R_head_world_(observer.scene_R_world_head.transpose()),
         calibration_m_(observer.calibration_m),
-        noise_(noise),
         rng_(observer.rng) {}
 
   /// Camera-frame position of a world point. The calibration error is a constant
   /// world-frame offset of the camera position (SimSpark subtracts it from the
   /// camera position before rotating into the head frame).
   Vector3d rel(const Vector3d& p_world) const {
-    Vector3d d = p_world - cam_;
-    if (noise_) d += calibration_m_;
-    return R_head_world_ * d;
+    return R_head_world_ * (p_world - cam_ + calibration_m_);
   }
   static parser::Polar polar_of(const Vector3d& p) {
     parser::Polar pol;
@@ -129,7 +119,6 @@ class Camera {
            std::abs(pol.phi_rad * kRadToDeg) <= V::kVerticalViewCone_deg / 2;
   }
   void add_noise(parser::Polar& pol) {
-    if (!noise_) return;
     pol.distance_m += gauss_(rng_) * V::kDistanceSigma * pol.distance_m / 100.0;
     pol.theta_rad += gauss_(rng_) * V::kThetaSigma_deg * kDegToRad;
     pol.phi_rad += gauss_(rng_) * V::kPhiSigma_deg * kDegToRad;
@@ -149,7 +138,6 @@ class Camera {
   Vector3d cam_;
   Matrix3d R_head_world_;
   Vector3d calibration_m_;
-  bool noise_;
   std::mt19937_64& rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
 };
@@ -202,27 +190,6 @@ std::optional<parser::SeenLine> see_line(Camera& camera, const Segment& seg,
   return line;
 }
 
-/// The visible parts of every robot with an identity (the observer's own too), in
-/// the order of the robots' creation; a robot with no part in view is left out.
-void see_players(Camera& camera, const std::vector<std::unique_ptr<Robot>>& robots,
-                 parser::Vision& out) {
-  for (const auto& other : robots) {
-    if (!other->has_identity) continue;
-    parser::SeenPlayer player;
-    bool any = false;
-    for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
-      const auto part = static_cast<std::size_t>(nao::index(kVisibleParts[k]));
-      player.parts[k] = camera.object(other->scene_p_world[part]);
-      any = any || player.parts[k].has_value();
-    }
-    if (!any) continue;
-    player.team = other->team;
-    player.id = other->unum;
-    out.players.push_back(std::move(player));
-  }
-  out.players_before_landmarks = 0;
-}
-
 /// The real server's optional mypos, myorien and ballpos, in the observer's team frame.
 void see_ground_truth(const Robot& r, const Vector3d& ball_world_m, parser::Vision& out) {
   const Vector3d cam = r.scene_p_world[static_cast<std::size_t>(nao::index(BodyId::kHead))];
@@ -243,6 +210,32 @@ void see_ground_truth(const Robot& r, const Vector3d& ball_world_m, parser::Visi
 
 namespace detail {
 
+std::size_t landmark_index(std::string_view name) {
+  for (std::size_t i = 0; i < parser::kLandmarkNames.size(); ++i)
+    if (parser::kLandmarkNames[i] == name) return i;
+  assert(false && "landmark name not in parser::kLandmarkNames");
+  return 0;
+}
+
+void see_players(const std::vector<std::unique_ptr<Robot>>& robots, parser::Vision& out,
+                 const SeeObject& see) {
+  for (const auto& other : robots) {
+    if (!other->has_identity) continue;
+    parser::SeenPlayer player;
+    bool any = false;
+    for (std::size_t k = 0; k < kVisibleParts.size(); ++k) {
+      const auto part = static_cast<std::size_t>(nao::index(kVisibleParts[k]));
+      player.parts[k] = see(other->scene_p_world[part]);
+      any = any || player.parts[k].has_value();
+    }
+    if (!any) continue;
+    player.team = other->team;
+    player.id = other->unum;
+    out.players.push_back(std::move(player));
+  }
+  out.players_before_landmarks = 0;
+}
+
 std::vector<Segment> make_field_lines() {
   std::vector<Segment> lines;
   for (const nao::FieldLine& l : nao::field_lines())
@@ -253,15 +246,21 @@ std::vector<Segment> make_field_lines() {
 }  // namespace detail
 
 void World::Impl::see(Robot& r, parser::Vision& out) {
-  Camera camera(r, params.vision_noise);
-  for (const nao::Landmark& lm : nao::kLandmarks) {
-    out.landmarks[landmark_index(lm.name)] = camera.object(detail::to_eigen(lm.p_world_m));
+  if (params.vision_noise) {
+    // With the noise on, the arithmetic stays in double: the noise (σ of 0.1° and
+    // more) is 10^5 times a float rounding, and noisy runs stay as they were.
+    Camera camera(r);
+    for (const nao::Landmark& lm : nao::kLandmarks)
+      out.landmarks[detail::landmark_index(lm.name)] =
+          camera.object(detail::to_eigen(lm.p_world_m));
+    out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] = camera.object(scene_ball_m);
+    detail::see_players(robots, out, [&](const Vector3d& p) { return camera.object(p); });
+    const ViewBorders borders = view_borders();
+    for (const Segment& seg : lines)
+      if (const auto line = see_line(camera, seg, borders)) out.lines.push_back(*line);
+  } else {
+    see_exact(r, out);
   }
-  out.landmarks[static_cast<std::size_t>(parser::Landmark::kBall)] = camera.object(scene_ball_m);
-  see_players(camera, robots, out);
-  const ViewBorders borders = view_borders();
-  for (const Segment& seg : lines)
-    if (const auto line = see_line(camera, seg, borders)) out.lines.push_back(*line);
   if (params.ground_truth_in_see) see_ground_truth(r, scene_ball_m, out);
 }
 
