@@ -96,6 +96,21 @@ def test_distance_and_falls():
     check(rec.on_field("right") == 1 and rec.last_touch is None, rec.last_touch)
 
 
+def test_final_pose_is_the_last_in_play():
+    """A sample that shows the half-time beam before its monitor message (rc3dGT
+    every cycle, the play mode every second one) is not the final pose."""
+    rec = GameRecord()
+    rec.apply_message("((play_modes BeforeKickOff KickOff_Left KickOff_Right PlayOn)"
+                      "(time 299.96)(half 1)(play_mode 3))(RSG 0 1)()")
+    feed_gt(rec, gt(299.98, (5, 0), ("left", 7, (6.0, 2.0, 0.35), (6.1, 2.0))))
+    rec.apply_message("((time 300.0)(play_mode 3))(RDS 0 1)()")
+    feed_gt(rec, gt(300.02, (5, 0), ("left", 7, (-3.5, -3.5, 0.35), (-3.4, -3.5))))  # beamed
+    rec.apply_message("((time 300.0)(half 2)(play_mode 0))(RDS 0 1)()")
+    feed_gt(rec, gt(300.04, (0, 0), ("left", 7, (-3.5, -3.5, 0.35), (-3.4, -3.5))))
+    pose = rec.players[("left", 7)].pose
+    check(pose[:2] == (6.0, 2.0), f"final pose {pose}: the beam, not the last pose in play")
+
+
 def test_scene_positions():
     """A server without rc3dGT: the scene graph's torsos; one within 0.3 m of the ball
     is its toucher, and a fall counts from the torso height alone."""
@@ -116,6 +131,7 @@ def main():
     test_stock_full_state(sys.argv[1])
     test_goals_fouls_falls()
     test_distance_and_falls()
+    test_final_pose_is_the_last_in_play()
     test_scene_positions()
     print("game record: OK")
 

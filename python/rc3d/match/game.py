@@ -80,7 +80,8 @@ class PlayerStats:
         self.falls = []  # game times (s) of each fall
         self.down = False
         self.last_xy = None
-        self.pose = None  # (x, y, z, yaw) of the last sample while the clock ran
+        self.pose = None  # (x, y, z, yaw) of the last sample in play
+        self.pending = None  # the latest sample, until a monitor message says play went on
 
     def add(self, game_t, x, y, z, yaw, counting):
         """One sample of the torso centre (m, field frame) and heading (rad)."""
@@ -89,7 +90,13 @@ class PlayerStats:
             if step < TELEPORT_STEP_M:
                 self.distance_m += step
         self.last_xy = (x, y)
-        if counting or self.pose is None:  # the last pose in play, not the half-time beam
+        # rc3dGT comes every cycle, the play mode every monitor message (every second
+        # cycle): a sample may show the beam of a half time or a goal whose play mode
+        # has not arrived yet. So it becomes the last pose in play only when the next
+        # monitor message still says play (commit_pose).
+        if counting:
+            self.pending = (x, y, z, yaw)
+        if self.pose is None:
             self.pose = (x, y, z, yaw)
         if not self.down and z < FALL_TORSO_Z_M:
             self.down = True
@@ -97,6 +104,12 @@ class PlayerStats:
                 self.falls.append(game_t)
         elif self.down and z > FALL_TORSO_Z_M + GET_UP_MARGIN_M:
             self.down = False
+
+    def commit_pose(self, in_play):
+        """A monitor message came: the pending sample was in play if it says so."""
+        if in_play and self.pending is not None:
+            self.pose = self.pending
+        self.pending = None
 
 
 class GameRecord:
@@ -146,6 +159,10 @@ class GameRecord:
         self._apply_values(values)
         for f in fouls:  # at this message's time
             self._foul(f)
+        in_play = self.play_mode is not None and self.play_mode not in CLOCK_STOPPED and \
+            not self.play_mode.startswith("Goal")
+        for p in self.players.values():
+            p.commit_pose(in_play)
 
     def _apply_values(self, v):
         try:
