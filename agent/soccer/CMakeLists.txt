@@ -8,10 +8,12 @@ add_library(rc3d_soccer
   src/formation.cpp
   src/roles.cpp
   src/play_modes.cpp
+  src/foul_avoidance.cpp
   src/skills/go_to_pose.cpp
   src/skills/approach_ball.cpp
   src/skills/dribble.cpp
   src/skills/goalie.cpp
+  src/skills/shoot.cpp
   src/soccer_behaviour.cpp)
 target_include_directories(rc3d_soccer PUBLIC include)
 target_link_libraries(rc3d_soccer PUBLIC rc3d_agent rc3d_nao_core Eigen3::Eigen PRIVATE rc3d_flags)

@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   const auto& options = std::get<rc3d::agent::Options>(parsed);
   std::unique_ptr<rc3d::agent::Behaviour> soccer;
   if (options.soccer)
-    soccer = std::make_unique<rc3d::soccer::SoccerBehaviour>(options.team, options.unum);
+    soccer = std::make_unique<rc3d::soccer::SoccerBehaviour>(
+        options.team, options.unum,
+        rc3d::soccer::SoccerBehaviour::Params::for_type(
+            rc3d::nao::robot_type_from_int(options.robot_type).value_or(rc3d::nao::RobotType::kType0)));
   const rc3d::agent::RunSummary summary =
       rc3d::agent::run_agent(options, std::move(soccer), std::cerr);
   const auto& t = summary.think;

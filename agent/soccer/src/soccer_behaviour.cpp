@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "rc3d/soccer/foul_avoidance.hpp"
 #include "rc3d/soccer/radio.hpp"
 
 namespace rc3d::soccer {
@@ -26,6 +27,9 @@ void SoccerBehaviour::reset() {
   situation_ = Situation::kStop;
   last_mode_ = parser::PlayMode::kUnknown;
   beamed_in_mode_ = kick_off_restricted_ = fallen_ = false;
+  charging_slowdowns_ = kicks_ = 0;
+  lining_up_since_s_.reset();
+  shoot_retry_at_s_ = -1e9;
 }
 
 void SoccerBehaviour::perceive(const agent::BehaviourInput& in, double t_s) {
@@ -95,7 +99,11 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
     case Situation::kOurSetPiece:
     case Situation::kPlayOn:
     case Situation::kTheirSetPiece:
-      if (can_walk) out.walk = play(*in.pose, t_s, situation_ == Situation::kTheirSetPiece);
+      if (can_walk) {
+        const Act act = play(*in.pose, t_s, situation_ == Situation::kTheirSetPiece);
+        out.walk = act.walk;
+        out.kick = act.kick;
+      }
       break;
   }
   if (out.walk.is_zero() || !can_walk) {
@@ -107,23 +115,65 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
     smoothed_.omega_radps += a * (out.walk.omega_radps - smoothed_.omega_radps);
     out.walk = smoothed_;
   }
+  if (can_walk && !out.walk.is_zero()) {
+    const std::vector<Vec2> opponents = players_.recent_opponents(t_s, params_.opponent_memory_s);
+    const ChargingCheck c =
+        avoid_charging(out.walk, *in.pose, opponents, ball_.output().position_m, params_.charging);
+    if (c.slowed) ++charging_slowdowns_;
+    out.walk = smoothed_ = c.walk;
+  }
   if (in.pose && radio::my_turn(t_s, unum_, params_.team_size))
     out.say = radio_message(*in.pose, t_s);
   return out;
 }
 
-nao::WalkCommand SoccerBehaviour::play(const Pose2& pose, double t_s, bool their_set_piece) {
+SoccerBehaviour::Act SoccerBehaviour::play(const Pose2& pose, double t_s, bool their_set_piece) {
   const BallModel::Output& b = ball_.output();
   if (!b.known || b.age_s > params_.ball_lost_s) {
     // Lost: turn on the spot (the head scan sweeps the rest).
     role_ = unum_ == params_.roles.goalie_unum ? Role::kGoalie : Role::kFormation;
-    nao::WalkCommand c;
-    c.omega_radps = params_.search_turn_radps;
-    return c;
+    Act a;
+    a.walk.omega_radps = params_.search_turn_radps;
+    return a;
   }
   const RoleAssigner::Output roles = assign_roles(pose, b.position_m, t_s);
   role_ = RoleAssigner::role_of(unum_, roles, params_.roles);
-  return play_role(pose, b.position_m, their_set_piece);
+  if (role_ != Role::kOnBall) lining_up_since_s_.reset();
+  if (role_ == Role::kOnBall && !their_set_piece) return on_ball(pose, b.position_m, t_s);
+  return {play_role(pose, b.position_m, their_set_piece), std::nullopt};
+}
+
+SoccerBehaviour::Act SoccerBehaviour::on_ball(const Pose2& pose, const Vec2& ball, double t_s) {
+  if (kick_off_restricted_) return {dribble_.update(pose, ball, params_.kick_off_target_m).walk, {}};
+  const std::vector<Vec2> opponents = players_.recent_opponents(t_s, params_.opponent_memory_s);
+  const skills::ShootParams& sp = params_.shoot;
+  const skills::ShotCheck shot = skills::check_shot(pose, ball, kTheirGoal_m, opponents, sp);
+  // Line up for a shot from behind the ball only (a dribble that pushes it, or a
+  // line-up under way), and for a limited time: a walk that cannot settle on the
+  // spot dribbles on instead.
+  const bool behind = dribble_.dribbling() || lining_up_since_s_.has_value();
+  if (!shot.worth_it() || !behind || t_s < shoot_retry_at_s_) {
+    lining_up_since_s_.reset();
+    return {dribble_.update(pose, ball, kTheirGoal_m).walk, {}};
+  }
+  if (!lining_up_since_s_) {
+    lining_up_since_s_ = t_s;
+    shot_foot_ = shot.foot;
+  }
+  if (t_s - *lining_up_since_s_ > sp.line_up_max_s) {
+    lining_up_since_s_.reset();
+    shoot_retry_at_s_ = t_s + sp.retry_after_s;
+    return {dribble_.update(pose, ball, kTheirGoal_m).walk, {}};
+  }
+  const Vec2 b = to_robot(pose, ball);
+  const bool on_spot = (b - skills::kick_spot_robot_m(shot_foot_, sp)).norm() <= sp.spot_tolerance_m;
+  if (on_spot && shot.aimed) {
+    ++kicks_;
+    lining_up_since_s_.reset();
+    dribble_.reset();
+    return {nao::WalkCommand{}, agent::KickRequest{shot_foot_, std::nullopt, 0.0}};
+  }
+  return {skills::go_to_pose(pose, skills::shot_pose(ball, kTheirGoal_m, shot_foot_, sp), sp.go_to), {}};
 }
 
 nao::WalkCommand SoccerBehaviour::play_role(const Pose2& pose, const Vec2& ball,
@@ -143,13 +193,10 @@ nao::WalkCommand SoccerBehaviour::play_role(const Pose2& pose, const Vec2& ball,
       return skills::go_to_pose(pose, g, params_.go_to);
     }
     case Role::kOnBall: {
-      if (their_set_piece) {
-        // Block: stand on the ball's line to the own goal, outside the keep-away circle.
-        const Vec2 u = (kOwnGoal_m - ball).normalized();
-        return go(ball + u * params_.keep_away_m);
-      }
-      const Vec2 target = kick_off_restricted_ ? params_.kick_off_target_m : kTheirGoal_m;
-      return dribble_.update(pose, ball, target).walk;
+      // Their set piece (our own play is on_ball()). Block: stand on the ball's line
+      // to the own goal, outside the keep-away circle.
+      const Vec2 u = (kOwnGoal_m - ball).normalized();
+      return go(ball + u * params_.keep_away_m);
     }
     case Role::kSupporter: {
       const double side = ball.y() > 0.0 ? -1.0 : 1.0;
@@ -202,7 +249,10 @@ std::string SoccerBehaviour::progress() const {
   const BallModel::Output& b = ball_.output();
   s << to_string(situation_) << " " << to_string(role_) << " ball (" << std::fixed
     << std::setprecision(2) << b.position_m.x() << ", " << b.position_m.y() << ") age "
-    << std::setprecision(1) << std::min(b.age_s, 99.0) << " s, heard " << team_.accepted();
+    << std::setprecision(1) << std::min(b.age_s, 99.0) << " s, heard " << team_.accepted()
+    << ", slowed for opponents " << charging_slowdowns_ << " cycles, kicks " << kicks_;
+  if (role_ == Role::kOnBall)
+    s << (lining_up_since_s_ ? ", lining up a shot" : dribble_.dribbling() ? ", dribbling" : ", behind the ball");
   return s.str();
 }
 

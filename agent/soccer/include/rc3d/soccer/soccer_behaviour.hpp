@@ -10,11 +10,13 @@
 #include "rc3d/soccer/ball_model.hpp"
 #include "rc3d/soccer/field_players.hpp"
 #include "rc3d/soccer/formation.hpp"
+#include "rc3d/soccer/foul_avoidance.hpp"
 #include "rc3d/soccer/play_modes.hpp"
 #include "rc3d/soccer/roles.hpp"
 #include "rc3d/soccer/skills/dribble.hpp"
 #include "rc3d/soccer/skills/go_to_pose.hpp"
 #include "rc3d/soccer/skills/goalie.hpp"
+#include "rc3d/soccer/skills/shoot.hpp"
 #include "rc3d/soccer/team_state.hpp"
 
 namespace rc3d::soccer {
@@ -39,6 +41,19 @@ class SoccerBehaviour final : public agent::Behaviour {
     /// Time constant of the walk command's low-pass: the skills react to a noisy
     /// pose and ball, and a walk command that jitters from cycle to cycle falls.
     double command_smoothing_s = 0.25;
+    /// Not charging: slow down near an opponent in the way (foul_avoidance.hpp),
+    /// an opponent seen within opponent_memory_s.
+    ChargingParams charging;
+    double opponent_memory_s = 1.5;
+    /// Shooting: when and how the on-ball player kicks at the goal.
+    skills::ShootParams shoot;
+
+    /// The defaults with the kick's spot of robot `type`.
+    static Params for_type(nao::RobotType type) {
+      Params p;
+      p.shoot.right_spot_robot_m = skills::ShootParams::right_spot_of(type);
+      return p;
+    }
   };
 
   SoccerBehaviour(std::string team, int unum, const Params& params);
@@ -57,10 +72,21 @@ class SoccerBehaviour final : public agent::Behaviour {
   /// The walk command of the last update (after the low-pass).
   const nao::WalkCommand& walk() const { return smoothed_; }
   Situation situation() const { return situation_; }
+  /// Cycles in which the walk was slowed so as not to charge an opponent.
+  long charging_slowdowns() const { return charging_slowdowns_; }
+  /// Kicks asked for.
+  long kicks() const { return kicks_; }
 
  private:
   void perceive(const agent::BehaviourInput& in, double t_s);
-  nao::WalkCommand play(const Pose2& pose, double t_s, bool their_set_piece);
+  /// One cycle's motion request.
+  struct Act {
+    nao::WalkCommand walk;
+    std::optional<agent::KickRequest> kick;
+  };
+  Act play(const Pose2& pose, double t_s, bool their_set_piece);
+  /// The on-ball player in our play: dribble toward the goal, or line up and shoot.
+  Act on_ball(const Pose2& pose, const Vec2& ball, double t_s);
   nao::WalkCommand play_role(const Pose2& pose, const Vec2& ball, bool their_set_piece);
   RoleAssigner::Output assign_roles(const Pose2& pose, const Vec2& ball, double t_s) const;
   /// `target` moved out of the keep-away circle round the ball.
@@ -81,6 +107,11 @@ class SoccerBehaviour final : public agent::Behaviour {
   bool kick_off_restricted_ = false;  ///< our kick-off's ball has not left the circle yet
   bool fallen_ = false;
   nao::WalkCommand smoothed_;  ///< the walk command sent last cycle
+  long charging_slowdowns_ = 0;  ///< cycles slowed so as not to charge
+  long kicks_ = 0;               ///< kicks asked for
+  std::optional<double> lining_up_since_s_;  ///< lining up a shot since then
+  agent::KickFoot shot_foot_ = agent::KickFoot::kRight;  ///< ... with this foot
+  double shoot_retry_at_s_ = -1e9;  ///< a line-up that took too long: dribble until then
 };
 
 }  // namespace rc3d::soccer

@@ -34,6 +34,8 @@ class Dribble {
 
   Output update(const Pose2& pose, const Vec2& ball_m, const Vec2& target_m);
   void reset() { dribbling_ = false; }
+  /// Pushing the ball (false: lining up behind it).
+  bool dribbling() const { return dribbling_; }
   const Params& params() const { return params_; }
 
  private:
