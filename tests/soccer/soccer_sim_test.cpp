@@ -1,9 +1,12 @@
 // Soccer players on simserver-lite, in one process (in_process_match.hpp): the
 // ball model against the ground truth while walking, a goal into an empty goal,
-// the indirect kick-off, one on-ball player in a team, and a dead teammate's role.
+// the indirect kick-off, our kick-off and a kick-in of the right team each taken with
+// one kick, one on-ball player in a team, and a dead teammate's role.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "in_process_match.hpp"
 
@@ -80,6 +83,63 @@ TEST(SoccerSim, OurKickOffTakesTheBallSidewaysOutOfTheCircleFirst) {
   EXPECT_GT(std::abs(std::atan2(left_circle_at->y(), left_circle_at->x())), 0.6)
       << left_circle_at->transpose();
   EXPECT_EQ(m.sim().game().score_left(), 0);
+}
+
+/// Runs until the play mode is `done` or `cycles` pass; every mode seen on the way.
+std::vector<PlayMode> run_until(InProcessMatch& m, PlayMode done, int cycles) {
+  std::vector<PlayMode> seen;
+  for (int c = 0; c < cycles; ++c) {
+    m.step();
+    const PlayMode now = m.sim().game().play_mode();
+    if (seen.empty() || seen.back() != now) seen.push_back(now);
+    if (now == done) break;
+  }
+  return seen;
+}
+
+bool contains(const std::vector<PlayMode>& modes, PlayMode mode) {
+  return std::find(modes.begin(), modes.end(), mode) != modes.end();
+}
+
+TEST(SoccerSim, OurKickOffIsOneKickAndTheTakerLeavesTheBallToATeammate) {
+  InProcessMatch m(5);
+  auto& taker = m.add_player("rc3d", 11);
+  m.add_player("rc3d", 10);
+  settle(m);
+  m.trainer(server::trainer::KickOff{server::Team::kLeft});
+  // The kick starts play; a dribble's second touch would give them a free kick.
+  const auto modes = run_until(m, PlayMode::kFreeKickRight, 30 * kCyclesPerSecond);
+  EXPECT_TRUE(contains(modes, PlayMode::kPlayOn)) << "the kick-off was never taken";
+  EXPECT_FALSE(contains(modes, PlayMode::kFreeKickRight)) << "the taker touched the ball twice";
+  EXPECT_GE(taker.behaviour->kicks(), 1) << "the kick-off was not a kick";
+  EXPECT_EQ(m.sim().game().score_left(), 0);
+}
+
+TEST(SoccerSim, AKickInOfTheRightTeamIsTakenByTheRightTeam) {
+  InProcessMatch m(9);
+  m.add_player("left", 1);  // the left team: a goalie far away
+  m.add_player("rc3d", 7);  // the right team (the second to init)
+  m.add_player("rc3d", 8);
+  settle(m);
+  // The ball at the touch line in the right team's half (its frame: x = 3 m,
+  // y = 9.9 m), seen for a while in play; then the kick-in is theirs.
+  play_on_with_ball_at(m, -3.0, -9.9);
+  // Number 8 near it (its frame: 1.8 m from the ball), so that the kick-in is taken
+  // before the referee's drop ball.
+  m.trainer(server::trainer::Agent{{8, server::Team::kRight}, Eigen::Vector3d(-1.5, -8.8, 0.36),
+                                   std::nullopt, std::nullopt});
+  m.run_cycles(2 * kCyclesPerSecond);
+  m.trainer(server::trainer::SetPlayMode{PlayMode::kKickInRight});
+  m.run_cycles(2);
+  ASSERT_EQ(m.sim().game().play_mode(), PlayMode::kKickInRight);
+  // Taken (PlayOn by a touch) before the referee's drop ball at 15 s: the left
+  // team's goalie is 17 m away, so the touch was the right team's.
+  const auto modes = run_until(m, PlayMode::kPlayOn, 14 * kCyclesPerSecond);
+  ASSERT_EQ(modes.back(), PlayMode::kPlayOn) << "the kick-in was not taken in 14 s";
+  EXPECT_FALSE(contains(modes, PlayMode::kFreeKickLeft));
+  // A second touch by the taker before anyone else's would be their free kick.
+  const auto after = run_until(m, PlayMode::kFreeKickLeft, 10 * kCyclesPerSecond);
+  EXPECT_FALSE(contains(after, PlayMode::kFreeKickLeft)) << "the taker touched the ball twice";
 }
 
 /// How many of a team's seats claim the ball now.

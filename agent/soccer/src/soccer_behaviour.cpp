@@ -30,6 +30,8 @@ void SoccerBehaviour::reset() {
   charging_slowdowns_ = kicks_ = 0;
   lining_up_since_s_.reset();
   shoot_retry_at_s_ = -1e9;
+  set_piece_since_s_.reset();
+  taken_at_s_.reset();
 }
 
 void SoccerBehaviour::perceive(const agent::BehaviourInput& in, double t_s) {
@@ -67,11 +69,17 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
     beamed_in_mode_ = false;
     dribble_.reset();
     if (soccer::situation(mode, side) == Situation::kOurKickOff) kick_off_restricted_ = true;
+    // A new stoppage starts a new kick (PlayOn is what our own kick started).
+    if (mode != parser::PlayMode::kPlayOn) {
+      taken_at_s_.reset();
+      set_piece_since_s_.reset();
+    }
     last_mode_ = mode;
   }
   situation_ = soccer::situation(mode, side);
   fallen_ = in.fallen;
   perceive(in, t_s);
+  update_yield(t_s);
   const bool can_walk = !in.fallen && in.active_motion == agent::ActiveMotion::kWalk && in.pose;
   if (kick_off_restricted_ &&
       (ball_.output().position_m.norm() > params_.kick_off_circle_m ||
@@ -81,7 +89,7 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
     case Situation::kBeamAndWait:
       if (in.beam_allowed && !beamed_in_mode_) {
         const bool ours = mode == parser::PlayMode::kBeforeKickOff || !we_scored(mode, side);
-        out.beam = formation::kick_off_beam(unum_, ours);
+        out.beam = kick_off_beam(ours);
         beamed_in_mode_ = true;
         ball_.reset();
       }
@@ -93,7 +101,9 @@ agent::BehaviourOutput SoccerBehaviour::update(const agent::BehaviourInput& in, 
     case Situation::kOurKickOff:
       if (can_walk && unum_ == formation::kKickOffTaker && ball_.output().known) {
         role_ = Role::kOnBall;
-        out.walk = dribble_.update(*in.pose, ball_.output().position_m, params_.kick_off_target_m).walk;
+        const Act act = take_kick(*in.pose, ball_.output().position_m, params_.kick_off_target_m, t_s);
+        out.walk = act.walk;
+        out.kick = act.kick;
       }
       break;
     case Situation::kOurSetPiece:
@@ -139,6 +149,8 @@ SoccerBehaviour::Act SoccerBehaviour::play(const Pose2& pose, double t_s, bool t
   const RoleAssigner::Output roles = assign_roles(pose, b.position_m, t_s);
   role_ = RoleAssigner::role_of(unum_, roles, params_.roles);
   if (role_ != Role::kOnBall) lining_up_since_s_.reset();
+  if (role_ == Role::kOnBall && situation_ == Situation::kOurSetPiece)
+    return take_kick(pose, b.position_m, kTheirGoal_m, t_s);
   if (role_ == Role::kOnBall && !their_set_piece) return on_ball(pose, b.position_m, t_s);
   return {play_role(pose, b.position_m, their_set_piece), std::nullopt};
 }
@@ -209,6 +221,59 @@ nao::WalkCommand SoccerBehaviour::play_role(const Pose2& pose, const Vec2& ball,
   return {};
 }
 
+Pose2 SoccerBehaviour::kick_off_beam(bool our_kick_off) const {
+  if (!our_kick_off || unum_ != formation::kKickOffTaker)
+    return formation::kick_off_beam(unum_, our_kick_off);
+  // Lined up for the kick: the kick needs no step, and a taker whose body reaches
+  // into their half outside the circle would be moved 2.5 m back (the kick-off
+  // clearing, docs/referee.md §3.2), which a forward diagonal avoids.
+  return skills::shot_pose(Vec2::Zero(), params_.kick_off_target_m, agent::KickFoot::kRight,
+                           params_.shoot);
+}
+
+SoccerBehaviour::Act SoccerBehaviour::take_kick(const Pose2& pose, const Vec2& ball,
+                                                const Vec2& target, double t_s) {
+  // The taker of a kick-off or a set piece may touch the ball once (docs/referee.md
+  // §4.1: a second touch before anyone else's is a free kick for them). So it lines
+  // up and kicks; only a line-up that does not settle in time falls back to a dribble.
+  if (!set_piece_since_s_) set_piece_since_s_ = t_s;
+  if (t_s - *set_piece_since_s_ > params_.set_piece_line_up_max_s)
+    return {dribble_.update(pose, ball, target).walk, {}};
+  const skills::ShootParams& sp = params_.shoot;
+  const Vec2 b = to_robot(pose, ball);
+  const agent::KickFoot foot = b.y() < 0.0 ? agent::KickFoot::kRight : agent::KickFoot::kLeft;
+  const bool on_spot = (b - skills::kick_spot_robot_m(foot, sp)).norm() <= sp.spot_tolerance_m;
+  const bool aimed =
+      std::abs(wrap_angle(pose.yaw_rad - bearing(ball, target))) <= params_.set_piece_aim_rad;
+  // Far from the ball: the approach (round it, behind it); near: the precise line-up.
+  const skills::ApproachOutput a =
+      skills::approach_ball(pose, ball, target, params_.dribble.approach);
+  if (!a.aligned && (ball - position(pose)).norm() > params_.set_piece_precise_within_m)
+    return {a.walk, {}};
+  if (on_spot && aimed) {
+    ++kicks_;
+    taken_at_s_ = t_s;
+    set_piece_since_s_.reset();
+    return {nao::WalkCommand{}, agent::KickRequest{foot, std::nullopt, 0.0}};
+  }
+  return {skills::go_to_pose(pose, skills::shot_pose(ball, target, foot, sp), sp.go_to), {}};
+}
+
+void SoccerBehaviour::update_yield(double t_s) {
+  if (!taken_at_s_) return;
+  const Vec2 ball = ball_.output().position_m;
+  bool touched = t_s - *taken_at_s_ > params_.taker_yield_max_s;
+  // Someone else at the ball (a teammate by its last message, an opponent seen)
+  // has touched it, or is about to: the taker may play it again.
+  for (int u = 1; u <= radio::kMaxUnum && !touched; ++u)
+    if (u != unum_ && team_.alive(u, t_s) &&
+        (team_.mate(u).last.position_m - ball).norm() < params_.other_at_ball_m)
+      touched = true;
+  for (const Vec2& o : players_.recent_opponents(t_s, 0.5))
+    if ((o - ball).norm() < params_.other_at_ball_m) touched = true;
+  if (touched) taken_at_s_.reset();
+}
+
 RoleAssigner::Output SoccerBehaviour::assign_roles(const Pose2& pose, const Vec2& ball,
                                                    double t_s) const {
   std::array<RoleAssigner::Candidate, 12> team{};
@@ -217,7 +282,10 @@ RoleAssigner::Output SoccerBehaviour::assign_roles(const Pose2& pose, const Vec2
     const TeamMessage& m = team_.mate(u).last;
     team[static_cast<std::size_t>(u)] = {true, m.position_m, m.fallen, m.on_ball};
   }
-  team[static_cast<std::size_t>(unum_)] = {true, position(pose), fallen_, role_ == Role::kOnBall};
+  // A taker that must not touch the ball again is no candidate at all.
+  const bool yielding = taken_at_s_.has_value();
+  team[static_cast<std::size_t>(unum_)] = {!yielding, position(pose), fallen_,
+                                           role_ == Role::kOnBall && !yielding};
   return RoleAssigner::assign(team, ball, params_.roles);
 }
 
@@ -233,7 +301,7 @@ std::optional<std::string> SoccerBehaviour::radio_message(const Pose2& pose, dou
   TeamMessage m;
   m.unum = unum_;
   m.position_m = position(pose);
-  m.fallen = fallen_;
+  m.fallen = unavailable();
   m.on_ball = role_ == Role::kOnBall;
   const BallModel::Output& b = ball_.output();
   // Pass on only what was seen by this player (a heard ball would echo round the team).

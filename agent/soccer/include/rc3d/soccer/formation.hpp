@@ -21,8 +21,8 @@ Pose2 kick_off_beam(int unum, bool our_kick_off);
 /// The uniform number that takes our kick-off.
 inline constexpr int kKickOffTaker = 11;
 /// Our kick-off is indirect (no goal until the ball has left the centre circle or
-/// an opponent touched it): the taker dribbles out of the circle toward this point
-/// first, sideways and a little forward.
-inline const Vec2 kKickOffTarget_m{0.0, 6.0};
+/// an opponent touched it): the taker kicks toward this point, diagonally forward
+/// to the left, out of the circle (SoccerBehaviour beams it lined up for that kick).
+inline const Vec2 kKickOffTarget_m{5.0, 5.0};
 
 }  // namespace rc3d::soccer::formation

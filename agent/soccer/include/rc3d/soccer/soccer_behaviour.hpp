@@ -47,6 +47,16 @@ class SoccerBehaviour final : public agent::Behaviour {
     double opponent_memory_s = 1.5;
     /// Shooting: when and how the on-ball player kicks at the goal.
     skills::ShootParams shoot;
+    /// Our kick-off and set pieces: the taker kicks once, lined up within
+    /// set_piece_aim_rad of the target, the precise line-up within
+    /// set_piece_precise_within_m of the ball; a line-up over set_piece_line_up_max_s
+    /// dribbles instead. Then it leaves the ball to the others until another player
+    /// came within other_at_ball_m of it, or for at most taker_yield_max_s.
+    double set_piece_aim_rad = 0.15;
+    double set_piece_precise_within_m = 0.45;
+    double set_piece_line_up_max_s = 8.0;
+    double other_at_ball_m = 0.35;
+    double taker_yield_max_s = 12.0;
 
     /// The defaults with the kick's spot of robot `type`.
     static Params for_type(nao::RobotType type) {
@@ -60,7 +70,7 @@ class SoccerBehaviour final : public agent::Behaviour {
   SoccerBehaviour(std::string team, int unum) : SoccerBehaviour(std::move(team), unum, Params{}) {}
 
   bool plays_match() const override { return true; }
-  Pose2 start_pose() const override { return formation::kick_off_beam(unum_, true); }
+  Pose2 start_pose() const override { return kick_off_beam(true); }
   agent::BehaviourOutput update(const agent::BehaviourInput& input, double dt_s) override;
   void reset() override;
   std::string progress() const override;
@@ -87,6 +97,15 @@ class SoccerBehaviour final : public agent::Behaviour {
   Act play(const Pose2& pose, double t_s, bool their_set_piece);
   /// The on-ball player in our play: dribble toward the goal, or line up and shoot.
   Act on_ball(const Pose2& pose, const Vec2& ball, double t_s);
+  /// Where to beam for a kick-off (the taker lined up for its kick if it is ours).
+  Pose2 kick_off_beam(bool our_kick_off) const;
+  /// The taker of our kick-off or set piece: line up and kick toward `target`.
+  Act take_kick(const Pose2& pose, const Vec2& ball, const Vec2& target, double t_s);
+  /// Ends the taker's wait once another player is at the ball.
+  void update_yield(double t_s);
+  /// Not to be given the ball: down, or a taker that must not touch it again yet
+  /// (the radio's fallen flag carries both: teammates then pass it over).
+  bool unavailable() const { return fallen_ || taken_at_s_.has_value(); }
   nao::WalkCommand play_role(const Pose2& pose, const Vec2& ball, bool their_set_piece);
   RoleAssigner::Output assign_roles(const Pose2& pose, const Vec2& ball, double t_s) const;
   /// `target` moved out of the keep-away circle round the ball.
@@ -111,7 +130,9 @@ class SoccerBehaviour final : public agent::Behaviour {
   long kicks_ = 0;               ///< kicks asked for
   std::optional<double> lining_up_since_s_;  ///< lining up a shot since then
   agent::KickFoot shot_foot_ = agent::KickFoot::kRight;  ///< ... with this foot
-  double shoot_retry_at_s_ = -1e9;  ///< a line-up that took too long: dribble until then
+  double shoot_retry_at_s_ = -1e9;
+  std::optional<double> set_piece_since_s_;  ///< lining up our set piece's kick since then
+  std::optional<double> taken_at_s_;  ///< we took a set piece's kick then, and yield the ball  ///< a line-up that took too long: dribble until then
 };
 
 }  // namespace rc3d::soccer
