@@ -142,6 +142,24 @@ TEST(SoccerSim, AKickInOfTheRightTeamIsTakenByTheRightTeam) {
   EXPECT_FALSE(contains(after, PlayMode::kFreeKickLeft)) << "the taker touched the ball twice";
 }
 
+TEST(SoccerSim, ElevenAgainstElevenForSixtySecondsWithoutIllegalDefence) {
+  InProcessMatch m(17);
+  for (const char* team : {"rc3d", "other"})
+    for (int u = 1; u <= formation::kPlayers; ++u) m.add_player(team, u);
+  settle(m);
+  m.trainer(server::trainer::KickOff{server::Team::kLeft});
+  m.run_cycles(60 * kCyclesPerSecond);
+  int illegal_defence = 0, charging = 0;
+  for (const sim::referee::FoulRecord& f : m.sim().referee.fouls()) {
+    illegal_defence += f.type == sim::referee::FoulType::kIllegalDefence;
+    charging += f.type == sim::referee::FoulType::kCharging;
+  }
+  RecordProperty("charging_records", std::to_string(charging));
+  // No fourth defender in the own penalty area, for either team.
+  EXPECT_EQ(illegal_defence, 0);
+  EXPECT_NE(m.sim().game().play_mode(), PlayMode::kKickOffLeft) << "the kick-off was never taken";
+}
+
 /// How many of a team's seats claim the ball now.
 int on_ball_count(InProcessMatch& m) {
   int n = 0;
