@@ -224,11 +224,14 @@ nao::WalkCommand SoccerBehaviour::play_role(const Pose2& pose, const Vec2& ball,
 Pose2 SoccerBehaviour::kick_off_beam(bool our_kick_off) const {
   if (!our_kick_off || unum_ != formation::kKickOffTaker)
     return formation::kick_off_beam(unum_, our_kick_off);
-  // Lined up for the kick: the kick needs no step, and a taker whose body reaches
-  // into their half outside the circle would be moved 2.5 m back (the kick-off
-  // clearing, docs/referee.md §3.2), which a forward diagonal avoids.
-  return skills::shot_pose(Vec2::Zero(), params_.kick_off_target_m, agent::KickFoot::kRight,
-                           params_.shoot);
+  // Lined up for the kick, kick_off_back_m farther back: a taker whose body reaches
+  // into their half would be moved 2.5 m back (the kick-off clearing, docs/referee.md
+  // §3.2; it happened to a taker lined up at the ball), so it steps up to the spot.
+  Pose2 p = skills::shot_pose(Vec2::Zero(), params_.kick_off_target_m, agent::KickFoot::kRight,
+                              params_.shoot);
+  p.x_m -= params_.kick_off_back_m * std::cos(p.yaw_rad);
+  p.y_m -= params_.kick_off_back_m * std::sin(p.yaw_rad);
+  return p;
 }
 
 SoccerBehaviour::Act SoccerBehaviour::take_kick(const Pose2& pose, const Vec2& ball,

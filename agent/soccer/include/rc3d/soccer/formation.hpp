@@ -23,6 +23,6 @@ inline constexpr int kKickOffTaker = 11;
 /// Our kick-off is indirect (no goal until the ball has left the centre circle or
 /// an opponent touched it): the taker kicks toward this point, diagonally forward
 /// to the left, out of the circle (SoccerBehaviour beams it lined up for that kick).
-inline const Vec2 kKickOffTarget_m{5.0, 5.0};
+inline const Vec2 kKickOffTarget_m{3.0, 5.0};
 
 }  // namespace rc3d::soccer::formation

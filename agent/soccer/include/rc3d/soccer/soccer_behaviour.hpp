@@ -57,6 +57,7 @@ class SoccerBehaviour final : public agent::Behaviour {
     double set_piece_line_up_max_s = 8.0;
     double other_at_ball_m = 0.35;
     double taker_yield_max_s = 12.0;
+    double kick_off_back_m = 0.06;  ///< the taker's beam behind its kick's place
 
     /// The defaults with the kick's spot of robot `type`.
     static Params for_type(nao::RobotType type) {
