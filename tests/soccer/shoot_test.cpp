@@ -11,7 +11,13 @@
 namespace rc3d::soccer::skills {
 namespace {
 
-const ShootParams kParams;
+/// Shots within 2 m of the goal (the default has shots off).
+ShootParams shooting() {
+  ShootParams p;
+  p.max_range_m = 2.0;
+  return p;
+}
+const ShootParams kParams = shooting();
 
 /// A robot lined up with `foot` for the ball at `ball`.
 Pose2 lined_up(const Vec2& ball, agent::KickFoot foot) {

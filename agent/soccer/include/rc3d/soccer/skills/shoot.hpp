@@ -17,9 +17,11 @@
 namespace rc3d::soccer::skills {
 
 struct ShootParams {
-  /// The ball at most this far from the goal mouth's centre: the long kick's sure
-  /// distance (mean minus about one sigma; docs/results/kick.md).
-  double max_range_m = 2.0;
+  /// The ball at most this far from the goal mouth's centre. 0: no shots. With
+  /// today's long kick (2.7 +- 0.7 m, docs/results/kick.md) a range of 2 m lost the
+  /// empty-goal dribble's goal (the line-ups near the goal took longer than walking
+  /// the ball in), so shots wait for a kick that beats the dribble.
+  double max_range_m = 0.0;
   double post_margin_m = 0.25;      ///< aim this far inside the posts
   double spot_tolerance_m = 0.025;  ///< the ball this close to the kick's spot
   double clear_of_opponents_m = 1.0;  ///< no opponent this close to the ball
