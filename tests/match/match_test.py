@@ -90,14 +90,16 @@ def test_match(build, tmp):
 
 def test_server_dies(build, tmp):
     """The server is killed (trainer killsim) at 4 s, after a goal at 2 s: exit 3, a
-    clear message, the results so far, nothing left running."""
+    clear message, the results so far, nothing left running. The server runs with two
+    physics threads, which the harness passes on."""
     proc = run("rc3d.match", build, "--left", standin("--goal-at 2 --killsim-at 4"),
                "--right", standin(), "--players", "1", "--half-time", "30",
-               "--results", tmp, "--id", "d", "--no-video")
+               "--physics-threads", "2", "--results", tmp, "--id", "d", "--no-video")
     check(proc.returncode == 3, f"exit {proc.returncode}")
     check("server went away" in proc.stderr, proc.stderr)
     s = load(os.path.join(tmp, "d"), "score.json")
     check(s["ended"] == "server went away", s["ended"])
+    check("--physics-threads 2" in s["server"], s["server"])
     check(s["score"] == {"left": 1, "right": 0} and len(s["goals"]) == 1, s["score"])
     check(4.0 <= s["last_game_time_s"] < 6.0, s["last_game_time_s"])
     check(os.path.exists(os.path.join(tmp, "d", "summary.png")), "summary.png")

@@ -46,6 +46,8 @@ def add_match_options(p):
     p.add_argument("--sync-timeout", type=float, default=60.0, metavar="S",
                    help="sync mode: simserver-lite drops an agent silent this long (default "
                         "60: 22 agents on a busy machine can wait seconds for the CPU)")
+    p.add_argument("--physics-threads", type=int, default=1, metavar="N",
+                   help="simserver-lite: ODE island threads (default 1; results do not change)")
     p.add_argument("--players", type=int, default=11, help="players per team (default 11)")
     p.add_argument("--connect-timeout", type=float, default=120.0, metavar="S",
                    help="wall seconds for every player to appear (default 120)")
@@ -57,6 +59,8 @@ def add_match_options(p):
 def check_match_options(p, args):
     if not 0 < args.half_time <= RULE_HALF_TIME_S:
         p.error(f"--half-time {args.half_time:g}: must be in (0, {RULE_HALF_TIME_S:g}]")
+    if not 1 <= args.physics_threads <= 64:
+        p.error(f"--physics-threads {args.physics_threads}: must be 1-64")
     if not 1 <= args.players <= 11:
         p.error("--players must be 1-11")
     if args.wall_limit is None:
@@ -79,7 +83,7 @@ def match_config(args, out_dir, match_id, seed, left, right, quiet=False, video=
         monitor_port=args.monitor_port, halves=args.halves, half_time_s=args.half_time,
         sync=args.sync, seed=seed, players=args.players, team_names=team_names(left, right),
         connect_timeout_s=args.connect_timeout, wall_limit_s=args.wall_limit,
-        sync_timeout_s=args.sync_timeout,
+        sync_timeout_s=args.sync_timeout, physics_threads=args.physics_threads,
         out_dir=out_dir, match_id=match_id, video=video,
         progress_s=1e9 if quiet else 5.0)
 

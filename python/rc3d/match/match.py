@@ -106,6 +106,8 @@ class Match:
             self.server_cmd = f"running server {cfg.server} (monitor port {cfg.monitor_port})"
             return host, int(port), cfg.monitor_port
         extra = []
+        if cfg.physics_threads > 1:
+            extra += ["--physics-threads", str(cfg.physics_threads)]
         if server_records(cfg.build):
             self.game_log = os.path.join(self.out_dir, "game.log")
             extra += ["--record", self.game_log]
