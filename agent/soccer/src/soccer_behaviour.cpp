@@ -177,9 +177,7 @@ SoccerBehaviour::Act SoccerBehaviour::on_ball(const Pose2& pose, const Vec2& bal
     shoot_retry_at_s_ = t_s + sp.retry_after_s;
     return {dribble_.update(pose, ball, kTheirGoal_m).walk, {}};
   }
-  const Vec2 b = to_robot(pose, ball);
-  const bool on_spot = (b - skills::kick_spot_robot_m(shot_foot_, sp)).norm() <= sp.spot_tolerance_m;
-  if (on_spot && shot.aimed) {
+  if (skills::on_kick_spot(to_robot(pose, ball), shot_foot_, sp) && shot.aimed) {
     ++kicks_;
     lining_up_since_s_.reset();
     dribble_.reset();
@@ -244,8 +242,8 @@ SoccerBehaviour::Act SoccerBehaviour::take_kick(const Pose2& pose, const Vec2& b
     return {dribble_.update(pose, ball, target).walk, {}};
   const skills::ShootParams& sp = params_.shoot;
   const Vec2 b = to_robot(pose, ball);
-  const agent::KickFoot foot = b.y() < 0.0 ? agent::KickFoot::kRight : agent::KickFoot::kLeft;
-  const bool on_spot = (b - skills::kick_spot_robot_m(foot, sp)).norm() <= sp.spot_tolerance_m;
+  const agent::KickFoot foot = skills::foot_for(b);
+  const bool on_spot = skills::on_kick_spot(b, foot, sp);
   const bool aimed =
       std::abs(wrap_angle(pose.yaw_rad - bearing(ball, target))) <= params_.set_piece_aim_rad;
   // Far from the ball: the approach (round it, behind it); near: the precise line-up.

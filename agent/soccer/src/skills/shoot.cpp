@@ -9,6 +9,14 @@ Vec2 kick_spot_robot_m(agent::KickFoot foot, const ShootParams& p) {
   return foot == agent::KickFoot::kRight ? r : Vec2(r.x(), -r.y());
 }
 
+agent::KickFoot foot_for(const Vec2& ball_robot_m) {
+  return ball_robot_m.y() < 0.0 ? agent::KickFoot::kRight : agent::KickFoot::kLeft;
+}
+
+bool on_kick_spot(const Vec2& ball_robot_m, agent::KickFoot foot, const ShootParams& p) {
+  return (ball_robot_m - kick_spot_robot_m(foot, p)).norm() <= p.spot_tolerance_m;
+}
+
 ShotCheck check_shot(const Pose2& pose, const Vec2& ball_m, const Vec2& goal_m,
                      std::span<const Vec2> opponents_m, const ShootParams& p) {
   ShotCheck s;
@@ -17,8 +25,8 @@ ShotCheck check_shot(const Pose2& pose, const Vec2& ball_m, const Vec2& goal_m,
   for (const Vec2& o : opponents_m)
     if ((o - ball_m).norm() < p.clear_of_opponents_m) s.clear = false;
   const Vec2 b = to_robot(pose, ball_m);
-  s.foot = b.y() < 0.0 ? agent::KickFoot::kRight : agent::KickFoot::kLeft;
-  s.on_spot = (b - kick_spot_robot_m(s.foot, p)).norm() <= p.spot_tolerance_m;
+  s.foot = foot_for(b);
+  s.on_spot = on_kick_spot(b, s.foot, p);
   // The kick's line: from the ball along the heading, to the goal line.
   const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
   if (c > 1e-3 && ball_m.x() < goal_m.x()) {

@@ -66,6 +66,12 @@ struct ShotCheck {
 /// The kick spot of `foot` from the right foot's (mirrored in y for the left).
 Vec2 kick_spot_robot_m(agent::KickFoot foot, const ShootParams& params);
 
+/// The foot on the ball's side, for the ball at `ball_robot_m` (robot frame).
+agent::KickFoot foot_for(const Vec2& ball_robot_m);
+
+/// The ball at `ball_robot_m` (robot frame) within spot_tolerance_m of `foot`'s spot.
+bool on_kick_spot(const Vec2& ball_robot_m, agent::KickFoot foot, const ShootParams& params);
+
 /// The shot for a robot at `pose` (field frame), the ball at `ball_m`, toward the
 /// goal at `goal_m` (the centre of its line), among `opponents_m`.
 ShotCheck check_shot(const Pose2& pose, const Vec2& ball_m, const Vec2& goal_m,
