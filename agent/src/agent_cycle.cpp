@@ -261,7 +261,9 @@ struct AgentCycle::Impl {
     kick = b.kick;
     if (b.beam && in.beam_allowed) beam_to(*b.beam);
     if (b.say) (void)writer.say(*b.say);  // the behaviour checks its messages
-    if (w.fall.fell_now) err << "rc3d-agent: FALL detected at t = " << t_s << " s\n";
+    if (w.fall.fell_now)
+      err << "rc3d-agent: FALL detected at t = " << std::fixed << std::setprecision(2) << t_s
+          << std::defaultfloat << " s\n";
     if (b.finished) {
       summary.completed = b.completed;
       phase = Phase::kDone;
