@@ -38,7 +38,9 @@ add_library(rc3d_agent
   src/walk_motion.cpp
   src/keyframe_motion.cpp
   src/get_up_keyframes.cpp
+  src/kick_poses.cpp
   src/kick_keyframes.cpp
+  src/lift_kick.cpp
   src/motion_selector.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/tuned_walk_params.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_walk_sets.cpp

@@ -51,7 +51,7 @@ bool play_started(const GameInfo& g) {
 }
 
 /// The --kick-params file into `out`; false with `error` (file, line, reason).
-bool load_kick_params(const std::string& path, std::optional<KickParams>& out,
+bool load_kick_params(const std::string& path, std::optional<KickShape>& out,
                       std::string& error) {
   std::ifstream f(path);
   if (!f) {
@@ -60,12 +60,12 @@ bool load_kick_params(const std::string& path, std::optional<KickParams>& out,
   }
   std::ostringstream text;
   text << f.rdbuf();
-  auto parsed = parse_kick_params(text.str(), KickParams{});
+  auto parsed = parse_kick_shape(text.str());
   if (const auto* e = std::get_if<KickParamsError>(&parsed)) {
     error = path + ":" + std::to_string(e->line) + ": " + e->reason;
     return false;
   }
-  out = std::get<KickParams>(parsed);
+  out = std::get<KickShape>(parsed);
   return true;
 }
 

@@ -4,117 +4,37 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
-#include "rc3d/nao/frames.hpp"
-#include "rc3d/nao/kinematics.hpp"
+#include "kick_poses.hpp"
 
 namespace rc3d::agent {
 namespace {
 
-using nao::JointId;
 using nao::Side;
-constexpr double kDeg = std::numbers::pi / 180.0;
+using namespace kick_poses;
 
-/// The walk's stand (get_up_keyframes.cpp's last pose): hip pitch, knee, ankle pitch.
-constexpr double kStandHipDeg = 40, kStandKneeDeg = -80, kStandAnkleDeg = 40;
-
-enum class Unit { kDuration, kLength, kAngle };
-struct Field {
-  std::string_view key;
-  double KickParams::*member;
-  Unit unit;
-};
 constexpr std::array kFields{
-    Field{"shift_s", &KickParams::shift_s, Unit::kDuration},
-    Field{"shift_m", &KickParams::shift_m, Unit::kLength},
-    Field{"shift_down_m", &KickParams::shift_down_m, Unit::kLength},
-    Field{"lift_s", &KickParams::lift_s, Unit::kDuration},
-    Field{"lift_up_m", &KickParams::lift_up_m, Unit::kLength},
-    Field{"lift_back_m", &KickParams::lift_back_m, Unit::kLength},
-    Field{"swing_s", &KickParams::swing_s, Unit::kDuration},
-    Field{"swing_forward_m", &KickParams::swing_forward_m, Unit::kLength},
-    Field{"swing_up_m", &KickParams::swing_up_m, Unit::kLength},
-    Field{"contact_up_m", &KickParams::contact_up_m, Unit::kLength},
-    Field{"swing_in_m", &KickParams::swing_in_m, Unit::kLength},
-    Field{"swing_toe_deg", &KickParams::swing_toe_deg, Unit::kAngle},
-    Field{"lean_deg", &KickParams::lean_deg, Unit::kAngle},
-    Field{"retract_s", &KickParams::retract_s, Unit::kDuration},
-    Field{"lower_s", &KickParams::lower_s, Unit::kDuration},
-    Field{"unshift_s", &KickParams::unshift_s, Unit::kDuration},
-    Field{"ball_forward_m", &KickParams::ball_forward_m, Unit::kLength},
-    Field{"ball_in_m", &KickParams::ball_in_m, Unit::kLength},
+    Field<KickParams>{"shift_s", &KickParams::shift_s, Unit::kDuration},
+    Field<KickParams>{"shift_m", &KickParams::shift_m, Unit::kLength},
+    Field<KickParams>{"shift_down_m", &KickParams::shift_down_m, Unit::kLength},
+    Field<KickParams>{"lift_s", &KickParams::lift_s, Unit::kDuration},
+    Field<KickParams>{"lift_up_m", &KickParams::lift_up_m, Unit::kLength},
+    Field<KickParams>{"lift_back_m", &KickParams::lift_back_m, Unit::kLength},
+    Field<KickParams>{"swing_s", &KickParams::swing_s, Unit::kDuration},
+    Field<KickParams>{"swing_forward_m", &KickParams::swing_forward_m, Unit::kLength},
+    Field<KickParams>{"swing_up_m", &KickParams::swing_up_m, Unit::kLength},
+    Field<KickParams>{"contact_up_m", &KickParams::contact_up_m, Unit::kLength},
+    Field<KickParams>{"swing_in_m", &KickParams::swing_in_m, Unit::kLength},
+    Field<KickParams>{"swing_toe_deg", &KickParams::swing_toe_deg, Unit::kAngle},
+    Field<KickParams>{"lean_deg", &KickParams::lean_deg, Unit::kAngle},
+    Field<KickParams>{"retract_s", &KickParams::retract_s, Unit::kDuration},
+    Field<KickParams>{"lower_s", &KickParams::lower_s, Unit::kDuration},
+    Field<KickParams>{"unshift_s", &KickParams::unshift_s, Unit::kDuration},
+    Field<KickParams>{"ball_forward_m", &KickParams::ball_forward_m, Unit::kLength},
+    Field<KickParams>{"ball_in_m", &KickParams::ball_in_m, Unit::kLength},
 };
-
-bool in_range(Unit u, double v) {
-  switch (u) {
-    case Unit::kDuration:
-      return v >= 0.02 && v <= 2.0;
-    case Unit::kLength:
-      return v >= -0.2 && v <= 0.2;
-    case Unit::kAngle:
-      return v >= -45.0 && v <= 45.0;
-  }
-  return false;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
-
-/// The stand's soles in body axes, per nao::side_index.
-std::array<Eigen::Isometry3d, 2> stand_soles(const nao::LegGeometry& g) {
-  nao::LegAngles q{};
-  q[nao::kLegHipPitch] = kStandHipDeg * kDeg;
-  q[nao::kLegKneePitch] = kStandKneeDeg * kDeg;
-  q[nao::kLegAnklePitch] = kStandAnkleDeg * kDeg;
-  std::array<Eigen::Isometry3d, 2> soles;
-  for (const Side side : {Side::kLeft, Side::kRight})
-    soles[static_cast<std::size_t>(nao::side_index(side))] = nao::to_walk(nao::leg_fk(g, side, q));
-  return soles;
-}
-
-/// One keyframe from two sole poses (body axes) through the leg IK, arms hanging.
-Keyframe ik_frame(const nao::LegGeometry& g, double duration_s,
-                  const std::array<Eigen::Isometry3d, 2>& soles) {
-  Keyframe k;
-  k.duration_s = duration_s;
-  for (const Side side : {Side::kLeft, Side::kRight}) {
-    const auto& T_body_sole = soles[static_cast<std::size_t>(nao::side_index(side))];
-    const nao::LegIkResult ik = nao::leg_ik(g, side, nao::to_model(T_body_sole));
-    for (int i = 0; i < nao::kLegJointCount; ++i)
-      k.targets.push_back({nao::leg_joint_id(side, i), ik.angles[static_cast<std::size_t>(i)]});
-  }
-  return k;
-}
-
-Keyframe stand_frame(double duration_s) {
-  Keyframe k;
-  k.duration_s = duration_s;
-  k.hold_until_still_max_s = 1.0;
-  for (const Side side : {Side::kLeft, Side::kRight}) {
-    const std::array<double, nao::kLegJointCount> q{
-        0, 0, kStandHipDeg, kStandKneeDeg, kStandAnkleDeg, 0};
-    for (int i = 0; i < nao::kLegJointCount; ++i)
-      k.targets.push_back({nao::leg_joint_id(side, i), q[static_cast<std::size_t>(i)] * kDeg});
-  }
-  return k;
-}
-
-/// `T` moved by `d_m` (body axes) and pitched by `toe_up_rad` about the sole's origin.
-Eigen::Isometry3d moved(const Eigen::Isometry3d& T, const Eigen::Vector3d& d_m,
-                        double toe_up_rad = 0.0) {
-  Eigen::Isometry3d out = T;
-  out.translation() += d_m;
-  out.linear() = Eigen::AngleAxisd(-toe_up_rad, Eigen::Vector3d::UnitY()) * T.linear();
-  return out;
-}
 
 /// The long kick's shape with slower swings and the ball travel each gave, type 0
 /// in process (the same on seeds 1-3; docs/results/kick.md), fastest first.
@@ -132,44 +52,10 @@ int swing_samples(const KickParams& p) {
 
 std::variant<KickParams, KickParamsError> parse_kick_params(std::string_view text,
                                                             const KickParams& base) {
-  KickParams p = base;
-  int line_no = 0;
-  while (!text.empty()) {
-    ++line_no;
-    const std::size_t eol = text.find('\n');
-    std::string_view line = text.substr(0, eol);
-    text = eol == std::string_view::npos ? std::string_view{} : text.substr(eol + 1);
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    const std::size_t colon = line.find(':');
-    if (colon == std::string_view::npos) return KickParamsError{line_no, "expected 'key: value'"};
-    const std::string_view key = trim(line.substr(0, colon));
-    const std::string_view value = trim(line.substr(colon + 1));
-    const auto field =
-        std::find_if(kFields.begin(), kFields.end(), [&](const Field& f) { return f.key == key; });
-    if (field == kFields.end())
-      return KickParamsError{line_no, "unknown key '" + std::string(key) + "'"};
-    double v = 0.0;
-    const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (r.ec != std::errc() || r.ptr != value.data() + value.size() || !std::isfinite(v))
-      return KickParamsError{line_no,
-                             std::string(key) + ": '" + std::string(value) + "' is not a number"};
-    if (!in_range(field->unit, v))
-      return KickParamsError{line_no,
-                             std::string(key) + ": " + std::string(value) + " is out of range"};
-    p.*(field->member) = v;
-  }
-  return p;
+  return parse_fields(text, base, kFields);
 }
 
-std::string to_text(const KickParams& p) {
-  std::ostringstream os;
-  os.precision(6);
-  for (const Field& f : kFields) os << f.key << ": " << p.*(f.member) << "\n";
-  return os.str();
-}
+std::string to_text(const KickParams& p) { return fields_text(p, kFields, ""); }
 
 /// Found by ./run optimize kick for type 0 (12 generations x 12 x 2 seeds from a
 /// hand-set start, 9.6 min; docs/results/kick.md), rounded; the other types use it.
@@ -208,9 +94,10 @@ double pass_swing_s(nao::RobotType /*type*/, double distance_m) {
   return t.back().swing_s;
 }
 
-KickParams kick_params_for(nao::RobotType type, const KickRequest& request) {
+KickShape kick_params_for(nao::RobotType type, const KickRequest& request) {
+  if (!request.distance_m || *request.distance_m > kPassMax_m) return lift_kick_params(type);
   KickParams p = long_kick_params(type);
-  if (request.distance_m) p.swing_s = pass_swing_s(type, *request.distance_m);
+  p.swing_s = pass_swing_s(type, *request.distance_m);
   return p;
 }
 
@@ -221,11 +108,10 @@ KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickPa
   const double out_y = kick == Side::kRight ? -1.0 : 1.0;  // body y toward the kicking side
   // Leaning forward by lean_deg pitches every sole toes-up in body axes about the torso centre.
   const Eigen::Isometry3d lean(Eigen::AngleAxisd(-p.lean_deg * kDeg, Eigen::Vector3d::UnitY()));
-  std::array<Eigen::Isometry3d, 2> shifted = stand_soles(g);
-  for (auto& sole : shifted)
-    sole = lean * moved(sole, Eigen::Vector3d(0, out_y * p.shift_m, p.shift_down_m));
+  SolePair shifted = shifted_soles(g, kick, p.shift_m, p.shift_down_m);
+  for (auto& sole : shifted) sole = lean * sole;
   const auto with_kick = [&](const Eigen::Vector3d& d_m, double toe_up_rad) {
-    std::array<Eigen::Isometry3d, 2> soles = shifted;
+    SolePair soles = shifted;
     soles[k] = moved(shifted[k], d_m, toe_up_rad);
     return soles;
   };
@@ -252,12 +138,31 @@ KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickPa
 }
 
 Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot, const KickParams& p) {
-  const nao::LegGeometry g = nao::make_leg_geometry(nao::make_robot_model(type));
-  const Side kick = foot == KickFoot::kRight ? Side::kRight : Side::kLeft;
-  const Eigen::Vector3d sole =
-      stand_soles(g)[static_cast<std::size_t>(nao::side_index(kick))].translation();
-  const double in_y = kick == Side::kRight ? 1.0 : -1.0;
-  return {sole.x() + p.ball_forward_m, sole.y() + in_y * p.ball_in_m};
+  return ball_spot_m(type, foot, p.ball_forward_m, p.ball_in_m);
+}
+
+KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickShape& shape) {
+  return std::visit([&](const auto& p) { return kick_keyframes(type, foot, p); }, shape);
+}
+
+Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot, const KickShape& shape) {
+  return std::visit([&](const auto& p) { return kick_ball_position_m(type, foot, p); }, shape);
+}
+
+std::variant<KickShape, KickParamsError> parse_kick_shape(std::string_view text) {
+  // The shape key picks the struct; without it the text is the IK kick's.
+  const std::string_view shape = last_value(text, "shape").value_or("ik");
+  if (shape != "lift" && shape != "ik")
+    return KickParamsError{0, "shape: '" + std::string(shape) + "' is neither ik nor lift"};
+  const bool lift = shape == "lift";
+  if (lift) {
+    auto r = parse_lift_kick_params(text, LiftKickParams{});
+    if (auto* e = std::get_if<KickParamsError>(&r)) return *e;
+    return KickShape{std::get<LiftKickParams>(r)};
+  }
+  auto r = parse_kick_params(text, KickParams{});
+  if (auto* e = std::get_if<KickParamsError>(&r)) return *e;
+  return KickShape{std::get<KickParams>(r)};
 }
 
 }  // namespace rc3d::agent

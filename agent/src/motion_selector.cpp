@@ -163,7 +163,7 @@ void MotionSelector::kick_stop_cycle(const MotionOutput& walk_out, double dt_s) 
   double_support_s_ = walk_out.debug.support == 0 ? double_support_s_ + dt_s : 0.0;
   if (double_support_s_ >= params_.kick_stand_s - 1e-9) {
     const KickRequest& r = *kick_request_;
-    const KickParams shape = params_.kick_params.value_or(kick_params_for(type_, r));
+    const KickShape shape = params_.kick_params.value_or(kick_params_for(type_, r));
     kick_.emplace("kick", kick_keyframes(type_, r.foot, shape), type_);
     enter(ActiveMotion::kKick);
   } else if (in_state_s_ >= params_.kick_stop_max_s) {

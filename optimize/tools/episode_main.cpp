@@ -87,10 +87,10 @@ void print_result(const rc3d::optimize::EpisodeResult& r) {
             << kick_json(r) << "}\n";
 }
 
-/// --print-kick-params: the built-in long kick of --type.
+/// --print-kick-params: the built-in long kick (the lifted kick) of --type.
 int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
   std::cout << rc3d::agent::to_text(
-      rc3d::agent::long_kick_params(*rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
+      rc3d::agent::lift_kick_params(*rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
   return 0;
 }
 
@@ -98,19 +98,19 @@ int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
 int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot) {
   namespace agent = rc3d::agent;
   const auto type = *rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0));
-  agent::KickParams shape = agent::long_kick_params(type);
+  agent::KickShape shape = agent::kick_params_for(type, agent::KickRequest{});
   if (!o.kick_params.empty()) {
     std::ifstream f(o.kick_params);
     std::ostringstream text;
     text << f.rdbuf();
-    auto parsed = agent::parse_kick_params(text.str(), agent::KickParams{});
+    auto parsed = agent::parse_kick_shape(text.str());
     if (!f || std::holds_alternative<agent::KickParamsError>(parsed)) {
       const auto* e = std::get_if<agent::KickParamsError>(&parsed);
       std::cerr << "rc3d-episode: " << o.kick_params << ":" << (e ? e->line : 0) << ": "
                 << (e ? e->reason : "cannot read") << "\n";
       return 2;
     }
-    shape = std::get<agent::KickParams>(parsed);
+    shape = std::get<agent::KickShape>(parsed);
   }
   const Eigen::Vector2d p = agent::kick_ball_position_m(type, foot, shape);
   std::printf("{\"forward_m\": %.4f, \"left_m\": %.4f}\n", p.x(), p.y());

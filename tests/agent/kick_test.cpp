@@ -147,9 +147,12 @@ TEST(KickKeyframes, APassSwingsSlowerTheShorterItIsAskedFor) {
   EXPECT_DOUBLE_EQ(pass_swing_s(kType, 0.1), pass_swing_s(kType, 0.2));  // clamped at the ends
   EXPECT_DOUBLE_EQ(pass_swing_s(kType, 40.0), pass_swing_s(kType, 30.0));
   EXPECT_DOUBLE_EQ(pass_swing_s(kType, 40.0), long_kick_params(kType).swing_s);
-  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, 2.0, 0.0}).swing_s, s2);
-  EXPECT_DOUBLE_EQ(kick_params_for(kType, {KickFoot::kLeft, std::nullopt, 0.0}).swing_s,
-                   long_kick_params(kType).swing_s);
+  const KickShape pass = kick_params_for(kType, {KickFoot::kLeft, 2.0, 0.0});
+  ASSERT_TRUE(std::holds_alternative<KickParams>(pass));  // a pass is the IK kick
+  EXPECT_DOUBLE_EQ(std::get<KickParams>(pass).swing_s, s2);
+  const KickShape pass3 = kick_params_for(kType, {KickFoot::kLeft, kPassMax_m, 0.0});
+  ASSERT_TRUE(std::holds_alternative<KickParams>(pass3));
+  EXPECT_DOUBLE_EQ(std::get<KickParams>(pass3).swing_s, pass_swing_s(kType, kPassMax_m));
 }
 
 WorldState standing_world() {

@@ -27,7 +27,7 @@ struct Kick {
 
 Kick kick(const rc3d::test::TempDir& dir, KickFoot foot, std::optional<double> distance_m,
           std::uint64_t seed) {
-  const rc3d::agent::KickParams shape =
+  const rc3d::agent::KickShape shape =
       rc3d::agent::kick_params_for(kType, {foot, distance_m, 0.0});
   const Eigen::Vector2d ball = rc3d::agent::kick_ball_position_m(kType, foot, shape);
   const std::string path = (dir.path() / "kick.yaml").string();

@@ -1,4 +1,5 @@
-"""./run optimize kick: CMA-ES over the kick's shape (KickParams), episodes on Dask.
+"""./run optimize kick: CMA-ES over the long kick's shape (the lifted kick's
+LiftKickParams), episodes on Dask.
 
 Every evaluation is one kick episode in process (rc3d.kick_episode: stand, the
 ball where the candidate wants it, up to --ball-jitter-m off it per seed, the
@@ -33,19 +34,21 @@ LATERAL_COST = 1.0     # m per m across the heading (1 m at 6 m out: 9.5 deg)
 CONTACT_COST = 0.5     # m per s
 FALL_COST = 20.0       # m per share of runs fallen
 
+# The lifted long kick's LiftKickParams keys (agent/include/rc3d/agent/kick_keyframes.hpp).
 SPACE = {
-    "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.02, 0.03),
-    "lift_s": (0.12, 0.45), "lift_up_m": (0.02, 0.08), "lift_back_m": (0.0, 0.12),
-    "swing_s": (0.08, 0.3), "swing_forward_m": (0.05, 0.2), "swing_up_m": (0.0, 0.1),
-    "contact_up_m": (0.0, 0.07), "swing_in_m": (-0.04, 0.04),
-    "swing_toe_deg": (-20.0, 20.0), "lean_deg": (-10.0, 10.0),
+    "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.03, 0.02),
+    "windup_s": (0.12, 0.45), "windup_back_m": (0.0, 0.12), "windup_up_m": (0.01, 0.08),
+    "windup_toe_deg": (-30.0, 15.0), "swing_s": (0.1, 0.3),
+    "contact_up_m": (0.015, 0.06), "contact_toe_deg": (-20.0, 15.0),
+    "follow_forward_m": (0.08, 0.2), "follow_up_m": (0.02, 0.12), "follow_toe_deg": (-20.0, 20.0),
+    "swing_in_m": (-0.04, 0.04), "lean_deg": (-10.0, 15.0), "extend_m": (-0.02, 0.03),
     "retract_s": (0.15, 0.4), "lower_s": (0.15, 0.4), "unshift_s": (0.25, 0.6),
     "ball_forward_m": (0.08, 0.25), "ball_in_m": (-0.05, 0.05),
 }
 
 
 def params_text(values, header=""):
-    return header + "".join(f"{k}: {v:.5g}\n" for k, v in values.items())
+    return header + "shape: lift\n" + "".join(f"{k}: {v:.5g}\n" for k, v in values.items())
 
 
 def evaluate(task):
@@ -118,7 +121,8 @@ def read_params(text):
         line = line.split("#")[0].strip()
         if ":" in line:
             k, v = (s.strip() for s in line.split(":", 1))
-            values[k] = float(v)
+            if k != "shape":
+                values[k] = float(v)
     return values
 
 

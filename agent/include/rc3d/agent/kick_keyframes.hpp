@@ -11,9 +11,15 @@
 // profile, fastest half way, where it is lowest (contact_up_m: the ball's height)
 // and where the ball lies.
 //
-// A pass asks for a distance: the swing's duration sets the foot's speed, and
-// pass_swing_s() inverts the measured distance-against-swing table of the long
-// kick's shape (docs/results/kick.md).
+// A pass of up to kPassMax_m asks for a distance: the swing's duration sets the
+// foot's speed, and pass_swing_s() inverts the measured distance-against-swing
+// table of the IK kick (docs/results/kick.md).
+//
+// The long kick (a longer distance, or none) is the lifted kick (LiftKickParams):
+// the kicking foot winds up far back, the torso leans forward and the support leg
+// extends during the swing, and the sole passes under the ball's centre while
+// rising, so the foot's top front edge meets the ball below its centre and lifts
+// it: a rolling ball decays three times faster than one in the air.
 
 #include <Eigen/Core>
 #include <string>
@@ -51,6 +57,40 @@ struct KickParams {
   double ball_in_m = 0.0;
 };
 
+/// The lifted long kick, for the right foot (the left one mirrors it). Sole
+/// offsets are from the shifted stand's soles, in the support sole's axes (the
+/// lean and the support leg's extension move both soles together), m; durations s.
+struct LiftKickParams {
+  double shift_s = 0.4;          ///< torso over the support foot
+  double shift_m = 0.055;        ///< both soles move this far toward the kicking side
+  double shift_down_m = -0.015;  ///< ... and this far up (the support knee bends)
+  double windup_s = 0.3;         ///< kicking foot back and up
+  double windup_back_m = 0.1;
+  double windup_up_m = 0.06;
+  double windup_toe_deg = -10.0;  ///< its pitch at the wind-up (toes up > 0)
+  double swing_s = 0.2;           ///< wind-up to follow-through
+  double contact_up_m = 0.005;    ///< the sole half way along the swing (lowest)
+  double contact_toe_deg = 0.0;   ///< its pitch there
+  double follow_forward_m = 0.18;  ///< the follow-through: forward, ...
+  double follow_up_m = 0.1;        ///< ... up, ...
+  double follow_toe_deg = 10.0;    ///< ... pitched
+  double swing_in_m = 0.0;         ///< toward the support foot at the follow-through
+  double lean_deg = 5.0;           ///< the torso leans forward this much over the swing
+  double extend_m = 0.01;          ///< the support leg extends this much over the swing
+  double retract_s = 0.3;          ///< kicking foot back under the hip, still up
+  double lower_s = 0.3;            ///< kicking foot down
+  double unshift_s = 0.4;          ///< back into the stand
+  /// Where the ball must lie (as KickParams::ball_forward_m, ball_in_m).
+  double ball_forward_m = 0.15;
+  double ball_in_m = 0.0;
+};
+
+/// A kick's shape: the IK kick (the passes) or the lifted long kick.
+using KickShape = std::variant<KickParams, LiftKickParams>;
+
+/// Requests for at most this distance get an IK kick pass, longer ones the lifted kick, m.
+inline constexpr double kPassMax_m = 3.0;
+
 /// A malformed kick parameter text: which line, which key, why.
 struct KickParamsError {
   int line = 0;
@@ -64,9 +104,19 @@ std::variant<KickParams, KickParamsError> parse_kick_params(std::string_view tex
                                                             const KickParams& base);
 /// The same text for `p` (every key), as parse_kick_params reads it.
 std::string to_text(const KickParams& p);
+/// As parse_kick_params, for the lifted kick (its keys are LiftKickParams's).
+std::variant<LiftKickParams, KickParamsError> parse_lift_kick_params(std::string_view text,
+                                                                     const LiftKickParams& base);
+/// Every key of `p`, after a `shape: lift` line.
+std::string to_text(const LiftKickParams& p);
+/// A kick parameter file: `shape: lift` makes it a LiftKickParams text over the
+/// defaults, `shape: ik` or no shape key a KickParams text.
+std::variant<KickShape, KickParamsError> parse_kick_shape(std::string_view text);
 
-/// The long kick of `type` (the optimised shape; docs/results/kick.md).
+/// The IK kick of `type` at its fastest swing (the optimised shape; docs/results/kick.md).
 KickParams long_kick_params(nao::RobotType type);
+/// The lifted long kick of `type` (the optimised shape; docs/results/kick.md).
+LiftKickParams lift_kick_params(nao::RobotType type);
 
 /// The swing duration that sends the ball `distance_m` with the long kick's
 /// shape (linear between the measured points, clamped to the table's ends), s.
@@ -81,11 +131,22 @@ int swing_samples(const KickParams& params);
 /// swing's swing_samples(), retract, lower, stand.
 KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickParams& params);
 
-/// The shape a request asks for: the long kick, or its pass of the wanted distance.
-KickParams kick_params_for(nao::RobotType type, const KickRequest& request);
+/// The lifted kick's swing keyframes: swing_s / kSwingSample_s, at least 2.
+int swing_samples(const LiftKickParams& params);
+/// The keyframes of one lifted kick: shift, wind-up, the swing's swing_samples(),
+/// retract, lower, stand.
+KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const LiftKickParams& params);
+KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const KickShape& shape);
+
+/// The shape a request asks for: an IK kick pass of the wanted distance up to
+/// kPassMax_m, else (or with no distance) the lifted long kick.
+KickShape kick_params_for(nao::RobotType type, const KickRequest& request);
 
 /// The ball's centre where `params` wants it, robot frame (x forward, y left,
 /// origin under the torso centre at the stand), m.
 Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot, const KickParams& params);
+Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot,
+                                     const LiftKickParams& params);
+Eigen::Vector2d kick_ball_position_m(nao::RobotType type, KickFoot foot, const KickShape& shape);
 
 }  // namespace rc3d::agent

@@ -39,7 +39,7 @@ class MotionSelector final : public Motion {
     /// ... and is dropped if the walk has not stopped after this long.
     double kick_stop_max_s = 3.0;
     /// Every kick with this shape instead of kick_params_for()'s (the kick optimiser's).
-    std::optional<KickParams> kick_params;
+    std::optional<KickShape> kick_params;
   };
 
   /// Owns `walk` (the walk engine, or any Motion to use while upright).
