@@ -155,6 +155,101 @@ TEST(KickKeyframes, APassSwingsSlowerTheShorterItIsAskedFor) {
   EXPECT_DOUBLE_EQ(std::get<KickParams>(pass3).swing_s, pass_swing_s(kType, kPassMax_m));
 }
 
+TEST(KickShape, APassUpToThreeMetresIsTheIkKickLongerOrNoDistanceTheLiftedKick) {
+  for (const double d : {0.5, 2.0, kPassMax_m})
+    EXPECT_TRUE(std::holds_alternative<KickParams>(kick_params_for(kType, {KickFoot::kRight, d, 0.0})))
+        << d;
+  for (const std::optional<double> d : {std::optional<double>{3.5}, std::optional<double>{12.0},
+                                        std::optional<double>{}})
+    EXPECT_TRUE(
+        std::holds_alternative<LiftKickParams>(kick_params_for(kType, {KickFoot::kLeft, d, 0.0})));
+  // The long kick's spot is the lifted kick's, whatever the IK kick's is.
+  LiftKickParams lift = lift_kick_params(kType);
+  const Eigen::Vector2d spot = kick_ball_position_m(kType, KickFoot::kRight, kick_params_for(kType, {}));
+  EXPECT_EQ(spot, kick_ball_position_m(kType, KickFoot::kRight, lift));
+  lift.ball_forward_m += 0.03;
+  EXPECT_NEAR(kick_ball_position_m(kType, KickFoot::kRight, lift).x() - spot.x(), 0.03, 1e-12);
+}
+
+TEST(KickShape, TheShapeKeyPicksTheKickAndTheTextRoundTrips) {
+  LiftKickParams p;
+  p.lean_deg = 7.25;
+  p.contact_toe_deg = -12.5;
+  const auto r = parse_kick_shape(to_text(p));
+  ASSERT_TRUE(std::holds_alternative<KickShape>(r));
+  ASSERT_TRUE(std::holds_alternative<LiftKickParams>(std::get<KickShape>(r)));
+  EXPECT_EQ(to_text(std::get<LiftKickParams>(std::get<KickShape>(r))), to_text(p));
+  const auto ik = parse_kick_shape("swing_s: 0.2\n");  // no shape key: the IK kick
+  ASSERT_TRUE(std::holds_alternative<KickShape>(ik));
+  ASSERT_TRUE(std::holds_alternative<KickParams>(std::get<KickShape>(ik)));
+  EXPECT_DOUBLE_EQ(std::get<KickParams>(std::get<KickShape>(ik)).swing_s, 0.2);
+  // An IK key in a lifted kick's text, and an unknown shape, are errors.
+  const auto wrong = parse_kick_shape("shape: lift\nlift_up_m: 0.02\n");
+  ASSERT_TRUE(std::holds_alternative<KickParamsError>(wrong));
+  EXPECT_EQ(std::get<KickParamsError>(wrong).line, 2);
+  EXPECT_TRUE(std::holds_alternative<KickParamsError>(parse_kick_shape("shape: chip\n")));
+}
+
+TEST(LiftKick, TheSwingPassesLowUnderTheBallAndTheBodyLeansAndExtends) {
+  LiftKickParams p;  // reachable without a joint limit
+  p.windup_back_m = 0.03;
+  p.windup_up_m = 0.04;
+  p.windup_toe_deg = 5.0;
+  p.contact_up_m = 0.015;
+  p.contact_toe_deg = -5.0;
+  p.follow_forward_m = 0.1;
+  p.follow_up_m = 0.04;
+  p.follow_toe_deg = 0.0;
+  p.lean_deg = 4.0;
+  p.extend_m = 0.01;
+  p.swing_s = 0.16;
+  const KeyframeSequence s = kick_keyframes(kType, KickFoot::kRight, p);
+  const int n = swing_samples(p);
+  ASSERT_EQ(s.size(), 5u + n);
+  const std::size_t swing_end = 1 + n, lower = 3 + n;
+  const Eigen::Vector3d kick0 = sole_at(s, 0, Side::kRight), support0 = sole_at(s, 0, Side::kLeft);
+  const Eigen::Vector3d windup = sole_at(s, 1, Side::kRight) - kick0;
+  EXPECT_NEAR(windup.x(), -p.windup_back_m, 1e-6);
+  EXPECT_NEAR(windup.z(), p.windup_up_m, 1e-6);
+  // Half way: the kicking sole at contact height above the support sole, which
+  // has moved down (the support leg extends) by half of extend_m.
+  const std::size_t mid = 1 + n / 2;
+  const Eigen::Vector3d kick_mid = sole_at(s, mid, Side::kRight);
+  const Eigen::Vector3d support_mid = sole_at(s, mid, Side::kLeft);
+  EXPECT_NEAR(kick_mid.z() - support_mid.z(), p.contact_up_m, 2e-3);  // the lean tilts a little
+  const Eigen::Vector3d body_mid =
+      Eigen::AngleAxisd(-0.5 * p.lean_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitY()) *
+      (support0 - Eigen::Vector3d(0, 0, 0.5 * p.extend_m));
+  EXPECT_LT((support_mid - body_mid).norm(), 1e-3);  // the leg IK is exact to under 1 mm here
+  EXPECT_GT(support_mid.x(), support0.x());  // leaning forward: the feet move ahead in body axes
+  for (int i = 1; i <= n; ++i)  // never lower than the contact
+    EXPECT_GT(sole_at(s, 1 + i, Side::kRight).z() - sole_at(s, 1 + i, Side::kLeft).z(),
+              p.contact_up_m - 2e-3)
+        << i;
+  EXPECT_GT((sole_at(s, swing_end, Side::kRight) - kick0).x(), 0.9 * p.follow_forward_m);
+  EXPECT_LT((sole_at(s, lower, Side::kRight) - kick0).norm(), 1e-6);  // foot down again
+  EXPECT_LT((sole_at(s, lower, Side::kLeft) - support0).norm(), 1e-6);
+}
+
+TEST(LiftKick, TheLeftKickMirrorsTheRight) {
+  const LiftKickParams p = lift_kick_params(kType);
+  const KeyframeSequence r = kick_keyframes(kType, KickFoot::kRight, p);
+  const KeyframeSequence l = kick_keyframes(kType, KickFoot::kLeft, p);
+  ASSERT_EQ(r.size(), l.size());
+  for (std::size_t k = 0; k < r.size(); ++k)
+    for (const Side side : {Side::kLeft, Side::kRight}) {
+      const Side twin = side == Side::kLeft ? Side::kRight : Side::kLeft;
+      const Eigen::Vector3d a = sole_at(r, k, side), b = sole_at(l, k, twin);
+      EXPECT_NEAR(a.x(), b.x(), 1e-6) << k;
+      EXPECT_NEAR(a.y(), -b.y(), 1e-6) << k;
+      EXPECT_NEAR(a.z(), b.z(), 1e-6) << k;
+    }
+  const Eigen::Vector2d br = kick_ball_position_m(kType, KickFoot::kRight, p);
+  const Eigen::Vector2d bl = kick_ball_position_m(kType, KickFoot::kLeft, p);
+  EXPECT_NEAR(br.x(), bl.x(), 1e-9);
+  EXPECT_NEAR(br.y(), -bl.y(), 1e-9);
+}
+
 WorldState standing_world() {
   WorldState w;
   w.trunk.initialised = true;
@@ -224,7 +319,7 @@ TEST(MotionSelectorKick, StopsTheWalkKicksAndWalksAgain) {
   EXPECT_EQ(kicking.active, ActiveMotion::kKick);
   EXPECT_NE(kicking.velocity_radps[0], 0.25);  // the keyframes drive, not the walk
   const double kick_s =
-      KeyframeMotion("k", kick_keyframes(kType, KickFoot::kRight, long_kick_params(kType)), kType)
+      KeyframeMotion("k", kick_keyframes(kType, KickFoot::kRight, kick_params_for(kType, {})), kType)
           .duration_s();
   const int kick_steps = r.steps_while(ActiveMotion::kKick, 500);
   // The first keyframe cycle only measures the start pose; the last one hands over.
