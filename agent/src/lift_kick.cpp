@@ -74,30 +74,30 @@ int swing_samples(const LiftKickParams& p) {
   return std::max(2, static_cast<int>(std::lround(p.swing_s / kSwingSample_s)));
 }
 
-/// The IK kick's optimised shape (long_kick_params) in this shape's terms, the
-/// optimiser's start; the other types use it.
+/// Found by ./run optimize kick for type 0 (docs/results/kick.md), rounded; the
+/// other types use it.
 LiftKickParams lift_kick_params(nao::RobotType /*type*/) {
-  return LiftKickParams{.shift_s = 0.365,
-                        .shift_m = 0.0544,
-                        .shift_down_m = -0.017,
-                        .windup_s = 0.324,
-                        .windup_back_m = 0.0687,
-                        .windup_up_m = 0.0241,
-                        .windup_toe_deg = 0.0,
-                        .swing_s = 0.16,
-                        .contact_up_m = 0.0369,
-                        .contact_toe_deg = 0.79,
-                        .follow_forward_m = 0.172,
-                        .follow_up_m = 0.0835,
-                        .follow_toe_deg = 1.58,
-                        .swing_in_m = 0.0128,
-                        .lean_deg = 0.0,
-                        .extend_m = 0.0,
-                        .retract_s = 0.198,
-                        .lower_s = 0.231,
-                        .unshift_s = 0.407,
-                        .ball_forward_m = 0.134,
-                        .ball_in_m = -0.0189};
+  return LiftKickParams{.shift_s = 0.38,
+                        .shift_m = 0.0645,
+                        .shift_down_m = -0.0146,
+                        .windup_s = 0.396,
+                        .windup_back_m = 0.0717,
+                        .windup_up_m = 0.0161,
+                        .windup_toe_deg = -10.9,
+                        .swing_s = 0.116,
+                        .contact_up_m = 0.0251,
+                        .contact_toe_deg = -14,
+                        .follow_forward_m = 0.167,
+                        .follow_up_m = 0.0706,
+                        .follow_toe_deg = -6.11,
+                        .swing_in_m = 0.0147,
+                        .lean_deg = -8.58,
+                        .extend_m = 0.00102,
+                        .retract_s = 0.291,
+                        .lower_s = 0.321,
+                        .unshift_s = 0.431,
+                        .ball_forward_m = 0.112,
+                        .ball_in_m = 0.0021};
 }
 
 KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const LiftKickParams& p) {

@@ -37,11 +37,11 @@ FALL_COST = 20.0       # m per share of runs fallen
 # The lifted long kick's LiftKickParams keys (agent/include/rc3d/agent/kick_keyframes.hpp).
 SPACE = {
     "shift_s": (0.2, 0.6), "shift_m": (0.03, 0.08), "shift_down_m": (-0.03, 0.02),
-    "windup_s": (0.12, 0.45), "windup_back_m": (0.0, 0.12), "windup_up_m": (0.01, 0.08),
-    "windup_toe_deg": (-30.0, 15.0), "swing_s": (0.1, 0.3),
-    "contact_up_m": (0.015, 0.06), "contact_toe_deg": (-20.0, 15.0),
-    "follow_forward_m": (0.08, 0.2), "follow_up_m": (0.02, 0.12), "follow_toe_deg": (-20.0, 20.0),
-    "swing_in_m": (-0.04, 0.04), "lean_deg": (-10.0, 15.0), "extend_m": (-0.02, 0.03),
+    "windup_s": (0.12, 0.45), "windup_back_m": (0.0, 0.15), "windup_up_m": (0.01, 0.08),
+    "windup_toe_deg": (-30.0, 15.0), "swing_s": (0.04, 0.3),
+    "contact_up_m": (-0.01, 0.06), "contact_toe_deg": (-20.0, 15.0),
+    "follow_forward_m": (0.08, 0.2), "follow_up_m": (0.02, 0.18), "follow_toe_deg": (-20.0, 20.0),
+    "swing_in_m": (-0.04, 0.04), "lean_deg": (-20.0, 15.0), "extend_m": (-0.02, 0.03),
     "retract_s": (0.15, 0.4), "lower_s": (0.15, 0.4), "unshift_s": (0.25, 0.6),
     "ball_forward_m": (0.08, 0.25), "ball_in_m": (-0.05, 0.05),
 }
