@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <variant>
 
 #include "../temp_dir.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
@@ -25,10 +26,12 @@ struct Kick {
   std::string motions;                      ///< the agent's motions in order, repeats collapsed
 };
 
+/// One kick episode; `shape`, when given, is played for the request instead of
+/// kick_params_for()'s (rc3d-agent --kick-params).
 Kick kick(const rc3d::test::TempDir& dir, KickFoot foot, std::optional<double> distance_m,
-          std::uint64_t seed) {
+          std::uint64_t seed, std::optional<rc3d::agent::KickShape> given = {}) {
   const rc3d::agent::KickShape shape =
-      rc3d::agent::kick_params_for(kType, {foot, distance_m, 0.0});
+      given.value_or(rc3d::agent::kick_params_for(kType, {foot, distance_m, 0.0}));
   const Eigen::Vector2d ball = rc3d::agent::kick_ball_position_m(kType, foot, shape);
   const std::string path = (dir.path() / "kick.yaml").string();
   {
@@ -41,6 +44,11 @@ Kick kick(const rc3d::test::TempDir& dir, KickFoot foot, std::optional<double> d
     f << "}}\n";
   }
   rc3d::optimize::EpisodeOptions o;
+  if (given) {
+    o.kick_params = (dir.path() / "kick.txt").string();
+    std::ofstream(o.kick_params) << std::visit(
+        [](const auto& p) { return rc3d::agent::to_text(p); }, *given);
+  }
   o.scenario = path;
   o.seed = seed;
   o.out_dir = (dir.path() / "run").string();
@@ -90,6 +98,33 @@ TEST(KickEpisode, AShortPassGoesLessFarThanTheLongKick) {
   EXPECT_GT(pass.forward_m, 0.3);
   EXPECT_LT(pass.forward_m, 0.7 * long_kick.forward_m);
   EXPECT_GT(pass.result.min_torso_z_m, 0.25);
+}
+
+TEST(KickEpisode, TheLongKickIsTheLiftedKickAndGoesFartherThanTheIkKick) {
+  const rc3d::test::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const Kick lifted = kick(dir, KickFoot::kRight, std::nullopt, 5);
+  const Kick ik = kick(dir, KickFoot::kRight, std::nullopt, 5,
+                       rc3d::agent::KickShape{rc3d::agent::long_kick_params(kType)});
+  ASSERT_TRUE(lifted.result.ball && lifted.result.ball->moved_s);
+  // The IK kick rolled the ball 2.6-3.1 m from its spot (docs/results/kick.md).
+  EXPECT_GT(lifted.forward_m, 3.4);
+  EXPECT_GT(lifted.forward_m, ik.forward_m + 0.4);
+  EXPECT_GT(lifted.result.min_torso_z_m, 0.25);
+  EXPECT_EQ(lifted.motions, "walk kick_stop kick walk");
+}
+
+TEST(KickEpisode, AThreeMetrePassIsStillTheIkKick) {
+  const rc3d::test::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const Kick pass = kick(dir, KickFoot::kLeft, 3.0, 6);
+  rc3d::agent::KickParams ik = rc3d::agent::long_kick_params(kType);
+  ik.swing_s = rc3d::agent::pass_swing_s(kType, 3.0);
+  const Kick played_ik = kick(dir, KickFoot::kLeft, 3.0, 6, rc3d::agent::KickShape{ik});
+  ASSERT_TRUE(pass.result.ball && played_ik.result.ball);
+  EXPECT_EQ(pass.result.ball->final_x_m, played_ik.result.ball->final_x_m);  // the same kick
+  EXPECT_EQ(pass.result.ball->final_y_m, played_ik.result.ball->final_y_m);
+  EXPECT_NEAR(pass.forward_m, 3.0, 0.6);
 }
 
 }  // namespace
