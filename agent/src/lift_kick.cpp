@@ -77,27 +77,27 @@ int swing_samples(const LiftKickParams& p) {
 /// Found by ./run optimize kick for type 0 (docs/results/kick.md), rounded; the
 /// other types use it.
 LiftKickParams lift_kick_params(nao::RobotType /*type*/) {
-  return LiftKickParams{.shift_s = 0.38,
-                        .shift_m = 0.0645,
-                        .shift_down_m = -0.0146,
-                        .windup_s = 0.396,
-                        .windup_back_m = 0.0717,
-                        .windup_up_m = 0.0161,
-                        .windup_toe_deg = -10.9,
-                        .swing_s = 0.116,
-                        .contact_up_m = 0.0251,
-                        .contact_toe_deg = -14,
-                        .follow_forward_m = 0.167,
-                        .follow_up_m = 0.0706,
-                        .follow_toe_deg = -6.11,
-                        .swing_in_m = 0.0147,
-                        .lean_deg = -8.58,
-                        .extend_m = 0.00102,
-                        .retract_s = 0.291,
-                        .lower_s = 0.321,
-                        .unshift_s = 0.431,
-                        .ball_forward_m = 0.112,
-                        .ball_in_m = 0.0021};
+  return LiftKickParams{.shift_s = 0.364,
+                        .shift_m = 0.066,
+                        .shift_down_m = -0.0223,
+                        .windup_s = 0.425,
+                        .windup_back_m = 0.0622,
+                        .windup_up_m = 0.0186,
+                        .windup_toe_deg = -17.6,
+                        .swing_s = 0.114,
+                        .contact_up_m = 0.0322,
+                        .contact_toe_deg = -16.9,
+                        .follow_forward_m = 0.186,
+                        .follow_up_m = 0.0963,
+                        .follow_toe_deg = 11.5,
+                        .swing_in_m = 0.000638,
+                        .lean_deg = -13.6,
+                        .extend_m = -0.00465,
+                        .retract_s = 0.331,
+                        .lower_s = 0.373,
+                        .unshift_s = 0.542,
+                        .ball_forward_m = 0.124,
+                        .ball_in_m = -0.025};
 }
 
 KeyframeSequence kick_keyframes(nao::RobotType type, KickFoot foot, const LiftKickParams& p) {
