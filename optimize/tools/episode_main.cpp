@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -25,6 +26,7 @@ constexpr std::string_view kUsage =
     "  --kick-params FILE    as rc3d-agent --kick-params (default: the built-in kicks)\n"
     "  --print-kick-ball left|right  print where that kick wants the ball (robot frame,\n"
     "                        JSON {forward_m, left_m}) for --type and --kick-params; no episode\n"
+    "  --kick-distance-m D   ... for a kick asked to go D m (default: the long kick)\n"
     "  --print-kick-params   print the built-in long kick of --type (a --kick-params file)\n"
     "  --seed N              simserver-lite seed: beam and vision noise (default 1)\n"
     "  --noise on|off        vision and beam noise (default on)\n"
@@ -95,10 +97,11 @@ int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
 }
 
 /// --print-kick-ball: the kick's wanted ball position for the options' type and shape.
-int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot) {
+int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot,
+                    std::optional<double> distance_m) {
   namespace agent = rc3d::agent;
   const auto type = *rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0));
-  agent::KickShape shape = agent::kick_params_for(type, agent::KickRequest{});
+  agent::KickShape shape = agent::kick_params_for(type, agent::KickRequest{foot, distance_m, 0.0});
   if (!o.kick_params.empty()) {
     std::ifstream f(o.kick_params);
     std::ostringstream text;
@@ -120,6 +123,7 @@ int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFo
 int main(int argc, char** argv) {
   rc3d::optimize::EpisodeOptions o;
   std::optional<rc3d::agent::KickFoot> kick_ball_foot;
+  std::optional<double> kick_distance_m;
   bool print_kick_params = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -162,6 +166,9 @@ int main(int argc, char** argv) {
       if (value != "left" && value != "right") return bad("left or right");
       kick_ball_foot =
           value == "left" ? rc3d::agent::KickFoot::kLeft : rc3d::agent::KickFoot::kRight;
+    } else if (arg == "--kick-distance-m") {
+      kick_distance_m = std::strtod(value.c_str(), nullptr);
+      if (!(*kick_distance_m > 0.0)) return bad("a distance > 0");
     } else if (arg == "--seed") {
       if (!to_u64(value, n)) return bad("a whole number >= 0");
       o.seed = n;
@@ -191,7 +198,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot);
+  if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot, kick_distance_m);
   if (print_kick_params) return print_long_kick(o);
   const auto r = rc3d::optimize::run_episode(o, std::cerr);
   if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";

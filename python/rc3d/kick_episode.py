@@ -42,9 +42,12 @@ def episode_exe(build):
     return os.path.join(build, "optimize", "rc3d-episode")
 
 
-def kick_ball(build, foot, robot_type=None, kick_params=None):
-    """Where the kick wants the ball, robot frame (forward_m, left_m)."""
+def kick_ball(build, foot, robot_type=None, kick_params=None, distance_m=None):
+    """Where the kick asked to go distance_m (None: the long kick) wants the ball,
+    robot frame (forward_m, left_m): a pass and the long kick are different shapes."""
     cmd = [episode_exe(build), "--print-kick-ball", foot]
+    if distance_m is not None:
+        cmd += ["--kick-distance-m", f"{distance_m:g}"]
     if robot_type is not None:
         cmd += ["--type", str(robot_type)]
     if kick_params:
@@ -100,7 +103,7 @@ def figures(episode):
 def run_kick(build, seed, foot="right", distance_m=None, direction_deg=0.0, robot_type=None,
              kick_params=None, ball_offset_m=(0.0, 0.0), scratch=None):
     """One kick episode in process -> figures(); scratch: a folder for the scenario file."""
-    ball = kick_ball(build, foot, robot_type, kick_params)
+    ball = kick_ball(build, foot, robot_type, kick_params, distance_m)
     ball = (ball[0] + ball_offset_m[0], ball[1] + ball_offset_m[1])
     path = os.path.join(scratch, f"kick-{foot}-{seed}.yaml")
     with open(path, "w") as f:
@@ -183,7 +186,7 @@ def run_kick_on_server(build, server, monitor_port, seed, foot="right", distance
     from rc3d.runner.processes import load_scenario
     from rc3d.runner.reset import reset_game
     from rc3d.runner.sockets import agent_command, server_address, shut_down
-    ball = kick_ball(build, foot, robot_type, kick_params)
+    ball = kick_ball(build, foot, robot_type, kick_params, distance_m)
     ball = (ball[0] + ball_offset_m[0], ball[1] + ball_offset_m[1])
     path = os.path.join(scratch, f"kick-{foot}-{seed}.yaml")
     with open(path, "w") as f:
