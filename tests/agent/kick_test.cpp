@@ -117,14 +117,13 @@ TEST(KickKeyframes, SolesGoWhereTheShapeSays) {
   EXPECT_GT(s[stand].hold_until_still_max_s, 0.0);                    // the stand waits for still
 }
 
-TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {
-  const KickParams p = long_kick_params(kType);
-  const KeyframeSequence r = kick_keyframes(kType, KickFoot::kRight, p);
-  const KeyframeSequence l = kick_keyframes(kType, KickFoot::kLeft, p);
+/// The left kick of `shape` mirrors the right one: every keyframe's soles and the ball's spot.
+void expect_mirrored(const KickShape& shape) {
+  const KeyframeSequence r = kick_keyframes(kType, KickFoot::kRight, shape);
+  const KeyframeSequence l = kick_keyframes(kType, KickFoot::kLeft, shape);
   ASSERT_EQ(r.size(), l.size());
   for (std::size_t k = 0; k < r.size(); ++k) {
-    const Side sides[] = {Side::kLeft, Side::kRight};
-    for (const Side side : sides) {
+    for (const Side side : {Side::kLeft, Side::kRight}) {
       const Side twin = side == Side::kLeft ? Side::kRight : Side::kLeft;
       const Eigen::Vector3d a = sole_at(r, k, side), b = sole_at(l, k, twin);
       EXPECT_NEAR(a.x(), b.x(), 1e-6) << k;
@@ -132,12 +131,14 @@ TEST(KickKeyframes, TheLeftKickMirrorsTheRight) {
       EXPECT_NEAR(a.z(), b.z(), 1e-6) << k;
     }
   }
-  const Eigen::Vector2d br = kick_ball_position_m(kType, KickFoot::kRight, p);
-  const Eigen::Vector2d bl = kick_ball_position_m(kType, KickFoot::kLeft, p);
+  const Eigen::Vector2d br = kick_ball_position_m(kType, KickFoot::kRight, shape);
+  const Eigen::Vector2d bl = kick_ball_position_m(kType, KickFoot::kLeft, shape);
   EXPECT_NEAR(br.x(), bl.x(), 1e-9);
   EXPECT_NEAR(br.y(), -bl.y(), 1e-9);
   EXPECT_LT(br.y(), 0.0);  // in front of the right foot
 }
+
+TEST(KickKeyframes, TheLeftKickMirrorsTheRight) { expect_mirrored(long_kick_params(kType)); }
 
 TEST(KickKeyframes, APassSwingsSlowerTheShorterItIsAskedFor) {
   const double s1 = pass_swing_s(kType, 1.0), s2 = pass_swing_s(kType, 2.0);
@@ -231,24 +232,7 @@ TEST(LiftKick, TheSwingPassesLowUnderTheBallAndTheBodyLeansAndExtends) {
   EXPECT_LT((sole_at(s, lower, Side::kLeft) - support0).norm(), 1e-6);
 }
 
-TEST(LiftKick, TheLeftKickMirrorsTheRight) {
-  const LiftKickParams p = lift_kick_params(kType);
-  const KeyframeSequence r = kick_keyframes(kType, KickFoot::kRight, p);
-  const KeyframeSequence l = kick_keyframes(kType, KickFoot::kLeft, p);
-  ASSERT_EQ(r.size(), l.size());
-  for (std::size_t k = 0; k < r.size(); ++k)
-    for (const Side side : {Side::kLeft, Side::kRight}) {
-      const Side twin = side == Side::kLeft ? Side::kRight : Side::kLeft;
-      const Eigen::Vector3d a = sole_at(r, k, side), b = sole_at(l, k, twin);
-      EXPECT_NEAR(a.x(), b.x(), 1e-6) << k;
-      EXPECT_NEAR(a.y(), -b.y(), 1e-6) << k;
-      EXPECT_NEAR(a.z(), b.z(), 1e-6) << k;
-    }
-  const Eigen::Vector2d br = kick_ball_position_m(kType, KickFoot::kRight, p);
-  const Eigen::Vector2d bl = kick_ball_position_m(kType, KickFoot::kLeft, p);
-  EXPECT_NEAR(br.x(), bl.x(), 1e-9);
-  EXPECT_NEAR(br.y(), -bl.y(), 1e-9);
-}
+TEST(LiftKick, TheLeftKickMirrorsTheRight) { expect_mirrored(lift_kick_params(kType)); }
 
 WorldState standing_world() {
   WorldState w;

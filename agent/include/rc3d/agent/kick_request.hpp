@@ -12,8 +12,9 @@ enum class KickFoot { kLeft, kRight };
 
 struct KickRequest {
   KickFoot foot = KickFoot::kRight;
-  /// Wanted ball travel, m; nullopt asks for the longest kick. A distance picks
-  /// the swing's duration from the pass table (pass_swing_s, kick_keyframes.hpp).
+  /// Wanted ball travel, m; nullopt asks for the longest kick. Up to kPassMax_m a
+  /// distance is an IK kick pass whose swing's duration comes from the pass table
+  /// (pass_swing_s, kick_keyframes.hpp); a longer one gets the lifted long kick.
   std::optional<double> distance_m;
   /// Wanted ball direction in the robot frame (0 = straight ahead, left positive),
   /// rad. The kicks kick straight ahead: the behaviour turns the robot to aim.
