@@ -1,7 +1,7 @@
 // The lifted long kick (LiftKickParams, kick_keyframes.hpp): sole poses in body
 // axes -> leg IK -> joint targets of a KeyframeSequence, like the IK kick, with a
-// longer wind-up, a swing whose lowest point passes under the ball's centre, and
-// the torso's lean and the support leg's extension growing along the swing.
+// pitched wind-up, a sole pitch at the swing's lowest point (contact), and the
+// torso's lean and the support leg's extension growing along the swing.
 #include <algorithm>
 #include <array>
 #include <cmath>

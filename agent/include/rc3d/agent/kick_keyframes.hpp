@@ -16,10 +16,11 @@
 // table of the IK kick (docs/results/kick.md).
 //
 // The long kick (a longer distance, or none) is the lifted kick (LiftKickParams):
-// the kicking foot winds up far back, the torso leans forward and the support leg
-// extends during the swing, and the sole passes under the ball's centre while
-// rising, so the foot's top front edge meets the ball below its centre and lifts
-// it: a rolling ball decays three times faster than one in the air.
+// a pitched wind-up, the torso's lean and the support leg's extension growing
+// along the swing, and a sole pitch at the swing's lowest point, so that the
+// foot can meet the ball below its centre and lift it (a rolling ball slows three
+// times faster than one in the air). The optimised shape does not lift it yet: it
+// is longer than the IK kick by a faster foot (docs/results/kick.md).
 
 #include <Eigen/Core>
 #include <string>
