@@ -87,6 +87,8 @@ class SoccerBehaviour final : public agent::Behaviour {
   long charging_slowdowns() const { return charging_slowdowns_; }
   /// Kicks asked for.
   long kicks() const { return kicks_; }
+  /// The dribble pushes the ball (false: lining up behind it, or not dribbling).
+  bool dribbling() const { return dribble_.dribbling(); }
 
  private:
   void perceive(const agent::BehaviourInput& in, double t_s);
