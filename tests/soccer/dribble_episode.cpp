@@ -1,5 +1,6 @@
 #include "dribble_episode.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -58,31 +59,71 @@ double torso_z(InProcessMatch& m, const InProcessMatch::Seat& seat) {
   return m.sim().world.ground_truth(*seat.player.robot).torso.p_world_m.z();
 }
 
-/// The player beamed and standing, then moved by the trainer to the spot, then
-/// time to see where it is (the localiser's kidnap recovery).
+/// The player beamed and standing, then play on (the kick-off first, whose clearing
+/// would move a player in their half back), the player moved by the trainer to the
+/// spot and the ball put; then time to see where it is (the localiser's kidnap
+/// recovery) before the episode's clock starts.
 void place(InProcessMatch& m, InProcessMatch::Seat& seat, const DribbleSpot& spot) {
   m.run_cycles(2 * kCyclesPerSecond);
+  m.trainer(server::trainer::KickOff{server::Team::kLeft});
+  m.trainer(server::trainer::SetPlayMode{PlayMode::kPlayOn});
+  m.run_cycles(2);
   const double rot_deg = spot.robot.yaw_rad / kDeg - 90.0;
   m.trainer(server::trainer::Agent{
       .player = {seat.unum, server::Team::kLeft}, .p_world_m = std::nullopt,
       .move = Eigen::Vector4d(spot.robot.x_m, spot.robot.y_m, torso_z(m, seat) + 0.005, rot_deg),
       .battery = std::nullopt});
-  m.run_cycles(2 * kCyclesPerSecond);
-  m.trainer(server::trainer::KickOff{server::Team::kLeft});
-  m.trainer(server::trainer::SetPlayMode{PlayMode::kPlayOn});
   m.trainer(server::trainer::Ball{Eigen::Vector3d(spot.ball_m.x(), spot.ball_m.y(), nao::Ball::kRadius_m),
                                   Eigen::Vector3d::Zero()});
   m.run_cycles(2);
 }
 
+/// The tunable parameters by name.
+std::vector<std::pair<std::string, double*>> named(SoccerBehaviour::Params& p) {
+  auto& d = p.dribble;
+  return {{"dribble.speed_mps", &d.speed_mps},
+          {"dribble.lateral_gain_per_s", &d.lateral_gain_per_s},
+          {"dribble.heading_gain_per_s", &d.heading_gain_per_s},
+          {"dribble.lost_distance_m", &d.lost_distance_m},
+          {"dribble.lost_lateral_m", &d.lost_lateral_m},
+          {"dribble.slow_lateral_m", &d.slow_lateral_m},
+          {"dribble.lost_yaw_rad", &d.lost_yaw_rad},
+          {"dribble.approach.aligned_max_behind_m", &d.approach.aligned_max_behind_m},
+          {"dribble.approach.behind_m", &d.approach.behind_m},
+          {"dribble.approach.aligned_lateral_m", &d.approach.aligned_lateral_m},
+          {"dribble.approach.aligned_yaw_rad", &d.approach.aligned_yaw_rad},
+          {"dribble.approach.go_to.gain_per_s", &d.approach.go_to.gain_per_s},
+          {"dribble.approach.go_to.heading_gain_per_s", &d.approach.go_to.heading_gain_per_s},
+          {"dribble.approach.go_to.limits.max_vx_mps", &d.approach.go_to.limits.max_vx_mps},
+          {"command_smoothing_s", &p.command_smoothing_s}};
+}
+
 }  // namespace
+
+std::vector<std::string> dribble_param_names() {
+  SoccerBehaviour::Params p;
+  std::vector<std::string> names;
+  for (const auto& [name, field] : named(p)) names.push_back(name);
+  return names;
+}
+
+bool set_dribble_param(SoccerBehaviour::Params& params, const std::string& name, double value) {
+  for (const auto& [n, field] : named(params))
+    if (n == name) {
+      *field = value;
+      return true;
+    }
+  return false;
+}
 
 std::span<const DribbleSpot> dribble_spots() { return spots(); }
 
 DribbleEpisodeResult run_dribble_episode(const DribbleEpisodeOptions& o) {
   InProcessMatch m(o.seed, o.noise);
   const auto type = nao::robot_type_from_int(o.robot_type).value_or(nao::RobotType::kType0);
-  auto& seat = m.add_player("rc3d", 11, o.robot_type, SoccerBehaviour::Params::for_type(type));
+  SoccerBehaviour::Params params = SoccerBehaviour::Params::for_type(type);
+  for (const auto& [name, value] : o.params) set_dribble_param(params, name, value);
+  auto& seat = m.add_player("rc3d", 11, o.robot_type, params);
   place(m, seat, o.spot);
   DribbleEpisodeResult r;
   const auto ball_now = [&m] { return Vec2(m.ball_world_m().x(), m.ball_world_m().y()); };
@@ -111,6 +152,15 @@ DribbleEpisodeResult run_dribble_episode(const DribbleEpisodeOptions& o) {
         sum_abs_vy += std::abs(b.walk().vy_mps);
         sum_vx += b.walk().vx_mps;
       }
+    }
+    if (o.trace && c % std::max(1, static_cast<int>(o.trace_every_s * kCyclesPerSecond)) == 0) {
+      const Pose2 me = m.truth(seat);
+      const Vec2 ball = ball_now();
+      *o.trace << std::fixed << std::setprecision(2) << "t " << c * kCycle_s << " robot ("
+               << me.x_m << ", " << me.y_m << ", " << me.yaw_rad / kDeg << " deg) ball ("
+               << ball.x() << ", " << ball.y() << ") walk (" << b.walk().vx_mps << ", "
+               << b.walk().vy_mps << ", " << b.walk().omega_radps << ") "
+               << (d ? "dribbling" : "lining up") << (down ? " down" : "") << "\n";
     }
     if (m.sim().game().score_left() > 0) {
       r.goal = true;

@@ -6,10 +6,14 @@
 // dribble's scenario test.
 
 #include <cstdint>
+#include <ostream>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rc3d/soccer/geometry.hpp"
+#include "rc3d/soccer/soccer_behaviour.hpp"
 
 namespace rc3d::soccer::test {
 
@@ -32,6 +36,12 @@ struct DribbleEpisodeOptions {
   DribbleSpot spot;
   double timeout_s = 120.0;  ///< of play, after the ball is put
   bool noise = true;         ///< the server's vision and beam noise
+  /// Every trace_every_s of play: time, the player (truth), the ball, the walk
+  /// command and whether it dribbles, one line to `trace` (none if null).
+  std::ostream* trace = nullptr;
+  /// Parameters of the player changed from its type's defaults (dribble_param_names()).
+  std::vector<std::pair<std::string, double>> params;
+  double trace_every_s = 0.5;
 };
 
 struct DribbleEpisodeResult {
@@ -50,6 +60,11 @@ struct DribbleEpisodeResult {
   long kicks = 0;
   Vec2 ball_end_m = Vec2::Zero();
 };
+
+/// The player's parameters a benchmark may change, by name ("dribble.speed_mps", ...).
+std::vector<std::string> dribble_param_names();
+/// Sets the parameter `name` of `params`; false if there is no such name.
+bool set_dribble_param(SoccerBehaviour::Params& params, const std::string& name, double value);
 
 DribbleEpisodeResult run_dribble_episode(const DribbleEpisodeOptions& options);
 

@@ -11,8 +11,9 @@
 namespace {
 
 int usage() {
-  std::cerr << "usage: rc3d-dribble --spot NAME [--seed N] [--type 0-4] [--timeout S] [--no-noise]\n"
-               "       rc3d-dribble --list-spots\n";
+  std::cerr << "usage: rc3d-dribble --spot NAME [--seed N] [--type 0-4] [--timeout S] [--no-noise] [--trace]\n"
+               "                    [--param NAME=VALUE]...\n"
+               "       rc3d-dribble --list-spots | --list-params\n";
   return 2;
 }
 
@@ -34,6 +35,22 @@ int main(int argc, char** argv) {
     if (a == "--list-spots") {
       for (const auto& s : t::dribble_spots()) std::cout << s.name << "\n";
       return 0;
+    } else if (a == "--list-params") {
+      for (const auto& n : t::dribble_param_names()) std::cout << n << "\n";
+      return 0;
+    } else if (a == "--param" && has_value) {
+      const std::string_view kv = argv[++i];
+      const auto eq = kv.find('=');
+      double value = 0.0;
+      rc3d::soccer::SoccerBehaviour::Params probe;
+      if (eq == std::string_view::npos || !parse(kv.substr(eq + 1), value) ||
+          !t::set_dribble_param(probe, std::string(kv.substr(0, eq)), value)) {
+        std::cerr << "rc3d-dribble: bad --param '" << kv << "' (NAME=VALUE, --list-params)\n";
+        return 2;
+      }
+      o.params.emplace_back(kv.substr(0, eq), value);
+    } else if (a == "--trace") {
+      o.trace = &std::cerr;
     } else if (a == "--no-noise") {
       o.noise = false;
     } else if (a == "--spot" && has_value) {

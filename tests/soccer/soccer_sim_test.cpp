@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "dribble_episode.hpp"
 #include "in_process_match.hpp"
 
 namespace rc3d::soccer::test {
@@ -65,6 +66,21 @@ TEST(SoccerSim, OnePlayerDribblesIntoAnEmptyGoal) {
   for (; c < 90 * kCyclesPerSecond && m.sim().game().score_left() == 0; ++c) m.step();
   EXPECT_EQ(m.sim().game().score_left(), 1) << "no goal in 90 s; ball at " << m.ball_world_m().transpose();
   EXPECT_EQ(m.sim().game().score_right(), 0);
+}
+
+TEST(SoccerSim, AnUnopposedDribbleFromTheCentreScoresWithinFiftyFiveSeconds) {
+  // The dribble benchmark's episode (./run experiment dribble): the ball at the
+  // centre spot, the player 0.6 m behind it. The dribble of 0.5 m/s lined up
+  // within 6 cm took 65 s on this seed (60-80 s on seeds 1-10); pushing at 0.6 m/s
+  // from a line-up within 12 cm, 42 s.
+  DribbleEpisodeOptions o;
+  o.seed = 2;
+  o.spot = dribble_spots()[0];
+  o.timeout_s = 55.0;
+  const DribbleEpisodeResult r = run_dribble_episode(o);
+  RecordProperty("time_s", std::to_string(r.time_s));
+  EXPECT_TRUE(r.goal) << r.end << " after " << r.time_s << " s, ball at " << r.ball_end_m.transpose();
+  EXPECT_EQ(r.falls, 0);
 }
 
 TEST(SoccerSim, OurKickOffTakesTheBallSidewaysOutOfTheCircleFirst) {

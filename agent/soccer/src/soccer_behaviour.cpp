@@ -248,7 +248,7 @@ SoccerBehaviour::Act SoccerBehaviour::take_kick(const Pose2& pose, const Vec2& b
       std::abs(wrap_angle(pose.yaw_rad - bearing(ball, target))) <= params_.set_piece_aim_rad;
   // Far from the ball: the approach (round it, behind it); near: the precise line-up.
   const skills::ApproachOutput a =
-      skills::approach_ball(pose, ball, target, params_.dribble.approach);
+      skills::approach_ball(pose, ball, target, params_.set_piece_approach);
   if (!a.aligned && (ball - position(pose)).norm() > params_.set_piece_precise_within_m)
     return {a.walk, {}};
   if (on_spot && aimed) {

@@ -53,6 +53,7 @@ class SoccerBehaviour final : public agent::Behaviour {
     /// dribbles instead. Then it leaves the ball to the others until another player
     /// came within other_at_ball_m of it, or for at most taker_yield_max_s.
     double set_piece_aim_rad = 0.15;
+    skills::ApproachParams set_piece_approach;  ///< the taker's walk to the ball
     double set_piece_precise_within_m = 0.45;
     double set_piece_line_up_max_s = 8.0;
     double other_at_ball_m = 0.35;

@@ -13,8 +13,12 @@ namespace rc3d::soccer::skills {
 class Dribble {
  public:
   struct Params {
-    ApproachParams approach;
-    double speed_mps = 0.5;          ///< forward speed while dribbling
+    /// Lined up within 0.12 m of the ball-target line (the push's own sideways
+    /// correction takes the rest) and pushing at the walk's 0.6 m/s: the ball's
+    /// progress to the goal rose from 0.20 to 0.27 m/s unopposed, no falls
+    /// (./run experiment dribble, docs/results/dribble.md).
+    ApproachParams approach = loose_line_up();
+    double speed_mps = 0.6;          ///< forward speed while dribbling
     double lateral_gain_per_s = 3.0; ///< sideways speed per metre of ball offset
     double heading_gain_per_s = 0.8; ///< yaw rate per rad toward the target (the walk turns with a lag)
     /// The ball rolls ahead of a dribble at speed: it is lost only farther than this
@@ -23,6 +27,12 @@ class Dribble {
     double lost_lateral_m = 0.22;
     double slow_lateral_m = 0.08;    ///< ball wider than this: slow down while stepping over
     double lost_yaw_rad = 0.7;       ///< target this far off the heading: line up again
+
+    static ApproachParams loose_line_up() {
+      ApproachParams a;
+      a.aligned_lateral_m = 0.12;
+      return a;
+    }
   };
   struct Output {
     nao::WalkCommand walk;
