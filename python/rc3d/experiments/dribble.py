@@ -24,14 +24,13 @@ Per spot, over the seeds:
 Writes results/dribble/ (or --results DIR): dribble.json (every episode) and
 table.md. Standard library only.
 """
-import argparse
 import json
 import os
 import statistics
 import subprocess
 import sys
 
-from rc3d.paths import repo_path
+from rc3d.experiments import experiment_parser, run_reporting, write_report
 from rc3d.seeds import parse_seeds
 
 EPISODE_TIMEOUT_S = 900  # wall time of one episode before it counts as hung
@@ -46,7 +45,10 @@ def exe(build):
 
 
 def spots(build):
-    proc = subprocess.run([exe(build), "--list-spots"], capture_output=True, text=True)
+    try:
+        proc = subprocess.run([exe(build), "--list-spots"], capture_output=True, text=True)
+    except OSError as e:
+        raise DribbleError(f"{exe(build)}: {e}") from e
     if proc.returncode != 0:
         raise DribbleError(f"{exe(build)} --list-spots: {proc.stderr.strip()[-300:]}")
     return proc.stdout.split()
@@ -105,8 +107,6 @@ def row(name, s):
 
 
 def write(results, report):
-    with open(os.path.join(results, "dribble.json"), "w") as f:
-        json.dump(report, f, indent=1)
     seeds = report["seeds"]
     lines = [f"Robot type {report['robot_type']}, seeds {seeds[0]}-{seeds[-1]} "
              f"({len(seeds)}), timeout {report['timeout_s']:g} s, simserver-lite in process "
@@ -114,12 +114,8 @@ def write(results, report):
              "| spot | goals | time to goal, s | ball speed to goal, m/s (mean ± σ) | losses | "
              "falls | dribbling | vx / abs(vy), m/s | other ends |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for name, s in report["summary"].items():
-        lines.append(row(name, s))
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(results, "table.md"), "w") as f:
-        f.write(text)
-    print(text)
+    lines += [row(name, s) for name, s in report["summary"].items()]
+    write_report(results, "dribble.json", report, lines)
 
 
 def run(args):
@@ -142,23 +138,14 @@ def run(args):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="./run experiment dribble", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build", default="build/release", help="build folder (default build/release)")
-    ap.add_argument("--results", default=repo_path("results", "dribble"))
+    ap = experiment_parser("dribble", __doc__)
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-10"),
                     help="one episode per seed and spot (default 1-10)")
     ap.add_argument("--spots", nargs="+", help="start spots (default: all of rc3d-dribble --list-spots)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=0)
     ap.add_argument("--timeout", type=float, default=90.0,
                     help="of play per episode, s (default 90)")
-    args = ap.parse_args(argv)
-    try:
-        run(args)
-    except DribbleError as e:
-        print(f"dribble: {e}", file=sys.stderr)
-        return 1
-    return 0
+    return run_reporting("dribble", run, ap.parse_args(argv), DribbleError)
 
 
 if __name__ == "__main__":

@@ -27,6 +27,7 @@ import statistics
 import sys
 import tempfile
 
+from rc3d.experiments import run_reporting
 from rc3d.kick_episode import KickEpisodeError, run_kick, run_kick_on_server
 from rc3d.paths import repo_path
 from rc3d.seeds import parse_seeds
@@ -152,12 +153,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.kick_params:
         args.kick_params = os.path.abspath(args.kick_params)
-    try:
-        run(args)
-    except KickEpisodeError as e:
-        print(f"kick: {e}", file=sys.stderr)
-        return 1
-    return 0
+    return run_reporting("kick", run, args, KickEpisodeError)
 
 
 if __name__ == "__main__":
