@@ -85,6 +85,25 @@ TEST(Dribble, PushesForwardOnceLinedUpAndSteersToTheTarget) {
   EXPECT_FALSE(lost.dribbling);
 }
 
+TEST(Dribble, ChasesABallRolledAheadAndStepsOntoItsLineWithoutTurning) {
+  Dribble d;
+  const Vec2 target(10, 0);
+  // Lined up, then the ball rolls 1.5 m ahead: still pushing, at full speed.
+  ASSERT_TRUE(d.update({-0.17, 0.0, 0.0}, {0.0, 0.0}, target).dribbling);
+  const Dribble::Output chase = d.update({-0.17, 0.0, 0.0}, {1.5, 0.0}, target);
+  EXPECT_TRUE(chase.dribbling);
+  EXPECT_NEAR(chase.walk.vx_mps, d.params().speed_mps, 1e-9);
+  // 0.1 m left of the ball's line, facing along it: the translation, not the
+  // heading, takes the robot back onto the line.
+  const Dribble::Output off = d.update({-0.5, 0.1, 0.0}, {0.0, 0.0}, target);
+  EXPECT_TRUE(off.dribbling);
+  EXPECT_LT(off.walk.vy_mps, -0.05);
+  EXPECT_GT(off.walk.vx_mps, 0.4);
+  EXPECT_NEAR(off.walk.omega_radps, 0.0, 1e-9);
+  // Level with the ball: lost, lining up again.
+  EXPECT_FALSE(d.update({0.0, 0.2, 0.0}, {0.0, 0.0}, target).dribbling);
+}
+
 TEST(Goalie, StandsOnTheBallGoalLineInFrontOfTheMouth) {
   const GoalieParams p;
   const Pose2 g = goalie_pose({-10.0, 3.0}, p);

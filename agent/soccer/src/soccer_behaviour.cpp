@@ -236,16 +236,21 @@ SoccerBehaviour::Act SoccerBehaviour::take_kick(const Pose2& pose, const Vec2& b
                                                 const Vec2& target, double t_s) {
   // The taker of a kick-off or a set piece may touch the ball once (docs/referee.md
   // §4.1: a second touch before anyone else's is a free kick for them). So it lines
-  // up and kicks; only a line-up that does not settle in time falls back to a dribble.
+  // up and kicks. A line-up that does not settle in time kicks from a looser spot
+  // and aim (a shorter or wider kick, still one touch); only one that still has
+  // not kicked falls back to a dribble (a second touch unless someone else comes).
   if (!set_piece_since_s_) set_piece_since_s_ = t_s;
-  if (t_s - *set_piece_since_s_ > params_.set_piece_line_up_max_s)
+  const double lining_up_s = t_s - *set_piece_since_s_;
+  if (lining_up_s > params_.set_piece_dribble_after_s)
     return {dribble_.update(pose, ball, target).walk, {}};
-  const skills::ShootParams& sp = params_.shoot;
+  const bool late = lining_up_s > params_.set_piece_line_up_max_s;
+  skills::ShootParams sp = params_.shoot;
+  if (late) sp.spot_tolerance_m *= params_.set_piece_late_looseness;
+  const double aim_rad = params_.set_piece_aim_rad * (late ? params_.set_piece_late_looseness : 1.0);
   const Vec2 b = to_robot(pose, ball);
   const agent::KickFoot foot = skills::foot_for(b);
   const bool on_spot = skills::on_kick_spot(b, foot, sp);
-  const bool aimed =
-      std::abs(wrap_angle(pose.yaw_rad - bearing(ball, target))) <= params_.set_piece_aim_rad;
+  const bool aimed = std::abs(wrap_angle(pose.yaw_rad - bearing(ball, target))) <= aim_rad;
   // Far from the ball: the approach (round it, behind it); near: the precise line-up.
   const skills::ApproachOutput a =
       skills::approach_ball(pose, ball, target, params_.set_piece_approach);

@@ -50,12 +50,16 @@ class SoccerBehaviour final : public agent::Behaviour {
     /// Our kick-off and set pieces: the taker kicks once, lined up within
     /// set_piece_aim_rad of the target, the precise line-up within
     /// set_piece_precise_within_m of the ball; a line-up over set_piece_line_up_max_s
-    /// dribbles instead. Then it leaves the ball to the others until another player
+    /// kicks within set_piece_late_looseness times the spot tolerance and the aim,
+    /// one over set_piece_dribble_after_s dribbles instead (the referee drops the
+    /// ball at 15 s). Then it leaves the ball to the others until another player
     /// came within other_at_ball_m of it, or for at most taker_yield_max_s.
     double set_piece_aim_rad = 0.15;
     skills::ApproachParams set_piece_approach;  ///< the taker's walk to the ball
     double set_piece_precise_within_m = 0.45;
     double set_piece_line_up_max_s = 8.0;
+    double set_piece_late_looseness = 2.5;
+    double set_piece_dribble_after_s = 13.0;
     double other_at_ball_m = 0.35;
     double taker_yield_max_s = 12.0;
     double kick_off_back_m = 0.06;  ///< the taker's beam behind its kick's place

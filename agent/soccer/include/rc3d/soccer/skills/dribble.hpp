@@ -1,8 +1,13 @@
 #pragma once
-// Dribble the ball toward a target: line up behind it (approach_ball), then walk
-// through it at speed, steering so that the ball stays in front of the feet and
-// the heading points at the target. Lost (the ball too far or too wide): line up
-// again.
+// Dribble the ball toward a target without stopping: once lined up behind the ball
+// (approach_ball), the robot walks at the point Params::lead_m past the ball on the
+// ball-target line at the walk's top speed, facing along that line. The walk's
+// translation, not the heading, keeps the robot on the line (the walk turns with a
+// lag, and a push goes wherever the robot points), so each touch sends the ball
+// toward the target and the next one follows on the move: a ball rolled ahead is
+// chased, not lined up for again. Lost (the robot level with or past the ball, the
+// ball off the line by more than lost_angle_rad, or farther than lost_distance_m):
+// line up again.
 
 #include "rc3d/nao/walk_command.hpp"
 #include "rc3d/soccer/geometry.hpp"
@@ -13,24 +18,28 @@ namespace rc3d::soccer::skills {
 class Dribble {
  public:
   struct Params {
-    /// Lined up within 0.12 m of the ball-target line (the push's own sideways
-    /// correction takes the rest) and pushing at the walk's 0.6 m/s: the ball's
-    /// progress to the goal rose from 0.20 to 0.27 m/s unopposed, no falls
-    /// (./run experiment dribble, docs/results/dribble.md).
-    ApproachParams approach = loose_line_up();
-    double speed_mps = 0.6;          ///< forward speed while dribbling
-    double lateral_gain_per_s = 3.0; ///< sideways speed per metre of ball offset
-    double heading_gain_per_s = 0.8; ///< yaw rate per rad toward the target (the walk turns with a lag)
-    /// The ball rolls ahead of a dribble at speed: it is lost only farther than this
-    /// ahead, or wider than lost_lateral_m (line up again).
-    double lost_distance_m = 0.9;
-    double lost_lateral_m = 0.22;
-    double slow_lateral_m = 0.08;    ///< ball wider than this: slow down while stepping over
-    double lost_yaw_rad = 0.7;       ///< target this far off the heading: line up again
+    /// Lining up: the walk turns with a lag and overshoots (a yaw rate of 0.2
+    /// rad/s asked for a second turned it 20-30 deg), so the heading gains are low:
+    /// 0.5 here and 0.2 while pushing raised the ball's progress from 0.27 to 0.35
+    /// m/s (./run experiment dribble, seeds 1-3).
+    ApproachParams approach = slow_turning_approach();
+    double speed_mps = 0.6;           ///< translation speed while pushing
+    double lead_m = 0.1;              ///< the aim point past the ball on its line
+    double heading_gain_per_s = 0.2;  ///< yaw rate per rad toward the line's direction
+    double heading_deadband_rad = 0.05;
+    /// The bearing robot->ball against the ball-target line: a lined-up robot
+    /// pushes within lost_angle_rad (hysteresis: an unaligned one starts within
+    /// push_angle_rad).
+    double push_angle_rad = 0.5;
+    double lost_angle_rad = 0.8;
+    double lost_distance_m = 2.0;     ///< a ball rolled farther is lined up for again
+    double behind_margin_m = 0.03;    ///< the robot at least this far behind the ball
+    double slow_heading_rad = 1.0;    ///< heading errors beyond this slow the walk
+    double min_speed_fraction = 0.3;
 
-    static ApproachParams loose_line_up() {
+    static ApproachParams slow_turning_approach() {
       ApproachParams a;
-      a.aligned_lateral_m = 0.12;
+      a.go_to.heading_gain_per_s = 0.5;
       return a;
     }
   };
