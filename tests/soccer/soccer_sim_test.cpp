@@ -68,15 +68,15 @@ TEST(SoccerSim, OnePlayerDribblesIntoAnEmptyGoal) {
   EXPECT_EQ(m.sim().game().score_right(), 0);
 }
 
-TEST(SoccerSim, AnUnopposedDribbleFromTheCentreScoresWithinFiftyFiveSeconds) {
+TEST(SoccerSim, AnUnopposedDribbleFromTheCentreScoresWithinFiftySeconds) {
   // The dribble benchmark's episode (./run experiment dribble): the ball at the
-  // centre spot, the player 0.6 m behind it. The dribble of 0.5 m/s lined up
-  // within 6 cm took 65 s on this seed (60-80 s on seeds 1-10); pushing at 0.6 m/s
-  // from a line-up within 12 cm, 42 s.
+  // centre spot, the player 0.6 m behind it. A dribble that lines up again after
+  // every touch (0.5 m/s, lined up within 6 cm) took 71 s on this seed (46-76 s on
+  // seeds 1-10); the pursuit of the ball along its line to the goal, 36 s.
   DribbleEpisodeOptions o;
-  o.seed = 2;
+  o.seed = 3;
   o.spot = dribble_spots()[0];
-  o.timeout_s = 55.0;
+  o.timeout_s = 50.0;
   const DribbleEpisodeResult r = run_dribble_episode(o);
   RecordProperty("time_s", std::to_string(r.time_s));
   EXPECT_TRUE(r.goal) << r.end << " after " << r.time_s << " s, ball at " << r.ball_end_m.transpose();
