@@ -61,8 +61,8 @@ double torso_z(InProcessMatch& m, const InProcessMatch::Seat& seat) {
 
 /// The player beamed and standing, then play on (the kick-off first, whose clearing
 /// would move a player in their half back), the player moved by the trainer to the
-/// spot and the ball put; then time to see where it is (the localiser's kidnap
-/// recovery) before the episode's clock starts.
+/// spot and the ball put. The episode's clock starts two cycles later: finding
+/// itself moved (the localiser's kidnap recovery) is part of the episode.
 void place(InProcessMatch& m, InProcessMatch::Seat& seat, const DribbleSpot& spot) {
   m.run_cycles(2 * kCyclesPerSecond);
   m.trainer(server::trainer::KickOff{server::Team::kLeft});
