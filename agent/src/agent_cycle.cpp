@@ -50,22 +50,25 @@ bool play_started(const GameInfo& g) {
          (g.play_mode == PlayMode::kKickOffRight && *g.side == parser::TeamSide::kRight);
 }
 
-/// The --kick-params file into `out`; false with `error` (file, line, reason).
-bool load_kick_params(const std::string& path, std::optional<KickParams>& out,
-                      std::string& error) {
+/// A --kick-params or --get-up-params file, read by `parse` over `base`, into
+/// `out`; false with `error` (file, line, reason).
+template <typename Params, typename Error>
+bool load_params(const std::string& path, std::string_view what,
+                 std::variant<Params, Error> (*parse)(std::string_view, const Params&),
+                 const Params& base, std::optional<Params>& out, std::string& error) {
   std::ifstream f(path);
   if (!f) {
-    error = "cannot read the kick parameter file " + path;
+    error = "cannot read the " + std::string(what) + " parameter file " + path;
     return false;
   }
   std::ostringstream text;
   text << f.rdbuf();
-  auto parsed = parse_kick_params(text.str(), KickParams{});
-  if (const auto* e = std::get_if<KickParamsError>(&parsed)) {
+  auto parsed = parse(text.str(), base);
+  if (const auto* e = std::get_if<Error>(&parsed)) {
     error = path + ":" + std::to_string(e->line) + ": " + e->reason;
     return false;
   }
-  out = std::get<KickParams>(parsed);
+  out = std::get<Params>(parsed);
   return true;
 }
 
@@ -398,7 +401,12 @@ AgentCycle::AgentCycle(const Options& o, std::unique_ptr<Behaviour> behaviour, s
   a.motion = make_motion(a.type, o.walk_params_path, motion_error);
   MotionSelector::Params selector;
   if (!o.kick_params_path.empty() &&
-      !load_kick_params(o.kick_params_path, selector.kick_params, motion_error))
+      !load_params(o.kick_params_path, "kick", parse_kick_params, KickParams{},
+                   selector.kick_params, motion_error))
+    a.motion.reset();
+  if (!o.get_up_params_path.empty() &&
+      !load_params(o.get_up_params_path, "get-up", parse_get_up_params, get_up_params(a.type),
+                   selector.get_up_shape, motion_error))
     a.motion.reset();
   if (a.motion)
     a.motion = std::make_unique<MotionSelector>(std::move(a.motion), a.type, selector);

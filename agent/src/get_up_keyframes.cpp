@@ -3,7 +3,12 @@
 // with the mirror sign of nao-model.md §3.1 (roll and yaw joints flip).
 #include "rc3d/agent/get_up_keyframes.hpp"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace rc3d::agent {
 namespace {
@@ -27,11 +32,6 @@ Twin twin(JointId left) {
   return {right, flips ? -1.0 : 1.0};
 }
 
-/// Hip pitch, knee and ankle pitch of both legs, degrees.
-struct Legs {
-  double hip_deg, knee_deg, ankle_deg;
-};
-
 /// One keyframe being written: its duration in s, joint angles in degrees (this
 /// file only; the Keyframe holds radians); both(left joint, deg) sets both sides.
 struct Pose {
@@ -48,7 +48,6 @@ struct Pose {
     return *this;
   }
   /// Hip pitch, knee, ankle pitch of both legs; hip yaw-pitch, hip and ankle roll zero.
-  Pose& legs(const Legs& l) { return legs(l.hip_deg, l.knee_deg, l.ankle_deg); }
   Pose& legs(double hip_deg, double knee_deg, double ankle_deg) {
     return both(JointId::kLHipYawPitch, 0)
         .both(JointId::kLHipRoll, 0)
@@ -76,7 +75,7 @@ struct Pose {
 /// The walk's stand, crouched (torso about 0.33 m up, feet flat, trunk upright:
 /// hip + knee + ankle = 0): the walk engine blends from here without a jump.
 Pose stand(double duration_s) {
-  return std::move(Pose(duration_s).legs(40, -80, 40).arms(-90, 8).head(0).hold(1.0));
+  return std::move(Pose(duration_s).legs(40, -80, 40).arms(-90, 8).head(0));
 }
 
 /// Types 1 and 3 (nao-model.md §4): thighs 18-28 mm, shanks 18-28 mm and upper
@@ -85,6 +84,133 @@ bool long_limbs(nao::RobotType type) {
   return type == nao::RobotType::kType1 || type == nao::RobotType::kType3;
 }
 
+/// The rise's durations for types 0, 2 and 4: the shortest that got up at the
+/// first attempt in 48 of 48 falls each way (type 0, seeds 1-8); the squat and the
+/// half-way pose 20-30 % faster fell in one get-up in three. Type 4 (toes) tipped
+/// forward onto its hands in the squat with the arms forward (got up from 0 of 60
+/// falls, seeds 1-5); arms 30 deg down: 110 of 120 (seeds 1-10, an older tree).
+/// Types 1 and 3: a shallower squat ankle (trunk 25 deg forward instead of 40),
+/// found by a (1+1) search over these numbers together with the front fold (type 1
+/// and 3, seed 1) and rounded; with type 0's rise neither got up from any fall
+/// (0/30 each way, seeds 1-5). Type 4 with type 0's squat and half squat (arms 30
+/// deg down) got up from 49 and 46 of 60 falls (seeds 1-10); the same search from
+/// there (scored on first attempts, type 4, seed 1, front and back) found a hip 5
+/// deg more bent in the squat, a half squat with the trunk nearly upright (5 deg
+/// forward) and slightly shorter durations.
+void set_rise(GetUpParams& p, double squat_arms_deg, double squat_s, double squat_hip_deg,
+              double squat_ankle_deg, double half_s, double half_hip_deg, double half_knee_deg,
+              double half_ankle_deg, double stand_s) {
+  p.squat_arms_deg = squat_arms_deg;
+  p.squat_s = squat_s;
+  p.squat_hip_deg = squat_hip_deg;
+  p.squat_ankle_deg = squat_ankle_deg;
+  p.half_s = half_s;
+  p.half_hip_deg = half_hip_deg;
+  p.half_knee_deg = half_knee_deg;
+  p.half_ankle_deg = half_ankle_deg;
+  p.stand_s = stand_s;
+}
+
+/// Type 0's fold brought the longer-legged types 1 and 3 onto head and feet,
+/// upside down (torso tilt 110-150 deg, 0 of 30 falls got up). Theirs folds more
+/// slowly with the arms 30 deg further down (below the shoulders), opens the V to
+/// -80 deg first and sits with the hips half open (47 deg) and the ankles
+/// plantar-flexed (-20 deg): that tips them over the head onto the back, from
+/// where shaped_get_up_front goes on with the back get-up (found by the search
+/// of set_rise, which scored getting up at all; 60 of 60 falls each, seeds 1-10).
+void set_long_limbed_front_fold(GetUpParams& p) {
+  p.front_fold_s = 0.68;
+  p.front_fold_arms_deg = 30;
+  p.front_fold_hip_deg = 93;
+  p.front_fold_knee_deg = -117;
+  p.front_open_s = 0.21;
+  p.front_open_arms_deg = -30;
+  p.front_open_hip_yaw_pitch_deg = -80;
+  p.front_shoulder_roll_deg = 15;
+  p.front_sit_s = 0.3;
+  p.front_sit_arms_deg = -5;
+  p.front_sit_hip_deg = 47;
+  p.front_sit_ankle_deg = -20;
+}
+
+enum class Unit { kDuration, kHold, kAngle };
+struct Field {
+  std::string_view key;
+  double GetUpParams::*member;
+  Unit unit;
+};
+constexpr std::array kFields{
+    Field{"front_fold_s", &GetUpParams::front_fold_s, Unit::kDuration},
+    Field{"front_fold_arms_deg", &GetUpParams::front_fold_arms_deg, Unit::kAngle},
+    Field{"front_fold_hip_deg", &GetUpParams::front_fold_hip_deg, Unit::kAngle},
+    Field{"front_fold_knee_deg", &GetUpParams::front_fold_knee_deg, Unit::kAngle},
+    Field{"front_fold_ankle_deg", &GetUpParams::front_fold_ankle_deg, Unit::kAngle},
+    Field{"front_open_s", &GetUpParams::front_open_s, Unit::kDuration},
+    Field{"front_open_arms_deg", &GetUpParams::front_open_arms_deg, Unit::kAngle},
+    Field{"front_open_hip_yaw_pitch_deg", &GetUpParams::front_open_hip_yaw_pitch_deg, Unit::kAngle},
+    Field{"front_shoulder_roll_deg", &GetUpParams::front_shoulder_roll_deg, Unit::kAngle},
+    Field{"front_sit_s", &GetUpParams::front_sit_s, Unit::kDuration},
+    Field{"front_sit_arms_deg", &GetUpParams::front_sit_arms_deg, Unit::kAngle},
+    Field{"front_sit_hip_deg", &GetUpParams::front_sit_hip_deg, Unit::kAngle},
+    Field{"front_sit_knee_deg", &GetUpParams::front_sit_knee_deg, Unit::kAngle},
+    Field{"front_sit_ankle_deg", &GetUpParams::front_sit_ankle_deg, Unit::kAngle},
+    Field{"front_sit_hold_s", &GetUpParams::front_sit_hold_s, Unit::kHold},
+    Field{"back_lift_s", &GetUpParams::back_lift_s, Unit::kDuration},
+    Field{"back_tuck_s", &GetUpParams::back_tuck_s, Unit::kDuration},
+    Field{"back_push_s", &GetUpParams::back_push_s, Unit::kDuration},
+    Field{"back_push_arms_deg", &GetUpParams::back_push_arms_deg, Unit::kAngle},
+    Field{"back_sit_s", &GetUpParams::back_sit_s, Unit::kDuration},
+    Field{"back_sit_arms_deg", &GetUpParams::back_sit_arms_deg, Unit::kAngle},
+    Field{"back_sit_hold_s", &GetUpParams::back_sit_hold_s, Unit::kHold},
+    Field{"squat_s", &GetUpParams::squat_s, Unit::kDuration},
+    Field{"squat_arms_deg", &GetUpParams::squat_arms_deg, Unit::kAngle},
+    Field{"squat_hip_deg", &GetUpParams::squat_hip_deg, Unit::kAngle},
+    Field{"squat_knee_deg", &GetUpParams::squat_knee_deg, Unit::kAngle},
+    Field{"squat_ankle_deg", &GetUpParams::squat_ankle_deg, Unit::kAngle},
+    Field{"squat_hold_s", &GetUpParams::squat_hold_s, Unit::kHold},
+    Field{"half_s", &GetUpParams::half_s, Unit::kDuration},
+    Field{"half_hip_deg", &GetUpParams::half_hip_deg, Unit::kAngle},
+    Field{"half_knee_deg", &GetUpParams::half_knee_deg, Unit::kAngle},
+    Field{"half_ankle_deg", &GetUpParams::half_ankle_deg, Unit::kAngle},
+    Field{"stand_s", &GetUpParams::stand_s, Unit::kDuration},
+    Field{"stand_hold_s", &GetUpParams::stand_hold_s, Unit::kHold},
+};
+
+bool in_range(Unit u, double v) {
+  switch (u) {
+    case Unit::kDuration: return v >= 0.02 && v <= 2.0;
+    case Unit::kHold: return v >= 0.0 && v <= 3.0;
+    case Unit::kAngle: return v >= -180.0 && v <= 180.0;
+  }
+  return false;
+}
+
+/// `s` without blanks at either end and without a `#` comment.
+std::string_view stripped(std::string_view s) {
+  s = s.substr(0, s.find('#'));
+  const std::size_t first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t\r") + 1 - first);
+}
+
+/// One `key: value` line into `p`: the empty string, or why not.
+std::string apply_line(std::string_view line, GetUpParams& p) {
+  const std::size_t colon = line.find(':');
+  if (colon == std::string_view::npos) return "expected 'key: value'";
+  const std::string_view key = stripped(line.substr(0, colon));
+  const std::string_view value = stripped(line.substr(colon + 1));
+  const Field* field = nullptr;
+  for (const Field& f : kFields)
+    if (f.key == key) field = &f;
+  if (field == nullptr) return "unknown key '" + std::string(key) + "'";
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+  if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(v))
+    return std::string(key) + ": '" + std::string(value) + "' is not a number";
+  if (!in_range(field->unit, v)) return std::string(key) + ": " + std::string(value) + " is out of range";
+  p.*(field->member) = v;
+  return {};
+}
 /// From the V-shaped squat both get-ups reach (hip yaw-pitch -90 deg, knees
 /// folded, hands on the ground) to the stand: a still deep squat, a half squat,
 /// the stand. Each step keeps the hips above the ankles with flat feet: shank
@@ -93,64 +219,14 @@ bool long_limbs(nao::RobotType type) {
 /// keeps the centre of mass over the feet. Rising in one move from the V tipped
 /// the robot over its heels or toes in about one get-up in three (simserver-lite,
 /// seeds 1-6).
-struct RiseShape {
-  double squat_arms_deg;  ///< shoulder pitch in the squat (0: arms forward)
-  double squat_s;
-  Legs squat;
-  double half_s;
-  Legs half;
-  double stand_s;
-};
-
-/// Durations for types 0, 2 and 4: the shortest that got up at the first attempt
-/// in 48 of 48 falls each way (type 0, seeds 1-8); the squat and the half-way pose
-/// 20-30 % faster fell in one get-up in three. Type 4 (toes) tipped forward onto
-/// its hands in the squat with the arms forward (got up from 0 of 60 falls, seeds
-/// 1-5); arms 30 deg down: 110 of 120 (seeds 1-10, an older tree). Types 1 and 3: a shallower
-/// squat ankle (trunk 25 deg forward instead of 40), found by a (1+1) search over
-/// these numbers together with the front fold (type 1 and 3, seed 1) and rounded;
-/// with type 0's rise neither got up from any fall (0/30 each way, seeds 1-5).
-/// Type 4 with type 0's squat and half squat (arms 30 deg down) got up from 49 and
-/// 46 of 60 falls (seeds 1-10); the same search from there (scored on first
-/// attempts, type 4, seed 1, front and back) found a hip 5 deg more bent in the
-/// squat, a half squat with the trunk nearly upright (5 deg forward) and slightly
-/// shorter durations.
-RiseShape rise_shape(nao::RobotType type) {
-  if (long_limbs(type)) return {-10, 0.75, {95, -130, 60}, 0.6, {58, -105, 50}, 0.37};
-  if (type == nao::RobotType::kType4) return {-30, 0.73, {100, -130, 75}, 0.5, {46, -100, 59}, 0.36};
-  return {0, 0.85, {95, -130, 75}, 0.56, {60, -100, 55}, 0.3};
-}
-
-void rise(KeyframeSequence& s, nao::RobotType type) {
-  const RiseShape r = rise_shape(type);
-  s.push_back(Pose(r.squat_s).arms(r.squat_arms_deg, 10).legs(r.squat).hold(1.0).frame);
-  s.push_back(Pose(r.half_s).legs(r.half).frame);  // half way up
-  s.push_back(stand(r.stand_s).frame);
-}
-
-/// The front get-up to the V: fold the legs under the hips with the hands under
-/// the shoulders, open the thighs with the hip yaw-pitch joints (the torso rises
-/// between them), sit into the V on the feet (hip yaw-pitch -90 deg).
-struct FrontFold {
-  double fold_s, fold_arms_deg;
-  Legs fold;
-  double open_s, open_arms_deg, open_hip_yaw_pitch_deg;
-  double shoulder_roll_deg;  ///< outward, while opening and sitting
-  double sit_s, sit_arms_deg;
-  Legs sit;
-};
-
-/// Type 0's fold brought the longer-legged types 1 and 3 onto head and feet,
-/// upside down (torso tilt 110-150 deg, 0 of 30 falls got up). Theirs folds more
-/// slowly with the arms 30 deg further down (below the shoulders), opens the V to
-/// -80 deg first and sits with the hips half open (47 deg) and the ankles
-/// plantar-flexed (-20 deg): that tips them over the head onto the back, from
-/// where get_up_front_keyframes goes on with the back get-up (found by the search
-/// of rise_shape, which scored getting up at all; 60 of 60 falls each, seeds 1-10).
-FrontFold front_fold(nao::RobotType type) {
-  if (long_limbs(type))
-    return {0.68, 30, {93, -117, 75}, 0.21, -30, -80, 15, 0.3, -5, {47, -130, -20}};
-  return {0.42, 0, {100, -130, 75}, 0.28, -20, -90, 10, 0.42, -35, {100, -130, 0}};
+void rise(KeyframeSequence& s, const GetUpParams& p) {
+  s.push_back(Pose(p.squat_s)
+                  .arms(p.squat_arms_deg, 10)
+                  .legs(p.squat_hip_deg, p.squat_knee_deg, p.squat_ankle_deg)
+                  .hold(p.squat_hold_s)
+                  .frame);
+  s.push_back(Pose(p.half_s).legs(p.half_hip_deg, p.half_knee_deg, p.half_ankle_deg).frame);
+  s.push_back(stand(p.stand_s).hold(p.stand_hold_s).frame);
 }
 
 KeyframeSequence sequence(std::initializer_list<Pose> poses) {
@@ -160,6 +236,39 @@ KeyframeSequence sequence(std::initializer_list<Pose> poses) {
 }
 
 }  // namespace
+
+GetUpParams get_up_params(nao::RobotType type) {
+  GetUpParams p;
+  if (long_limbs(type)) {
+    set_long_limbed_front_fold(p);
+    set_rise(p, -10, 0.75, 95, 60, 0.6, 58, -105, 50, 0.37);
+  } else if (type == nao::RobotType::kType4) {
+    set_rise(p, -30, 0.73, 100, 75, 0.5, 46, -100, 59, 0.36);
+  }
+  return p;
+}
+
+std::variant<GetUpParams, GetUpParamsError> parse_get_up_params(std::string_view text,
+                                                                const GetUpParams& base) {
+  GetUpParams p = base;
+  int line_no = 0;
+  for (std::size_t from = 0; from <= text.size(); ++line_no) {
+    const std::size_t eol = std::min(text.find('\n', from), text.size());
+    const std::string_view line = stripped(text.substr(from, eol - from));
+    from = eol + 1;
+    if (line.empty()) continue;
+    if (std::string why = apply_line(line, p); !why.empty())
+      return GetUpParamsError{line_no + 1, std::move(why)};
+  }
+  return p;
+}
+
+std::string to_text(const GetUpParams& p) {
+  std::ostringstream os;
+  os.precision(6);
+  for (const Field& f : kFields) os << f.key << ": " << p.*(f.member) << "\n";
+  return os.str();
+}
 
 KeyframeSequence fall_front_keyframes(nao::RobotType /*type*/) {
   // Ankles dorsiflexed tip the legs forward over the toes, the hips bend the torso after them.
@@ -174,38 +283,58 @@ KeyframeSequence lying_keyframes(nao::RobotType /*type*/) {
   return sequence({Pose(0.4).legs(0, 0, 0).arms(-90).head(0)});
 }
 
-KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
+KeyframeSequence shaped_get_up_front(nao::RobotType type, const GetUpParams& p) {
   using J = JointId;
-  const FrontFold f = front_fold(type);
-  const double roll = f.shoulder_roll_deg;
+  const double roll = p.front_shoulder_roll_deg;
   KeyframeSequence s = sequence({
-      Pose(f.fold_s).arms(f.fold_arms_deg, 10).legs(f.fold).head(0),
-      Pose(f.open_s).arms(f.open_arms_deg, roll).both(J::kLHipYawPitch, f.open_hip_yaw_pitch_deg),
-      Pose(f.sit_s).arms(f.sit_arms_deg, roll).both(J::kLHipYawPitch, -90)
-          .both(J::kLHipPitch, f.sit.hip_deg).both(J::kLKneePitch, f.sit.knee_deg)
-          .both(J::kLAnklePitch, f.sit.ankle_deg).hold(1.0),
+      Pose(p.front_fold_s)
+          .arms(p.front_fold_arms_deg, 10)
+          .legs(p.front_fold_hip_deg, p.front_fold_knee_deg, p.front_fold_ankle_deg)
+          .head(0),
+      Pose(p.front_open_s)
+          .arms(p.front_open_arms_deg, roll)
+          .both(J::kLHipYawPitch, p.front_open_hip_yaw_pitch_deg),
+      Pose(p.front_sit_s)
+          .arms(p.front_sit_arms_deg, roll)
+          .both(J::kLHipYawPitch, -90)
+          .both(J::kLHipPitch, p.front_sit_hip_deg)
+          .both(J::kLKneePitch, p.front_sit_knee_deg)
+          .both(J::kLAnklePitch, p.front_sit_ankle_deg)
+          .hold(p.front_sit_hold_s),
   });
   if (long_limbs(type)) {
     // The fold tips types 1 and 3 over the head onto the back: lie straight there
     // until still, then get up from the back.
     s.push_back(Pose(0.4).legs(0, 0, 0).arms(-90).head(0).hold(1.0).frame);
-    for (const auto& k : get_up_back_keyframes(type)) s.push_back(k);
+    for (const auto& k : shaped_get_up_back(type, p)) s.push_back(k);
     return s;
   }
-  rise(s, type);
+  rise(s, p);
   return s;
 }
 
-KeyframeSequence get_up_back_keyframes(nao::RobotType type) {
+KeyframeSequence shaped_get_up_back(nao::RobotType /*type*/, const GetUpParams& p) {
   using J = JointId;
   KeyframeSequence s = sequence({
-      Pose(0.28).arms(90).legs(90, 0, 0).head(0),  // arms above the head, legs up
-      Pose(0.28).arms(0).legs(100, -130, 75).both(J::kLHipYawPitch, -90),  // tuck, fold forward
-      Pose(0.35).arms(40),  // the arms push the torso up over the folded legs
-      Pose(0.42).arms(-35, 10).both(J::kLHipYawPitch, -90).both(J::kLAnklePitch, 0).hold(1.0),
+      Pose(p.back_lift_s).arms(90).legs(90, 0, 0).head(0),  // arms above the head, legs up
+      Pose(p.back_tuck_s).arms(0).legs(100, -130, 75).both(J::kLHipYawPitch, -90),  // tuck, fold forward
+      Pose(p.back_push_s).arms(p.back_push_arms_deg),  // the arms push the torso up over the folded legs
+      Pose(p.back_sit_s)
+          .arms(p.back_sit_arms_deg, 10)
+          .both(J::kLHipYawPitch, -90)
+          .both(J::kLAnklePitch, 0)
+          .hold(p.back_sit_hold_s),
   });
-  rise(s, type);
+  rise(s, p);
   return s;
+}
+
+KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
+  return shaped_get_up_front(type, get_up_params(type));
+}
+
+KeyframeSequence get_up_back_keyframes(nao::RobotType type) {
+  return shaped_get_up_back(type, get_up_params(type));
 }
 
 KeyframeSequence roll_over_keyframes(nao::RobotType /*type*/) {

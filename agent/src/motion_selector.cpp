@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "rc3d/agent/get_up_keyframes.hpp"
-
 namespace rc3d::agent {
 std::string_view to_string(ActiveMotion motion) {
   switch (motion) {
@@ -27,8 +25,12 @@ MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type
       fall_front_("fall front", fall_front_keyframes(type), type),
       fall_back_("fall back", fall_back_keyframes(type), type),
       lying_("lying", lying_keyframes(type), type),
-      get_up_front_("get up from the front", get_up_front_keyframes(type), type),
-      get_up_back_("get up from the back", get_up_back_keyframes(type), type),
+      get_up_front_("get up from the front",
+                    shaped_get_up_front(type, params.get_up_shape.value_or(get_up_params(type))),
+                    type),
+      get_up_back_("get up from the back",
+                   shaped_get_up_back(type, params.get_up_shape.value_or(get_up_params(type))),
+                   type),
       roll_over_("roll over", roll_over_keyframes(type), type),
       type_(type) {}
 

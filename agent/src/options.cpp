@@ -54,6 +54,9 @@ std::string usage_text() {
          "                       built in) or 'paper' (Table 1 itself)\n"
          "  --kick-params FILE   every kick with this shape ('key: value' lines of\n"
          "                       KickParams, agent/include/rc3d/agent/kick_keyframes.hpp)\n"
+         "  --get-up-params FILE both get-ups with this shape ('key: value' lines of\n"
+         "                       GetUpParams, agent/include/rc3d/agent/get_up_keyframes.hpp,\n"
+         "                       over the robot type's built-in get-up)\n"
          "  --connect-timeout-ms N  (default 3000)\n"
          "  --read-timeout-ms N  no percept for this long = dead server (default 5000)\n"
          "  --kickoff-timeout-s S   give up waiting for kick-off (default 120, 0 = never)\n"
@@ -135,6 +138,8 @@ std::string set_valued(const std::string& arg, const std::string& value, Options
     o.walk_params_path = value;
   } else if (arg == "--kick-params") {
     o.kick_params_path = value;
+  } else if (arg == "--get-up-params") {
+    o.get_up_params_path = value;
   } else if (arg == "--connect-timeout-ms" || arg == "--read-timeout-ms") {
     int ms = 0;
     if (auto err = set_int(arg, value, 1, 600000, ms); !err.empty()) return err;

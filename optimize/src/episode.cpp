@@ -89,6 +89,7 @@ agent::Options agent_options(const EpisodeOptions& o) {
   a.sync = true;
   a.walk_params_path = o.walk_params;
   a.kick_params_path = o.kick_params;
+  a.get_up_params_path = o.get_up_params;
   a.quiet = o.quiet;
   a.pose_source = o.pose_source;
   a.head_scan = o.head_scan;

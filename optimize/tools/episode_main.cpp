@@ -12,6 +12,7 @@
 #include <string_view>
 #include <variant>
 
+#include "rc3d/agent/get_up_keyframes.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/optimize/episode.hpp"
 
@@ -26,6 +27,8 @@ constexpr std::string_view kUsage =
     "  --print-kick-ball left|right  print where that kick wants the ball (robot frame,\n"
     "                        JSON {forward_m, left_m}) for --type and --kick-params; no episode\n"
     "  --print-kick-params   print the built-in long kick of --type (a --kick-params file)\n"
+    "  --get-up-params FILE  as rc3d-agent --get-up-params (default: the built-in get-ups)\n"
+    "  --print-get-up-params print the built-in get-up shape of --type (a --get-up-params file)\n"
     "  --seed N              simserver-lite seed: beam and vision noise (default 1)\n"
     "  --noise on|off        vision and beam noise (default on)\n"
     "  --decimals 2|3        percept number decimals (default 2, the release server)\n"
@@ -94,6 +97,13 @@ int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
   return 0;
 }
 
+/// --print-get-up-params: the built-in get-up shape of --type.
+int print_get_up(const rc3d::optimize::EpisodeOptions& o) {
+  std::cout << rc3d::agent::to_text(
+      rc3d::agent::get_up_params(*rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
+  return 0;
+}
+
 /// --print-kick-ball: the kick's wanted ball position for the options' type and shape.
 int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot) {
   namespace agent = rc3d::agent;
@@ -121,6 +131,7 @@ int main(int argc, char** argv) {
   rc3d::optimize::EpisodeOptions o;
   std::optional<rc3d::agent::KickFoot> kick_ball_foot;
   bool print_kick_params = false;
+  bool print_get_up_params = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -133,6 +144,10 @@ int main(int argc, char** argv) {
     }
     if (arg == "--print-kick-params") {
       print_kick_params = true;
+      continue;
+    }
+    if (arg == "--print-get-up-params") {
+      print_get_up_params = true;
       continue;
     }
     if (arg == "--progress") {
@@ -158,6 +173,8 @@ int main(int argc, char** argv) {
       o.walk_params = value;
     } else if (arg == "--kick-params") {
       o.kick_params = value;
+    } else if (arg == "--get-up-params") {
+      o.get_up_params = value;
     } else if (arg == "--print-kick-ball") {
       if (value != "left" && value != "right") return bad("left or right");
       kick_ball_foot =
@@ -193,6 +210,7 @@ int main(int argc, char** argv) {
   }
   if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot);
   if (print_kick_params) return print_long_kick(o);
+  if (print_get_up_params) return print_get_up(o);
   const auto r = rc3d::optimize::run_episode(o, std::cerr);
   if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";
   print_result(r);

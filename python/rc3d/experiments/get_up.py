@@ -156,6 +156,8 @@ def run_in_process(args, scenario, seed, out):
     cmd = [episode, "--scenario", scenario, "--seed", str(seed), "--out", out]
     if args.robot_type is not None:
         cmd += ["--type", str(args.robot_type)]
+    if getattr(args, "get_up_params", None):
+        cmd += ["--get-up-params", args.get_up_params]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if not os.path.exists(os.path.join(out, "agent.csv")):
         raise ExperimentError(f"{' '.join(cmd)} failed ({proc.returncode}): {proc.stderr[-400:]}")
@@ -181,6 +183,7 @@ def run(args):
         raise ExperimentError(f"{episode} is missing: build first (./run build)")
     os.makedirs(args.results, exist_ok=True)
     report = {"robot_type": args.robot_type, "seeds": args.seeds, "directions": {},
+              "get_up_params": args.get_up_params,
               "where": (f"{args.server}, {len(args.seeds)} runs per direction in a row"
                         if args.server else "in process (rc3d-episode)")}
     for direction in ("front", "back"):
@@ -262,16 +265,22 @@ def main(argv=None):
     ap.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-10"),
                     help="e.g. 1-10 or 1,4,7 (default 1-10: 60 falls per direction)")
     ap.add_argument("--robot-type", type=int, choices=range(5), default=None)
+    ap.add_argument("--get-up-params", help="both get-ups with this shape (rc3d-agent "
+                    "--get-up-params; in process only)")
     ap.add_argument("--server", help="HOST:PORT of a running server (e.g. a stock rcssserver3d): "
                     "the runs go to it one after another, the truth is its scene graph")
     ap.add_argument("--monitor-port", type=int, default=3200, help="its monitor port (default 3200)")
     ap.add_argument("--runs", type=int, default=5, help="with --server: runs per direction (default 5)")
     args = ap.parse_args(argv)
+    if args.get_up_params:
+        args.get_up_params = os.path.abspath(args.get_up_params)
     if args.server:
         if args.runs < 1:
             ap.error("--runs must be at least 1")
         if args.robot_type is not None:
             ap.error("--robot-type: the scenario's type is used against --server")
+        if args.get_up_params:
+            ap.error("--get-up-params: in process only")
         args.seeds = list(range(1, args.runs + 1))  # run numbers: the server has its own seed
     try:
         run(args)

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "rc3d/agent/get_up_keyframes.hpp"
 #include "rc3d/agent/keyframe_motion.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/agent/motion.hpp"
@@ -40,6 +41,8 @@ class MotionSelector final : public Motion {
     double kick_stop_max_s = 3.0;
     /// Every kick with this shape instead of kick_params_for()'s (the kick optimiser's).
     std::optional<KickParams> kick_params;
+    /// Both get-ups with this shape instead of get_up_params()'s (the get-up optimiser's).
+    std::optional<GetUpParams> get_up_shape;
   };
 
   /// Owns `walk` (the walk engine, or any Motion to use while upright).

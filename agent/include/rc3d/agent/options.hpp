@@ -30,6 +30,8 @@ struct Options {
   std::string walk_params_path;    ///< walk parameter file, empty = the defaults
   std::string
       kick_params_path;  ///< every kick with this shape (kick_keyframes.hpp), empty = built in
+  /// Both get-ups with this shape (get_up_keyframes.hpp) over the type's, empty = built in.
+  std::string get_up_params_path;
   std::chrono::milliseconds connect_timeout{3000};
   std::chrono::milliseconds read_timeout{5000};
   /// How long to wait in BeforeKickOff for a kick-off (0 = forever).

@@ -23,6 +23,7 @@ struct EpisodeOptions {
   int robot_type = -1;               ///< 0-4; -1 = the scenario's robot_type
   std::string walk_params;           ///< walk parameter file, 'tuned' or 'paper'; empty = tuned
   std::string kick_params;           ///< kick shape file (rc3d-agent --kick-params); empty = built in
+  std::string get_up_params;  ///< get-up shape file (rc3d-agent --get-up-params); empty = built in
   std::uint64_t seed = 1;            ///< simserver-lite --seed
   bool noise = true;                 ///< simserver-lite --noise (vision and beam noise)
   int percept_decimals = 2;          ///< simserver-lite --decimals
