@@ -140,6 +140,7 @@ struct Field {
   Unit unit;
 };
 constexpr std::array kFields{
+    Field{"settle_min_s", &GetUpParams::settle_min_s, Unit::kHold},
     Field{"front_fold_s", &GetUpParams::front_fold_s, Unit::kDuration},
     Field{"front_fold_arms_deg", &GetUpParams::front_fold_arms_deg, Unit::kAngle},
     Field{"front_fold_hip_deg", &GetUpParams::front_fold_hip_deg, Unit::kAngle},

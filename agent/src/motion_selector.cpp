@@ -20,19 +20,21 @@ std::string_view to_string(ActiveMotion motion) {
 
 MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
                                const Params& params)
+    : MotionSelector(std::move(walk), type, params,
+                     params.get_up_shape.value_or(get_up_params(type))) {}
+
+MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
+                               const Params& params, const GetUpParams& shape)
     : walk_(std::move(walk)),
       params_(params),
       fall_front_("fall front", fall_front_keyframes(type), type),
       fall_back_("fall back", fall_back_keyframes(type), type),
       lying_("lying", lying_keyframes(type), type),
-      get_up_front_("get up from the front",
-                    shaped_get_up_front(type, params.get_up_shape.value_or(get_up_params(type))),
-                    type),
-      get_up_back_("get up from the back",
-                   shaped_get_up_back(type, params.get_up_shape.value_or(get_up_params(type))),
-                   type),
+      get_up_front_("get up from the front", shaped_get_up_front(type, shape), type),
+      get_up_back_("get up from the back", shaped_get_up_back(type, shape), type),
       roll_over_("roll over", roll_over_keyframes(type), type),
-      type_(type) {}
+      type_(type),
+      settle_min_s_(shape.settle_min_s) {}
 
 std::string MotionSelector::name() const {
   return walk_->name() + "; get up from the front and back, kicks (keyframes)";
@@ -92,7 +94,7 @@ MotionOutput MotionSelector::walk_cycle(const MotionInput& in, double dt_s) {
 void MotionSelector::lying_cycle(const WorldState& w) {
   if (w.acc_mps2.allFinite()) acc_sum_ += w.acc_mps2;
   const bool still = w.gyro_radps.norm() < params_.still_gyro_radps;
-  if (!((in_state_s_ >= params_.settle_min_s && still) || in_state_s_ >= params_.settle_max_s))
+  if (!((in_state_s_ >= settle_min_s_ && still) || in_state_s_ >= params_.settle_max_s))
     return;
   const Eigen::Vector3d up = up_torso();
   if (up.z() > params_.upright_cos) {

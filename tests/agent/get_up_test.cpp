@@ -151,7 +151,7 @@ TEST(MotionSelector, FallenLyingGetUpFromTheFrontThenWalks) {
   r.knock_down({0, -1, 0});  // face down: the forward axis points at the ground
   EXPECT_EQ(r.step().active, ActiveMotion::kLying);
   const double lay_s = r.run_while(ActiveMotion::kLying, 5.0);
-  EXPECT_GE(lay_s, MotionSelector::Params{}.settle_min_s - kDt);
+  EXPECT_GE(lay_s, GetUpParams{}.settle_min_s - kDt);
   ASSERT_EQ(r.selector.active(), ActiveMotion::kGetUpFront);
   const int resets = r.resets;
   r.w = still_world(0.0, {0, 0, 9.81});  // the get-up works: upright and still

@@ -19,7 +19,11 @@ namespace rc3d::agent {
 /// sides, the left side's sign convention; shoulder pitch 0 = arms forward, -90 =
 /// along the body), hold maxima in s (hold the pose until the gyro is quiet, at
 /// most this long; 0 = no hold). The defaults are type 0's built-in get-up.
+/// (Holds and settle_min_s are within [0, 3] s.)
 struct GetUpParams {
+  /// After a fall, lie at least this long (and until the gyro is quiet) before
+  /// choosing the get-up (MotionSelector).
+  double settle_min_s = 0.4;
   // From the front: fold the legs under the hips with the hands under the
   // shoulders, open the thighs with the hip yaw-pitch joints, sit into the V.
   double front_fold_s = 0.42;

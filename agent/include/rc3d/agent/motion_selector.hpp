@@ -22,8 +22,9 @@ namespace rc3d::agent {
 class MotionSelector final : public Motion {
  public:
   struct Params {
-    double settle_min_s = 0.4;         ///< lie at least this long before choosing a get-up
-    double settle_max_s = 3.0;         ///< ... and choose anyway after this long
+    /// Lying at least GetUpParams::settle_min_s and until still, choose the get-up;
+    /// choose anyway after this long.
+    double settle_max_s = 3.0;
     double still_gyro_radps = 0.6;     ///< "lying still": |gyro| below this
     /// A torso axis this close to vertical (cosine) says which side is down.
     double side_down_cos = 0.7;
@@ -66,6 +67,8 @@ class MotionSelector final : public Motion {
   int dropped_kicks() const { return dropped_kicks_; }
 
  private:
+  MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type, const Params& params,
+                 const GetUpParams& shape);
   void enter(ActiveMotion next);
   KeyframeMotion& keyframes(ActiveMotion m);
   /// Mean accelerometer direction over the lying period (torso frame, unit).
@@ -95,6 +98,7 @@ class MotionSelector final : public Motion {
   scenario::FallDirection fall_direction_ = scenario::FallDirection::kFront;  ///< in kFall
   ActiveMotion state_ = ActiveMotion::kWalk;
   double in_state_s_ = 0.0;
+  double settle_min_s_;  ///< the get-up shape's GetUpParams::settle_min_s
   double stand_s_ = 0.0;  ///< in the final stand of a get-up
   double tilted_s_ = 0.0;
   Eigen::Vector3d acc_sum_ = Eigen::Vector3d::Zero();
