@@ -12,7 +12,7 @@ rc3d_add_gtest(agent_tcp_client_test
   LIBS rc3d_agent Boost::boost Threads::Threads
   LABELS protocol)
 rc3d_add_gtest(agent_get_up_test
-  SOURCES get_up_test.cpp
+  SOURCES get_up_test.cpp get_up_params_test.cpp
   LIBS rc3d_agent
   LABELS unit)
 # AgentCycle as bytes in, bytes out: the stock server's recorded percepts, no socket.

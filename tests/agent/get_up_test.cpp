@@ -116,6 +116,8 @@ class FakeWalk final : public Motion {
 struct SelectorRig {
   explicit SelectorRig(nao::RobotType type = kType)
       : selector{std::make_unique<FakeWalk>(&resets), type} {}
+  SelectorRig(nao::RobotType type, const MotionSelector::Params& params)
+      : selector{std::make_unique<FakeWalk>(&resets), type, params} {}
   int resets = 0;
   MotionSelector selector;
   WorldState w = still_world(0.0, {0, 0, 9.81});
@@ -143,6 +145,27 @@ struct SelectorRig {
 
 double get_up_duration_s(KeyframeSequence frames) {
   return KeyframeMotion("x", std::move(frames), kType).duration_s();
+}
+
+TEST(MotionSelector, LiesAndGetsUpAsItsGetUpShapeSays) {
+  MotionSelector::Params params;
+  GetUpParams shape;
+  shape.settle_min_s = 0.1;
+  shape.squat_s = 0.3;
+  shape.back_lift_s = 0.14;
+  params.get_up_shape = shape;
+  SelectorRig r(kType, params);
+  r.knock_down({0, 1, 0});  // face up
+  (void)r.step();
+  const double lay_s = r.run_while(ActiveMotion::kLying, 5.0);
+  EXPECT_NEAR(lay_s, 0.1, 2 * kDt);  // the built-in shape lies 0.4 s at least
+  ASSERT_EQ(r.selector.active(), ActiveMotion::kGetUpBack);
+  r.w = still_world(0.0, {0, 0, 9.81});
+  const double up_s = r.run_while(ActiveMotion::kGetUpBack, 20.0);
+  EXPECT_EQ(r.selector.active(), ActiveMotion::kWalk);
+  const double shaped_s = get_up_duration_s(shaped_get_up_back(kType, shape));
+  ASSERT_LT(shaped_s, get_up_duration_s(get_up_back_keyframes(kType)) - 0.5);
+  EXPECT_NEAR(up_s, shaped_s, 2 * kDt);
 }
 
 TEST(MotionSelector, FallenLyingGetUpFromTheFrontThenWalks) {
