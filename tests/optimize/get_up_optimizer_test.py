@@ -35,6 +35,11 @@ class Pieces(unittest.TestCase):
         self.assertEqual([e["t_s"] for e in scn["timeline"] if e.get("action") != "fall"], [0, 1])
         self.assertEqual(scn["duration_s"], 24.0)
 
+    def test_no_fall_count_means_the_bundled_scenario(self):
+        text, times = get_up.short_scenario("front", None)
+        self.assertEqual(times, [3, 13, 23, 33, 43, 53])
+        self.assertEqual(yaml.safe_load(text), get_up.bundled_scenario("front"))
+
     def test_only_a_first_attempt_that_stays_up_costs_its_time(self):
         self.assertEqual(get_up.fall_cost_s(fall(walking_s=2.4)), 2.4)
         for bad in (fall(success=False), fall(attempts=2, walking_s=7.0),

@@ -130,6 +130,37 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   expect_walking_upright(cs, 18.0, 20.0, 0.1);
 }
 
+/// From the first `lying` cycle of each fall after t0 (the selector has seen the
+/// fall) to the first `walk` after it, s.
+std::vector<double> lying_to_walking_s(const std::vector<Cycle>& cs) {
+  std::vector<double> spans;
+  double lying_t = NAN;
+  std::string prev;
+  for (const auto& c : cs) {
+    if (c.motion == "lying" && prev != "lying" && std::isnan(lying_t)) lying_t = c.t_s;
+    if (c.motion == "walk" && !std::isnan(lying_t)) {
+      spans.push_back(c.t_s - lying_t);
+      lying_t = NAN;
+    }
+    prev = c.motion;
+  }
+  return spans;
+}
+
+// Type 0's optimised get-ups (./run optimize get-up): lying down to walking again
+// takes kLyingToWalkingMax_s at most from either side, where the hand-set get-ups
+// of before took 3.5 s (0.4 s lying, 3.1 s getting up; seed 3 here).
+TEST(GetUpEpisode, TypeZeroWalksAgainWellUnderTheHandSetTime) {
+  constexpr double kLyingToWalkingMax_s = LYING_MAX;
+  const rc3d::test::TempDir out;
+  ASSERT_FALSE(out.path().empty());
+  const std::vector<Cycle> cs = run(out.path());
+  const std::vector<double> spans = lying_to_walking_s(cs);
+  ASSERT_EQ(spans.size(), 2u);
+  for (const double s : spans) EXPECT_LT(s, kLyingToWalkingMax_s);
+  expect_walking_upright(cs, 18.0, 20.0, 0.1);
+}
+
 // Type 1 (long legs and arms, its own front fold and rise): the front get-up's fold
 // tips it over its head onto the back, and the same get-up lies straight and gets
 // up from the back, at the first attempt. Walking upright before the second fall

@@ -19,7 +19,10 @@ hand-set get-up was chosen on 1-8 and measured on 1-10, so these are new to it).
 Writes results/optimize/get-up[-type<N>]/ every generation: history.csv (every
 candidate: cost, falls got up at the first attempt, median fallen -> walking, the
 values) and best.txt (the best candidate as an rc3d-agent --get-up-params file,
-its figures in the header). The search space is SPACE below (GetUpParams keys and
+its figures in the header). At the end the --finalists best are run again on the
+bundled scenarios on --remeasure-seeds REMEASURE seeds (remeasure.csv): the best
+there is the pick written to best.txt (the tuning figures flatter the candidate
+that was lucky on its few falls). The search space is SPACE below (GetUpParams keys and
 their ranges; the other keys keep the robot type's built-in values).
 """
 import argparse
@@ -37,7 +40,7 @@ import yaml
 from rc3d.optimize.kick import params_text, read_params
 from rc3d.optimize.space import decode
 from rc3d.paths import repo_path
-from rc3d.seeds import TUNING, check_within, parse_seeds
+from rc3d.seeds import REMEASURE, TUNING, check_within, parse_seeds
 
 FAIL_COST_S = 10.0
 FALL_SPACING_S = 7.0
@@ -58,11 +61,19 @@ SPACE = {
 }
 
 
+def bundled_scenario(direction):
+    with open(repo_path("scenarios", "files", f"get-up-{direction}.yaml")) as f:
+        return yaml.safe_load(f)
+
+
 def short_scenario(direction, falls):
     """The bundled get-up scenario of `direction` with its first `falls` falls,
-    FALL_SPACING_S apart, as YAML text, and the fall times."""
-    with open(repo_path("scenarios", "files", f"get-up-{direction}.yaml")) as f:
-        scn = yaml.safe_load(f)
+    FALL_SPACING_S apart, as YAML text, and the fall times; falls None: the
+    bundled scenario itself (six falls 10 s apart, as ./run experiment get-up)."""
+    scn = bundled_scenario(direction)
+    if falls is None:
+        return (yaml.safe_dump(scn, sort_keys=False),
+                [e["t_s"] for e in scn["timeline"] if e.get("action") == "fall"])
     fall = next(e for e in scn["timeline"] if e.get("action") == "fall")
     times = [FIRST_FALL_S + i * FALL_SPACING_S for i in range(falls)]
     scn["timeline"] = ([e for e in scn["timeline"] if e["t_s"] < FIRST_FALL_S]
@@ -101,7 +112,7 @@ def evaluate(task):
             out["error"] = str(e)[-300:]
     if not out["falls"]:  # no episode: every fall failed
         out["falls"] = [{"success": False, "get_up_attempts": 0, "fell_again": False,
-                         "time_to_walking_s": None}] * task["falls"]
+                         "time_to_walking_s": None}] * len(times)
     return out
 
 
@@ -110,7 +121,7 @@ def summary(falls):
     times = [r["time_to_walking_s"] for r in first]
     return {"cost_s": statistics.fmean(fall_cost_s(r) for r in falls),
             "first_attempt": len(first), "falls": len(falls),
-            "median_walking_s": statistics.median(times) if times else None,
+            "median_walking_s": round(statistics.median(times), 3) if times else None,
             "max_walking_s": max(times) if times else None}
 
 
@@ -129,6 +140,42 @@ def write(directory, history, best):
               f"{best['median_walking_s']} s (max {best['max_walking_s']} s)\n")
     with open(os.path.join(directory, "best.txt"), "w") as f:
         f.write(params_text(best["values"], header))
+
+
+def remeasure(client, args, build, history, directory):
+    """The args.finalists best distinct candidates again on the bundled scenarios
+    (six falls each way) on the first args.remeasure_seeds REMEASURE seeds; the
+    lowest cost there is the run's pick. Writes remeasure.csv and best.txt (the
+    pick); returns the pick's history entry with its remeasured figures."""
+    finalists, seen = [], set()
+    for h in sorted(history, key=lambda h: h["cost_s"]):
+        key = tuple(round(h["values"][k], 4) for k in SPACE)
+        if key not in seen:
+            seen.add(key)
+            finalists.append(h)
+        if len(finalists) == args.finalists:
+            break
+    seeds = list(REMEASURE)[:args.remeasure_seeds]
+    tasks = [{"build": build, "values": h["values"], "direction": d, "seed": seed,
+              "falls": None, "robot_type": args.robot_type, "candidate": h["candidate"]}
+             for h in finalists for d in ("front", "back") for seed in seeds]
+    runs = client.gather(client.map(evaluate, tasks, pure=False))
+    rows = []
+    for h in finalists:
+        falls = [f for r in runs if r["candidate"] == h["candidate"] for f in r["falls"]]
+        rows.append({**h, "tuning_cost_s": h["cost_s"], **summary(falls)})
+    with open(os.path.join(directory, "remeasure.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["candidate", "tuning_cost_s", "cost_s", "first_attempt", "falls",
+                    "median_walking_s", "max_walking_s"])
+        for r in rows:
+            w.writerow([r["candidate"], f"{r['tuning_cost_s']:.4f}", f"{r['cost_s']:.4f}",
+                        r["first_attempt"], r["falls"], r["median_walking_s"],
+                        r["max_walking_s"]])
+    pick = min(rows, key=lambda r: r["cost_s"])
+    pick["generation"] = f"{pick['generation']}, remeasured on seeds {seeds[0]}-{seeds[-1]}"
+    write(directory, history, pick)
+    return pick
 
 
 def start_values(build, robot_type, path):
@@ -176,6 +223,10 @@ def parse_args(argv):
     ap.add_argument("--scheduler-timeout", type=float, default=30.0)
     ap.add_argument("--results", default=None)
     ap.add_argument("--cma-seed", type=int, default=1)
+    ap.add_argument("--finalists", type=int, default=5,
+                    help="the best this many candidates are re-measured (default 5)")
+    ap.add_argument("--remeasure-seeds", type=int, default=5,
+                    help="on this many REMEASURE seeds, six falls each way (default 5; 0: none)")
     args = ap.parse_args(argv)
     try:
         check_within(args.seeds, TUNING, "get-up tuning")
@@ -222,6 +273,11 @@ def main(argv=None):
                   f"({best['first_attempt']}/{best['falls']} first attempts, median "
                   f"{best['median_walking_s']} s), generation best {min(gen):.3f} s, median "
                   f"{statistics.median(gen):.3f} s; {time.time() - t0:.0f} s", flush=True)
+        if args.remeasure_seeds > 0:
+            pick = remeasure(client, args, build, history, directory)
+            print(f"re-measured: candidate {pick['candidate']}, cost {pick['cost_s']:.3f} s, "
+                  f"{pick['first_attempt']}/{pick['falls']} first attempts, median "
+                  f"{pick['median_walking_s']} s", flush=True)
     finally:
         client.close()
     print(f"{directory}/best.txt ({len(history)} candidates, seeds {args.seeds}, "
