@@ -1,6 +1,7 @@
 // The get-up shape as data: its parameter text (over a base, errors with line and
-// reason, every key round-tripped), each robot type's built-in shape, and a
-// shape's numbers reaching the keyframes and the motion selector's lying wait.
+// reason, every key round-tripped) and a shape's numbers reaching the keyframes
+// (get_up_test.cpp: the built-in keyframes are each type's shape, and the
+// selector lies and gets up as its shape says).
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -76,30 +77,6 @@ TEST(GetUpParams, EveryKeyRoundTripsThroughItsText) {
     for (std::size_t i = 0; i < sizeof(GetUpParams) / sizeof(double); ++i)
       EXPECT_DOUBLE_EQ(got[i], want[i]) << "field " << i << " of type " << int(type);
   }
-}
-
-TEST(GetUpParams, TheBuiltInKeyframesAreTheTypesShape) {
-  for (int t = 0; t <= 4; ++t) {
-    const RobotType type = *nao::robot_type_from_int(t);
-    const auto same = [](const KeyframeSequence& a, const KeyframeSequence& b) {
-      if (a.size() != b.size()) return false;
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        if (a[k].duration_s != b[k].duration_s ||
-            a[k].hold_until_still_max_s != b[k].hold_until_still_max_s ||
-            a[k].targets.size() != b[k].targets.size())
-          return false;
-        for (std::size_t i = 0; i < a[k].targets.size(); ++i)
-          if (a[k].targets[i].joint != b[k].targets[i].joint ||
-              a[k].targets[i].angle_rad != b[k].targets[i].angle_rad)
-            return false;
-      }
-      return true;
-    };
-    EXPECT_TRUE(same(get_up_front_keyframes(type), shaped_get_up_front(type, get_up_params(type))));
-    EXPECT_TRUE(same(get_up_back_keyframes(type), shaped_get_up_back(type, get_up_params(type))));
-  }
-  EXPECT_EQ(to_text(get_up_params(RobotType::kType0)), to_text(GetUpParams{}));
-  EXPECT_EQ(to_text(get_up_params(RobotType::kType2)), to_text(GetUpParams{}));
 }
 
 TEST(GetUpParams, AShapesNumbersReachTheKeyframes) {

@@ -309,6 +309,16 @@ TEST(GetUpKeyframes, EveryTargetIsAJointOfItsTypeWithinItsLimits) {
   }
 }
 
+TEST(GetUpKeyframes, TheBuiltInKeyframesAreTheTypesShape) {
+  for (const RobotType type : kAllTypes) {
+    EXPECT_TRUE(same_frames(get_up_front_keyframes(type),
+                            shaped_get_up_front(type, get_up_params(type))));
+    EXPECT_TRUE(same_frames(get_up_back_keyframes(type),
+                            shaped_get_up_back(type, get_up_params(type))));
+  }
+  EXPECT_EQ(to_text(get_up_params(RobotType::kType0)), to_text(GetUpParams{}));
+}
+
 TEST(GetUpKeyframes, TypeTwoHasTypeZerosGeometryAndItsKeyframes) {
   for (const auto& motion : kAllMotions)
     EXPECT_TRUE(same_frames(motion(RobotType::kType2), motion(RobotType::kType0)));

@@ -5,9 +5,10 @@ evaluated in process as a Dask task would.
 
 usage: get_up_optimizer_test.py BUILD_DIR   (PYTHONPATH=python)
 """
+import csv
 import os
-import subprocess
 import sys
+import tempfile
 import unittest
 
 import yaml
@@ -73,6 +74,25 @@ class WithTheBuild(unittest.TestCase):
             self.assertIn(k, start)
             self.assertLessEqual(lo, start[k], k)
             self.assertLessEqual(start[k], hi, k)
+
+    def test_a_params_file_goes_over_the_built_in_start_and_best_txt_reads_back(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "p.txt")
+            with open(path, "w") as f:
+                f.write("# start\nsquat_s: 0.5\n")
+            start = get_up.start_values(BUILD, 4, path)
+            self.assertEqual(start["squat_s"], 0.5)
+            self.assertEqual(start["squat_arms_deg"], -30)  # type 4's own
+            self.assertEqual(get_up.start_values(BUILD, None, None)["squat_arms_deg"], 0)
+            entry = {"generation": 0, "candidate": 3, "values": start, "cost_s": 2.5,
+                     "first_attempt": 12, "falls": 12, "median_walking_s": 2.5,
+                     "max_walking_s": 2.6}
+            get_up.write(d, [entry], entry)
+            with open(os.path.join(d, "best.txt")) as f:
+                self.assertEqual(read_params(f.read()), start)
+            with open(os.path.join(d, "history.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual((len(rows), rows[0]["candidate"], rows[0]["squat_s"]), (1, "3", "0.5"))
 
     def test_one_candidate_in_process(self):
         values = get_up.start_values(BUILD, None, None)

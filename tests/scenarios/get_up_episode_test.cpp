@@ -130,7 +130,7 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   expect_walking_upright(cs, 18.0, 20.0, 0.1);
 }
 
-/// From the first `lying` cycle of each fall after t0 (the selector has seen the
+/// Per fall, from its first `lying` cycle (the fall detector has reported the
 /// fall) to the first `walk` after it, s.
 std::vector<double> lying_to_walking_s(const std::vector<Cycle>& cs) {
   std::vector<double> spans;

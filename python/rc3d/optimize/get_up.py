@@ -125,19 +125,26 @@ def summary(falls):
             "max_walking_s": max(times) if times else None}
 
 
+FIGURES = ("cost_s", "first_attempt", "falls", "median_walking_s", "max_walking_s")
+
+
+def write_table(path, columns, entries):
+    """One CSV row per entry: its `columns`, then the searched values."""
+    with open(path, "w", newline="") as f:
+        csv.writer(f).writerows(
+            [list(columns) + list(SPACE)]
+            + [[h[c] for c in columns] + [f"{h['values'][k]:.5g}" for k in SPACE]
+               for h in entries])
+
+
 def write(directory, history, best):
-    with open(os.path.join(directory, "history.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["generation", "candidate", "cost_s", "first_attempt", "falls",
-                    "median_walking_s", "max_walking_s"] + list(SPACE))
-        for h in history:
-            w.writerow([h["generation"], h["candidate"], f"{h['cost_s']:.4f}",
-                        h["first_attempt"], h["falls"], h["median_walking_s"],
-                        h["max_walking_s"]] + [f"{h['values'][k]:.5g}" for k in SPACE])
-    header = (f"# ./run optimize get-up: best of {len(history)} candidates, generation "
-              f"{best['generation']}\n# cost {best['cost_s']:.3f} s: {best['first_attempt']}/"
-              f"{best['falls']} falls got up at the first attempt, fallen -> walking median "
-              f"{best['median_walking_s']} s (max {best['max_walking_s']} s)\n")
+    write_table(os.path.join(directory, "history.csv"), ("generation", "candidate") + FIGURES,
+                history)
+    header = (f"# ./run optimize get-up: candidate {best['candidate']} of {len(history)}, "
+              f"generation {best['generation']}\n# cost {best['cost_s']:.3f} s: "
+              f"{best['first_attempt']}/{best['falls']} falls got up at the first attempt, "
+              f"fallen -> walking median {best['median_walking_s']} s (max "
+              f"{best['max_walking_s']} s)\n")
     with open(os.path.join(directory, "best.txt"), "w") as f:
         f.write(params_text(best["values"], header))
 
@@ -164,14 +171,8 @@ def remeasure(client, args, build, history, directory):
     for h in finalists:
         falls = [f for r in runs if r["candidate"] == h["candidate"] for f in r["falls"]]
         rows.append({**h, "tuning_cost_s": h["cost_s"], **summary(falls)})
-    with open(os.path.join(directory, "remeasure.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["candidate", "tuning_cost_s", "cost_s", "first_attempt", "falls",
-                    "median_walking_s", "max_walking_s"])
-        for r in rows:
-            w.writerow([r["candidate"], f"{r['tuning_cost_s']:.4f}", f"{r['cost_s']:.4f}",
-                        r["first_attempt"], r["falls"], r["median_walking_s"],
-                        r["max_walking_s"]])
+    write_table(os.path.join(directory, "remeasure.csv"),
+                ("candidate", "tuning_cost_s") + FIGURES, rows)
     pick = min(rows, key=lambda r: r["cost_s"])
     pick["generation"] = f"{pick['generation']}, remeasured on seeds {seeds[0]}-{seeds[-1]}"
     write(directory, history, pick)
@@ -180,14 +181,13 @@ def remeasure(client, args, build, history, directory):
 
 def start_values(build, robot_type, path):
     """The start point: the type's built-in get-up, with a --get-up-params file's keys over it."""
-    cmd = [os.path.join(build, "optimize", "rc3d-episode"), "--print-get-up-params"]
-    if robot_type is not None:
-        cmd += ["--type", str(robot_type)]
-    values = read_params(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+    cmd = [os.path.join(build, "optimize", "rc3d-episode"), "--print-get-up-params",
+           "--type", str(robot_type or 0)]
+    texts = [subprocess.run(cmd, capture_output=True, text=True, check=True).stdout]
     if path:
         with open(path) as f:
-            values.update(read_params(f.read()))
-    return values
+            texts.append(f.read())
+    return read_params("\n".join(texts))  # a later line of a key wins
 
 
 def encode(values):
@@ -204,6 +204,17 @@ def candidate_tasks(args, build, base, xs, number):
                               "seed": seed, "falls": args.falls, "robot_type": args.robot_type,
                               "candidate": number + i})
     return tasks
+
+
+def generation_entries(runs, xs, number, generation, base):
+    """One history entry per candidate of a generation (numbered from `number`):
+    its values and the summary of its falls over every run."""
+    entries = []
+    for i, x in enumerate(xs):
+        falls = [f for r in runs if r["candidate"] == number + i for f in r["falls"]]
+        entries.append({"generation": generation, "candidate": number + i,
+                        "values": {**base, **decode(SPACE, x)}, **summary(falls)})
+    return entries
 
 
 def parse_args(argv):
@@ -250,38 +261,28 @@ def main(argv=None):
     opt = CMA(mean=np.array(encode(base)), sigma=args.sigma,
               bounds=np.array([[0.0, 1.0]] * len(SPACE)), population_size=args.population,
               seed=args.cma_seed)
-    client = connect(args)
-    history, best, number, t0 = [], None, 0, time.time()
-    try:
+    history, number, t0 = [], 0, time.time()
+    with connect(args) as client:
         for g in range(args.generations):
             xs = [opt.ask() for _ in range(opt.population_size)]
             runs = client.gather(client.map(evaluate, candidate_tasks(args, build, base, xs,
                                                                       number), pure=False))
-            told = []
-            for i, x in enumerate(xs):
-                falls = [f for r in runs if r["candidate"] == number + i for f in r["falls"]]
-                h = {"generation": g, "candidate": number + i,
-                     "values": {**base, **decode(SPACE, x)}, **summary(falls)}
-                history.append(h)
-                told.append((x, h["cost_s"]))
-                best = h if best is None or h["cost_s"] < best["cost_s"] else best
+            entries = generation_entries(runs, xs, number, g, base)
+            opt.tell([(x, h["cost_s"]) for x, h in zip(xs, entries)])
+            history += entries
             number += len(xs)
-            opt.tell(told)
+            best = min(history, key=lambda h: h["cost_s"])
             write(directory, history, best)
-            gen = [h["cost_s"] for h in history if h["generation"] == g]
+            gen = [h["cost_s"] for h in entries]
             print(f"generation {g + 1}/{args.generations}: best {best['cost_s']:.3f} s "
                   f"({best['first_attempt']}/{best['falls']} first attempts, median "
                   f"{best['median_walking_s']} s), generation best {min(gen):.3f} s, median "
                   f"{statistics.median(gen):.3f} s; {time.time() - t0:.0f} s", flush=True)
         if args.remeasure_seeds > 0:
-            pick = remeasure(client, args, build, history, directory)
-            print(f"re-measured: candidate {pick['candidate']}, cost {pick['cost_s']:.3f} s, "
-                  f"{pick['first_attempt']}/{pick['falls']} first attempts, median "
-                  f"{pick['median_walking_s']} s", flush=True)
-    finally:
-        client.close()
-    print(f"{directory}/best.txt ({len(history)} candidates, seeds {args.seeds}, "
-          f"{time.time() - t0:.0f} s)")
+            best = remeasure(client, args, build, history, directory)
+    print(f"{directory}/best.txt: candidate {best['candidate']} of {len(history)} (seeds "
+          f"{args.seeds}), cost {best['cost_s']:.3f} s, {best['first_attempt']}/{best['falls']} "
+          f"first attempts, median {best['median_walking_s']} s; {time.time() - t0:.0f} s")
     return 0
 
 
