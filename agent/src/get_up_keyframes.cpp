@@ -133,6 +133,50 @@ void set_long_limbed_front_fold(GetUpParams& p) {
   p.front_sit_ankle_deg = -20;
 }
 
+/// Type 0's get-up as ./run optimize get-up found it (22 generations x 10
+/// candidates, seeds 11-12, three falls each way; docs/results/get-up.md), rounded
+/// to 0.01 s and whole degrees, with two of the hand-set numbers kept: the front
+/// fold in 0.42 s (the optimiser's 0.25 s tipped the robot over its head in 25 of
+/// 60 falls on seeds 101-110) and the 0.4 s lying (0.27 s started the get-up while
+/// the body still rebounded from the fall, 5 of 60).
+GetUpParams optimised_type0() {
+  return GetUpParams{.settle_min_s = 0.4,
+                     .front_fold_s = 0.42,
+                     .front_fold_arms_deg = 0,
+                     .front_fold_hip_deg = 100,
+                     .front_fold_knee_deg = -130,
+                     .front_fold_ankle_deg = 75,
+                     .front_open_s = 0.32,
+                     .front_open_arms_deg = -20,
+                     .front_open_hip_yaw_pitch_deg = -90,
+                     .front_shoulder_roll_deg = 10,
+                     .front_sit_s = 0.43,
+                     .front_sit_arms_deg = -34,
+                     .front_sit_hip_deg = 100,
+                     .front_sit_knee_deg = -130,
+                     .front_sit_ankle_deg = 0,
+                     .front_sit_hold_s = 0.36,
+                     .back_lift_s = 0.18,
+                     .back_tuck_s = 0.24,
+                     .back_push_s = 0.22,
+                     .back_push_arms_deg = 18,
+                     .back_sit_s = 0.42,
+                     .back_sit_arms_deg = -24,
+                     .back_sit_hold_s = 0.81,
+                     .squat_s = 0.67,
+                     .squat_arms_deg = -3,
+                     .squat_hip_deg = 83,
+                     .squat_knee_deg = -130,
+                     .squat_ankle_deg = 55,
+                     .squat_hold_s = 0.63,
+                     .half_s = 0.37,
+                     .half_hip_deg = 51,
+                     .half_knee_deg = -99,
+                     .half_ankle_deg = 46,
+                     .stand_s = 0.18,
+                     .stand_hold_s = 0.76};
+}
+
 enum class Unit { kDuration, kHold, kAngle };
 struct Field {
   std::string_view key;
@@ -179,9 +223,12 @@ constexpr std::array kFields{
 
 bool in_range(Unit u, double v) {
   switch (u) {
-    case Unit::kDuration: return v >= 0.02 && v <= 2.0;
-    case Unit::kHold: return v >= 0.0 && v <= 3.0;
-    case Unit::kAngle: return v >= -180.0 && v <= 180.0;
+    case Unit::kDuration:
+      return v >= 0.02 && v <= 2.0;
+    case Unit::kHold:
+      return v >= 0.0 && v <= 3.0;
+    case Unit::kAngle:
+      return v >= -180.0 && v <= 180.0;
   }
   return false;
 }
@@ -208,7 +255,8 @@ std::string apply_line(std::string_view line, GetUpParams& p) {
   const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
   if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(v))
     return std::string(key) + ": '" + std::string(value) + "' is not a number";
-  if (!in_range(field->unit, v)) return std::string(key) + ": " + std::string(value) + " is out of range";
+  if (!in_range(field->unit, v))
+    return std::string(key) + ": " + std::string(value) + " is out of range";
   p.*(field->member) = v;
   return {};
 }
@@ -239,6 +287,9 @@ KeyframeSequence sequence(std::initializer_list<Pose> poses) {
 }  // namespace
 
 GetUpParams get_up_params(nao::RobotType type) {
+  // Type 2 (type 0's geometry) with the optimised shape: 60 of 60 first attempts
+  // each way on seeds 101-110 (docs/results/get-up.md).
+  if (type == nao::RobotType::kType0 || type == nao::RobotType::kType2) return optimised_type0();
   GetUpParams p;
   if (long_limbs(type)) {
     set_long_limbed_front_fold(p);
@@ -318,8 +369,10 @@ KeyframeSequence shaped_get_up_back(nao::RobotType /*type*/, const GetUpParams& 
   using J = JointId;
   KeyframeSequence s = sequence({
       Pose(p.back_lift_s).arms(90).legs(90, 0, 0).head(0),  // arms above the head, legs up
-      Pose(p.back_tuck_s).arms(0).legs(100, -130, 75).both(J::kLHipYawPitch, -90),  // tuck, fold forward
-      Pose(p.back_push_s).arms(p.back_push_arms_deg),  // the arms push the torso up over the folded legs
+      Pose(p.back_tuck_s).arms(0).legs(100, -130, 75).both(J::kLHipYawPitch, -90),  // tuck, fold
+                                                                                    // forward
+      Pose(p.back_push_s)
+          .arms(p.back_push_arms_deg),  // the arms push the torso up over the folded legs
       Pose(p.back_sit_s)
           .arms(p.back_sit_arms_deg, 10)
           .both(J::kLHipYawPitch, -90)
@@ -340,8 +393,8 @@ KeyframeSequence get_up_back_keyframes(nao::RobotType type) {
 
 KeyframeSequence roll_over_keyframes(nao::RobotType /*type*/) {
   // From either side: arms and legs forward put the mass in front, it tips face down.
-  return sequence({Pose(0.5).arms(0).legs(70, 0, 0).head(0), Pose(0.4),
-                   Pose(0.4).arms(-90).legs(0, 0, 0)});
+  return sequence(
+      {Pose(0.5).arms(0).legs(70, 0, 0).head(0), Pose(0.4), Pose(0.4).arms(-90).legs(0, 0, 0)});
 }
 
 }  // namespace rc3d::agent

@@ -158,13 +158,13 @@ TEST(MotionSelector, LiesAndGetsUpAsItsGetUpShapeSays) {
   r.knock_down({0, 1, 0});  // face up
   (void)r.step();
   const double lay_s = r.run_while(ActiveMotion::kLying, 5.0);
-  EXPECT_NEAR(lay_s, 0.1, 2 * kDt);  // the built-in shape lies 0.4 s at least
+  EXPECT_NEAR(lay_s, 0.1, 2 * kDt);  // the built-in shapes lie 0.4 s at least
   ASSERT_EQ(r.selector.active(), ActiveMotion::kGetUpBack);
   r.w = still_world(0.0, {0, 0, 9.81});
   const double up_s = r.run_while(ActiveMotion::kGetUpBack, 20.0);
   EXPECT_EQ(r.selector.active(), ActiveMotion::kWalk);
   const double shaped_s = get_up_duration_s(shaped_get_up_back(kType, shape));
-  ASSERT_LT(shaped_s, get_up_duration_s(get_up_back_keyframes(kType)) - 0.5);
+  ASSERT_LT(shaped_s, get_up_duration_s(shaped_get_up_back(kType, GetUpParams{})) - 0.5);
   EXPECT_NEAR(up_s, shaped_s, 2 * kDt);
 }
 
@@ -174,7 +174,7 @@ TEST(MotionSelector, FallenLyingGetUpFromTheFrontThenWalks) {
   r.knock_down({0, -1, 0});  // face down: the forward axis points at the ground
   EXPECT_EQ(r.step().active, ActiveMotion::kLying);
   const double lay_s = r.run_while(ActiveMotion::kLying, 5.0);
-  EXPECT_GE(lay_s, GetUpParams{}.settle_min_s - kDt);
+  EXPECT_GE(lay_s, get_up_params(kType).settle_min_s - kDt);
   ASSERT_EQ(r.selector.active(), ActiveMotion::kGetUpFront);
   const int resets = r.resets;
   r.w = still_world(0.0, {0, 0, 9.81});  // the get-up works: upright and still
@@ -316,7 +316,10 @@ TEST(GetUpKeyframes, TheBuiltInKeyframesAreTheTypesShape) {
     EXPECT_TRUE(same_frames(get_up_back_keyframes(type),
                             shaped_get_up_back(type, get_up_params(type))));
   }
-  EXPECT_EQ(to_text(get_up_params(RobotType::kType0)), to_text(GetUpParams{}));
+  // Type 0 runs the optimised shape, not the hand-set defaults the others start from.
+  EXPECT_NE(to_text(get_up_params(RobotType::kType0)), to_text(GetUpParams{}));
+  EXPECT_LT(get_up_duration_s(get_up_back_keyframes(RobotType::kType0)),
+            get_up_duration_s(shaped_get_up_back(RobotType::kType0, GetUpParams{})) - 0.5);
 }
 
 TEST(GetUpKeyframes, TypeTwoHasTypeZerosGeometryAndItsKeyframes) {
@@ -324,9 +327,12 @@ TEST(GetUpKeyframes, TypeTwoHasTypeZerosGeometryAndItsKeyframes) {
     EXPECT_TRUE(same_frames(motion(RobotType::kType2), motion(RobotType::kType0)));
 }
 
-TEST(GetUpKeyframes, TypeFourDiffersOnlyInItsRise) {
-  for (const auto& motion : {get_up_front_keyframes, get_up_back_keyframes}) {
-    const KeyframeSequence t0 = motion(RobotType::kType0), t4 = motion(RobotType::kType4);
+TEST(GetUpKeyframes, TypeFourDiffersFromTheHandSetShapeOnlyInItsRise) {
+  const GetUpParams hand_set;
+  for (const bool front : {true, false}) {
+    const auto shaped = front ? shaped_get_up_front : shaped_get_up_back;
+    const KeyframeSequence t0 = shaped(RobotType::kType0, hand_set);
+    const KeyframeSequence t4 = shaped(RobotType::kType4, get_up_params(RobotType::kType4));
     ASSERT_EQ(t0.size(), t4.size());
     const std::size_t squat = t0.size() - 3;  // squat, half squat, stand
     for (std::size_t k = 0; k < squat; ++k) EXPECT_TRUE(same_frames({t0[k]}, {t4[k]})) << k;
@@ -342,7 +348,8 @@ TEST(GetUpKeyframes, TypeFourDiffersOnlyInItsRise) {
 }
 
 TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
-  const auto t0f = get_up_front_keyframes(RobotType::kType0);
+  // t0f, t0b: the hand-set shape the long-limbed types start from.
+  const auto t0f = shaped_get_up_front(RobotType::kType0, GetUpParams{});
   const auto t1f = get_up_front_keyframes(RobotType::kType1);
   EXPECT_TRUE(same_frames(t1f, get_up_front_keyframes(RobotType::kType3)));
   EXPECT_TRUE(same_frames(get_up_back_keyframes(RobotType::kType1),
@@ -372,7 +379,7 @@ TEST(GetUpKeyframes, LongLimbedTypesOneAndThreeShareTheirOwnFrontFoldAndRise) {
   for (std::size_t i = 0; i < t1f.back().targets.size(); ++i)
     EXPECT_EQ(t1f.back().targets[i].angle_rad, t0f.back().targets[i].angle_rad) << i;
   // From the back: type 0's roll up to the V, then the long-limbed rise.
-  const auto t0b = get_up_back_keyframes(RobotType::kType0);
+  const auto t0b = shaped_get_up_back(RobotType::kType0, GetUpParams{});
   ASSERT_EQ(t1b.size(), t0b.size());
   for (std::size_t k = 0; k + 3 < t0b.size(); ++k)
     EXPECT_TRUE(same_frames({t0b[k]}, {t1b[k]})) << k;

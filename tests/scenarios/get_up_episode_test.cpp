@@ -147,11 +147,11 @@ std::vector<double> lying_to_walking_s(const std::vector<Cycle>& cs) {
   return spans;
 }
 
-// Type 0's optimised get-ups (./run optimize get-up): lying down to walking again
-// takes kLyingToWalkingMax_s at most from either side, where the hand-set get-ups
-// of before took 3.5 s (0.4 s lying, 3.1 s getting up; seed 3 here).
+// Type 0's optimised get-ups (./run optimize get-up): from lying down to walking
+// again in under 3.2 s from either side. Here (seed 3) the optimised ones take
+// 2.98 s (front) and 2.76 s (back), the hand-set ones took 3.38 s and 3.48 s.
 TEST(GetUpEpisode, TypeZeroWalksAgainWellUnderTheHandSetTime) {
-  constexpr double kLyingToWalkingMax_s = LYING_MAX;
+  constexpr double kLyingToWalkingMax_s = 3.2;
   const rc3d::test::TempDir out;
   ASSERT_FALSE(out.path().empty());
   const std::vector<Cycle> cs = run(out.path());

@@ -2,10 +2,11 @@
 // The keyframes of the fall motions for the NAO of nao-model.md (joint signs of
 // §3.1; angles in radians): tipping over on purpose, the lying pose, getting up
 // from the front and from the back, rolling off a side. Tuned in simserver-lite
-// for robot type 0; type 4 has its own rise, the longer-limbed types 1 and
-// 3 their own front fold and rise (docs/results/get-up.md gives what was measured
-// for each type). The get-ups' durations and key angles are a GetUpParams, which
-// a text file can replace (rc3d-agent --get-up-params, ./run optimize get-up).
+// for robot type 0 (optimised by ./run optimize get-up); type 4 has its own
+// rise, the longer-limbed types 1 and 3 their own front fold and rise
+// (docs/results/get-up.md gives what was measured for each type). The get-ups'
+// durations and key angles are a GetUpParams, which a text file can replace
+// (rc3d-agent --get-up-params, ./run optimize get-up).
 
 #include <string>
 #include <string_view>
@@ -18,8 +19,9 @@ namespace rc3d::agent {
 /// The shape of both get-ups: durations in s, joint angles in degrees (both
 /// sides, the left side's sign convention; shoulder pitch 0 = arms forward, -90 =
 /// along the body), hold maxima in s (hold the pose until the gyro is quiet, at
-/// most this long; 0 = no hold). The defaults are type 0's built-in get-up.
-/// (Holds and settle_min_s are within [0, 3] s.)
+/// most this long; 0 = no hold). The defaults are the hand-set get-up that the
+/// other types' built-in shapes start from; type 0's built-in shape is the one
+/// ./run optimize get-up found (get_up_params).
 struct GetUpParams {
   /// After a fall, lie at least this long (and until the gyro is quiet) before
   /// choosing the get-up (MotionSelector).
