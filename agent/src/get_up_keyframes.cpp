@@ -84,9 +84,10 @@ bool long_limbs(nao::RobotType type) {
   return type == nao::RobotType::kType1 || type == nao::RobotType::kType3;
 }
 
-/// The rise's durations for types 0, 2 and 4: the shortest that got up at the
-/// first attempt in 48 of 48 falls each way (type 0, seeds 1-8); the squat and the
-/// half-way pose 20-30 % faster fell in one get-up in three. Type 4 (toes) tipped
+/// The hand-set rise (GetUpParams' defaults, type 4's durations): the shortest
+/// that got up at the first attempt in 48 of 48 falls each way (type 0, seeds 1-8);
+/// the squat and the half-way pose 20-30 % faster fell in one get-up in three (the
+/// optimiser's faster rise of optimised_type0 moves the angles too). Type 4 (toes) tipped
 /// forward onto its hands in the squat with the arms forward (got up from 0 of 60
 /// falls, seeds 1-5); arms 30 deg down: 110 of 120 (seeds 1-10, an older tree).
 /// Types 1 and 3: a shallower squat ankle (trunk 25 deg forward instead of 40),
