@@ -301,6 +301,13 @@ GetUpParams get_up_params(nao::RobotType type) {
   return p;
 }
 
+/// Type 4 from the front with type 0's optimised shape: 60 of 60 first attempts
+/// (52 of 60 with its own), from the back 22 of 60 (53 of 60 with its own; seeds
+/// 101-110, docs/results/get-up.md).
+GetUpParams get_up_front_params(nao::RobotType type) {
+  return type == nao::RobotType::kType4 ? optimised_type0() : get_up_params(type);
+}
+
 std::variant<GetUpParams, GetUpParamsError> parse_get_up_params(std::string_view text,
                                                                 const GetUpParams& base) {
   GetUpParams p = base;
@@ -385,7 +392,7 @@ KeyframeSequence shaped_get_up_back(nao::RobotType /*type*/, const GetUpParams& 
 }
 
 KeyframeSequence get_up_front_keyframes(nao::RobotType type) {
-  return shaped_get_up_front(type, get_up_params(type));
+  return shaped_get_up_front(type, get_up_front_params(type));
 }
 
 KeyframeSequence get_up_back_keyframes(nao::RobotType type) {

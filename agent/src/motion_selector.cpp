@@ -21,20 +21,22 @@ std::string_view to_string(ActiveMotion motion) {
 MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
                                const Params& params)
     : MotionSelector(std::move(walk), type, params,
+                     params.get_up_shape.value_or(get_up_front_params(type)),
                      params.get_up_shape.value_or(get_up_params(type))) {}
 
 MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
-                               const Params& params, const GetUpParams& shape)
+                               const Params& params, const GetUpParams& front,
+                               const GetUpParams& back)
     : walk_(std::move(walk)),
       params_(params),
       fall_front_("fall front", fall_front_keyframes(type), type),
       fall_back_("fall back", fall_back_keyframes(type), type),
       lying_("lying", lying_keyframes(type), type),
-      get_up_front_("get up from the front", shaped_get_up_front(type, shape), type),
-      get_up_back_("get up from the back", shaped_get_up_back(type, shape), type),
+      get_up_front_("get up from the front", shaped_get_up_front(type, front), type),
+      get_up_back_("get up from the back", shaped_get_up_back(type, back), type),
       roll_over_("roll over", roll_over_keyframes(type), type),
       type_(type),
-      settle_min_s_(shape.settle_min_s) {}
+      settle_min_s_(back.settle_min_s) {}
 
 std::string MotionSelector::name() const {
   return walk_->name() + "; get up from the front and back, kicks (keyframes)";

@@ -312,10 +312,18 @@ TEST(GetUpKeyframes, EveryTargetIsAJointOfItsTypeWithinItsLimits) {
 TEST(GetUpKeyframes, TheBuiltInKeyframesAreTheTypesShape) {
   for (const RobotType type : kAllTypes) {
     EXPECT_TRUE(same_frames(get_up_front_keyframes(type),
-                            shaped_get_up_front(type, get_up_params(type))));
+                            shaped_get_up_front(type, get_up_front_params(type))));
     EXPECT_TRUE(same_frames(get_up_back_keyframes(type),
                             shaped_get_up_back(type, get_up_params(type))));
   }
+  // Type 4 gets up from the front with type 0's shape, from the back with its own.
+  const GetUpParams type0 = get_up_params(RobotType::kType0);
+  EXPECT_TRUE(same_frames(get_up_front_keyframes(RobotType::kType4),
+                          shaped_get_up_front(RobotType::kType4, type0)));
+  EXPECT_FALSE(same_frames(get_up_back_keyframes(RobotType::kType4),
+                           shaped_get_up_back(RobotType::kType4, type0)));
+  for (const RobotType type : {RobotType::kType0, RobotType::kType1, RobotType::kType2})
+    EXPECT_EQ(to_text(get_up_front_params(type)), to_text(get_up_params(type)));
   // Type 0 runs the optimised shape, not the hand-set defaults the others start from.
   EXPECT_NE(to_text(get_up_params(RobotType::kType0)), to_text(GetUpParams{}));
   EXPECT_LT(get_up_duration_s(get_up_back_keyframes(RobotType::kType0)),

@@ -59,8 +59,11 @@ struct GetUpParams {
   double stand_hold_s = 1.0;
 };
 
-/// The built-in get-up shape of `type`.
+/// The built-in get-up shape of `type` (its back get-up and its wait lying down) ...
 GetUpParams get_up_params(nao::RobotType type);
+/// ... and of its front get-up: the same but for type 4, whose front get-up runs
+/// type 0's shape (it rises from the back with its own).
+GetUpParams get_up_front_params(nao::RobotType type);
 
 /// A malformed get-up parameter text: which line, why.
 struct GetUpParamsError {

@@ -42,7 +42,8 @@ class MotionSelector final : public Motion {
     double kick_stop_max_s = 3.0;
     /// Every kick with this shape instead of kick_params_for()'s (the kick optimiser's).
     std::optional<KickParams> kick_params;
-    /// Both get-ups with this shape instead of get_up_params()'s (the get-up optimiser's).
+    /// Both get-ups with this shape instead of the built-in get_up_front_params() and
+    /// get_up_params() (the get-up optimiser's).
     std::optional<GetUpParams> get_up_shape;
   };
 
@@ -67,8 +68,9 @@ class MotionSelector final : public Motion {
   int dropped_kicks() const { return dropped_kicks_; }
 
  private:
+  /// The get-ups with `front` and `back`; the lying wait is `back`'s.
   MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type, const Params& params,
-                 const GetUpParams& shape);
+                 const GetUpParams& front, const GetUpParams& back);
   void enter(ActiveMotion next);
   KeyframeMotion& keyframes(ActiveMotion m);
   /// Mean accelerometer direction over the lying period (torso frame, unit).
@@ -98,7 +100,7 @@ class MotionSelector final : public Motion {
   scenario::FallDirection fall_direction_ = scenario::FallDirection::kFront;  ///< in kFall
   ActiveMotion state_ = ActiveMotion::kWalk;
   double in_state_s_ = 0.0;
-  double settle_min_s_;  ///< the get-up shape's GetUpParams::settle_min_s
+  double settle_min_s_;  ///< GetUpParams::settle_min_s of the (back) get-up shape
   double stand_s_ = 0.0;  ///< in the final stand of a get-up
   double tilted_s_ = 0.0;
   Eigen::Vector3d acc_sum_ = Eigen::Vector3d::Zero();
