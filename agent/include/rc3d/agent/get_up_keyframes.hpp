@@ -2,8 +2,9 @@
 // The keyframes of the fall motions for the NAO of nao-model.md (joint signs of
 // §3.1; angles in radians): tipping over on purpose, the lying pose, getting up
 // from the front and from the back, rolling off a side. Tuned in simserver-lite
-// for robot type 0 (optimised by ./run optimize get-up); type 4 has its own
-// rise, the longer-limbed types 1 and 3 their own front fold and rise
+// for robot type 0 (optimised by ./run optimize get-up; type 2 and type 4's
+// front get-up run it too); type 4's back get-up has its own rise, the
+// longer-limbed types 1 and 3 their own front fold and rise
 // (docs/results/get-up.md gives what was measured for each type). The get-ups'
 // durations and key angles are a GetUpParams, which a text file can replace
 // (rc3d-agent --get-up-params, ./run optimize get-up).
