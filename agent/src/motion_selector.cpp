@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "rc3d/agent/get_up_keyframes.hpp"
-
 namespace rc3d::agent {
 std::string_view to_string(ActiveMotion motion) {
   switch (motion) {
@@ -22,15 +20,23 @@ std::string_view to_string(ActiveMotion motion) {
 
 MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
                                const Params& params)
+    : MotionSelector(std::move(walk), type, params,
+                     params.get_up_shape.value_or(get_up_front_params(type)),
+                     params.get_up_shape.value_or(get_up_params(type))) {}
+
+MotionSelector::MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type,
+                               const Params& params, const GetUpParams& front,
+                               const GetUpParams& back)
     : walk_(std::move(walk)),
       params_(params),
       fall_front_("fall front", fall_front_keyframes(type), type),
       fall_back_("fall back", fall_back_keyframes(type), type),
       lying_("lying", lying_keyframes(type), type),
-      get_up_front_("get up from the front", get_up_front_keyframes(type), type),
-      get_up_back_("get up from the back", get_up_back_keyframes(type), type),
+      get_up_front_("get up from the front", shaped_get_up_front(type, front), type),
+      get_up_back_("get up from the back", shaped_get_up_back(type, back), type),
       roll_over_("roll over", roll_over_keyframes(type), type),
-      type_(type) {}
+      type_(type),
+      settle_min_s_(back.settle_min_s) {}
 
 std::string MotionSelector::name() const {
   return walk_->name() + "; get up from the front and back, kicks (keyframes)";
@@ -90,7 +96,7 @@ MotionOutput MotionSelector::walk_cycle(const MotionInput& in, double dt_s) {
 void MotionSelector::lying_cycle(const WorldState& w) {
   if (w.acc_mps2.allFinite()) acc_sum_ += w.acc_mps2;
   const bool still = w.gyro_radps.norm() < params_.still_gyro_radps;
-  if (!((in_state_s_ >= params_.settle_min_s && still) || in_state_s_ >= params_.settle_max_s))
+  if (!((in_state_s_ >= settle_min_s_ && still) || in_state_s_ >= params_.settle_max_s))
     return;
   const Eigen::Vector3d up = up_torso();
   if (up.z() > params_.upright_cos) {

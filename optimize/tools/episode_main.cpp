@@ -13,6 +13,7 @@
 #include <string_view>
 #include <variant>
 
+#include "rc3d/agent/get_up_keyframes.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/optimize/episode.hpp"
 
@@ -28,6 +29,9 @@ constexpr std::string_view kUsage =
     "                        JSON {forward_m, left_m}) for --type and --kick-params; no episode\n"
     "  --kick-distance-m D   ... for a kick asked to go D m (default: the long kick)\n"
     "  --print-kick-params   print the built-in long kick of --type (a --kick-params file)\n"
+    "  --get-up-params FILE  as rc3d-agent --get-up-params (default: the built-in get-ups)\n"
+    "  --print-get-up-params print the built-in get-up shape of --type (a --get-up-params file;\n"
+    "                        type 4: its back get-up's, its front runs type 0's)\n"
     "  --seed N              simserver-lite seed: beam and vision noise (default 1)\n"
     "  --noise on|off        vision and beam noise (default on)\n"
     "  --decimals 2|3        percept number decimals (default 2, the release server)\n"
@@ -96,6 +100,13 @@ int print_long_kick(const rc3d::optimize::EpisodeOptions& o) {
   return 0;
 }
 
+/// --print-get-up-params: the built-in get-up shape of --type.
+int print_get_up(const rc3d::optimize::EpisodeOptions& o) {
+  std::cout << rc3d::agent::to_text(
+      rc3d::agent::get_up_params(*rc3d::nao::robot_type_from_int(std::max(o.robot_type, 0))));
+  return 0;
+}
+
 /// --print-kick-ball: the kick's wanted ball position for the options' type and shape.
 int print_kick_ball(const rc3d::optimize::EpisodeOptions& o, rc3d::agent::KickFoot foot,
                     std::optional<double> distance_m) {
@@ -125,6 +136,7 @@ int main(int argc, char** argv) {
   std::optional<rc3d::agent::KickFoot> kick_ball_foot;
   std::optional<double> kick_distance_m;
   bool print_kick_params = false;
+  bool print_get_up_params = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -137,6 +149,10 @@ int main(int argc, char** argv) {
     }
     if (arg == "--print-kick-params") {
       print_kick_params = true;
+      continue;
+    }
+    if (arg == "--print-get-up-params") {
+      print_get_up_params = true;
       continue;
     }
     if (arg == "--progress") {
@@ -162,6 +178,8 @@ int main(int argc, char** argv) {
       o.walk_params = value;
     } else if (arg == "--kick-params") {
       o.kick_params = value;
+    } else if (arg == "--get-up-params") {
+      o.get_up_params = value;
     } else if (arg == "--print-kick-ball") {
       if (value != "left" && value != "right") return bad("left or right");
       kick_ball_foot =
@@ -200,6 +218,7 @@ int main(int argc, char** argv) {
   }
   if (kick_ball_foot) return print_kick_ball(o, *kick_ball_foot, kick_distance_m);
   if (print_kick_params) return print_long_kick(o);
+  if (print_get_up_params) return print_get_up(o);
   const auto r = rc3d::optimize::run_episode(o, std::cerr);
   if (!r.error.empty()) std::cerr << "rc3d-episode: " << r.error << "\n";
   print_result(r);

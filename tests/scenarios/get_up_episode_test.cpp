@@ -130,6 +130,37 @@ TEST(GetUpEpisode, FallsFrontAndBackAreFollowedByWalking) {
   expect_walking_upright(cs, 18.0, 20.0, 0.1);
 }
 
+/// Per fall, from its first `lying` cycle (the fall detector has reported the
+/// fall) to the first `walk` after it, s.
+std::vector<double> lying_to_walking_s(const std::vector<Cycle>& cs) {
+  std::vector<double> spans;
+  double lying_t = NAN;
+  std::string prev;
+  for (const auto& c : cs) {
+    if (c.motion == "lying" && prev != "lying" && std::isnan(lying_t)) lying_t = c.t_s;
+    if (c.motion == "walk" && !std::isnan(lying_t)) {
+      spans.push_back(c.t_s - lying_t);
+      lying_t = NAN;
+    }
+    prev = c.motion;
+  }
+  return spans;
+}
+
+// Type 0's optimised get-ups (./run optimize get-up): from lying down to walking
+// again in under 3.2 s from either side. Here (seed 3) the optimised ones take
+// 2.98 s (front) and 2.76 s (back), the hand-set ones took 3.38 s and 3.48 s.
+TEST(GetUpEpisode, TypeZeroWalksAgainWellUnderTheHandSetTime) {
+  constexpr double kLyingToWalkingMax_s = 3.2;
+  const rc3d::test::TempDir out;
+  ASSERT_FALSE(out.path().empty());
+  const std::vector<Cycle> cs = run(out.path());
+  const std::vector<double> spans = lying_to_walking_s(cs);
+  ASSERT_EQ(spans.size(), 2u);
+  for (const double s : spans) EXPECT_LT(s, kLyingToWalkingMax_s);
+  expect_walking_upright(cs, 18.0, 20.0, 0.1);
+}
+
 // Type 1 (long legs and arms, its own front fold and rise): the front get-up's fold
 // tips it over its head onto the back, and the same get-up lies straight and gets
 // up from the back, at the first attempt. Walking upright before the second fall

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "rc3d/agent/get_up_keyframes.hpp"
 #include "rc3d/agent/keyframe_motion.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/agent/motion.hpp"
@@ -21,8 +22,9 @@ namespace rc3d::agent {
 class MotionSelector final : public Motion {
  public:
   struct Params {
-    double settle_min_s = 0.4;         ///< lie at least this long before choosing a get-up
-    double settle_max_s = 3.0;         ///< ... and choose anyway after this long
+    /// Lying at least GetUpParams::settle_min_s and until still, choose the get-up;
+    /// choose anyway after this long.
+    double settle_max_s = 3.0;
     double still_gyro_radps = 0.6;     ///< "lying still": |gyro| below this
     /// A torso axis this close to vertical (cosine) says which side is down.
     double side_down_cos = 0.7;
@@ -40,6 +42,9 @@ class MotionSelector final : public Motion {
     double kick_stop_max_s = 3.0;
     /// Every kick with this shape instead of kick_params_for()'s (the kick optimiser's).
     std::optional<KickShape> kick_params;
+    /// Both get-ups with this shape instead of the built-in get_up_front_params() and
+    /// get_up_params() (the get-up optimiser's).
+    std::optional<GetUpParams> get_up_shape;
   };
 
   /// Owns `walk` (the walk engine, or any Motion to use while upright).
@@ -63,6 +68,9 @@ class MotionSelector final : public Motion {
   int dropped_kicks() const { return dropped_kicks_; }
 
  private:
+  /// The get-ups with `front` and `back`; the lying wait is `back`'s.
+  MotionSelector(std::unique_ptr<Motion> walk, nao::RobotType type, const Params& params,
+                 const GetUpParams& front, const GetUpParams& back);
   void enter(ActiveMotion next);
   KeyframeMotion& keyframes(ActiveMotion m);
   /// Mean accelerometer direction over the lying period (torso frame, unit).
@@ -92,6 +100,7 @@ class MotionSelector final : public Motion {
   scenario::FallDirection fall_direction_ = scenario::FallDirection::kFront;  ///< in kFall
   ActiveMotion state_ = ActiveMotion::kWalk;
   double in_state_s_ = 0.0;
+  double settle_min_s_;  ///< GetUpParams::settle_min_s of the (back) get-up shape
   double stand_s_ = 0.0;  ///< in the final stand of a get-up
   double tilted_s_ = 0.0;
   Eigen::Vector3d acc_sum_ = Eigen::Vector3d::Zero();
