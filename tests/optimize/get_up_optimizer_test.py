@@ -14,7 +14,7 @@ import unittest
 import yaml
 
 from rc3d.optimize import get_up
-from rc3d.optimize.kick import read_params
+from rc3d.optimize.key_values import read_key_values as read_params
 from rc3d.optimize.space import decode
 
 BUILD = None

@@ -37,7 +37,7 @@ import types
 
 import yaml
 
-from rc3d.optimize.kick import params_text, read_params
+from rc3d.optimize.key_values import key_values_text as params_text, read_key_values as read_params
 from rc3d.optimize.space import decode
 from rc3d.paths import repo_path
 from rc3d.seeds import REMEASURE, TUNING, check_within, parse_seeds

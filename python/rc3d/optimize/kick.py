@@ -29,6 +29,7 @@ import tempfile
 import time
 
 from rc3d.paths import repo_path
+from rc3d.optimize.key_values import key_values_text, read_key_values
 
 LATERAL_COST = 1.0     # m per m across the heading (1 m at 6 m out: 9.5 deg)
 CONTACT_COST = 0.5     # m per s
@@ -48,7 +49,8 @@ SPACE = {
 
 
 def params_text(values, header=""):
-    return header + "shape: lift\n" + "".join(f"{k}: {v:.5g}\n" for k, v in values.items())
+    """A lifted-kick parameter file: the `shape: lift` line, then the values."""
+    return key_values_text(values, header + "shape: lift\n")
 
 
 def evaluate(task):
@@ -116,14 +118,7 @@ def write(directory, history, best):
 
 
 def read_params(text):
-    values = {}
-    for line in text.splitlines():
-        line = line.split("#")[0].strip()
-        if ":" in line:
-            k, v = (s.strip() for s in line.split(":", 1))
-            if k != "shape":
-                values[k] = float(v)
-    return values
+    return read_key_values(text, skip=("shape",))
 
 
 def start_values(build, robot_type, path):
