@@ -17,10 +17,11 @@
 namespace rc3d::soccer::skills {
 
 struct ShootParams {
-  /// The ball at most this far from the goal mouth's centre. 0: no shots. With
-  /// today's long kick (2.7 +- 0.7 m, docs/results/kick.md) a range of 2 m lost the
-  /// empty-goal dribble's goal (the line-ups near the goal took longer than walking
-  /// the ball in), so shots wait for a kick that beats the dribble.
+  /// The ball at most this far from the goal mouth's centre. 0: no shots. With the
+  /// IK kick (2.7 +- 0.7 m) a range of 2 m lost the empty-goal dribble's goal (the
+  /// line-ups near the goal took longer than walking the ball in); the lifted long
+  /// kick (4.1 +- 0.2 m, docs/results/kick.md) has not been tried with a range yet,
+  /// so shots stay off until a range is measured to beat the dribble.
   double max_range_m = 0.0;
   double post_margin_m = 0.25;      ///< aim this far inside the posts
   double spot_tolerance_m = 0.025;  ///< the ball this close to the kick's spot
