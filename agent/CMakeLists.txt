@@ -39,6 +39,7 @@ add_library(rc3d_agent
   src/keyframe_motion.cpp
   src/get_up_keyframes.cpp
   src/kick_poses.cpp
+  src/param_text.cpp
   src/kick_keyframes.cpp
   src/lift_kick.cpp
   src/motion_selector.cpp

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <numbers>
-#include <sstream>
+
+#include "param_text.hpp"
 
 namespace rc3d::agent {
 namespace {
@@ -178,12 +178,13 @@ GetUpParams optimised_type0() {
                      .stand_hold_s = 0.76};
 }
 
-enum class Unit { kDuration, kHold, kAngle };
-struct Field {
-  std::string_view key;
-  double GetUpParams::*member;
-  Unit unit;
+/// The get-up parameters' ranges: durations s, holds (and the lying wait) s, angles deg.
+struct Unit {
+  static constexpr param_text::Range kDuration{0.02, 2.0};
+  static constexpr param_text::Range kHold{0.0, 3.0};
+  static constexpr param_text::Range kAngle{-180.0, 180.0};
 };
+using Field = param_text::Field<GetUpParams>;
 constexpr std::array kFields{
     Field{"settle_min_s", &GetUpParams::settle_min_s, Unit::kHold},
     Field{"front_fold_s", &GetUpParams::front_fold_s, Unit::kDuration},
@@ -222,45 +223,6 @@ constexpr std::array kFields{
     Field{"stand_hold_s", &GetUpParams::stand_hold_s, Unit::kHold},
 };
 
-bool in_range(Unit u, double v) {
-  switch (u) {
-    case Unit::kDuration:
-      return v >= 0.02 && v <= 2.0;
-    case Unit::kHold:
-      return v >= 0.0 && v <= 3.0;
-    case Unit::kAngle:
-      return v >= -180.0 && v <= 180.0;
-  }
-  return false;
-}
-
-/// `s` without blanks at either end and without a `#` comment.
-std::string_view stripped(std::string_view s) {
-  s = s.substr(0, s.find('#'));
-  const std::size_t first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t\r") + 1 - first);
-}
-
-/// One `key: value` line into `p`: the empty string, or why not.
-std::string apply_line(std::string_view line, GetUpParams& p) {
-  const std::size_t colon = line.find(':');
-  if (colon == std::string_view::npos) return "expected 'key: value'";
-  const std::string_view key = stripped(line.substr(0, colon));
-  const std::string_view value = stripped(line.substr(colon + 1));
-  const Field* field = nullptr;
-  for (const Field& f : kFields)
-    if (f.key == key) field = &f;
-  if (field == nullptr) return "unknown key '" + std::string(key) + "'";
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(v))
-    return std::string(key) + ": '" + std::string(value) + "' is not a number";
-  if (!in_range(field->unit, v))
-    return std::string(key) + ": " + std::string(value) + " is out of range";
-  p.*(field->member) = v;
-  return {};
-}
 /// From the V-shaped squat both get-ups reach (hip yaw-pitch -90 deg, knees
 /// folded, hands on the ground) to the stand: a still deep squat, a half squat,
 /// the stand. Each step keeps the hips above the ankles with flat feet: shank
@@ -310,25 +272,10 @@ GetUpParams get_up_front_params(nao::RobotType type) {
 
 std::variant<GetUpParams, GetUpParamsError> parse_get_up_params(std::string_view text,
                                                                 const GetUpParams& base) {
-  GetUpParams p = base;
-  int line_no = 0;
-  for (std::size_t from = 0; from <= text.size(); ++line_no) {
-    const std::size_t eol = std::min(text.find('\n', from), text.size());
-    const std::string_view line = stripped(text.substr(from, eol - from));
-    from = eol + 1;
-    if (line.empty()) continue;
-    if (std::string why = apply_line(line, p); !why.empty())
-      return GetUpParamsError{line_no + 1, std::move(why)};
-  }
-  return p;
+  return param_text::parse_fields<GetUpParamsError>(text, base, kFields);
 }
 
-std::string to_text(const GetUpParams& p) {
-  std::ostringstream os;
-  os.precision(6);
-  for (const Field& f : kFields) os << f.key << ": " << p.*(f.member) << "\n";
-  return os.str();
-}
+std::string to_text(const GetUpParams& p) { return param_text::fields_text(p, kFields, ""); }
 
 KeyframeSequence fall_front_keyframes(nao::RobotType /*type*/) {
   // Ankles dorsiflexed tip the legs forward over the toes, the hips bend the torso after them.

@@ -1,22 +1,18 @@
 #pragma once
 // What the two kick shapes (kick_keyframes.cpp: the IK kick, lift_kick.cpp: the
 // lifted long kick) share: the walk's stand, keyframes from sole poses through the
-// leg IK, and the `key: value` parameter text read into a struct's fields.
+// leg IK, and the kick ranges of the `key: value` parameter text (param_text.hpp).
 
 #include <Eigen/Geometry>
 #include <array>
-#include <charconv>
-#include <cmath>
 #include <numbers>
-#include <optional>
-#include <sstream>
-#include <string>
 #include <string_view>
 #include <variant>
 
 #include "rc3d/agent/keyframe_motion.hpp"
 #include "rc3d/agent/kick_keyframes.hpp"
 #include "rc3d/nao/kinematics.hpp"
+#include "param_text.hpp"
 
 namespace rc3d::agent::kick_poses {
 
@@ -41,66 +37,22 @@ SolePair shifted_soles(const nao::LegGeometry& g, nao::Side kick, double shift_m
 /// stand and `in_m` toward the support side, robot frame, m.
 Eigen::Vector2d ball_spot_m(nao::RobotType type, KickFoot foot, double forward_m, double in_m);
 
-enum class Unit { kDuration, kLength, kAngle };
-bool in_range(Unit u, double v);
-std::string_view trim(std::string_view s);
-/// The value of the last `key: value` line of `text` with this key, if any.
-std::optional<std::string_view> last_value(std::string_view text, std::string_view key);
-
-/// One `key: value` field of a parameter struct P.
-template <class P>
-struct Field {
-  std::string_view key;
-  double P::*member;
-  Unit unit;
+/// The kick parameters' ranges: durations s, sole offsets m, angles deg.
+struct Unit {
+  static constexpr param_text::Range kDuration{0.02, 2.0};
+  static constexpr param_text::Range kLength{-0.2, 0.2};
+  static constexpr param_text::Range kAngle{-45.0, 45.0};
 };
+using param_text::Field;
 
-/// The `key: value` lines of `text` over `base`; `#` starts a comment, and the
-/// `shape` key (which kick the text is for) is skipped.
+/// A kick's `key: value` text over `base` (param_text::parse_fields); the `shape`
+/// key says which kick the text is for and is read by parse_kick_shape.
 template <class P, std::size_t N>
 std::variant<P, KickParamsError> parse_fields(std::string_view text, const P& base,
                                               const std::array<Field<P>, N>& fields) {
-  P p = base;
-  int line_no = 0;
-  while (!text.empty()) {
-    ++line_no;
-    const std::size_t eol = text.find('\n');
-    std::string_view line = text.substr(0, eol);
-    text = eol == std::string_view::npos ? std::string_view{} : text.substr(eol + 1);
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    const std::size_t colon = line.find(':');
-    if (colon == std::string_view::npos) return KickParamsError{line_no, "expected 'key: value'"};
-    const std::string_view key = trim(line.substr(0, colon));
-    const std::string_view value = trim(line.substr(colon + 1));
-    if (key == "shape") continue;
-    const Field<P>* field = nullptr;
-    for (const auto& f : fields)
-      if (f.key == key) field = &f;
-    if (field == nullptr) return KickParamsError{line_no, "unknown key '" + std::string(key) + "'"};
-    double v = 0.0;
-    const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (r.ec != std::errc() || r.ptr != value.data() + value.size() || !std::isfinite(v))
-      return KickParamsError{line_no,
-                             std::string(key) + ": '" + std::string(value) + "' is not a number"};
-    if (!in_range(field->unit, v))
-      return KickParamsError{line_no,
-                             std::string(key) + ": " + std::string(value) + " is out of range"};
-    p.*(field->member) = v;
-  }
-  return p;
+  return param_text::parse_fields<KickParamsError>(text, base, fields, "shape");
 }
-
-/// Every field of `p` as parse_fields reads it, after `head`.
-template <class P, std::size_t N>
-std::string fields_text(const P& p, const std::array<Field<P>, N>& fields, std::string_view head) {
-  std::ostringstream os;
-  os.precision(6);
-  os << head;
-  for (const auto& f : fields) os << f.key << ": " << p.*(f.member) << "\n";
-  return os.str();
-}
+using param_text::fields_text;
+using param_text::last_value;
 
 }  // namespace rc3d::agent::kick_poses
