@@ -18,12 +18,12 @@ Dribble::Output Dribble::update(const Pose2& pose, const Vec2& ball, const Vec2&
   const double cone = dribbling_ ? p.lost_angle_rad : p.push_angle_rad;
   const bool was = dribbling_;
   dribbling_ = r.x() < -p.behind_margin_m && off_line < cone && dist < p.lost_distance_m;
-  if (!was && !dribbling_) {
+  if (!dribbling_) {
+    // Lining up. A ball just lost is lined up for again; a robot that was lining up
+    // pushes as soon as the approach says it is aligned.
     const ApproachOutput a = approach_ball(pose, ball, target, p.approach);
-    dribbling_ = a.aligned;
-    if (!dribbling_) return {a.walk, false};
-  } else if (!dribbling_) {
-    return {approach_ball(pose, ball, target, p.approach).walk, false};
+    if (was || !a.aligned) return {a.walk, false};
+    dribbling_ = true;
   }
   // Walk at the point lead_m past the ball on its line to the target: the walk's
   // translation puts the robot on the line (the heading turns with a lag and would
