@@ -15,7 +15,7 @@ import yaml
 
 from rc3d.optimize import get_up
 from rc3d.optimize.key_values import read_key_values as read_params
-from rc3d.optimize.space import decode
+from rc3d.optimize.space import decode, encode
 
 BUILD = None
 
@@ -57,7 +57,7 @@ class Pieces(unittest.TestCase):
 
     def test_encode_decode_round_trip(self):
         values = {k: lo + 0.3 * (hi - lo) for k, (lo, hi) in get_up.SPACE.items()}
-        back = decode(get_up.SPACE, get_up.encode(values))
+        back = decode(get_up.SPACE, encode(get_up.SPACE, values))
         for k in values:
             self.assertAlmostEqual(back[k], values[k])
 

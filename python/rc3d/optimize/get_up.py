@@ -38,7 +38,7 @@ import types
 import yaml
 
 from rc3d.optimize.key_values import key_values_text as params_text, read_key_values as read_params
-from rc3d.optimize.space import decode
+from rc3d.optimize.space import decode, encode
 from rc3d.paths import repo_path
 from rc3d.seeds import REMEASURE, TUNING, check_within, parse_seeds
 
@@ -190,10 +190,6 @@ def start_values(build, robot_type, path):
     return read_params("\n".join(texts))  # a later line of a key wins
 
 
-def encode(values):
-    return [min(max((values[k] - lo) / (hi - lo), 0.0), 1.0) for k, (lo, hi) in SPACE.items()]
-
-
 def candidate_tasks(args, build, base, xs, number):
     tasks = []
     for i, x in enumerate(xs):
@@ -258,7 +254,7 @@ def main(argv=None):
     directory = args.results or repo_path("results", "optimize", "get-up" + suffix)
     os.makedirs(directory, exist_ok=True)
     base = start_values(build, args.robot_type, args.params)
-    opt = CMA(mean=np.array(encode(base)), sigma=args.sigma,
+    opt = CMA(mean=np.array(encode(SPACE, base)), sigma=args.sigma,
               bounds=np.array([[0.0, 1.0]] * len(SPACE)), population_size=args.population,
               seed=args.cma_seed)
     history, number, t0 = [], 0, time.time()

@@ -30,6 +30,7 @@ import time
 
 from rc3d.paths import repo_path
 from rc3d.optimize.key_values import key_values_text, read_key_values
+from rc3d.optimize.space import decode, encode
 
 LATERAL_COST = 1.0     # m per m across the heading (1 m at 6 m out: 9.5 deg)
 CONTACT_COST = 0.5     # m per s
@@ -82,14 +83,6 @@ def run_score(r):
 def fitness(runs):
     share = sum(r["fell"] for r in runs) / len(runs)
     return statistics.fmean(run_score(r) for r in runs) - FALL_COST * share
-
-
-def decode(x):
-    return {k: lo + min(max(v, 0.0), 1.0) * (hi - lo) for (k, (lo, hi)), v in zip(SPACE.items(), x)}
-
-
-def encode(values):
-    return [(values[k] - lo) / (hi - lo) for k, (lo, hi) in SPACE.items()]
 
 
 def summary(runs):
@@ -161,7 +154,7 @@ def main(argv=None):
     suffix = "" if args.robot_type in (None, 0) else f"-type{args.robot_type}"
     directory = args.results or repo_path("results", "optimize", "kick" + suffix)
     os.makedirs(directory, exist_ok=True)
-    x0 = encode(start_values(build, args.robot_type, args.params))
+    x0 = encode(SPACE, start_values(build, args.robot_type, args.params))
     opt = CMA(mean=np.array(x0), sigma=args.sigma, bounds=np.array([[0.0, 1.0]] * len(SPACE)),
               population_size=args.population, seed=args.cma_seed)
     client = connect(args)
@@ -172,14 +165,14 @@ def main(argv=None):
             tasks = []
             for i, x in enumerate(xs):
                 for seed in range(1, args.seeds + 1):
-                    tasks.append({"build": build, "values": decode(x), "seed": seed,
+                    tasks.append({"build": build, "values": decode(SPACE, x), "seed": seed,
                                   "robot_type": args.robot_type, "candidate": number + i,
                                   "ball_jitter_m": args.ball_jitter_m})
             runs = client.gather(client.map(evaluate, tasks, pure=False))
             told = []
             for i, x in enumerate(xs):
                 mine = [r for r in runs if r["candidate"] == number + i]
-                h = {"generation": g, "candidate": number + i, "values": decode(x),
+                h = {"generation": g, "candidate": number + i, "values": decode(SPACE, x),
                      "fitness": fitness(mine), **summary(mine)}
                 history.append(h)
                 told.append((x, -h["fitness"]))

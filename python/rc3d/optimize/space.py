@@ -108,6 +108,11 @@ class Space:
         return unit
 
 
+def encode(ranges, values):
+    """{key: value} -> [0, 1]^n for the ranges {key: (lo, hi)}, in their order (clamped)."""
+    return [min(max((values[k] - lo) / (hi - lo), 0.0), 1.0) for k, (lo, hi) in ranges.items()]
+
+
 def decode(ranges, unit):
     """[0, 1]^n -> {key: value} for the ranges {key: (lo, hi)}, in their order."""
     return {k: float(lo + min(max(u, 0.0), 1.0) * (hi - lo))
