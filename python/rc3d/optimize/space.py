@@ -101,16 +101,14 @@ class Space:
 
     def encode(self, values):
         """{key: value} (missing keys: the middle) -> [0, 1]^n, clipped."""
-        unit = []
-        for k, (lo, hi) in self.ranges.items():
-            v = values.get(k, (lo + hi) / 2)
-            unit.append(min(max((v - lo) / (hi - lo), 0.0), 1.0))
-        return unit
+        return encode(self.ranges, values)
 
 
 def encode(ranges, values):
-    """{key: value} -> [0, 1]^n for the ranges {key: (lo, hi)}, in their order (clamped)."""
-    return [min(max((values[k] - lo) / (hi - lo), 0.0), 1.0) for k, (lo, hi) in ranges.items()]
+    """{key: value} -> [0, 1]^n for the ranges {key: (lo, hi)}, in their order, clipped;
+    a missing key is the middle of its range."""
+    return [min(max((values.get(k, (lo + hi) / 2) - lo) / (hi - lo), 0.0), 1.0)
+            for k, (lo, hi) in ranges.items()]
 
 
 def decode(ranges, unit):
